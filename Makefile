@@ -1,0 +1,56 @@
+# nutc — declarative model compiler.  `make` builds build/nutc and
+# build/libnutrt.a; `make test` runs every test; `make sanitize` runs them
+# under AddressSanitizer + UndefinedBehaviorSanitizer.
+
+CC      ?= cc
+OPT     ?= -O2
+CFLAGS  ?= -std=c11 -Wall -Wextra -Werror $(OPT) -g
+CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Iruntime -Icompiler
+BUILD   ?= build
+
+# What a generated simulator links besides libnutrt.a (nutc uses the same list).
+RT_LIBS = -lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense \
+          -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband \
+          -lsundials_nvecserial -lsundials_generic -lnlopt -lm
+
+COMPILER_SRC = $(wildcard compiler/*.c)
+RUNTIME_SRC  = $(wildcard runtime/*.c)
+COMPILER_OBJ = $(COMPILER_SRC:%.c=$(BUILD)/%.o)
+RUNTIME_OBJ  = $(RUNTIME_SRC:%.c=$(BUILD)/%.o)
+
+all: $(BUILD)/nutc $(BUILD)/libnutrt.a
+
+$(BUILD)/nutc: $(COMPILER_OBJ)
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+
+$(BUILD)/libnutrt.a: $(RUNTIME_OBJ)
+	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/compiler/%.o: compiler/%.c compiler/*.h | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -DNUTC_RT_LIBS='"$(RT_LIBS)"' -DNUTC_CFLAGS='"$(OPT)"' -c -o $@ $<
+
+$(BUILD)/runtime/%.o: runtime/%.c runtime/*.h | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+# Installs the Debian packages the project needs when they are missing.
+deps:
+	@sh scripts/deps.sh
+
+test: all
+	@sh tests/run.sh $(BUILD)
+
+sanitize:
+	$(MAKE) BUILD=build-san OPT="-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
+	  LDFLAGS="-fsanitize=address,undefined" all
+	@ASAN_OPTIONS=detect_leaks=0 NUTC_SIM_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all" \
+	  sh tests/run.sh build-san
+
+demo: all
+	@sh examples/aileron/demo.sh
+
+clean:
+	rm -rf build build-san tests/out
+
+.PHONY: all deps test sanitize demo clean

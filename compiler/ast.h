@@ -1,0 +1,198 @@
+/*
+ * ast.h — tokens and the syntax tree of class files (lex.c, parse.c).
+ *
+ * The tree is close to the text: names are interned, every node carries the
+ * Pos of its first token.  Meaning (what a name refers to, whether `a = b`
+ * connects aliases or states an equation) is decided later, in flatten.c.
+ */
+#ifndef NUTC_AST_H
+#define NUTC_AST_H
+
+#include "util.h"
+
+/* ---- tokens ------------------------------------------------------------------ */
+typedef enum { TK_IDENT, TK_KEYWORD, TK_NUM, TK_STR, TK_PUNCT, TK_EOF } TokenKind;
+
+typedef struct Token {
+  TokenKind kind;
+  const char *text;     /* interned spelling (idents, keywords, punctuators) */
+  double num;           /* TK_NUM */
+  const char *str;      /* TK_STR: contents with escapes resolved */
+  const char *doc;      /* doc comment (/// or /** */) right before it, or NULL */
+  Pos pos;
+} Token;
+
+/* Keywords: use class super param var alias rel for in fun task on given find
+ * static steady transient output plot if then else and or not vary minimize
+ * subject to fit algorithm.  (der, pre, time, sweep, step... are identifiers.)
+ * Punctuators: ( ) [ ] { } , ; : . .. = -> + - * / ^ < <= > >= == != */
+Token *lex_file(SrcFile *f);           /* array ending with TK_EOF */
+
+/* ---- expressions ------------------------------------------------------------- */
+typedef enum {
+  EX_NUM,     /* num */
+  EX_STR,     /* str (only as a call argument: table("f.csv")) */
+  EX_REF,     /* ref: a.b[i].c, also `time` */
+  EX_CALL,    /* ref(args...): builtins, der(x), pre(x), comp.fun(p), step(...) */
+  EX_UNARY,   /* op (OP_NEG, OP_NOT) lhs */
+  EX_BINARY,  /* lhs op rhs */
+  EX_IF,      /* if cond then lhs else rhs */
+  EX_TUPLE    /* (a, b, ...) in alias declarations: args */
+} ExprKind;
+
+typedef enum {
+  OP_ADD, OP_SUB, OP_MUL, OP_DIV, OP_POW,
+  OP_LT, OP_LE, OP_GT, OP_GE, OP_EQ, OP_NE,
+  OP_AND, OP_OR, OP_NEG, OP_NOT
+} OpKind;
+
+typedef struct Expr Expr;
+
+typedef struct RefSeg {
+  const char *name;     /* interned */
+  Expr *index;          /* seg[index], or NULL */
+  Pos pos;
+} RefSeg;
+
+typedef struct Ref {
+  RefSeg *segs;
+  int nsegs;
+  Pos pos;
+} Ref;
+
+struct Expr {
+  ExprKind kind;
+  Pos pos;
+  OpKind op;
+  double num;
+  const char *str;
+  Ref ref;              /* EX_REF, EX_CALL (callee) */
+  Expr *lhs, *rhs, *cond;
+  Expr **args;          /* EX_CALL, EX_TUPLE */
+  int nargs;
+};
+
+/* ---- classes ----------------------------------------------------------------- */
+typedef struct Mod Mod;
+typedef struct TypeRef {
+  const char *name;     /* class name, interned */
+  Mod *mods;            /* modifications in parentheses, or NULL */
+  int nmods;
+  Pos pos;
+} TypeRef;
+
+/* One modification: `target = value` or `target: Class(mods)`.
+ * target may be dotted (vel.V = 2e-4). */
+struct Mod {
+  Ref target;
+  Expr *value;          /* `= expr`, or NULL */
+  TypeRef *type;        /* `: Class(...)` (class choice), or NULL */
+  Pos pos;
+};
+
+typedef enum {
+  M_PARAM,    /* param name = value */
+  M_VAR,      /* var name[dim]: Type(mods) = start */
+  M_ALIAS,    /* alias name = (refs) */
+  M_EQ,       /* rel lhs = rhs */
+  M_METHOD,   /* rel [sub], ins -> outs { fn } */
+  M_FOR,      /* for v in lo .. hi { body } */
+  M_FUN,      /* fun name(params) = body */
+  M_USE_C     /* use "file.c" inside a class (rare; also allowed at top) */
+} MemberKind;
+
+typedef struct Subtask {
+  Ref *ins;  int nins;
+  Ref *outs; int nouts;
+  Pos pos;
+} Subtask;
+
+typedef struct Member Member;
+struct Member {
+  MemberKind kind;
+  Pos pos;              /* declarators: the name; EQ/METHOD/FOR/FUN: the keyword */
+  const char *text;     /* EQ/METHOD: source text from after `rel` to before `;`,
+                           runs of white space folded to one blank (for plans) */
+  const char *doc;      /* doc comment before the member, or NULL */
+  const char *descr;    /* description string after the declarator, or NULL */
+  const char *name;     /* PARAM VAR ALIAS FUN FOR(loop variable) */
+  Expr *value;          /* PARAM value, VAR start value, FUN body */
+  Expr *dim;            /* VAR array size, or NULL */
+  TypeRef *type;        /* VAR component type, or NULL for a real */
+  Ref *refs; int nrefs; /* ALIAS elements */
+  Expr *lhs, *rhs;      /* EQ; FOR: lo (lhs) .. hi (rhs) */
+  /* METHOD */
+  Subtask *subs; int nsubs;
+  Ref *ins;  int nins;
+  Ref *outs; int nouts;
+  const char *fn;       /* C function name, or a runtime procedure (wegstein) */
+  Pos fn_pos;
+  /* FUN */
+  const char **fparams; int nfparams;
+  /* FOR */
+  Member **body; int nbody;
+};
+
+typedef struct Class {
+  const char *name;
+  Pos pos;
+  const char *doc;
+  TypeRef *supers; int nsupers;   /* names only (mods not allowed) */
+  Member **members; int nmembers;
+} Class;
+
+/* ---- tasks ------------------------------------------------------------------- */
+typedef enum { TASK_STATIC, TASK_STEADY, TASK_TRANSIENT } TaskKind;
+
+typedef struct Setting {        /* name = expr  (method = rk4 is an EX_REF) */
+  const char *name;
+  Expr *value;
+  Pos pos;
+} Setting;
+
+typedef struct Given { Ref target; Expr *value; Pos pos; } Given;
+
+/* vary name in [lo, hi] = start */
+typedef struct Vary { Ref target; Expr *lo, *hi, *start; Pos pos; } Vary;
+
+typedef struct Task {
+  const char *name;
+  Pos pos;
+  const char *doc;
+  TypeRef on;                    /* class with task-level modifications */
+  Given *givens; int ngivens;
+  Ref *finds; int nfinds;
+  TaskKind kind; bool kind_set; Pos kind_pos;
+  Setting *settings; int nsettings;       /* transient(...) arguments */
+  const char *output; Pos output_pos;
+  Ref *plots; int nplots;
+  /* optimisation (issue 7) */
+  Vary *varies; int nvaries;
+  Expr *minimize; Pos minimize_pos;
+  Expr **constraints; int nconstraints;  /* subject to e1, e2 ...: comparisons */
+  Ref *fit_vars; int nfit_vars; const char *fit_file; Pos fit_pos;
+  Setting *opt_settings; int nopt_settings;  /* algorithm = bobyqa, xtol = ... */
+} Task;
+
+/* ---- a whole program (all files reached through `use`) --------------------- */
+typedef struct Program {
+  VEC(SrcFile *) files;
+  VEC(Class *) classes;
+  VEC(Task *) tasks;
+  VEC(const char *) cfiles;     /* C sources: from use "x.c" and x.nut → x.c */
+  HashMap class_by_name;
+} Program;
+
+/* Parse path and everything it uses (each file once; `use` resolved relative
+ * to the using file, then along NUTPATH, colon separated).  Errors are fatal
+ * (error_at).  Duplicate class or task names are errors. */
+Program *parse_program(const char **paths, int npaths);
+/* Parse one more file into prog (used by parse_program and tests). */
+void parse_file_into(Program *prog, SrcFile *f);
+
+/* Debug / test aid: the expression as nutc source text (fully parenthesised
+ * where needed), e.g. "(a + b)*c". */
+void expr_print(Buf *out, const Expr *e);
+const char *op_text(OpKind op);
+
+#endif

@@ -1,0 +1,272 @@
+/* util.c — arena, interned names, hash maps, buffers, source files,
+ * diagnostics.  See util.h. */
+#include "util.h"
+
+#include <errno.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- arena ------------------------------------------------------------------
+ * Big blocks chained together; a request larger than a block gets its own. */
+typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[]; } Block;
+static Block *arena;
+
+static noreturn void out_of_memory(void) {
+  fputs("nutc: error: out of memory\n", stderr);
+  exit(1);
+}
+
+void *xalloc(size_t size) {
+  size = (size + 15) & ~(size_t)15;
+  if (!arena || arena->used + size > arena->cap) {
+    size_t cap = size > (1u << 20) ? size : (1u << 20);
+    Block *b = malloc(sizeof(Block) + cap);
+    if (!b) out_of_memory();
+    b->next = arena; b->used = 0; b->cap = cap;
+    arena = b;
+  }
+  void *p = (char *)arena->data + arena->used;
+  arena->used += size;
+  memset(p, 0, size);
+  return p;
+}
+
+void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
+  void *p = xalloc(newn * elem);
+  if (old) memcpy(p, old, oldn * elem);
+  return p;
+}
+
+void arena_free_all(void) {
+  while (arena) { Block *n = arena->next; free(arena); arena = n; }
+}
+
+char *xstrndup(const char *s, size_t n) {
+  char *p = xalloc(n + 1);
+  memcpy(p, s, n);
+  return p;
+}
+
+char *xstrdup(const char *s) { return xstrndup(s, strlen(s)); }
+
+char *xprintf(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int n = vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  char *p = xalloc((size_t)n + 1);
+  va_start(ap, fmt);
+  vsnprintf(p, (size_t)n + 1, fmt, ap);
+  va_end(ap);
+  return p;
+}
+
+/* ---- hash map (open addressing, FNV-1a) ------------------------------------ */
+static uint64_t hash_str(const char *s, size_t len) {
+  uint64_t h = 1469598103934665603ull;
+  for (size_t i = 0; i < len; i++) h = (h ^ (unsigned char)s[i]) * 1099511628211ull;
+  return h;
+}
+
+static void hashmap_grow(HashMap *m) {
+  HashMap nm = {xalloc(sizeof(HashEntry) * (m->cap ? 2 * m->cap : 64)), m->cap ? 2 * m->cap : 64, 0};
+  for (int i = 0; i < m->cap; i++)
+    if (m->buckets[i].key) hashmap_put(&nm, m->buckets[i].key, m->buckets[i].val);
+  *m = nm;
+}
+
+void *hashmap_get(HashMap *m, const char *key) {
+  if (!m->cap) return NULL;
+  uint64_t h = hash_str(key, strlen(key));
+  for (int i = 0; i < m->cap; i++) {
+    HashEntry *e = &m->buckets[(h + (uint64_t)i) & (uint64_t)(m->cap - 1)];
+    if (!e->key) return NULL;
+    if (e->key == key || strcmp(e->key, key) == 0) return e->val;
+  }
+  return NULL;
+}
+
+void hashmap_put(HashMap *m, const char *key, void *val) {
+  if ((m->used + 1) * 10 >= m->cap * 7) hashmap_grow(m);
+  uint64_t h = hash_str(key, strlen(key));
+  for (int i = 0;; i++) {
+    HashEntry *e = &m->buckets[(h + (uint64_t)i) & (uint64_t)(m->cap - 1)];
+    if (!e->key) { e->key = key; e->val = val; m->used++; return; }
+    if (e->key == key || strcmp(e->key, key) == 0) { e->val = val; return; }
+  }
+}
+
+/* ---- interning ---------------------------------------------------------------- */
+static HashMap interned;
+
+const char *intern(const char *s, size_t len) {
+  char tmp[256];
+  char *k = len < sizeof tmp ? tmp : xstrndup(s, len);
+  if (k == tmp) { memcpy(tmp, s, len); tmp[len] = 0; }
+  const char *found = hashmap_get(&interned, k);
+  if (found) return found;
+  char *copy = k == tmp ? xstrndup(s, len) : k;
+  hashmap_put(&interned, copy, copy);
+  return copy;
+}
+
+const char *intern_str(const char *s) { return intern(s, strlen(s)); }
+
+/* ---- buffers ------------------------------------------------------------------ */
+static void buf_reserve(Buf *b, size_t extra) {
+  if (b->len + extra + 1 <= b->cap) return;
+  size_t nc = b->cap ? b->cap : 256;
+  while (nc < b->len + extra + 1) nc *= 2;
+  char *d = realloc(b->data, nc);
+  if (!d) out_of_memory();
+  b->data = d; b->cap = nc;
+}
+
+void buf_putc(Buf *b, char c) { buf_reserve(b, 1); b->data[b->len++] = c; b->data[b->len] = 0; }
+
+void buf_puts(Buf *b, const char *s) {
+  size_t n = strlen(s);
+  buf_reserve(b, n);
+  memcpy(b->data + b->len, s, n + 1);
+  b->len += n;
+}
+
+void buf_printf(Buf *b, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int n = vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  buf_reserve(b, (size_t)n);
+  va_start(ap, fmt);
+  vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
+  va_end(ap);
+  b->len += (size_t)n;
+}
+
+/* ---- source files ---------------------------------------------------------------- */
+static const char *dir_of(const char *path) {
+  const char *slash = strrchr(path, '/');
+  return slash ? xstrndup(path, (size_t)(slash - path)) : ".";
+}
+
+SrcFile *srcfile_from_string(const char *path, const char *text) {
+  SrcFile *f = xalloc(sizeof *f);
+  f->path = xstrdup(path);
+  f->dir = dir_of(path);
+  f->text = text;
+  f->len = strlen(text);
+  return f;
+}
+
+SrcFile *srcfile_read(const char *path) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return NULL;
+  Buf b = {0};
+  char chunk[65536];
+  size_t n;
+  while ((n = fread(chunk, 1, sizeof chunk, fp)) > 0) {
+    buf_reserve(&b, n);
+    memcpy(b.data + b.len, chunk, n);
+    b.len += n;
+  }
+  bool bad = ferror(fp);
+  fclose(fp);
+  if (bad) { free(b.data); return NULL; }
+  char *text = xalloc(b.len + 1);
+  if (b.len) memcpy(text, b.data, b.len);
+  free(b.data);
+  SrcFile *f = srcfile_from_string(path, text);
+  f->len = b.len;   /* may hold NUL bytes: the lexer reports them */
+  return f;
+}
+
+const char *pos_str(Pos p) {
+  if (!p.file) return "<builtin>";
+  return xprintf("%s:%d", p.file->path, p.line);
+}
+
+/* ---- diagnostics ------------------------------------------------------------------ */
+int nutc_error_count;
+static jmp_buf *catch_point;
+
+static void print_source_line(Pos p) {
+  if (!p.file || p.line <= 0) return;
+  const char *s = p.file->text, *end = s + p.file->len;
+  for (int line = 1; line < p.line && s < end; s++)
+    if (*s == '\n') line++;
+  const char *e = s;
+  while (e < end && *e != '\n') e++;
+  if (e - s > 200) e = s + 200;
+  fputs("  ", stderr);
+  for (const char *c = s; c < e; c++) fputc(*c == '\t' ? ' ' : (*c && *c != '\r' ? *c : ' '), stderr);
+  fputs("\n  ", stderr);
+  for (int i = 1; i < p.col && i < 200; i++) fputc(' ', stderr);
+  fputs("^\n", stderr);
+}
+
+static void vreport(Pos p, const char *kind, const char *fmt, va_list ap) {
+  if (p.file) fprintf(stderr, "%s:%d:%d: %s: ", p.file->path, p.line, p.col, kind);
+  else fprintf(stderr, "nutc: %s: ", kind);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  print_source_line(p);
+}
+
+void report_at(Pos p, const char *kind, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vreport(p, kind, fmt, ap);
+  va_end(ap);
+  if (strcmp(kind, "error") == 0) nutc_error_count++;
+}
+
+static noreturn void unwind(void) {
+  fflush(stderr);
+  if (catch_point) longjmp(*catch_point, 1);
+  exit(1);
+}
+
+void error_at(Pos p, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vreport(p, "error", fmt, ap);
+  va_end(ap);
+  nutc_error_count++;
+  unwind();
+}
+
+void error_plain(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  fputs("nutc: error: ", stderr);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+  nutc_error_count++;
+  unwind();
+}
+
+void warn_at(Pos p, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vreport(p, "warning", fmt, ap);
+  va_end(ap);
+}
+
+void note_at(Pos p, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vreport(p, "note", fmt, ap);
+  va_end(ap);
+}
+
+int nutc_catch(void (*fn)(void *), void *arg) {
+  jmp_buf here, *outer = catch_point;
+  catch_point = &here;
+  if (setjmp(here)) { catch_point = outer; return 1; }
+  fn(arg);
+  catch_point = outer;
+  return 0;
+}

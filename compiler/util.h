@@ -1,0 +1,90 @@
+/*
+ * util.h — the bottom layer of nutc: memory, growable arrays, interned
+ * names, hash maps, source files and diagnostics.  Every pass includes it.
+ */
+#ifndef NUTC_UTIL_H
+#define NUTC_UTIL_H
+
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdnoreturn.h>
+
+#define NUTC_VERSION "0.1.0"
+
+/* ---- memory ---------------------------------------------------------------
+ * The compiler allocates from one arena and frees it whole at the end
+ * (or when a fatal error unwinds to nutc_catch).  Never returns NULL. */
+void *xalloc(size_t size);                 /* zeroed arena memory */
+void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem);
+char *xstrdup(const char *s);
+char *xstrndup(const char *s, size_t n);
+char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+void arena_free_all(void);
+
+/* Growable array of T: declare `VEC(T) v = {0};`, push with vec_push. */
+#define VEC(T) struct { T *data; int len, cap; }
+#define vec_push(v, x)                                                        \
+  do {                                                                        \
+    if ((v)->len == (v)->cap) {                                               \
+      int nc_ = (v)->cap ? 2 * (v)->cap : 8;                                  \
+      (v)->data = xrealloc_arr((v)->data, (v)->cap, nc_, sizeof *(v)->data);  \
+      (v)->cap = nc_;                                                         \
+    }                                                                         \
+    (v)->data[(v)->len++] = (x);                                              \
+  } while (0)
+
+/* ---- interned names: equal names are equal pointers ---------------------- */
+const char *intern(const char *s, size_t len);
+const char *intern_str(const char *s);
+
+/* ---- hash map from interned (or any stable) pointer / string to pointer -- */
+typedef struct HashEntry { const char *key; void *val; } HashEntry;
+typedef struct HashMap { HashEntry *buckets; int cap, used; } HashMap;
+void *hashmap_get(HashMap *m, const char *key);        /* string compare */
+void hashmap_put(HashMap *m, const char *key, void *val);
+
+/* ---- growable string buffer ---------------------------------------------- */
+typedef struct Buf { char *data; size_t len, cap; } Buf;
+void buf_putc(Buf *b, char c);
+void buf_puts(Buf *b, const char *s);
+void buf_printf(Buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* ---- source files and positions ------------------------------------------ */
+typedef struct SrcFile {
+  const char *path;     /* as given / resolved, used in messages */
+  const char *dir;      /* directory part, for resolving `use` */
+  const char *text;     /* NUL-terminated contents */
+  size_t len;
+} SrcFile;
+
+typedef struct Pos {
+  SrcFile *file;        /* NULL for compiler-made nodes */
+  int line, col;        /* 1-based; col counts bytes */
+} Pos;
+
+SrcFile *srcfile_read(const char *path);   /* NULL when it cannot be read */
+SrcFile *srcfile_from_string(const char *path, const char *text);
+const char *pos_str(Pos p);                /* "file:line" */
+
+/* ---- diagnostics -----------------------------------------------------------
+ * error_at prints
+ *     file:line:col: error: message
+ *       <the source line>
+ *       ^
+ * to stderr and unwinds: to the innermost nutc_catch if one is active,
+ * otherwise exit(1).  note_at / warn_at print and return. */
+noreturn void error_at(Pos p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+noreturn void error_plain(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+void warn_at(Pos p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void note_at(Pos p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Print without unwinding; the caller decides (used for lists of problems). */
+void report_at(Pos p, const char *kind, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+extern int nutc_error_count;
+
+/* Run fn(arg) so that error_at returns here with status 1 instead of
+ * exiting (used by tests and the fuzzer).  Returns 0 when fn returned. */
+int nutc_catch(void (*fn)(void *), void *arg);
+
+#endif

@@ -1,0 +1,214 @@
+/*
+ * nutrt.h — the nutc numerical runtime (libnutrt).
+ *
+ * Small public header in the SUNDIALS habit: a prefix (nrt_), integer status
+ * codes, no global state.  Every function that can fail returns an int status
+ * (NRT_OK = 0) and, when given an nrt_err, writes a one-line reason into it.
+ *
+ * Generated simulators include only this header.  They describe their model
+ * with an nrt_model (callbacks + tables) and hand it to nrt_main(), which owns
+ * the command line, the solvers, the CSV and the plots.
+ */
+#ifndef NUTRT_H
+#define NUTRT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define NRT_VERSION "0.1.0"
+
+/* ---- status codes ------------------------------------------------------ */
+enum {
+  NRT_OK = 0,
+  NRT_ENOCONV = 1,    /* iteration did not converge */
+  NRT_ESINGULAR = 2,  /* singular Jacobian / matrix */
+  NRT_ENAN = 3,       /* NaN or Inf produced */
+  NRT_ESTEP = 4,      /* step size collapsed / too many steps */
+  NRT_EUSER = 5,      /* a callback (C method, residual) reported failure */
+  NRT_EIO = 6,        /* file could not be read or written */
+  NRT_EARG = 7,       /* bad argument / option / malformed input */
+  NRT_ESUNDIALS = 8,  /* a SUNDIALS or NLopt call failed */
+  NRT_ENOMEM = 9
+};
+
+/* A failure report: status, time (or NAN when not time related), message. */
+typedef struct nrt_err {
+  int status;
+  double t;
+  char msg[1024];
+} nrt_err;
+
+/* printf-style: set err (if non-NULL) and return status. */
+int nrt_fail(nrt_err *err, int status, double t, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+const char *nrt_status_name(int status);   /* "did not converge", ... */
+
+/* ---- dense linear algebra (row-major n×n) ------------------------------ */
+/* LU with partial pivoting in place; returns NRT_ESINGULAR on a zero pivot. */
+int nrt_lu_factor(int n, double *a, int *piv);
+void nrt_lu_solve(int n, const double *lu, const int *piv, double *b);
+
+/* ---- nonlinear algebraic systems --------------------------------------- */
+/* r = F(x); return 0 on success, non-zero to abort the solve (NRT_EUSER). */
+typedef int (*nrt_resfn)(void *ctx, const double *x, double *r);
+/* x_new = G(x) for fixed-point iteration. */
+typedef int (*nrt_fixfn)(void *ctx, const double *x, double *gx);
+
+typedef struct nrt_solver_opts {
+  int maxit;        /* 0 → default 50 (Newton), 200 (Wegstein) */
+  double rtol;      /* step test |dx_i| <= rtol*|x_i| + atol; 0 → 1e-10 */
+  double atol;      /* 0 → 1e-12 */
+  double qmin, qmax;/* Wegstein acceleration bounds; both 0 → [-5, 0] */
+} nrt_solver_opts;
+
+typedef struct nrt_solver_stats {
+  long iterations;  /* accumulated over calls */
+  long fevals;
+  long jacobians;
+  long calls;
+  long failures;
+} nrt_solver_stats;
+
+/* Damped Newton with a forward-difference Jacobian, scale-invariant
+ * convergence test (step test above, or scaled residual ~ 0), backtracking on
+ * the scaled residual norm.  x holds the start value and receives the root.
+ * opts and stats may be NULL.  On failure x holds the best iterate. */
+int nrt_newton(nrt_resfn f, void *ctx, int n, double *x,
+               const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+
+/* Same contract, solved by SUNDIALS KINSOL (line search, dense FD Jacobian). */
+int nrt_kinsol(nrt_resfn f, void *ctx, int n, double *x,
+               const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+
+/* Wegstein fixed-point iteration x = G(x), per-component acceleration
+ * factor q clamped to [qmin, qmax]. */
+int nrt_wegstein(nrt_fixfn g, void *ctx, int n, double *x,
+                 const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+
+/* ---- initial value problems --------------------------------------------- */
+typedef int (*nrt_rhsfn)(void *ctx, double t, const double *y, double *ydot);
+/* called at every output time t0, t0+dt, ..., t1 (last exactly t1) */
+typedef int (*nrt_outfn)(void *ctx, double t, const double *y);
+/* called after every accepted step (to update pre() memory) */
+typedef int (*nrt_stepfn)(void *ctx, double t, const double *y);
+/* event functions g[0..nroots-1]; a sign change is an event */
+typedef int (*nrt_rootfn)(void *ctx, double t, const double *y, double *g);
+
+enum { NRT_RK4 = 0, NRT_DOPRI5 = 1, NRT_CVODE = 2, NRT_TWOLEVEL = 3 };
+const char *nrt_method_name(int method);
+int nrt_method_parse(const char *name);     /* -1 when unknown */
+
+typedef struct nrt_ivp_opts {
+  int method;
+  double t0, t1;
+  double dt;          /* RK4: step; adaptive: output interval */
+  double rtol, atol;  /* 0 → 1e-6, 1e-9 */
+  double hmax;        /* 0 → no limit (adaptive) */
+  long max_steps;     /* 0 → 10^8 */
+  const double *tstops; int ntstops;   /* times of known discontinuities:
+                                          the integrator stops and restarts there */
+  int nroots; nrt_rootfn roots;        /* state events */
+  nrt_stepfn on_step;
+  int progress;       /* draw a progress bar on stderr */
+} nrt_ivp_opts;
+
+typedef struct nrt_ivp_stats {
+  long steps, rejected, rhs_evals, jacobians, newton_iters, events;
+} nrt_ivp_stats;
+
+/* Integrate y' = f(t, y) from opts->t0 to opts->t1.  y holds y(t0) and
+ * receives y(t_end).  A non-zero status from rhs/out/on_step stops the run
+ * and is returned as is (err is left as the callback set it).  Integrator
+ * failures (step collapse, NaN, CVODE error) are reported into err with the
+ * time. */
+int nrt_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhs, nrt_outfn out,
+                  void *ctx, int n, double *y, nrt_ivp_stats *stats, nrt_err *err);
+
+/* ---- disturbance signals ------------------------------------------------ */
+double nrt_sig_step(double t, double from, double to, double at);
+double nrt_sig_ramp(double t, double t0, double t1, double v0, double v1);
+double nrt_sig_sine(double t, double amp, double freq_hz, double phase, double offset);
+double nrt_sig_pulse(double t, double low, double high, double t_on, double width,
+                     double period);
+
+typedef struct nrt_table nrt_table;   /* a column of a CSV, against its first column */
+/* column: name of the value column, or NULL for the second column */
+nrt_table *nrt_table_load(const char *path, const char *column, nrt_err *err);
+double nrt_table_eval(const nrt_table *tab, double t);  /* linear, clamped at ends */
+void nrt_table_free(nrt_table *tab);
+
+/* ---- results ------------------------------------------------------------ */
+typedef struct nrt_csv nrt_csv;
+/* path NULL or "-" → stdout. Header row written at once. */
+nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt_err *err);
+int nrt_csv_row(nrt_csv *csv, const double *vals);   /* %.17g, flushed */
+void nrt_csv_close(nrt_csv *csv);
+
+/* One SVG plot: x against several series.  Series are grouped into panels
+ * by magnitude when their scales differ; units are taken from the names
+ * (p… Pa, Q… m³/s, x… m, v… m/s, F… N, T… N·m, fi… rad, om… rad/s,
+ * I… A, U… V, t s). */
+int nrt_plot_svg(const char *path, const char *title, const char *xname,
+                 int npoints, const double *x, int nseries,
+                 const char *const *names, const double *const *ys, nrt_err *err);
+
+/* ---- the generated model and the simulator driver ----------------------- */
+enum { NRT_STATIC = 0, NRT_STEADY = 1, NRT_TRANSIENT = 2 };
+
+/* One running instance.  Generated callbacks read and write these arrays. */
+typedef struct nrt_inst {
+  double *p;            /* parameters (incl. given numbers), nparams */
+  unsigned char *pset;  /* pset[i] = 1 when p[i] was set on the command line */
+  double *v;            /* every variable of the flat model, nvars */
+  double *pre;          /* pre() memory, npre */
+  double t;             /* current time */
+  int diagnose;         /* set: generated code checks every computed value for
+                           NaN/Inf and fails naming the relation */
+  nrt_solver_stats newton;  /* loops solved inside the model */
+  nrt_solver_opts solver;
+  nrt_err err;
+  void *user;
+} nrt_inst;
+
+typedef struct nrt_model {
+  const char *task;          /* task name */
+  const char *where;         /* "file:line" of the task */
+  int kind;                  /* NRT_STATIC | NRT_STEADY | NRT_TRANSIENT */
+  int nparams, nvars, nstates, npre;
+  const char *const *param_names;
+  const double *param_defaults;
+  int nout;                  /* find variables, in find order */
+  const char *const *out_names;
+  /* sweep: p[sweep_param] runs from sweep_a to sweep_b in sweep_n points */
+  int sweep_param;           /* -1: none */
+  double sweep_a, sweep_b;
+  int sweep_n;
+  /* transient settings (defaults; the command line may override) */
+  int method;
+  double t0, t1, dt, rtol, atol;
+  const double *tstops; int ntstops;
+  int nroots;
+  /* output settings */
+  const char *output_path;   /* NULL: stdout */
+  int nplot; const int *plot_out;   /* indices into the outputs */
+
+  /* callbacks.  Each returns 0 or a status with inst->err filled in. */
+  int (*derive)(nrt_inst *in);                 /* derived parameters (skip pset ones) */
+  int (*start)(nrt_inst *in, double *y);       /* start values into v; y0 (transient) */
+  int (*solve)(nrt_inst *in);                  /* static/steady: compute v */
+  int (*rhs)(nrt_inst *in, double t, const double *y, double *ydot);
+  int (*step_done)(nrt_inst *in, double t, const double *y);   /* may be NULL */
+  int (*roots)(nrt_inst *in, double t, const double *y, double *g);  /* may be NULL */
+  void (*output)(nrt_inst *in, double *row);   /* find values, after solve/rhs */
+} nrt_model;
+
+/* The whole simulator: parses -p name=value, --t1, --dt, --method, --rtol,
+ * --atol, -o FILE.csv, --plot FILE.svg, --stats, --help; runs; writes
+ * results; prints errors as "TASK: error: ..." on stderr.  Returns the exit
+ * status for main(). */
+int nrt_main(const nrt_model *m, int argc, char **argv);
+
+#endif

@@ -1,0 +1,15 @@
+#!/bin/sh
+# Installs the Debian packages nutc needs, when they are missing.
+# Needs root (or sudo) only when something is missing.
+need=""
+[ -f /usr/include/cvode/cvode.h ]   || need="$need libsundials-dev"
+[ -f /usr/include/nlopt.h ]         || need="$need libnlopt-dev"
+command -v cc >/dev/null 2>&1       || need="$need gcc"
+command -v make >/dev/null 2>&1     || need="$need make"
+command -v awk >/dev/null 2>&1      || need="$need gawk"
+[ -z "$need" ] && exit 0
+echo "deps: installing$need" >&2
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO=sudo
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq && $SUDO apt-get install -y -qq $need >&2
