@@ -18,8 +18,10 @@ typedef struct Token {
   const char *text;     /* interned spelling (idents, keywords, punctuators) */
   double num;           /* TK_NUM */
   const char *str;      /* TK_STR: contents with escapes resolved */
-  const char *doc;      /* doc comment (/// or /** */) right before it, or NULL */
+  const char *doc;      /* doc comment (/// or slash-star-star) right before it, or NULL */
   Pos pos;
+  const char *loc;      /* start of its spelling in pos.file->text */
+  int len;              /* length of its spelling in bytes */
 } Token;
 
 /* Keywords: use class super param var alias rel for in fun task on given find

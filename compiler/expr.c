@@ -1,0 +1,370 @@
+/* expr.c — flat expressions: construction, printing, counting, symbolic
+ * inversion (solving an equation for a variable that occurs once) and
+ * differentiation with respect to time (for der() of given signals). */
+#include "model.h"
+
+#include <math.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const struct { const char *name; int arity; } builtins[FN_COUNT] = {
+  [FN_SIN] = {"sin", 1},     [FN_COS] = {"cos", 1},     [FN_TAN] = {"tan", 1},
+  [FN_ASIN] = {"asin", 1},   [FN_ACOS] = {"acos", 1},   [FN_ATAN] = {"atan", 1},
+  [FN_ATAN2] = {"atan2", 2}, [FN_EXP] = {"exp", 1},     [FN_LOG] = {"log", 1},
+  [FN_LOG10] = {"log10", 1}, [FN_SQRT] = {"sqrt", 1},   [FN_ABS] = {"abs", 1},
+  [FN_SIGN] = {"sign", 1},   [FN_MIN] = {"min", -1},    [FN_MAX] = {"max", -1},
+  [FN_TANH] = {"tanh", 1},   [FN_SINH] = {"sinh", 1},   [FN_COSH] = {"cosh", 1},
+  [FN_POW] = {"pow", 2},     [FN_HYPOT] = {"hypot", 2}, [FN_FLOOR] = {"floor", 1},
+  [FN_ASINH] = {"asinh", 1}, [FN_ACOSH] = {"acosh", 1}, [FN_ATANH] = {"atanh", 1},
+  [FN_STEP] = {"step", 3},   [FN_RAMP] = {"ramp", 4},   [FN_SINE] = {"sine", -1},
+  [FN_PULSE] = {"pulse", -1},
+};
+
+const char *builtin_name(BuiltinFn fn) { return builtins[fn].name; }
+int builtin_arity(BuiltinFn fn) { return builtins[fn].arity; }
+
+int builtin_lookup(const char *name) {
+  for (int i = 0; i < FN_COUNT; i++)
+    if (strcmp(builtins[i].name, name) == 0) return i;
+  return -1;
+}
+
+/* ---- construction ---------------------------------------------------------------- */
+static FExpr *fx_new(FxKind kind, Pos pos) {
+  FExpr *e = xalloc(sizeof *e);
+  e->kind = kind;
+  e->pos = pos;
+  return e;
+}
+
+FExpr *fx_num(double v, Pos pos) { FExpr *e = fx_new(FX_NUM, pos); e->num = v; return e; }
+FExpr *fx_var(int id, Pos pos) { FExpr *e = fx_new(FX_VAR, pos); e->id = id; return e; }
+
+static bool is_num(const FExpr *e, double v) { return e->kind == FX_NUM && e->num == v; }
+
+/* Folds the obvious cases so that solved forms and derivatives stay readable. */
+FExpr *fx_bin(OpKind op, FExpr *a, FExpr *b, Pos pos) {
+  if (a->kind == FX_NUM && b->kind == FX_NUM && op <= OP_DIV) {
+    double x = a->num, y = b->num;
+    double r = op == OP_ADD ? x + y : op == OP_SUB ? x - y : op == OP_MUL ? x * y : x / y;
+    if (isfinite(r)) return fx_num(r, pos);
+  }
+  switch (op) {
+  case OP_ADD: if (is_num(a, 0)) return b; if (is_num(b, 0)) return a; break;
+  case OP_SUB: if (is_num(b, 0)) return a; if (is_num(a, 0)) return fx_un(OP_NEG, b, pos); break;
+  case OP_MUL:
+    if (is_num(a, 0) || is_num(b, 0)) return fx_num(0, pos);
+    if (is_num(a, 1)) return b;
+    if (is_num(b, 1)) return a;
+    break;
+  case OP_DIV: if (is_num(b, 1)) return a; break;
+  case OP_POW: if (is_num(b, 1)) return a; break;
+  default: break;
+  }
+  FExpr *e = fx_new(FX_BINARY, pos);
+  e->op = op; e->a = a; e->b = b;
+  return e;
+}
+
+FExpr *fx_un(OpKind op, FExpr *a, Pos pos) {
+  if (op == OP_NEG && a->kind == FX_NUM) return fx_num(-a->num, pos);
+  if (op == OP_NEG && a->kind == FX_UNARY && a->op == OP_NEG) return a->a;
+  FExpr *e = fx_new(FX_UNARY, pos);
+  e->op = op; e->a = a;
+  return e;
+}
+
+FExpr *fx_call(BuiltinFn fn, FExpr **args, int nargs, Pos pos) {
+  FExpr *e = fx_new(FX_CALL, pos);
+  e->id = fn; e->args = args; e->nargs = nargs;
+  return e;
+}
+
+static FExpr *call1(BuiltinFn fn, FExpr *a, Pos pos) {
+  FExpr **args = xalloc(sizeof *args);
+  args[0] = a;
+  return fx_call(fn, args, 1, pos);
+}
+
+/* ---- queries ------------------------------------------------------------------------ */
+int var_rep(Model *m, int v) {
+  while (m->vars.data[v].rep != v) {
+    int up = m->vars.data[v].rep;
+    m->vars.data[v].rep = m->vars.data[up].rep;   /* path halving */
+    v = up;
+  }
+  return v;
+}
+
+static int count(Model *m, const FExpr *e, int var, bool cond, bool *in_cond) {
+  if (!e) return 0;
+  switch (e->kind) {
+  case FX_VAR:
+    if (var_rep(m, e->id) != var) return 0;
+    if (cond && in_cond) *in_cond = true;
+    return cond ? 0 : 1;
+  case FX_IF:
+    return count(m, e->c, var, true, in_cond) + count(m, e->a, var, cond, in_cond) +
+           count(m, e->b, var, cond, in_cond);
+  case FX_BINARY: {
+    bool cmp = e->op >= OP_LT && e->op <= OP_OR;
+    return count(m, e->a, var, cond || cmp, in_cond) + count(m, e->b, var, cond || cmp, in_cond);
+  }
+  case FX_UNARY: return count(m, e->a, var, cond || e->op == OP_NOT, in_cond);
+  case FX_CALL: {
+    /* sign and floor are flat almost everywhere: not a way to solve for x */
+    bool flat = e->id == FN_SIGN || e->id == FN_FLOOR;
+    int n = 0;
+    for (int i = 0; i < e->nargs; i++) n += count(m, e->args[i], var, cond || flat, in_cond);
+    return n;
+  }
+  default: return 0;
+  }
+}
+
+int fx_count_var(Model *m, const FExpr *e, int var, bool *in_cond) {
+  return count(m, e, var, false, in_cond);
+}
+
+bool fx_has_time(const FExpr *e) {
+  if (!e) return false;
+  if (e->kind == FX_TIME || e->kind == FX_TABLE) return true;
+  if (e->kind == FX_CALL && e->id >= FN_STEP) return true;
+  if (fx_has_time(e->a) || fx_has_time(e->b) || fx_has_time(e->c)) return true;
+  for (int i = 0; i < e->nargs; i++)
+    if (fx_has_time(e->args[i])) return true;
+  return false;
+}
+
+/* ---- printing as nut source ------------------------------------------------------- */
+static void print_num(Buf *b, double v) {
+  char s[40];
+  for (int prec = 15; prec <= 17; prec++) {
+    snprintf(s, sizeof s, "%.*g", prec, v);
+    if (strtod(s, NULL) == v) break;
+  }
+  buf_puts(b, s);
+}
+
+void fx_print(Model *m, Buf *b, const FExpr *e) {
+  switch (e->kind) {
+  case FX_NUM: print_num(b, e->num); break;
+  case FX_VAR: buf_puts(b, m->vars.data[var_rep(m, e->id)].name); break;
+  case FX_PARAM: buf_puts(b, m->params.data[e->id].name); break;
+  case FX_TIME: buf_puts(b, "time"); break;
+  case FX_PRE: buf_printf(b, "pre(%s)", m->vars.data[var_rep(m, e->id)].name); break;
+  case FX_TABLE: buf_printf(b, "table(\"%s\")", m->tables.data[e->id]); break;
+  case FX_CALL:
+    buf_printf(b, "%s(", builtin_name(e->id));
+    for (int i = 0; i < e->nargs; i++) {
+      if (i) buf_puts(b, ", ");
+      fx_print(m, b, e->args[i]);
+    }
+    buf_putc(b, ')');
+    break;
+  case FX_UNARY:
+    buf_puts(b, e->op == OP_NEG ? "(-" : "(not ");
+    fx_print(m, b, e->a);
+    buf_putc(b, ')');
+    break;
+  case FX_BINARY:
+    buf_putc(b, '(');
+    fx_print(m, b, e->a);
+    buf_printf(b, " %s ", op_text(e->op));
+    fx_print(m, b, e->b);
+    buf_putc(b, ')');
+    break;
+  case FX_IF:
+    buf_puts(b, "(if ");
+    fx_print(m, b, e->c);
+    buf_puts(b, " then ");
+    fx_print(m, b, e->a);
+    buf_puts(b, " else ");
+    fx_print(m, b, e->b);
+    buf_putc(b, ')');
+    break;
+  }
+}
+
+/* ---- symbolic inversion ------------------------------------------------------------
+ * Peels the side that holds var, one operation at a time, applying the
+ * inverse to the other side.  Branch choices (documented in language.md):
+ * x^2 = r and sqrt: the non-negative root; x^n for odd integer n: the real
+ * root with the sign of r; sin/cos/tan: the principal value (asin, acos,
+ * atan); cosh: the non-negative acosh. */
+static FExpr *invert_call(const FExpr *e, FExpr *r) {
+  Pos p = e->pos;
+  switch (e->id) {
+  case FN_SQRT: return fx_bin(OP_MUL, r, r, p);
+  case FN_EXP: return call1(FN_LOG, r, p);
+  case FN_LOG: return call1(FN_EXP, r, p);
+  case FN_LOG10: return fx_bin(OP_POW, fx_num(10, p), r, p);
+  case FN_SIN: return call1(FN_ASIN, r, p);
+  case FN_COS: return call1(FN_ACOS, r, p);
+  case FN_TAN: return call1(FN_ATAN, r, p);
+  case FN_ASIN: return call1(FN_SIN, r, p);
+  case FN_ACOS: return call1(FN_COS, r, p);
+  case FN_ATAN: return call1(FN_TAN, r, p);
+  case FN_SINH: return call1(FN_ASINH, r, p);
+  case FN_COSH: return call1(FN_ACOSH, r, p);
+  case FN_TANH: return call1(FN_ATANH, r, p);
+  case FN_ASINH: return call1(FN_SINH, r, p);
+  case FN_ACOSH: return call1(FN_COSH, r, p);
+  case FN_ATANH: return call1(FN_TANH, r, p);
+  default: return NULL;
+  }
+}
+
+/* r = x^n  →  x = root */
+static FExpr *invert_power(FExpr *r, double n, Pos p) {
+  if (n == 2) return call1(FN_SQRT, r, p);
+  if (n == -1) return fx_bin(OP_DIV, fx_num(1, p), r, p);
+  double k = 1 / n;
+  bool odd_int = n == floor(n) && fmod(fabs(n), 2) == 1;
+  if (!odd_int) return fx_bin(OP_POW, r, fx_num(k, p), p);
+  /* real odd root keeps the sign: sign(r)*abs(r)^(1/n) */
+  FExpr *mag = fx_bin(OP_POW, call1(FN_ABS, r, p), fx_num(k, p), p);
+  return fx_bin(OP_MUL, call1(FN_SIGN, r, p), mag, p);
+}
+
+static FExpr *peel(Model *m, const FExpr *e, FExpr *r, int var) {
+  for (;;) {
+    Pos p = e->pos;
+    if (e->kind == FX_VAR) return var_rep(m, e->id) == var ? r : NULL;
+    if (e->kind == FX_UNARY && e->op == OP_NEG) { r = fx_un(OP_NEG, r, p); e = e->a; continue; }
+    if (e->kind == FX_CALL) {
+      if (e->nargs != 1) return NULL;
+      r = invert_call(e, r);
+      if (!r) return NULL;
+      e = e->args[0];
+      continue;
+    }
+    if (e->kind != FX_BINARY) return NULL;
+    bool in_a = fx_count_var(m, e->a, var, NULL) > 0;
+    FExpr *a = e->a, *b = e->b;
+    switch (e->op) {
+    case OP_ADD: r = fx_bin(OP_SUB, r, in_a ? b : a, p); e = in_a ? a : b; break;
+    case OP_SUB:
+      r = in_a ? fx_bin(OP_ADD, r, b, p) : fx_bin(OP_SUB, a, r, p);
+      e = in_a ? a : b;
+      break;
+    case OP_MUL: r = fx_bin(OP_DIV, r, in_a ? b : a, p); e = in_a ? a : b; break;
+    case OP_DIV:
+      r = in_a ? fx_bin(OP_MUL, r, b, p) : fx_bin(OP_DIV, a, r, p);
+      e = in_a ? a : b;
+      break;
+    case OP_POW:
+      if (in_a) {
+        if (b->kind != FX_NUM || b->num == 0) return NULL;
+        r = invert_power(r, b->num, p);
+        e = a;
+      } else {   /* a^x = r → x = log(r)/log(a) */
+        r = fx_bin(OP_DIV, call1(FN_LOG, r, p), call1(FN_LOG, a, p), p);
+        e = b;
+      }
+      break;
+    default: return NULL;
+    }
+  }
+}
+
+FExpr *fx_solve_for(Model *m, FExpr *lhs, FExpr *rhs, int var) {
+  bool cond = false;
+  int nl = fx_count_var(m, lhs, var, &cond), nr = fx_count_var(m, rhs, var, &cond);
+  if (cond || nl + nr != 1) return NULL;
+  return nl ? peel(m, lhs, rhs, var) : peel(m, rhs, lhs, var);
+}
+
+/* ---- d/dt of an expression of time and parameters ------------------------------ */
+static FExpr *time_expr(Pos p) { FExpr *e = fx_new(FX_TIME, p); return e; }
+
+/* sine(amp, f, phase, offset)' = amp*2*pi*f*cos(2*pi*f*t + phase);
+ * ramp(t0, t1, v0, v1)' = (v1 - v0)/(t1 - t0) on [t0, t1), else 0.
+ * Their arguments are parameters (flatten.c checks), so only t varies. */
+static FExpr *dt_signal(const FExpr *e) {
+  Pos p = e->pos;
+  FExpr **a = e->args;
+  if (e->id == FN_SINE) {
+    FExpr *w = fx_bin(OP_MUL, fx_num(2 * M_PI, p), a[1], p);
+    FExpr *arg = fx_bin(OP_MUL, w, time_expr(p), p);
+    if (e->nargs > 2) arg = fx_bin(OP_ADD, arg, a[2], p);
+    return fx_bin(OP_MUL, fx_bin(OP_MUL, a[0], w, p), call1(FN_COS, arg, p), p);
+  }
+  FExpr *slope = fx_bin(OP_DIV, fx_bin(OP_SUB, a[3], a[2], p), fx_bin(OP_SUB, a[1], a[0], p), p);
+  FExpr *inside = fx_bin(OP_AND, fx_bin(OP_GE, time_expr(p), a[0], p),
+                         fx_bin(OP_LT, time_expr(p), a[1], p), p);
+  FExpr *r = fx_new(FX_IF, p);
+  r->c = inside; r->a = slope; r->b = fx_num(0, p);
+  return r;
+}
+
+static FExpr *dt_call(Model *m, const FExpr *e) {
+  Pos p = e->pos;
+  if (e->id == FN_SINE || e->id == FN_RAMP) return dt_signal(e);
+  FExpr *u = e->nargs > 0 ? e->args[0] : NULL;
+  FExpr *du = u ? fx_time_derivative(m, u) : NULL;
+  if (u && !du) return NULL;
+  switch (e->id) {
+  case FN_SIN: return fx_bin(OP_MUL, call1(FN_COS, u, p), du, p);
+  case FN_COS: return fx_un(OP_NEG, fx_bin(OP_MUL, call1(FN_SIN, u, p), du, p), p);
+  case FN_EXP: return fx_bin(OP_MUL, call1(FN_EXP, u, p), du, p);
+  case FN_LOG: return fx_bin(OP_DIV, du, u, p);
+  case FN_SQRT: return fx_bin(OP_DIV, du, fx_bin(OP_MUL, fx_num(2, p), call1(FN_SQRT, u, p), p), p);
+  case FN_TANH: {
+    FExpr *th = call1(FN_TANH, u, p);
+    return fx_bin(OP_MUL, fx_bin(OP_SUB, fx_num(1, p), fx_bin(OP_MUL, th, th, p), p), du, p);
+  }
+  case FN_SINH: return fx_bin(OP_MUL, call1(FN_COSH, u, p), du, p);
+  case FN_COSH: return fx_bin(OP_MUL, call1(FN_SINH, u, p), du, p);
+  case FN_ABS: return fx_bin(OP_MUL, call1(FN_SIGN, u, p), du, p);
+  case FN_SIGN: case FN_FLOOR: case FN_STEP: case FN_PULSE:
+    return fx_num(0, p);   /* piecewise constant: zero between its jumps */
+  default: return NULL;
+  }
+}
+
+FExpr *fx_time_derivative(Model *m, const FExpr *e) {
+  Pos p = e->pos;
+  switch (e->kind) {
+  case FX_NUM: case FX_PARAM: return fx_num(0, p);
+  case FX_TIME: return fx_num(1, p);
+  case FX_VAR: case FX_PRE: case FX_TABLE: return NULL;
+  case FX_UNARY: {
+    if (e->op != OP_NEG) return fx_num(0, p);
+    FExpr *d = fx_time_derivative(m, e->a);
+    return d ? fx_un(OP_NEG, d, p) : NULL;
+  }
+  case FX_IF: {
+    FExpr *da = fx_time_derivative(m, e->a), *db = fx_time_derivative(m, e->b);
+    if (!da || !db) return NULL;
+    FExpr *r = xalloc(sizeof *r);
+    *r = *e;
+    r->a = da; r->b = db;
+    return r;
+  }
+  case FX_CALL: return dt_call(m, e);
+  case FX_BINARY: break;
+  }
+  if (e->op >= OP_LT) return fx_num(0, p);
+  FExpr *a = e->a, *b = e->b;
+  FExpr *da = fx_time_derivative(m, a), *db = fx_time_derivative(m, b);
+  if (!da || !db) return NULL;
+  switch (e->op) {
+  case OP_ADD: return fx_bin(OP_ADD, da, db, p);
+  case OP_SUB: return fx_bin(OP_SUB, da, db, p);
+  case OP_MUL: return fx_bin(OP_ADD, fx_bin(OP_MUL, da, b, p), fx_bin(OP_MUL, a, db, p), p);
+  case OP_DIV:
+    return fx_bin(OP_DIV, fx_bin(OP_SUB, fx_bin(OP_MUL, da, b, p), fx_bin(OP_MUL, a, db, p), p),
+                  fx_bin(OP_MUL, b, b, p), p);
+  case OP_POW:
+    if (b->kind == FX_NUM)   /* n a^(n-1) a' */
+      return fx_bin(OP_MUL, fx_bin(OP_MUL, fx_num(b->num, p), fx_bin(OP_POW, a, fx_num(b->num - 1, p), p), p), da, p);
+    return NULL;
+  default: return NULL;
+  }
+}

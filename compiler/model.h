@@ -1,0 +1,195 @@
+/*
+ * model.h — the flat model (flatten.c) and the plan (graph.c, plan.c) that
+ * emit.c turns into C.
+ *
+ * The flat model has no classes any more: a list of real variables with
+ * dotted names, a list of parameters (runtime-overridable numbers and
+ * expressions of them) and a list of relations over resolved expressions.
+ */
+#ifndef NUTC_MODEL_H
+#define NUTC_MODEL_H
+
+#include <stdio.h>
+
+#include "ast.h"
+
+/* ---- flat expressions ------------------------------------------------------- */
+typedef enum {
+  FX_NUM, FX_VAR, FX_PARAM, FX_TIME, FX_PRE, FX_CALL, FX_UNARY, FX_BINARY, FX_IF,
+  FX_TABLE     /* table column at time: id = table index */
+} FxKind;
+
+/* builtin functions, in the order of builtin_names[] (flatten.c) */
+typedef enum {
+  FN_SIN, FN_COS, FN_TAN, FN_ASIN, FN_ACOS, FN_ATAN, FN_ATAN2, FN_EXP, FN_LOG,
+  FN_LOG10, FN_SQRT, FN_ABS, FN_SIGN, FN_MIN, FN_MAX, FN_TANH, FN_SINH, FN_COSH,
+  FN_POW, FN_HYPOT, FN_FLOOR, FN_ASINH, FN_ACOSH, FN_ATANH,
+  FN_STEP, FN_RAMP, FN_SINE, FN_PULSE,
+  FN_COUNT
+} BuiltinFn;
+
+typedef struct FExpr FExpr;
+struct FExpr {
+  FxKind kind;
+  OpKind op;           /* UNARY, BINARY */
+  int id;              /* VAR var id, PARAM param id, PRE var id, CALL BuiltinFn, TABLE */
+  double num;
+  FExpr *a, *b, *c;    /* operands; IF: c ? a : b */
+  FExpr **args; int nargs;   /* CALL */
+  Pos pos;
+};
+
+/* ---- flat model ---------------------------------------------------------------- */
+typedef struct FVar {
+  const char *name;    /* dotted path, e.g. "drive.vel.p"; "der(x)" for derivatives */
+  Pos pos;
+  const char *descr;
+  FExpr *start;        /* start value (initial state / iteration guess), or NULL */
+  int der_of;          /* >= 0: this is der(var der_of) */
+  int der;             /* >= 0: the var holding der(this): this is a state */
+  int rep;             /* union-find parent (alias elimination) */
+  FExpr *given;        /* task `given` value, or NULL */
+  bool uses_pre;       /* pre(this) occurs somewhere */
+} FVar;
+
+typedef struct FParam {
+  const char *name;
+  Pos pos;
+  const char *descr;
+  FExpr *value;        /* NULL: no value (error if used) */
+  double num;          /* value when it is a plain number */
+  bool is_num;         /* value is a number (a default, not derived) */
+  bool structural;     /* used for a size or index: fixed at compile time */
+} FParam;
+
+typedef enum { REL_EQ, REL_METHOD } RelKind;
+
+typedef struct FSub {   /* a subtask [ins -> outs] of a method */
+  int *ins; int nins;
+  int *outs; int nouts;
+} FSub;
+
+typedef struct FRel {
+  RelKind kind;
+  Pos pos;
+  const char *text;    /* source text */
+  const char *owner;   /* instance path that declared it ("" for the root) */
+  FExpr *lhs, *rhs;    /* EQ */
+  /* METHOD: inputs are expressions (vars or params), outputs vars */
+  const char *fn; Pos fn_pos;
+  FExpr **ins; int nins;
+  int *outs; int nouts;
+  FSub *subs; int nsubs;
+} FRel;
+
+typedef struct Elem {   /* an element instance with ports, for multi-port forms */
+  const char *path;
+  const char *cls;
+  /* ports: each a list of var ids; potential (A) first, then flow (B) */
+  const char *port_names[8];
+  int port_vars[8][2];
+  int nports;
+} Elem;
+
+typedef struct Model {
+  Program *prog;
+  Task *task;
+  Class *root;
+  VEC(FVar) vars;
+  VEC(FParam) params;
+  VEC(FRel) rels;
+  VEC(const char *) tables;   /* table("f.csv") paths, by id */
+  VEC(Elem) elems;
+  VEC(const char *) cfiles;
+  /* task settings resolved */
+  TaskKind kind;
+  int *finds; int nfinds;      /* var ids (representatives) */
+  const char **find_names;
+  int *plots; int nplots;      /* indices into finds */
+  int sweep_param;             /* -1 if none */
+  double sweep_a, sweep_b; int sweep_n;
+  const char *method;          /* rk4 dopri5 cvode twolevel */
+  double t0, t1, dt, rtol, atol;
+  const char *output;
+  const char *loop_solver;     /* newton | wegstein | kinsol | NULL (auto) */
+} Model;
+
+int var_rep(Model *m, int v);          /* union-find representative */
+
+/* Instantiate the task's class and produce the flat model; fatal errors. */
+Model *flatten_task(Program *prog, Task *task);
+/* Only classes: check every class instantiates with defaults (nutc check). */
+void flatten_check_class(Program *prog, Class *cls);
+Task *find_task(Program *prog, const char *name, SrcFile *main_file);
+
+/* ---- expression helpers (expr.c) ---------------------------------------------- */
+FExpr *fx_num(double v, Pos pos);
+FExpr *fx_var(int id, Pos pos);
+FExpr *fx_bin(OpKind op, FExpr *a, FExpr *b, Pos pos);
+FExpr *fx_un(OpKind op, FExpr *a, Pos pos);
+FExpr *fx_call(BuiltinFn fn, FExpr **args, int nargs, Pos pos);
+const char *builtin_name(BuiltinFn fn);
+int builtin_arity(BuiltinFn fn);       /* -1: variable */
+int builtin_lookup(const char *name);  /* -1 if none */
+/* occurrences of var (by representative) in e; inside conditions counted apart */
+int fx_count_var(Model *m, const FExpr *e, int var, bool *in_cond);
+/* print as nut source (for plans) */
+void fx_print(Model *m, Buf *b, const FExpr *e);
+/* symbolic inversion: the expression for var from lhs = rhs, or NULL */
+FExpr *fx_solve_for(Model *m, FExpr *lhs, FExpr *rhs, int var);
+/* d e / d time, for expressions of time and parameters only; NULL if not possible */
+FExpr *fx_time_derivative(Model *m, const FExpr *e);
+bool fx_has_time(const FExpr *e);
+
+/* ---- plan ------------------------------------------------------------------------- */
+typedef enum {
+  ST_ASSIGN,     /* var := expr (explicit, from symbolic solving or a given) */
+  ST_SOLVE1,     /* solve rel for var numerically (1-D Newton) */
+  ST_METHOD,     /* call the C method rel */
+  ST_LOOP        /* algebraic loop */
+} StepKind;
+
+typedef struct Step Step;
+typedef struct Loop {
+  int id;
+  int *tears; int ntears;      /* unknowns of the iteration */
+  Step **inner; int ninner;    /* steps computing the other block vars from tears */
+  int *resid; int nresid;      /* relations giving the residuals */
+  int *vars; int nvars;        /* all block vars */
+  const char *solver;          /* "newton" | "kinsol" | "wegstein" */
+} Loop;
+
+struct Step {
+  StepKind kind;
+  int rel;                     /* relation index, -1 for givens */
+  int var;                     /* ASSIGN, SOLVE1 */
+  FExpr *expr;                 /* ASSIGN */
+  const char *how;             /* "given", "symbolic", "numeric", "method", ... */
+  Loop *loop;                  /* LOOP */
+  int *subplans; int nsubplans;/* METHOD with subtasks: indices into Plan.subplans */
+};
+
+typedef struct Plan {
+  Model *m;
+  VEC(Step *) steps;
+  bool *known;                 /* per var: known at the end */
+  bool *is_input;              /* per var: known at the start */
+  int nloops;
+  int nstates;
+  int *states;                 /* var ids of states (in y order) */
+  int *pre_vars; int npre;     /* var ids with pre() memory */
+  VEC(struct Plan *) subplans; /* for methods with subtasks */
+  int sub_nins, sub_nouts; int *sub_ins, *sub_outs;  /* when this is a subplan */
+  int nrels_used, nrels_pruned;
+} Plan;
+
+/* Plan the task (static/steady: the solve; transient: the right-hand side).
+ * Fatal error with a structural diagnosis when a goal cannot be computed. */
+Plan *plan_task(Model *m);
+void plan_print(Plan *p, FILE *out);
+void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);
+
+/* ---- emit ----------------------------------------------------------------------------- */
+void emit_c(Plan *p, FILE *out);
+
+#endif
