@@ -47,7 +47,9 @@ int nrt_fail(nrt_err *err, int status, double t, const char *fmt, ...)
 const char *nrt_status_name(int status);   /* "did not converge", ... */
 
 /* ---- dense linear algebra (row-major n×n) ------------------------------ */
-/* LU with partial pivoting in place; returns NRT_ESINGULAR on a zero pivot. */
+/* LU with partial pivoting in place; returns NRT_ESINGULAR on a zero pivot.
+ * (A pivot below ~n*eps times its column's magnitude counts as zero; on
+ * NRT_ESINGULAR piv[0] holds that column, 0-based.) */
 int nrt_lu_factor(int n, double *a, int *piv);
 void nrt_lu_solve(int n, const double *lu, const int *piv, double *b);
 
@@ -210,5 +212,42 @@ typedef struct nrt_model {
  * results; prints errors as "TASK: error: ..." on stderr.  Returns the exit
  * status for main(). */
 int nrt_main(const nrt_model *m, int argc, char **argv);
+
+/* ---- runtime internals ---------------------------------------------------
+ * Shared between the runtime's own files (newton.c/kinsol.c, ode.c/cvode.c);
+ * generated code does not call these. */
+
+/* Forward-difference Jacobian of f at x, where r = f(x); J row-major n×n.
+ * The perturbation of x_j is sqrt(eps)*max(|x_j|, floor), enlarged when the
+ * residuals cannot see it (an unknown at zero has no scale of its own);
+ * typ[j] receives the magnitude it was sized for (h_j/sqrt(eps)).
+ * work: 2n doubles.  Adds the evaluations to *fevals.  Returns 0, f's own
+ * status, or NRT_ENAN. */
+int nrt_fd_jacobian(nrt_resfn f, void *ctx, int n, const double *x, const double *r,
+                    double floor, double *J, double *typ, double *work, long *fevals,
+                    nrt_err *err);
+/* Row scaling D_i = 1/max_j |J_ij*typ_j|, which makes residuals written in
+ * different units comparable; r is the residual, for rows that are all zero. */
+void nrt_row_scale(int n, const double *J, const double *typ, const double *r, double *D);
+
+/* The NRT_CVODE branch of nrt_integrate (same contract; opts already
+ * defaulted and checked by nrt_integrate). */
+int nrt_cvode_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhs, nrt_outfn out,
+                        void *ctx, int n, double *y, nrt_ivp_stats *stats, nrt_err *err);
+
+/* The output grid t0, t0+dt, ..., t1 (last point exactly t1). */
+long nrt_grid_count(const nrt_ivp_opts *opts);          /* number of points */
+double nrt_grid_time(const nrt_ivp_opts *opts, long k); /* k-th point */
+/* The first opts->tstops time strictly after t and before opts->t1, else t1. */
+double nrt_next_stop(const nrt_ivp_opts *opts, double t);
+
+/* Progress bar on stderr, at most ~10 redraws a second. */
+typedef struct nrt_progress {
+  int on, drawn;
+  double t0, t1, start, last;   /* simulated span; wall-clock seconds */
+} nrt_progress;
+void nrt_progress_begin(nrt_progress *pb, int on, double t0, double t1);
+void nrt_progress_update(nrt_progress *pb, double t);
+void nrt_progress_end(nrt_progress *pb);
 
 #endif
