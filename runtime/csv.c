@@ -1,0 +1,54 @@
+/* csv.c — the result file: a header row of names, then one row of numbers
+ * per output point, each printed with %.17g (round-trips a double exactly)
+ * and flushed at once, so that the rows computed before a failure survive
+ * it. */
+#include "nutrt.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct nrt_csv {
+  FILE *f;
+  int ncols;
+  int owned;   /* 0 for stdout: flushed but not closed */
+};
+
+static int to_stdout(const char *path) { return !path || strcmp(path, "-") == 0; }
+
+nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt_err *err) {
+  nrt_csv *csv = calloc(1, sizeof *csv);
+  if (!csv) { nrt_fail(err, NRT_ENOMEM, NAN, "out of memory"); return NULL; }
+  csv->ncols = ncols;
+  csv->owned = !to_stdout(path);
+  csv->f = csv->owned ? fopen(path, "w") : stdout;
+  if (!csv->f) {
+    nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(errno));
+    free(csv);
+    return NULL;
+  }
+  for (int i = 0; i < ncols; i++) fprintf(csv->f, "%s%s", i ? "," : "", names[i]);
+  fputc('\n', csv->f);
+  if (fflush(csv->f) != 0 || ferror(csv->f)) {
+    nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", csv->owned ? path : "standard output",
+             strerror(errno));
+    nrt_csv_close(csv);
+    return NULL;
+  }
+  return csv;
+}
+
+/* NRT_EIO when the row could not be written (disk full, closed pipe). */
+int nrt_csv_row(nrt_csv *csv, const double *vals) {
+  for (int i = 0; i < csv->ncols; i++) fprintf(csv->f, "%s%.17g", i ? "," : "", vals[i]);
+  fputc('\n', csv->f);
+  return fflush(csv->f) != 0 || ferror(csv->f) ? NRT_EIO : NRT_OK;
+}
+
+void nrt_csv_close(nrt_csv *csv) {
+  if (!csv) return;
+  if (csv->owned) fclose(csv->f);
+  else fflush(csv->f);
+  free(csv);
+}
