@@ -1,0 +1,1046 @@
+/*
+ * flatten.c — from classes to the flat model of one task.
+ *
+ * 1. instantiate: build the instance tree of the task's class.  Members of
+ *    supers are merged first (a subclass may redefine a param's default);
+ *    modifications flow down from the task and from declarations, the
+ *    outermost winning; components are created on first use so that a
+ *    binding `Elastance(oil = oil)` may name a sibling declared later.
+ * 2. relations: every instance's equations, methods and `for` loops are
+ *    resolved to flat expressions; `alias = alias` becomes element-wise
+ *    equalities; `a = b` between two variables is merged by union-find.
+ * 3. task: givens, finds and settings.
+ */
+#include "model.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_INST_DEPTH 200
+#define MAX_FUN_DEPTH 100
+#define MAX_ARRAY 100000000
+
+typedef struct Inst Inst;
+
+typedef enum { SYM_PARAM, SYM_VAR, SYM_COMP, SYM_ALIAS, SYM_FUN } SymKind;
+
+/* A modification on its way down: mod->target.segs[depth..] is still to go;
+ * its value is resolved in scope (NULL: task level, constants only). */
+typedef struct ModApp { Mod *mod; Inst *scope; int depth; } ModApp;
+typedef VEC(ModApp) ModList;
+
+typedef struct Sym {
+  SymKind kind;
+  Member *decl;
+  Inst *owner;
+  int size;            /* arrays: element count; 0 for scalars */
+  int id;              /* PARAM: param id; VAR: first var id */
+  Inst **comps;        /* COMP: one per element (size or 1) */
+  int state;           /* COMP: 0 pending, 1 being built, 2 done */
+  ModList mods;        /* COMP: modifications aimed at it */
+  TypeRef *type;       /* COMP: class (after class choice) */
+  Inst *bound;         /* COMP: bound to an existing instance */
+  Expr *value; Inst *value_scope;   /* PARAM value / VAR start to resolve */
+  bool value_const;    /* value from the task: numbers only */
+  bool created;        /* PARAM: has its FParam */
+} Sym;
+
+struct Inst {
+  const char *path;
+  Class *cls;
+  Inst *parent;
+  int depth;
+  HashMap syms;
+  VEC(Member *) members;
+};
+
+/* Loop variables and function arguments while resolving an expression. */
+typedef struct Env {
+  struct Env *up;
+  const char *name;
+  bool is_int; long ival;
+  FExpr *arg;
+} Env;
+
+typedef struct Flat {
+  Model *m;
+  VEC(Inst *) insts;
+  VEC(Sym *) param_syms;   /* by param id */
+  VEC(Sym *) var_syms;     /* by var id (start values) */
+  VEC(int) param_state;    /* 0 unresolved, 1 resolving, 2 done */
+  int fun_depth;
+} Flat;
+
+static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use);
+static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env);
+static double const_eval(Flat *F, FExpr *e, Pos pos);
+
+/* ---- names ----------------------------------------------------------------------- */
+static const char *child_path(const char *base, const char *name, int index) {
+  if (index > 0) return *base ? xprintf("%s.%s[%d]", base, name, index) : xprintf("%s[%d]", name, index);
+  return *base ? xprintf("%s.%s", base, name) : name;
+}
+
+static const char *class_of(Inst *in) { return in->cls->name; }
+
+static Class *lookup_class(Flat *F, TypeRef *t) {
+  Class *c = hashmap_get(&F->m->prog->class_by_name, t->name);
+  if (!c) error_at(t->pos, "unknown class '%s'", t->name);
+  return c;
+}
+
+static bool is_subclass(Flat *F, Class *c, Class *base, int depth) {
+  if (c == base) return true;
+  if (depth > MAX_INST_DEPTH) return false;
+  for (int i = 0; i < c->nsupers; i++) {
+    Class *s = hashmap_get(&F->m->prog->class_by_name, c->supers[i].name);
+    if (s && is_subclass(F, s, base, depth + 1)) return true;
+  }
+  return false;
+}
+
+/* ---- members with inheritance ---------------------------------------------------- */
+typedef VEC(Class *) ClassStack;
+
+static void collect_members(Flat *F, Inst *in, Class *c, ClassStack *stack, HashMap *seen) {
+  for (int i = 0; i < stack->len; i++)
+    if (stack->data[i] == c) error_at(c->pos, "inheritance cycle: class '%s' is its own super", c->name);
+  if (hashmap_get(seen, c->name)) return;   /* diamond: each base once */
+  hashmap_put(seen, c->name, c);
+  vec_push(stack, c);
+  for (int i = 0; i < c->nsupers; i++)
+    collect_members(F, in, lookup_class(F, &c->supers[i]), stack, seen);
+  stack->len--;
+  for (int i = 0; i < c->nmembers; i++) vec_push(&in->members, c->members[i]);
+}
+
+/* ---- symbols ------------------------------------------------------------------------- */
+static bool declares_name(Member *mb) {
+  return mb->kind == M_PARAM || mb->kind == M_VAR || mb->kind == M_ALIAS || mb->kind == M_FUN;
+}
+
+static Sym *add_sym(Inst *in, Member *mb, SymKind kind) {
+  Sym *old = hashmap_get(&in->syms, mb->name);
+  if (old) {
+    /* a subclass may give an inherited parameter a new default */
+    if (old->kind == SYM_PARAM && kind == SYM_PARAM && old->decl != mb) {
+      old->decl = mb;
+      old->value = mb->value;
+      return NULL;
+    }
+    report_at(mb->pos, "error", "duplicate declaration of '%s' in class '%s'", mb->name, class_of(in));
+    error_at(old->decl->pos, "previous declaration of '%s' is here", mb->name);
+  }
+  Sym *s = xalloc(sizeof *s);
+  s->kind = kind; s->decl = mb; s->owner = in;
+  hashmap_put(&in->syms, mb->name, s);
+  return s;
+}
+
+static int new_param(Flat *F, Inst *in, Sym *s) {
+  FParam p = {0};
+  p.name = child_path(in->path, s->decl->name, 0);
+  p.pos = s->decl->pos;
+  p.descr = s->decl->descr;
+  vec_push(&F->m->params, p);
+  vec_push(&F->param_syms, s);
+  vec_push(&F->param_state, 0);
+  return F->m->params.len - 1;
+}
+
+static int new_var(Flat *F, const char *name, Pos pos, const char *descr, Sym *s) {
+  FVar v = {0};
+  v.name = name; v.pos = pos; v.descr = descr;
+  v.der_of = -1; v.der = -1;
+  v.rep = F->m->vars.len;
+  vec_push(&F->m->vars, v);
+  vec_push(&F->var_syms, s);
+  return F->m->vars.len - 1;
+}
+
+/* ---- parameters: resolved lazily, evaluated when a size needs them --------------- */
+static void resolve_param(Flat *F, int id) {
+  if (F->param_state.data[id] == 2) return;
+  Sym *s = F->param_syms.data[id];
+  FParam *p = &F->m->params.data[id];
+  if (F->param_state.data[id] == 1) error_at(p->pos, "parameter '%s' is defined in terms of itself", p->name);
+  F->param_state.data[id] = 1;
+  if (s->value) {
+    Inst *scope = s->value_const ? NULL : s->value_scope ? s->value_scope : s->owner;
+    FExpr *v = resolve_expr(F, s->value, scope, NULL);
+    p = &F->m->params.data[id];
+    p->value = v;
+    p->is_num = v->kind == FX_NUM;
+    p->num = v->kind == FX_NUM ? v->num : 0;
+  }
+  F->param_state.data[id] = 2;
+}
+
+static double param_value(Flat *F, int id, Pos use) {
+  resolve_param(F, id);
+  FParam *p = &F->m->params.data[id];
+  p->structural = true;
+  if (!p->value) error_at(use, "parameter '%s' has no value", p->name);
+  return const_eval(F, p->value, use);
+}
+
+static double call_value(BuiltinFn fn, double *a, int n) {
+  switch (fn) {
+  case FN_SIN: return sin(a[0]);     case FN_COS: return cos(a[0]);
+  case FN_TAN: return tan(a[0]);     case FN_ASIN: return asin(a[0]);
+  case FN_ACOS: return acos(a[0]);   case FN_ATAN: return atan(a[0]);
+  case FN_ATAN2: return atan2(a[0], a[1]);
+  case FN_EXP: return exp(a[0]);     case FN_LOG: return log(a[0]);
+  case FN_LOG10: return log10(a[0]); case FN_SQRT: return sqrt(a[0]);
+  case FN_ABS: return fabs(a[0]);    case FN_SIGN: return (a[0] > 0) - (a[0] < 0);
+  case FN_TANH: return tanh(a[0]);   case FN_SINH: return sinh(a[0]);
+  case FN_COSH: return cosh(a[0]);   case FN_POW: return pow(a[0], a[1]);
+  case FN_HYPOT: return hypot(a[0], a[1]);  case FN_FLOOR: return floor(a[0]);
+  case FN_ASINH: return asinh(a[0]); case FN_ACOSH: return acosh(a[0]);
+  case FN_ATANH: return atanh(a[0]);
+  case FN_MIN: case FN_MAX: {
+    double r = a[0];
+    for (int i = 1; i < n; i++) r = fn == FN_MIN ? fmin(r, a[i]) : fmax(r, a[i]);
+    return r;
+  }
+  default: return NAN;
+  }
+}
+
+/* Value of an expression made of numbers and parameters (sizes, indices,
+ * bounds, sweep limits, task settings). */
+static double const_eval(Flat *F, FExpr *e, Pos pos) {
+  switch (e->kind) {
+  case FX_NUM: return e->num;
+  case FX_PARAM: return param_value(F, e->id, pos);
+  case FX_UNARY: {
+    double a = const_eval(F, e->a, pos);
+    return e->op == OP_NEG ? -a : !a;
+  }
+  case FX_BINARY: {
+    double a = const_eval(F, e->a, pos), b = const_eval(F, e->b, pos);
+    switch (e->op) {
+    case OP_ADD: return a + b;  case OP_SUB: return a - b;
+    case OP_MUL: return a * b;  case OP_DIV: return a / b;
+    case OP_POW: return pow(a, b);
+    case OP_LT: return a < b;   case OP_LE: return a <= b;
+    case OP_GT: return a > b;   case OP_GE: return a >= b;
+    case OP_EQ: return a == b;  case OP_NE: return a != b;
+    case OP_AND: return a && b; case OP_OR: return a || b;
+    default: return NAN;
+    }
+  }
+  case FX_IF: return const_eval(F, e->c, pos) ? const_eval(F, e->a, pos) : const_eval(F, e->b, pos);
+  case FX_CALL:
+    if (e->id < FN_STEP && e->nargs <= 8) {
+      double a[8];
+      for (int i = 0; i < e->nargs; i++) a[i] = const_eval(F, e->args[i], pos);
+      return call_value(e->id, a, e->nargs);
+    }
+    break;
+  default: break;
+  }
+  error_at(e->pos.file ? e->pos : pos, "expected a constant expression (numbers and parameters only)");
+}
+
+static long int_value(Flat *F, Expr *e, Inst *scope, Env *env, const char *what) {
+  double v = const_eval(F, resolve_expr(F, e, scope, env), e->pos);
+  if (!isfinite(v) || v != floor(v) || fabs(v) > MAX_ARRAY)
+    error_at(e->pos, "%s must be a whole number of at most %d, not %.17g", what, MAX_ARRAY, v);
+  return (long)v;
+}
+
+/* ---- modifications ------------------------------------------------------------------- */
+static void check_mod_targets(Inst *in, ModList *mods) {
+  for (int i = 0; i < mods->len; i++) {
+    ModApp *ma = &mods->data[i];
+    RefSeg *seg = &ma->mod->target.segs[ma->depth];
+    if (!hashmap_get(&in->syms, seg->name))
+      error_at(seg->pos, "class '%s' has no member '%s' to modify", class_of(in), seg->name);
+    if (seg->index) error_at(seg->pos, "an array element cannot be modified on its own; modify the whole array");
+  }
+}
+
+static void apply_value_mods(Flat *F, Inst *in, ModList *mods) {
+  (void)F;
+  for (int i = 0; i < mods->len; i++) {
+    ModApp *ma = &mods->data[i];
+    if (ma->depth != ma->mod->target.nsegs - 1) continue;
+    Sym *s = hashmap_get(&in->syms, ma->mod->target.segs[ma->depth].name);
+    Mod *mod = ma->mod;
+    if (s->kind == SYM_PARAM || (s->kind == SYM_VAR)) {
+      if (mod->type) error_at(mod->pos, "'%s' is not a component; only a component's class can be chosen", s->decl->name);
+      s->value = mod->value;
+      s->value_scope = ma->scope;
+      s->value_const = ma->scope == NULL;
+    } else if (s->kind == SYM_ALIAS || s->kind == SYM_FUN) {
+      error_at(mod->pos, "'%s' cannot be modified", s->decl->name);
+    }
+  }
+}
+
+/* ---- instantiation ---------------------------------------------------------------------- */
+static void declare_members(Inst *in) {
+  for (int i = 0; i < in->members.len; i++) {
+    Member *mb = in->members.data[i];
+    if (!declares_name(mb)) continue;
+    switch (mb->kind) {
+    case M_PARAM: {
+      Sym *s = add_sym(in, mb, SYM_PARAM);
+      if (s) s->value = mb->value;
+      break;
+    }
+    case M_VAR: {
+      Sym *s = add_sym(in, mb, mb->type ? SYM_COMP : SYM_VAR);
+      s->value = mb->value;
+      if (mb->type && mb->value) error_at(mb->value->pos, "a component has no start value; modify its variables instead");
+      if (mb->type) s->type = mb->type;
+      break;
+    }
+    case M_ALIAS: add_sym(in, mb, SYM_ALIAS); break;
+    case M_FUN: add_sym(in, mb, SYM_FUN); break;
+    default: break;
+    }
+  }
+}
+
+static void create_params(Flat *F, Inst *in) {
+  for (int i = 0; i < in->members.len; i++) {
+    Member *mb = in->members.data[i];
+    if (mb->kind != M_PARAM) continue;
+    Sym *s = hashmap_get(&in->syms, mb->name);
+    if (s->decl == mb && !s->created) { s->id = new_param(F, in, s); s->created = true; }
+  }
+}
+
+static int array_size(Flat *F, Member *mb, Inst *in) {
+  if (!mb->dim) return 0;
+  long n = int_value(F, mb->dim, in, NULL, "an array size");
+  if (n < 1) error_at(mb->dim->pos, "array size of '%s' must be at least 1, not %ld", mb->name, n);
+  return (int)n;
+}
+
+static void create_vars(Flat *F, Inst *in) {
+  for (int i = 0; i < in->members.len; i++) {
+    Member *mb = in->members.data[i];
+    if (mb->kind != M_VAR || mb->type) continue;
+    Sym *s = hashmap_get(&in->syms, mb->name);
+    s->size = array_size(F, mb, in);
+    int n = s->size ? s->size : 1;
+    for (int k = 0; k < n; k++) {
+      int id = new_var(F, child_path(in->path, mb->name, s->size ? k + 1 : 0), mb->pos, mb->descr, s);
+      if (k == 0) s->id = id;
+    }
+  }
+}
+
+/* Hand each component the modifications aimed below it, and note class
+ * choices and bindings. */
+static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
+  for (int i = 0; i < in->members.len; i++) {
+    Member *mb = in->members.data[i];
+    if (mb->kind != M_VAR || !mb->type) continue;
+    Sym *s = hashmap_get(&in->syms, mb->name);
+    if (s->decl != mb) continue;
+    for (int k = 0; k < mb->type->nmods; k++) {
+      ModApp ma = {&mb->type->mods[k], in, 0};
+      vec_push(&s->mods, ma);
+    }
+  }
+  for (int i = 0; i < mods->len; i++) {
+    ModApp *ma = &mods->data[i];
+    Ref *t = &ma->mod->target;
+    Sym *s = hashmap_get(&in->syms, t->segs[ma->depth].name);
+    if (s->kind != SYM_COMP) {
+      if (ma->depth < t->nsegs - 1)
+        error_at(t->segs[ma->depth + 1].pos, "'%s' is not a component", s->decl->name);
+      continue;
+    }
+    if (ma->depth < t->nsegs - 1) {
+      ModApp down = {ma->mod, ma->scope, ma->depth + 1};
+      vec_push(&s->mods, down);
+    } else if (ma->mod->type) {
+      Class *want = lookup_class(F, s->decl->type), *got = lookup_class(F, ma->mod->type);
+      if (!is_subclass(F, got, want, 0))
+        error_at(ma->mod->type->pos, "class '%s' is not a subclass of '%s', the class of '%s'",
+                 got->name, want->name, s->decl->name);
+      s->type = ma->mod->type;
+      for (int k = 0; k < ma->mod->type->nmods; k++) {
+        ModApp inner = {&ma->mod->type->mods[k], ma->scope, 0};
+        vec_push(&s->mods, inner);
+      }
+      s->bound = NULL;
+    } else {
+      s->bound = NULL;
+      s->value = ma->mod->value;    /* binding: resolved when forced */
+      s->value_scope = ma->scope;
+      if (!ma->scope) error_at(ma->mod->pos, "a component can only be bound inside a class");
+    }
+  }
+}
+
+static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, ModList *mods) {
+  Inst *in = xalloc(sizeof *in);
+  in->path = path; in->cls = cls; in->parent = parent;
+  in->depth = parent ? parent->depth + 1 : 0;
+  if (in->depth > MAX_INST_DEPTH)
+    error_at(cls->pos, "component cycle: instances nested deeper than %d (does class '%s' contain itself?)",
+             MAX_INST_DEPTH, cls->name);
+  for (Inst *up = parent; up; up = up->parent)
+    if (up->cls == cls) error_at(cls->pos, "component cycle: class '%s' contains itself (at '%s')", cls->name, path);
+  vec_push(&F->insts, in);
+  ClassStack stack = {0};
+  HashMap seen = {0};
+  collect_members(F, in, cls, &stack, &seen);
+  declare_members(in);
+  check_mod_targets(in, mods);
+  apply_value_mods(F, in, mods);
+  create_params(F, in);
+  route_comp_mods(F, in, mods);
+  create_vars(F, in);
+  return in;
+}
+
+/* Builds (or binds) component s; components are built on first use. */
+static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use) {
+  if (s->state == 2) return s->comps[elem];
+  if (s->state == 1) error_at(use, "component '%s' is used in its own modifications", s->decl->name);
+  s->state = 1;
+  Inst *in = s->owner;
+  if (s->value) {   /* bound to an existing instance */
+    Expr *e = s->value;
+    if (e->kind != EX_REF) error_at(e->pos, "a component must be bound to a component");
+    Sym *target = NULL;
+    Inst *scope = s->value_scope, *bound = NULL;
+    /* resolve a dotted component reference */
+    for (int i = 0; i < e->ref.nsegs; i++) {
+      RefSeg *seg = &e->ref.segs[i];
+      target = hashmap_get(&scope->syms, seg->name);
+      if (!target || target->kind != SYM_COMP)
+        error_at(seg->pos, "'%s' is not a component of class '%s'", seg->name, class_of(scope));
+      int k = 0;
+      if (seg->index) k = (int)int_value(F, seg->index, scope, NULL, "an index") - 1;
+      bound = force_comp(F, target, k < 0 ? 0 : k, seg->pos);
+      scope = bound;
+    }
+    Class *want = lookup_class(F, s->type);
+    if (!is_subclass(F, bound->cls, want, 0))
+      error_at(e->pos, "'%s' is of class '%s', not of '%s' as '%s' needs", bound->path,
+               bound->cls->name, want->name, s->decl->name);
+    s->comps = xalloc(sizeof(Inst *));
+    s->comps[0] = bound;
+    s->size = 0;
+  } else {
+    Class *cls = lookup_class(F, s->type);
+    s->size = array_size(F, s->decl, in);
+    int n = s->size ? s->size : 1;
+    s->comps = xalloc(sizeof(Inst *) * (size_t)n);
+    for (int k = 0; k < n; k++)
+      s->comps[k] = instantiate(F, cls, child_path(in->path, s->decl->name, s->size ? k + 1 : 0), in, &s->mods);
+  }
+  s->state = 2;
+  return s->comps[elem];
+}
+
+static void force_all(Flat *F) {
+  for (int i = 0; i < F->insts.len; i++) {
+    Inst *in = F->insts.data[i];
+    for (int k = 0; k < in->members.len; k++) {
+      Member *mb = in->members.data[k];
+      if (mb->kind != M_VAR || !mb->type) continue;
+      Sym *s = hashmap_get(&in->syms, mb->name);
+      if (s->decl == mb) force_comp(F, s, 0, mb->pos);
+    }
+  }
+}
+
+/* ---- references ------------------------------------------------------------------------ */
+typedef enum { T_VAR, T_PARAM, T_COMP, T_ALIAS, T_FUN, T_TIME, T_LOOP, T_ARG, T_ARRAY } TargetKind;
+
+typedef struct Target {
+  TargetKind kind;
+  int id;             /* VAR, PARAM */
+  long ival;          /* LOOP */
+  FExpr *arg;         /* ARG */
+  Sym *sym;           /* ALIAS, FUN, ARRAY */
+  Inst *inst;         /* COMP, and the owner of ALIAS/FUN */
+} Target;
+
+static Env *env_find(Env *env, const char *name) {
+  for (; env; env = env->up)
+    if (env->name == name) return env;
+  return NULL;
+}
+
+static int elem_index(Flat *F, Sym *s, RefSeg *seg, Inst *scope, Env *env) {
+  if (!seg->index) return -1;
+  if (!s->size) error_at(seg->pos, "'%s' is not an array", seg->name);
+  long k = int_value(F, seg->index, scope, env, "an index");
+  if (k < 1 || k > s->size) error_at(seg->index->pos, "index %ld out of range 1..%d of '%s'", k, s->size, seg->name);
+  return (int)k - 1;
+}
+
+static Target resolve_ref(Flat *F, Ref *ref, Inst *scope, Env *env) {
+  Target t = {0};
+  RefSeg *seg0 = &ref->segs[0];
+  Env *bound = env_find(env, seg0->name);
+  if (bound) {
+    if (ref->nsegs > 1 || seg0->index) error_at(seg0->pos, "'%s' is a number here, not a component", seg0->name);
+    if (bound->is_int) { t.kind = T_LOOP; t.ival = bound->ival; }
+    else { t.kind = T_ARG; t.arg = bound->arg; }
+    return t;
+  }
+  if (!scope) error_at(seg0->pos, "'%s': a task-level modification must be a constant", seg0->name);
+  Inst *in = scope;
+  for (int i = 0; i < ref->nsegs; i++) {
+    RefSeg *seg = &ref->segs[i];
+    Sym *s = hashmap_get(&in->syms, seg->name);
+    if (!s) {
+      if (i == 0 && ref->nsegs == 1 && strcmp(seg->name, "time") == 0) { t.kind = T_TIME; return t; }
+      if (i == 0) error_at(seg->pos, "unknown name '%s' in class '%s'", seg->name, class_of(in));
+      error_at(seg->pos, "'%s' (class '%s') has no member '%s'", in->path, class_of(in), seg->name);
+    }
+    bool last = i == ref->nsegs - 1;
+    if (s->kind == SYM_COMP) {
+      if (s->state != 2) force_comp(F, s, 0, seg->pos);
+      int k = elem_index(F, s, seg, scope, env);
+      if (s->size && k < 0 && !last) error_at(seg->pos, "'%s' is an array: give an index", seg->name);
+      in = s->comps[k < 0 ? 0 : k];
+      if (last) { t.kind = T_COMP; t.inst = in; t.sym = s; return t; }
+      continue;
+    }
+    if (!last) error_at(ref->segs[i + 1].pos, "'%s' is not a component", seg->name);
+    int k = s->kind == SYM_VAR ? elem_index(F, s, seg, scope, env) : -1;
+    if (s->kind != SYM_VAR && seg->index) error_at(seg->pos, "'%s' is not an array", seg->name);
+    switch (s->kind) {
+    case SYM_PARAM: t.kind = T_PARAM; t.id = s->id; break;
+    case SYM_VAR:
+      if (s->size && k < 0) { t.kind = T_ARRAY; t.sym = s; break; }
+      t.kind = T_VAR; t.id = s->id + (k < 0 ? 0 : k);
+      break;
+    case SYM_ALIAS: t.kind = T_ALIAS; break;
+    case SYM_FUN: t.kind = T_FUN; break;
+    default: break;
+    }
+    t.sym = s; t.inst = in;
+    return t;
+  }
+  return t;
+}
+
+/* ---- expressions ------------------------------------------------------------------------- */
+static int der_var(Flat *F, int x, Pos pos) {
+  Model *m = F->m;
+  if (m->vars.data[x].der_of >= 0) error_at(pos, "der() of a derivative: write the second derivative with a velocity variable");
+  if (m->vars.data[x].der >= 0) return m->vars.data[x].der;
+  int d = new_var(F, xprintf("der(%s)", m->vars.data[x].name), pos, NULL, NULL);
+  m->vars.data[d].der_of = x;
+  m->vars.data[x].der = d;
+  return d;
+}
+
+static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env);
+
+static FExpr *ref_value(Flat *F, Expr *e, Inst *scope, Env *env) {
+  Target t = resolve_ref(F, &e->ref, scope, env);
+  switch (t.kind) {
+  case T_VAR: return fx_var(t.id, e->pos);
+  case T_PARAM: { FExpr *p = fx_num(0, e->pos); p->kind = FX_PARAM; p->id = t.id; return p; }
+  case T_TIME: { FExpr *p = fx_num(0, e->pos); p->kind = FX_TIME; return p; }
+  case T_LOOP: return fx_num((double)t.ival, e->pos);
+  case T_ARG: return t.arg;
+  case T_COMP: error_at(e->pos, "'%s' is a component, not a number", e->ref.segs[e->ref.nsegs - 1].name);
+  case T_ALIAS: error_at(e->pos, "'%s' is an alias (a port); it can only be connected to another alias", t.sym->decl->name);
+  case T_FUN: error_at(e->pos, "'%s' is a function: call it with arguments", t.sym->decl->name);
+  case T_ARRAY: error_at(e->pos, "'%s' is an array: give an index", t.sym->decl->name);
+  }
+  return NULL;
+}
+
+static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env) {
+  switch (e->kind) {
+  case EX_NUM: return fx_num(e->num, e->pos);
+  case EX_STR: error_at(e->pos, "a string is not a number");
+  case EX_REF: return ref_value(F, e, scope, env);
+  case EX_CALL: return resolve_call(F, e, scope, env);
+  case EX_UNARY: return fx_un(e->op, resolve_expr(F, e->lhs, scope, env), e->pos);
+  case EX_BINARY: {
+    FExpr *a = resolve_expr(F, e->lhs, scope, env), *b = resolve_expr(F, e->rhs, scope, env);
+    FExpr *r = fx_bin(e->op, a, b, e->pos);
+    return r;
+  }
+  case EX_IF: {
+    FExpr *r = fx_num(0, e->pos);
+    r->kind = FX_IF;
+    r->c = resolve_expr(F, e->cond, scope, env);
+    r->a = resolve_expr(F, e->lhs, scope, env);
+    r->b = resolve_expr(F, e->rhs, scope, env);
+    return r;
+  }
+  case EX_TUPLE: error_at(e->pos, "a tuple is only allowed in an alias declaration");
+  }
+  return NULL;
+}
+
+static FExpr *inline_fun(Flat *F, Expr *call, Target t, Inst *scope, Env *env) {
+  Member *fn = t.sym->decl;
+  if (call->nargs != fn->nfparams)
+    error_at(call->pos, "function '%s' takes %d argument%s, not %d", fn->name, fn->nfparams,
+             fn->nfparams == 1 ? "" : "s", call->nargs);
+  if (++F->fun_depth > MAX_FUN_DEPTH) error_at(call->pos, "function '%s' calls itself too deeply (limit %d)", fn->name, MAX_FUN_DEPTH);
+  Env *args = NULL;
+  for (int i = 0; i < fn->nfparams; i++) {
+    Env *a = xalloc(sizeof *a);
+    a->name = fn->fparams[i];
+    a->arg = resolve_expr(F, call->args[i], scope, env);
+    a->up = args;
+    args = a;
+  }
+  FExpr *r = resolve_expr(F, fn->value, t.inst, args);
+  F->fun_depth--;
+  return r;
+}
+
+static Pos call_pos(Expr *e) { return e->ref.segs[0].pos; }
+
+static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
+  const char *name = e->ref.segs[e->ref.nsegs - 1].name;
+  bool local = false;
+  if (scope && !env_find(env, e->ref.segs[0].name)) {
+    if (e->ref.nsegs > 1 || hashmap_get(&scope->syms, name)) local = true;
+  }
+  if (local) {
+    Target t = resolve_ref(F, &e->ref, scope, env);
+    if (t.kind != T_FUN) error_at(e->pos, "'%s' is not a function", name);
+    return inline_fun(F, e, t, scope, env);
+  }
+  if (strcmp(name, "der") == 0 || strcmp(name, "pre") == 0) {
+    if (e->nargs != 1 || e->args[0]->kind != EX_REF)
+      error_at(call_pos(e), "%s() takes one variable", name);
+    Target t = resolve_ref(F, &e->args[0]->ref, scope, env);
+    if (t.kind == T_PARAM) error_at(e->args[0]->pos, "%s() of a parameter: '%s' is constant", name, e->args[0]->ref.segs[e->args[0]->ref.nsegs - 1].name);
+    if (t.kind != T_VAR) error_at(e->args[0]->pos, "%s() takes a variable", name);
+    if (name[0] == 'd') return fx_var(der_var(F, t.id, e->pos), e->pos);
+    FExpr *p = fx_var(t.id, e->pos);
+    p->kind = FX_PRE;
+    F->m->vars.data[t.id].uses_pre = true;
+    return p;
+  }
+  if (strcmp(name, "table") == 0) {
+    if (e->nargs != 1 || e->args[0]->kind != EX_STR) error_at(call_pos(e), "table() takes a file name: table(\"f.csv\")");
+    const char *path = e->args[0]->str;
+    if (path[0] != '/' && e->pos.file) path = xprintf("%s/%s", e->pos.file->dir, path);
+    vec_push(&F->m->tables, path);
+    FExpr *r = fx_num(0, e->pos);
+    r->kind = FX_TABLE;
+    r->id = F->m->tables.len - 1;
+    return r;
+  }
+  if (strcmp(name, "sweep") == 0) error_at(call_pos(e), "sweep() is only allowed as a task's given value");
+  int fn = builtin_lookup(name);
+  if (fn < 0) error_at(call_pos(e), "unknown function '%s'", name);
+  int arity = builtin_arity(fn);
+  int lo = arity, hi = arity;
+  if (fn == FN_MIN || fn == FN_MAX) { lo = 2; hi = 64; }
+  if (fn == FN_SINE) { lo = 2; hi = 4; }
+  if (fn == FN_PULSE) { lo = 4; hi = 5; }
+  if (e->nargs < lo || e->nargs > hi) {
+    if (lo == hi) error_at(call_pos(e), "%s() takes %d argument%s, not %d", name, lo, lo == 1 ? "" : "s", e->nargs);
+    error_at(call_pos(e), "%s() takes %d to %d arguments, not %d", name, lo, hi, e->nargs);
+  }
+  FExpr **args = xalloc(sizeof *args * (size_t)(e->nargs ? e->nargs : 1));
+  for (int i = 0; i < e->nargs; i++) args[i] = resolve_expr(F, e->args[i], scope, env);
+  return fx_call(fn, args, e->nargs, e->pos);
+}
+
+/* ---- aliases and connections --------------------------------------------------------------- */
+typedef VEC(FExpr *) ExprList;
+
+static void expand_alias(Flat *F, Sym *s, Inst *owner, ExprList *out, int depth) {
+  if (depth > 64) error_at(s->decl->pos, "alias '%s' refers to itself", s->decl->name);
+  Member *mb = s->decl;
+  for (int i = 0; i < mb->nrefs; i++) {
+    Target t = resolve_ref(F, &mb->refs[i], owner, NULL);
+    if (t.kind == T_ALIAS) { expand_alias(F, t.sym, t.inst, out, depth + 1); continue; }
+    if (t.kind == T_ARRAY) {
+      for (int k = 0; k < t.sym->size; k++) vec_push(out, fx_var(t.sym->id + k, mb->refs[i].pos));
+      continue;
+    }
+    if (t.kind != T_VAR) error_at(mb->refs[i].pos, "an alias holds variables; '%s' is not one", mb->refs[i].segs[mb->refs[i].nsegs - 1].name);
+    vec_push(out, fx_var(t.id, mb->refs[i].pos));
+  }
+}
+
+/* An alias, or a whole variable array, as a list of variables; NULL when e is neither. */
+static ExprList *as_tuple(Flat *F, Expr *e, Inst *scope, Env *env) {
+  if (e->kind != EX_REF) return NULL;
+  Target t = resolve_ref(F, &e->ref, scope, env);
+  if (t.kind != T_ALIAS && t.kind != T_ARRAY) return NULL;
+  ExprList *l = xalloc(sizeof *l);
+  if (t.kind == T_ALIAS) expand_alias(F, t.sym, t.inst, l, 0);
+  else for (int k = 0; k < t.sym->size; k++) vec_push(l, fx_var(t.sym->id + k, e->pos));
+  return l;
+}
+
+static void unite(Model *m, int a, int b) {
+  a = var_rep(m, a); b = var_rep(m, b);
+  if (a == b) return;
+  if (b < a) { int t = a; a = b; b = t; }
+  m->vars.data[b].rep = a;
+  if (!m->vars.data[a].start) m->vars.data[a].start = m->vars.data[b].start;
+}
+
+static void add_equation(Flat *F, Member *mb, Inst *in, FExpr *lhs, FExpr *rhs) {
+  /* a = b between two plain variables: one variable, no relation */
+  if (lhs->kind == FX_VAR && rhs->kind == FX_VAR && F->m->vars.data[lhs->id].der_of < 0 &&
+      F->m->vars.data[rhs->id].der_of < 0) {
+    unite(F->m, lhs->id, rhs->id);
+    return;
+  }
+  FRel r = {0};
+  r.kind = REL_EQ; r.pos = mb->pos; r.text = mb->text; r.owner = in->path;
+  r.lhs = lhs; r.rhs = rhs;
+  vec_push(&F->m->rels, r);
+}
+
+static void flatten_eq(Flat *F, Member *mb, Inst *in, Env *env) {
+  ExprList *l = as_tuple(F, mb->lhs, in, env), *r = l ? as_tuple(F, mb->rhs, in, env) : NULL;
+  if (l || r || (mb->rhs->kind == EX_REF && as_tuple(F, mb->rhs, in, env))) {
+    if (!l || !r) error_at(mb->pos, "an alias can only be connected to another alias of the same length");
+    if (l->len != r->len)
+      error_at(mb->pos, "cannot connect '%s' (%d variables) to '%s' (%d variables)",
+               mb->lhs->ref.segs[mb->lhs->ref.nsegs - 1].name, l->len,
+               mb->rhs->ref.segs[mb->rhs->ref.nsegs - 1].name, r->len);
+    for (int i = 0; i < l->len; i++) add_equation(F, mb, in, l->data[i], r->data[i]);
+    return;
+  }
+  add_equation(F, mb, in, resolve_expr(F, mb->lhs, in, env), resolve_expr(F, mb->rhs, in, env));
+}
+
+static int *var_list(Flat *F, Ref *refs, int n, Inst *in, Env *env, const char *what) {
+  int *ids = xalloc(sizeof(int) * (size_t)(n ? n : 1));
+  for (int i = 0; i < n; i++) {
+    Target t = resolve_ref(F, &refs[i], in, env);
+    if (t.kind != T_VAR) error_at(refs[i].pos, "%s must be a variable", what);
+    ids[i] = t.id;
+  }
+  return ids;
+}
+
+static bool is_c_identifier(const char *s) {
+  if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z'))) return false;
+  for (; *s; s++)
+    if (!(*s == '_' || (*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9'))) return false;
+  return true;
+}
+
+static void flatten_method(Flat *F, Member *mb, Inst *in, Env *env) {
+  FRel r = {0};
+  r.kind = REL_METHOD; r.pos = mb->pos; r.text = mb->text; r.owner = in->path;
+  r.fn = mb->fn; r.fn_pos = mb->fn_pos;
+  if (!is_c_identifier(mb->fn)) error_at(mb->fn_pos, "'%s' is not a C function name", mb->fn);
+  r.nins = mb->nins;
+  r.ins = xalloc(sizeof(FExpr *) * (size_t)(mb->nins ? mb->nins : 1));
+  for (int i = 0; i < mb->nins; i++) {
+    Target t = resolve_ref(F, &mb->ins[i], in, env);
+    if (t.kind != T_VAR && t.kind != T_PARAM) error_at(mb->ins[i].pos, "a method's input must be a variable or a parameter");
+    Expr tmp = {.kind = EX_REF, .ref = mb->ins[i], .pos = mb->ins[i].pos};
+    r.ins[i] = resolve_expr(F, &tmp, in, env);
+  }
+  r.nouts = mb->nouts;
+  r.outs = var_list(F, mb->outs, mb->nouts, in, env, "a method's output");
+  r.nsubs = mb->nsubs;
+  r.subs = xalloc(sizeof(FSub) * (size_t)(mb->nsubs ? mb->nsubs : 1));
+  for (int i = 0; i < mb->nsubs; i++) {
+    Subtask *st = &mb->subs[i];
+    r.subs[i].nins = st->nins;
+    r.subs[i].ins = var_list(F, st->ins, st->nins, in, env, "a subtask's input");
+    r.subs[i].nouts = st->nouts;
+    r.subs[i].outs = var_list(F, st->outs, st->nouts, in, env, "a subtask's output");
+  }
+  if (strcmp(mb->fn, "wegstein") == 0) {
+    if (mb->nsubs != 1 || r.subs[0].nins != r.subs[0].nouts || mb->nins != r.subs[0].nins || mb->nouts != mb->nins)
+      error_at(mb->fn_pos, "wegstein needs one subtask [x -> g] with as many outputs as inputs, "
+                           "start values x0 of the same length, and as many results: rel [x -> g], x0 -> xs { wegstein };");
+  }
+  vec_push(&F->m->rels, r);
+}
+
+static void flatten_members(Flat *F, Member **mbs, int n, Inst *in, Env *env);
+
+static void flatten_for(Flat *F, Member *mb, Inst *in, Env *env) {
+  long lo = int_value(F, mb->lhs, in, env, "a loop bound");
+  long hi = int_value(F, mb->rhs, in, env, "a loop bound");
+  for (int i = 0; i < mb->nbody; i++) {
+    MemberKind k = mb->body[i]->kind;
+    if (k != M_EQ && k != M_METHOD && k != M_FOR)
+      error_at(mb->body[i]->pos, "only relations and loops may appear inside 'for'");
+  }
+  Env loop = {.up = env, .name = mb->name, .is_int = true};
+  for (long i = lo; i <= hi; i++) {
+    loop.ival = i;
+    flatten_members(F, mb->body, mb->nbody, in, &loop);
+  }
+}
+
+static void flatten_members(Flat *F, Member **mbs, int n, Inst *in, Env *env) {
+  for (int i = 0; i < n; i++) {
+    Member *mb = mbs[i];
+    if (mb->kind == M_EQ) flatten_eq(F, mb, in, env);
+    else if (mb->kind == M_METHOD) flatten_method(F, mb, in, env);
+    else if (mb->kind == M_FOR) flatten_for(F, mb, in, env);
+  }
+}
+
+/* ---- after the tree: values, relations, ports ------------------------------------------ */
+static void resolve_values(Flat *F) {
+  for (int i = 0; i < F->m->params.len; i++) resolve_param(F, i);
+  for (int i = 0; i < F->m->vars.len; i++) {
+    Sym *s = F->var_syms.data[i];
+    if (!s || !s->value) continue;
+    Inst *scope = s->value_const ? NULL : s->value_scope ? s->value_scope : s->owner;
+    F->m->vars.data[i].start = resolve_expr(F, s->value, scope, NULL);
+  }
+}
+
+static void record_ports(Flat *F, Inst *in) {
+  Elem el = {0};
+  el.path = in->path; el.cls = in->cls->name;
+  for (int i = 0; i < in->members.len && el.nports < 8; i++) {
+    Member *mb = in->members.data[i];
+    if (mb->kind != M_ALIAS || mb->nrefs != 2) continue;
+    Sym *s = hashmap_get(&in->syms, mb->name);
+    ExprList l = {0};
+    expand_alias(F, s, in, &l, 0);
+    if (l.len != 2) continue;
+    el.port_names[el.nports] = mb->name;
+    el.port_vars[el.nports][0] = l.data[0]->id;
+    el.port_vars[el.nports][1] = l.data[1]->id;
+    el.nports++;
+  }
+  if (el.nports) vec_push(&F->m->elems, el);
+}
+
+/* If x and y were merged and both are states, their derivatives are one too. */
+static void unite_derivatives(Model *m) {
+  for (int i = 0; i < m->vars.len; i++) {
+    int d = m->vars.data[i].der;
+    if (d < 0) continue;
+    int r = var_rep(m, i);
+    if (m->vars.data[r].der < 0) m->vars.data[r].der = d;
+    else unite(m, m->vars.data[r].der, d);
+  }
+}
+
+static void flatten_tree(Flat *F) {
+  force_all(F);
+  resolve_values(F);
+  for (int i = 0; i < F->insts.len; i++) {
+    Inst *in = F->insts.data[i];
+    flatten_members(F, in->members.data, in->members.len, in, NULL);
+  }
+  for (int i = 0; i < F->insts.len; i++) record_ports(F, F->insts.data[i]);
+  unite_derivatives(F->m);
+}
+
+/* ---- task --------------------------------------------------------------------------------- */
+static Flat *new_flat(Program *prog, Task *task) {
+  Flat *F = xalloc(sizeof *F);
+  F->m = xalloc(sizeof *F->m);
+  F->m->prog = prog;
+  F->m->task = task;
+  F->m->sweep_param = -1;
+  for (int i = 0; i < prog->cfiles.len; i++) vec_push(&F->m->cfiles, prog->cfiles.data[i]);
+  return F;
+}
+
+static ModList task_mods(TypeRef *on) {
+  ModList mods = {0};
+  for (int i = 0; i < on->nmods; i++) {
+    ModApp ma = {&on->mods[i], NULL, 0};
+    vec_push(&mods, ma);
+  }
+  return mods;
+}
+
+static int add_given_param(Flat *F, const char *name, Pos pos, double value) {
+  FParam p = {0};
+  p.name = name; p.pos = pos; p.is_num = true; p.num = value;
+  p.value = fx_num(value, pos);
+  vec_push(&F->m->params, p);
+  vec_push(&F->param_syms, NULL);
+  vec_push(&F->param_state, 2);
+  return F->m->params.len - 1;
+}
+
+static FExpr *param_ref(int id, Pos pos) {
+  FExpr *e = fx_num(0, pos);
+  e->kind = FX_PARAM; e->id = id;
+  return e;
+}
+
+static const char *ref_name(Ref *r) {
+  Buf b = {0};
+  for (int i = 0; i < r->nsegs; i++) {
+    if (i) buf_putc(&b, '.');
+    buf_puts(&b, r->segs[i].name);
+  }
+  const char *s = xstrdup(b.data ? b.data : "");
+  free(b.data);
+  return s;
+}
+
+static void apply_sweep(Flat *F, Given *g, Inst *root, int var, int param) {
+  Model *m = F->m;
+  Expr *e = g->value;
+  if (m->sweep_param >= 0) error_at(g->pos, "only one given may be swept");
+  if (m->task->kind == TASK_TRANSIENT) error_at(e->pos, "sweep() is for static and steady tasks");
+  if (e->nargs != 3) error_at(e->pos, "sweep() takes 3 arguments: sweep(from, to, points)");
+  double a = const_eval(F, resolve_expr(F, e->args[0], root, NULL), e->pos);
+  double b = const_eval(F, resolve_expr(F, e->args[1], root, NULL), e->pos);
+  long n = int_value(F, e->args[2], root, NULL, "the number of sweep points");
+  if (n < 2 || n > 10000000) error_at(e->args[2]->pos, "a sweep needs 2 to 10000000 points, not %ld", n);
+  if (var >= 0) param = add_given_param(F, m->vars.data[var].name, g->pos, a);
+  else { m->params.data[param].value = fx_num(a, g->pos); m->params.data[param].is_num = true; m->params.data[param].num = a; }
+  if (var >= 0) m->vars.data[var].given = param_ref(param, g->pos);
+  m->sweep_param = param; m->sweep_a = a; m->sweep_b = b; m->sweep_n = (int)n;
+}
+
+static void apply_givens(Flat *F, Inst *root) {
+  Model *m = F->m;
+  Task *task = m->task;
+  for (int i = 0; i < task->ngivens; i++) {
+    Given *g = &task->givens[i];
+    Target t = resolve_ref(F, &g->target, root, NULL);
+    if (t.kind != T_VAR && t.kind != T_PARAM)
+      error_at(g->target.pos, "'%s' is not a variable or parameter and cannot be given", ref_name(&g->target));
+    bool sweep = g->value->kind == EX_CALL && g->value->ref.nsegs == 1 &&
+                 strcmp(g->value->ref.segs[0].name, "sweep") == 0;
+    int var = t.kind == T_VAR ? t.id : -1;
+    if (var >= 0 && m->vars.data[var].der_of >= 0) error_at(g->target.pos, "give the variable, not its derivative");
+    if (sweep) { apply_sweep(F, g, root, var, t.id); continue; }
+    FExpr *v = resolve_expr(F, g->value, root, NULL);
+    if (t.kind == T_PARAM) {
+      FParam *p = &m->params.data[t.id];
+      if (fx_has_time(v)) error_at(g->value->pos, "parameter '%s' is constant: it cannot follow a signal", p->name);
+      p->value = v; p->is_num = v->kind == FX_NUM; p->num = v->kind == FX_NUM ? v->num : 0;
+      continue;
+    }
+    int r = var_rep(m, var);
+    if (m->vars.data[r].given)
+      error_at(g->pos, "'%s' is given twice (it is connected to an already given variable)", ref_name(&g->target));
+    if (v->kind == FX_NUM) v = param_ref(add_given_param(F, m->vars.data[var].name, g->pos, v->num), g->pos);
+    m->vars.data[r].given = v;
+  }
+}
+
+static const char *setting_ident(Setting *s) {
+  if (s->value->kind != EX_REF || s->value->ref.nsegs != 1) error_at(s->value->pos, "'%s' takes a name", s->name);
+  return s->value->ref.segs[0].name;
+}
+
+static void apply_settings(Flat *F, Inst *root) {
+  Model *m = F->m;
+  Task *task = m->task;
+  m->kind = task->kind;
+  m->method = "rk4"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
+  for (int i = 0; i < task->nsettings; i++) {
+    Setting *s = &task->settings[i];
+    if (strcmp(s->name, "method") == 0) {
+      const char *v = setting_ident(s);
+      if (strcmp(v, "rk4") && strcmp(v, "dopri5") && strcmp(v, "cvode") && strcmp(v, "twolevel"))
+        error_at(s->value->pos, "unknown method '%s' (rk4, dopri5, cvode, twolevel)", v);
+      m->method = v;
+      continue;
+    }
+    if (strcmp(s->name, "loops") == 0) {
+      const char *v = setting_ident(s);
+      if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol"))
+        error_at(s->value->pos, "unknown loop solver '%s' (newton, wegstein, kinsol)", v);
+      m->loop_solver = v;
+      continue;
+    }
+    double v = const_eval(F, resolve_expr(F, s->value, root, NULL), s->value->pos);
+    if (strcmp(s->name, "t0") == 0) m->t0 = v;
+    else if (strcmp(s->name, "t1") == 0) m->t1 = v;
+    else if (strcmp(s->name, "dt") == 0) m->dt = v;
+    else if (strcmp(s->name, "rtol") == 0) m->rtol = v;
+    else if (strcmp(s->name, "atol") == 0) m->atol = v;
+    else error_at(s->pos, "unknown transient setting '%s' (t0, t1, dt, method, rtol, atol, loops)", s->name);
+    if (!isfinite(v)) error_at(s->value->pos, "'%s' must be a finite number", s->name);
+    if ((strcmp(s->name, "dt") == 0 || strcmp(s->name, "rtol") == 0 || strcmp(s->name, "atol") == 0) && v <= 0)
+      error_at(s->value->pos, "'%s' must be positive, not %g", s->name, v);
+  }
+  if (task->kind == TASK_TRANSIENT && m->t1 <= m->t0)
+    error_at(task->kind_pos, "t1 (%g) must be greater than t0 (%g)", m->t1, m->t0);
+  if (m->dt == 0) m->dt = (m->t1 - m->t0) / 100;
+  if (task->kind != TASK_TRANSIENT && task->nsettings)
+    error_at(task->settings[0].pos, "settings belong to transient tasks");
+  m->output = task->output;
+}
+
+static void apply_finds(Flat *F, Inst *root) {
+  Model *m = F->m;
+  Task *task = m->task;
+  if (!task->nfinds) error_at(task->pos, "task '%s' has no 'find': say which variables to compute", task->name);
+  m->nfinds = task->nfinds;
+  m->finds = xalloc(sizeof(int) * (size_t)task->nfinds);
+  m->find_names = xalloc(sizeof(char *) * (size_t)task->nfinds);
+  for (int i = 0; i < task->nfinds; i++) {
+    Target t = resolve_ref(F, &task->finds[i], root, NULL);
+    if (t.kind != T_VAR) error_at(task->finds[i].pos, "'%s' is not a variable; find takes variables", ref_name(&task->finds[i]));
+    m->finds[i] = t.id;
+    m->find_names[i] = ref_name(&task->finds[i]);
+  }
+  m->nplots = task->nplots;
+  m->plots = xalloc(sizeof(int) * (size_t)(task->nplots ? task->nplots : 1));
+  for (int i = 0; i < task->nplots; i++) {
+    Target t = resolve_ref(F, &task->plots[i], root, NULL);
+    int k = -1;
+    for (int j = 0; j < m->nfinds; j++)
+      if (t.kind == T_VAR && var_rep(m, m->finds[j]) == var_rep(m, t.id)) k = j;
+    if (k < 0) error_at(task->plots[i].pos, "plot '%s': only variables in 'find' can be plotted", ref_name(&task->plots[i]));
+    m->plots[i] = k;
+  }
+}
+
+Model *flatten_task(Program *prog, Task *task) {
+  Flat *F = new_flat(prog, task);
+  Class *cls = hashmap_get(&prog->class_by_name, task->on.name);
+  if (!cls) error_at(task->on.pos, "unknown class '%s'", task->on.name);
+  F->m->root = cls;
+  if (!task->kind_set) error_at(task->pos, "task '%s' needs a kind: static, steady or transient(...)", task->name);
+  ModList mods = task_mods(&task->on);
+  Inst *root = instantiate(F, cls, "", NULL, &mods);
+  flatten_tree(F);
+  apply_settings(F, root);
+  apply_givens(F, root);
+  apply_finds(F, root);
+  return F->m;
+}
+
+void flatten_check_class(Program *prog, Class *cls) {
+  Flat *F = new_flat(prog, NULL);
+  F->m->root = cls;
+  ModList mods = {0};
+  instantiate(F, cls, "", NULL, &mods);
+  flatten_tree(F);
+}
+
+Task *find_task(Program *prog, const char *name, SrcFile *main_file) {
+  Task *only = NULL;
+  int in_main = 0;
+  for (int i = 0; i < prog->tasks.len; i++) {
+    Task *t = prog->tasks.data[i];
+    if (name && strcmp(t->name, name) == 0) return t;
+    if (t->pos.file == main_file) { only = t; in_main++; }
+  }
+  if (name) error_plain("no task '%s' in %s", name, main_file->path);
+  if (in_main == 1) return only;
+  if (in_main == 0) error_plain("%s has no task", main_file->path);
+  Buf b = {0};
+  for (int i = 0; i < prog->tasks.len; i++)
+    if (prog->tasks.data[i]->pos.file == main_file) buf_printf(&b, "%s%s", b.len ? ", " : "", prog->tasks.data[i]->name);
+  error_plain("%s has several tasks; choose one with -t: %s", main_file->path, b.data);
+}
