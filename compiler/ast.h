@@ -117,6 +117,7 @@ struct Member {
                            runs of white space folded to one blank (for plans) */
   const char *doc;      /* doc comment before the member, or NULL */
   const char *descr;    /* description string after the declarator, or NULL */
+  const char *path;     /* USE_C: the C file's resolved path (name: as written) */
   const char *name;     /* PARAM VAR ALIAS FUN FOR(loop variable) */
   Expr *value;          /* PARAM value, VAR start value, FUN body */
   Expr *dim;            /* VAR array size, or NULL */
@@ -183,6 +184,8 @@ typedef struct Program {
   VEC(Task *) tasks;
   VEC(const char *) cfiles;     /* C sources: from use "x.c" and x.nut → x.c */
   HashMap class_by_name;
+  HashMap task_by_name;         /* name → Task * */
+  HashMap file_by_path;         /* realpath (or path as given) → SrcFile *: each file once */
 } Program;
 
 /* Parse path and everything it uses (each file once; `use` resolved relative
