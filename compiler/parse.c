@@ -1,0 +1,981 @@
+/*
+ * parse.c — recursive-descent parser: tokens of each file → classes and
+ * tasks of one Program (see ast.h and docs/language.md for the grammar).
+ *
+ * Every syntax error is fatal (error_at) and points at the offending token.
+ * The parser keeps one counter of nesting depth (parentheses, prefix
+ * operators, exponents, `if` chains, modifications, `for` blocks) and stops
+ * at a fixed limit, so that no input can overflow the C stack.
+ */
+#include "ast.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#define MAX_DEPTH 1000
+
+typedef struct Parser {
+  Program *prog;
+  SrcFile *file;
+  Token *tok;           /* the current token */
+  int depth;
+} Parser;
+
+static Expr *expr(Parser *P);
+static int member_list(Parser *P, Token *lbrace, Member ***out);
+static TypeRef *type_ref(Parser *P);
+
+/* ---- token helpers ------------------------------------------------------------ */
+
+static bool equal(Token *t, const char *s) {
+  return (t->kind == TK_PUNCT || t->kind == TK_KEYWORD) && strcmp(t->text, s) == 0;
+}
+
+static bool at(Parser *P, const char *s) { return equal(P->tok, s); }
+
+static Token *advance(Parser *P) {
+  Token *t = P->tok;
+  if (t->kind != TK_EOF) P->tok++;
+  return t;
+}
+
+static bool consume(Parser *P, const char *s) {
+  if (!at(P, s)) return false;
+  advance(P);
+  return true;
+}
+
+/* How a token is named in a message: 'x', or end of file. */
+static const char *tok_desc(Token *t) {
+  if (t->kind == TK_EOF) return "end of file";
+  if (t->len > 40) return xprintf("'%.37s...'", t->loc);
+  return xprintf("'%.*s'", t->len, t->loc);
+}
+
+/* expect(P, ";", "after declaration") → "expected ';' after declaration";
+ * without a context the message names the token found instead. */
+static Token *expect(Parser *P, const char *s, const char *context) {
+  if (!at(P, s)) {
+    if (context) error_at(P->tok->pos, "expected '%s' %s", s, context);
+    error_at(P->tok->pos, "expected '%s' before %s", s, tok_desc(P->tok));
+  }
+  return advance(P);
+}
+
+/* A name: `what` says which ("class name", "parameter name"...). */
+static Token *expect_name(Parser *P, const char *what) {
+  Token *t = P->tok;
+  if (t->kind == TK_IDENT) return advance(P);
+  if (t->kind == TK_KEYWORD) error_at(t->pos, "expected %s, but '%s' is a keyword", what, t->text);
+  error_at(t->pos, "expected %s before %s", what, tok_desc(t));
+}
+
+static Token *expect_string(Parser *P, const char *what) {
+  if (P->tok->kind != TK_STR) error_at(P->tok->pos, "expected %s before %s", what, tok_desc(P->tok));
+  return advance(P);
+}
+
+/* Blocks and nested expressions go through enter/leave. */
+static void enter(Parser *P) {
+  if (++P->depth > MAX_DEPTH) error_at(P->tok->pos, "nesting too deep (limit %d)", MAX_DEPTH);
+}
+
+static void leave(Parser *P) { P->depth--; }
+
+/* The closing `}` of a block opened by lbrace. */
+static void expect_rbrace(Parser *P, Token *lbrace) {
+  if (at(P, "}")) { advance(P); return; }
+  if (P->tok->kind == TK_EOF)
+    error_at(P->tok->pos, "expected '}' before end of file, to close the '{' of line %d",
+             lbrace->pos.line);
+  error_at(P->tok->pos, "expected '}' before %s", tok_desc(P->tok));
+}
+
+/* ---- references -------------------------------------------------------------- */
+
+/* a.b[expr].c — one optional index per name. */
+static Ref ref(Parser *P, const char *what) {
+  VEC(RefSeg) segs = {0};
+  Ref r = {0};
+  r.pos = P->tok->pos;
+  do {
+    Token *name = expect_name(P, what);
+    RefSeg seg = {name->text, NULL, name->pos};
+    if (at(P, "[")) {
+      enter(P);
+      advance(P);
+      seg.index = expr(P);
+      expect(P, "]", "after array index");
+      leave(P);
+      if (at(P, "[")) error_at(P->tok->pos, "only one index per name is allowed");
+    }
+    vec_push(&segs, seg);
+    what = "name after '.'";
+  } while (consume(P, "."));
+  r.segs = segs.data;
+  r.nsegs = segs.len;
+  return r;
+}
+
+/* ref {, ref} */
+static Ref *ref_list(Parser *P, const char *what, int *n) {
+  VEC(Ref) refs = {0};
+  do vec_push(&refs, ref(P, what));
+  while (consume(P, ","));
+  *n = refs.len;
+  return refs.data;
+}
+
+/* ---- expressions -------------------------------------------------------------- */
+
+static Expr *new_expr(ExprKind kind, Pos pos) {
+  Expr *e = xalloc(sizeof *e);
+  e->kind = kind;
+  e->pos = pos;
+  return e;
+}
+
+static Expr *new_binary(OpKind op, Token *optok, Expr *lhs, Expr *rhs) {
+  Expr *e = new_expr(EX_BINARY, optok->pos);
+  e->op = op;
+  e->lhs = lhs;
+  e->rhs = rhs;
+  return e;
+}
+
+static Expr *new_unary(OpKind op, Token *optok, Expr *operand) {
+  Expr *e = new_expr(EX_UNARY, optok->pos);
+  e->op = op;
+  e->lhs = operand;
+  return e;
+}
+
+/* ( expr ) or the tuple ( expr, expr, ... ) */
+static Expr *paren(Parser *P) {
+  enter(P);
+  Token *lparen = advance(P);
+  Expr *e = expr(P);
+  if (at(P, ",")) {
+    VEC(Expr *) elems = {0};
+    vec_push(&elems, e);
+    while (consume(P, ",")) vec_push(&elems, expr(P));
+    e = new_expr(EX_TUPLE, lparen->pos);
+    e->args = elems.data;
+    e->nargs = elems.len;
+  }
+  expect(P, ")", "to close '('");
+  leave(P);
+  return e;
+}
+
+/* ref ( [expr {, expr}] ) */
+static Expr *call(Parser *P, Ref callee) {
+  Expr *e = new_expr(EX_CALL, callee.pos);
+  e->ref = callee;
+  enter(P);
+  advance(P);
+  VEC(Expr *) args = {0};
+  if (!at(P, ")")) {
+    do vec_push(&args, expr(P));
+    while (consume(P, ","));
+  }
+  expect(P, ")", "after function arguments");
+  leave(P);
+  e->args = args.data;
+  e->nargs = args.len;
+  return e;
+}
+
+/* primary = number | string | ref | call | "(" expr ")" | tuple */
+static Expr *primary(Parser *P) {
+  Token *t = P->tok;
+  if (t->kind == TK_NUM) {
+    Expr *e = new_expr(EX_NUM, advance(P)->pos);
+    e->num = t->num;
+    return e;
+  }
+  if (t->kind == TK_STR) {
+    Expr *e = new_expr(EX_STR, advance(P)->pos);
+    e->str = t->str;
+    return e;
+  }
+  if (t->kind == TK_IDENT) {
+    Ref r = ref(P, "name");
+    if (at(P, "(")) return call(P, r);
+    Expr *e = new_expr(EX_REF, r.pos);
+    e->ref = r;
+    return e;
+  }
+  if (equal(t, "(")) return paren(P);
+  if (equal(t, "if"))
+    error_at(t->pos, "an 'if' expression inside an operation needs parentheses");
+  error_at(t->pos, "expected expression before %s", tok_desc(t));
+}
+
+static Expr *unary(Parser *P);
+
+/* power = primary [ "^" exponent ];  exponent = "-" exponent | power.
+ * Right associative, and tighter than a unary minus on its left:
+ * -a^2 = -(a^2), 2^3^2 = 2^(3^2), a^-2 = a^(-2). */
+static Expr *exponent(Parser *P) {
+  enter(P);
+  Expr *e;
+  if (at(P, "-")) {
+    Token *minus = advance(P);
+    e = new_unary(OP_NEG, minus, exponent(P));
+  } else {
+    e = primary(P);
+    if (at(P, "^")) {
+      Token *op = advance(P);
+      e = new_binary(OP_POW, op, e, exponent(P));
+    }
+  }
+  leave(P);
+  return e;
+}
+
+static Expr *power(Parser *P) {
+  Expr *e = primary(P);
+  if (at(P, "^")) {
+    Token *op = advance(P);
+    e = new_binary(OP_POW, op, e, exponent(P));
+  }
+  return e;
+}
+
+/* unary = "-" unary | power */
+static Expr *unary(Parser *P) {
+  if (!at(P, "-")) return power(P);
+  enter(P);
+  Token *minus = advance(P);
+  Expr *e = new_unary(OP_NEG, minus, unary(P));
+  leave(P);
+  return e;
+}
+
+/* mul = unary { ("*" | "/") unary } */
+static Expr *mul(Parser *P) {
+  Expr *e = unary(P);
+  for (;;) {
+    Token *op = P->tok;
+    if (consume(P, "*")) e = new_binary(OP_MUL, op, e, unary(P));
+    else if (consume(P, "/")) e = new_binary(OP_DIV, op, e, unary(P));
+    else return e;
+  }
+}
+
+/* add = mul { ("+" | "-") mul } */
+static Expr *add(Parser *P) {
+  Expr *e = mul(P);
+  for (;;) {
+    Token *op = P->tok;
+    if (consume(P, "+")) e = new_binary(OP_ADD, op, e, mul(P));
+    else if (consume(P, "-")) e = new_binary(OP_SUB, op, e, mul(P));
+    else return e;
+  }
+}
+
+static bool comparison_op(Token *t, OpKind *op) {
+  static const struct { const char *text; OpKind op; } ops[] = {
+    {"<", OP_LT}, {"<=", OP_LE}, {">", OP_GT}, {">=", OP_GE}, {"==", OP_EQ}, {"!=", OP_NE},
+  };
+  for (size_t i = 0; i < sizeof ops / sizeof *ops; i++)
+    if (equal(t, ops[i].text)) { *op = ops[i].op; return true; }
+  return false;
+}
+
+/* compare = add [ cmp-op add ] — comparisons do not chain. */
+static Expr *compare(Parser *P) {
+  Expr *e = add(P);
+  OpKind op;
+  if (!comparison_op(P->tok, &op)) return e;
+  Token *optok = advance(P);
+  e = new_binary(op, optok, e, add(P));
+  if (comparison_op(P->tok, &op)) error_at(P->tok->pos, "comparisons do not chain");
+  return e;
+}
+
+/* not = "not" not | compare */
+static Expr *not_expr(Parser *P) {
+  if (!at(P, "not")) return compare(P);
+  enter(P);
+  Token *op = advance(P);
+  Expr *e = new_unary(OP_NOT, op, not_expr(P));
+  leave(P);
+  return e;
+}
+
+/* and = not { "and" not } */
+static Expr *and_expr(Parser *P) {
+  Expr *e = not_expr(P);
+  while (at(P, "and")) {
+    Token *op = advance(P);
+    e = new_binary(OP_AND, op, e, not_expr(P));
+  }
+  return e;
+}
+
+/* or = and { "or" and } */
+static Expr *or_expr(Parser *P) {
+  Expr *e = and_expr(P);
+  while (at(P, "or")) {
+    Token *op = advance(P);
+    e = new_binary(OP_OR, op, e, and_expr(P));
+  }
+  return e;
+}
+
+/* expr = "if" expr "then" expr "else" expr | or */
+static Expr *expr(Parser *P) {
+  if (!at(P, "if")) return or_expr(P);
+  enter(P);
+  Expr *e = new_expr(EX_IF, advance(P)->pos);
+  e->cond = expr(P);
+  expect(P, "then", "after the condition of 'if'");
+  e->lhs = expr(P);
+  expect(P, "else", "in 'if' expression");
+  e->rhs = expr(P);
+  leave(P);
+  return e;
+}
+
+/* ---- types and modifications --------------------------------------------------- */
+
+/* mod = ref "=" expr | ref ":" type */
+static Mod mod(Parser *P) {
+  Mod m = {0};
+  m.pos = P->tok->pos;
+  m.target = ref(P, "name of a parameter or component to modify");
+  if (consume(P, "=")) m.value = expr(P);
+  else if (consume(P, ":")) m.type = type_ref(P);
+  else error_at(P->tok->pos, "expected '=' or ':' in modification");
+  return m;
+}
+
+/* type = Name [ "(" [ mod {, mod} ] ")" ] */
+static TypeRef *type_ref(Parser *P) {
+  TypeRef *t = xalloc(sizeof *t);
+  Token *name = expect_name(P, "class name");
+  t->name = name->text;
+  t->pos = name->pos;
+  if (!at(P, "(")) return t;
+  enter(P);
+  advance(P);
+  VEC(Mod) mods = {0};
+  if (!at(P, ")")) {
+    do vec_push(&mods, mod(P));
+    while (consume(P, ","));
+  }
+  expect(P, ")", "after modifications");
+  leave(P);
+  t->mods = mods.data;
+  t->nmods = mods.len;
+  return t;
+}
+
+/* ---- class members ------------------------------------------------------------- */
+
+static Member *new_member(MemberKind kind, Pos pos, const char *doc) {
+  Member *m = xalloc(sizeof *m);
+  m->kind = kind;
+  m->pos = pos;
+  m->doc = doc;
+  return m;
+}
+
+typedef VEC(Member *) MemberVec;
+
+/* An optional description string after a declarator. */
+static const char *descr(Parser *P) {
+  return P->tok->kind == TK_STR ? advance(P)->str : NULL;
+}
+
+/* param name [= expr] ["descr"] {, ...} ; */
+static void param_decl(Parser *P, const char *doc, MemberVec *out) {
+  do {
+    Token *name = expect_name(P, "parameter name");
+    Member *m = new_member(M_PARAM, name->pos, doc);
+    m->name = name->text;
+    if (consume(P, "=")) m->value = expr(P);
+    m->descr = descr(P);
+    if (!at(P, ",") && !at(P, ";")) {
+      if (!m->value) error_at(P->tok->pos, "expected '=' in parameter declaration");
+      error_at(P->tok->pos, "expected ';' after declaration");
+    }
+    vec_push(out, m);
+  } while (consume(P, ","));
+  expect(P, ";", "after declaration");
+}
+
+/* var name [ "[" expr "]" ] [ ":" type ] [ "=" expr ] ["descr"] {, ...} ; */
+static void var_decl(Parser *P, const char *doc, MemberVec *out) {
+  do {
+    Token *name = expect_name(P, "variable name");
+    Member *m = new_member(M_VAR, name->pos, doc);
+    m->name = name->text;
+    if (consume(P, "[")) {
+      m->dim = expr(P);
+      expect(P, "]", "after array size");
+    }
+    if (consume(P, ":")) m->type = type_ref(P);
+    if (consume(P, "=")) m->value = expr(P);
+    m->descr = descr(P);
+    vec_push(out, m);
+  } while (consume(P, ","));
+  expect(P, ";", "after declaration");
+}
+
+/* alias name = "(" ref {, ref} ")" | ref  ["descr"] {, ...} ; */
+static void alias_decl(Parser *P, const char *doc, MemberVec *out) {
+  do {
+    Token *name = expect_name(P, "alias name");
+    Member *m = new_member(M_ALIAS, name->pos, doc);
+    m->name = name->text;
+    expect(P, "=", "in alias declaration");
+    if (consume(P, "(")) {
+      m->refs = ref_list(P, "variable name", &m->nrefs);
+      expect(P, ")", "after the elements of an alias");
+    } else {
+      m->refs = xalloc(sizeof *m->refs);
+      m->refs[0] = ref(P, "variable name or '('");
+      m->nrefs = 1;
+    }
+    m->descr = descr(P);
+    vec_push(out, m);
+  } while (consume(P, ","));
+  expect(P, ";", "after declaration");
+}
+
+/* The source text from `first` up to (not including) `stop`, white space
+ * and comments between tokens folded to one blank. */
+static const char *source_text(Token *first, Token *stop) {
+  Buf b = {0};
+  buf_puts(&b, "");
+  for (Token *t = first; t < stop; t++) {
+    if (t > first && t[-1].loc + t[-1].len != t->loc) buf_putc(&b, ' ');
+    buf_printf(&b, "%.*s", t->len, t->loc);
+  }
+  const char *s = xstrndup(b.data, b.len);
+  free(b.data);
+  return s;
+}
+
+static Ref expr_to_ref(Expr *e, const char *msg) {
+  if (e->kind != EX_REF) error_at(e->pos, "%s", msg);
+  return e->ref;
+}
+
+static const char *const input_msg = "expected a variable name in a method's input list";
+
+/* ins: a list of plain refs (each parsed as an expression first, so that
+ * `rel a + b, c -> d` gets a clear message). */
+static Ref *method_inputs(Parser *P, Expr *first, int *n) {
+  VEC(Ref) ins = {0};
+  if (first) {
+    vec_push(&ins, expr_to_ref(first, input_msg));
+    while (consume(P, ",")) vec_push(&ins, expr_to_ref(expr(P), input_msg));
+  }
+  *n = ins.len;
+  return ins.data;
+}
+
+/* "[" [refs] "->" refs "]" */
+static Subtask subtask(Parser *P) {
+  Subtask s = {0};
+  s.pos = advance(P)->pos;
+  if (!at(P, "->")) s.ins = method_inputs(P, expr(P), &s.nins);
+  expect(P, "->", "in subtask");
+  s.outs = ref_list(P, "a variable name in a subtask's output list", &s.nouts);
+  expect(P, "]", "after subtask");
+  return s;
+}
+
+/* The rest of a method after its subtasks and inputs: "->" outs "{" fn "}". */
+static void method_tail(Parser *P, Member *m) {
+  expect(P, "->", "in method");
+  m->outs = ref_list(P, "a variable name in a method's output list", &m->nouts);
+  expect(P, "{", "before the method's function name");
+  Token *fn = expect_name(P, "function name");
+  m->fn = fn->text;
+  m->fn_pos = fn->pos;
+  expect(P, "}", "after the method's function name");
+}
+
+/* rel: a method when it starts with `[` or `->`, or when its first
+ * expression is followed by `,` or `->`; otherwise an equation. */
+static Member *rel_decl(Parser *P, Token *kw) {
+  Token *first = P->tok;
+  Member *m = new_member(M_EQ, kw->pos, kw->doc);
+  if (at(P, "[") || at(P, "->")) {
+    m->kind = M_METHOD;
+    VEC(Subtask) subs = {0};
+    while (at(P, "[")) {
+      vec_push(&subs, subtask(P));
+      if (!consume(P, ",")) break;
+    }
+    m->subs = subs.data;
+    m->nsubs = subs.len;
+    if (!at(P, "->")) {
+      if (at(P, "[")) error_at(P->tok->pos, "expected ',' between subtasks");
+      m->ins = method_inputs(P, expr(P), &m->nins);
+    }
+    method_tail(P, m);
+  } else {
+    Expr *lhs = expr(P);
+    if (at(P, ",") || at(P, "->")) {
+      m->kind = M_METHOD;
+      m->ins = method_inputs(P, lhs, &m->nins);
+      method_tail(P, m);
+    } else if (consume(P, "=")) {
+      m->lhs = lhs;
+      m->rhs = expr(P);
+    } else {
+      error_at(P->tok->pos, "expected '=' or '->' in relation");
+    }
+  }
+  m->text = source_text(first, P->tok);
+  expect(P, ";", "after relation");
+  return m;
+}
+
+/* for name in expr .. expr { member* } */
+static Member *for_decl(Parser *P, Token *kw) {
+  Member *m = new_member(M_FOR, kw->pos, kw->doc);
+  m->name = expect_name(P, "loop variable name")->text;
+  expect(P, "in", "after the loop variable");
+  m->lhs = expr(P);
+  expect(P, "..", "in 'for' range");
+  m->rhs = expr(P);
+  Token *lbrace = expect(P, "{", "to begin the body of 'for'");
+  enter(P);
+  m->nbody = member_list(P, lbrace, &m->body);
+  leave(P);
+  return m;
+}
+
+/* fun name ( [ident {, ident}] ) = expr ; */
+static Member *fun_decl(Parser *P, Token *kw) {
+  Member *m = new_member(M_FUN, kw->pos, kw->doc);
+  m->name = expect_name(P, "function name")->text;
+  expect(P, "(", "after the function name");
+  VEC(const char *) params = {0};
+  if (!at(P, ")")) {
+    do vec_push(&params, expect_name(P, "parameter name")->text);
+    while (consume(P, ","));
+  }
+  expect(P, ")", "after the function's parameters");
+  m->fparams = params.data;
+  m->nfparams = params.len;
+  expect(P, "=", "before the function body");
+  m->value = expr(P);
+  expect(P, ";", "after function definition");
+  return m;
+}
+
+static void use_decl(Parser *P, Token *kw, Member **c_member);
+
+/* One member statement (possibly several declarators). */
+static void member(Parser *P, MemberVec *out) {
+  Token *kw = P->tok;
+  const char *doc = kw->doc;
+  if (consume(P, "param")) param_decl(P, doc, out);
+  else if (consume(P, "var")) var_decl(P, doc, out);
+  else if (consume(P, "alias")) alias_decl(P, doc, out);
+  else if (consume(P, "rel")) vec_push(out, rel_decl(P, kw));
+  else if (consume(P, "for")) vec_push(out, for_decl(P, kw));
+  else if (consume(P, "fun")) vec_push(out, fun_decl(P, kw));
+  else if (consume(P, "use")) {
+    Member *m = NULL;
+    use_decl(P, kw, &m);
+    vec_push(out, m);
+  } else {
+    error_at(kw->pos, "expected a member (param, var, alias, rel, for, fun or use) before %s",
+             tok_desc(kw));
+  }
+}
+
+/* Members up to the `}` closing lbrace; returns how many. */
+static int member_list(Parser *P, Token *lbrace, Member ***out) {
+  MemberVec members = {0};
+  while (!at(P, "}") && P->tok->kind != TK_EOF) member(P, &members);
+  expect_rbrace(P, lbrace);
+  *out = members.data;
+  return members.len;
+}
+
+/* ---- files: use, NUTPATH, C sources ------------------------------------------------ */
+
+static bool is_file(const char *path) {
+  struct stat st;
+  return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+static bool ends_with(const char *s, const char *suffix) {
+  size_t n = strlen(s), m = strlen(suffix);
+  return n >= m && strcmp(s + n - m, suffix) == 0;
+}
+
+static const char *join(const char *dir, const char *name) {
+  if (name[0] == '/' || strcmp(dir, ".") == 0) return name;
+  return xprintf("%s/%s", dir, name);
+}
+
+/* One name for a file however it was reached, so that each is read once. */
+static const char *canonical(const char *path) {
+  char *real = realpath(path, NULL);
+  if (!real) return intern_str(path);
+  const char *s = intern_str(real);
+  free(real);
+  return s;
+}
+
+/* A `use`d file: beside the using file, then along NUTPATH (colon
+ * separated), then in the installation's classes/ (NUTC_CLASSES). */
+static const char *find_file(const char *dir, const char *name) {
+  if (name[0] == '/') return is_file(name) ? name : NULL;
+  const char *path = join(dir, name);
+  if (is_file(path)) return path;
+  for (const char *s = getenv("NUTPATH"); s && *s;) {
+    const char *colon = strchr(s, ':');
+    int n = colon ? (int)(colon - s) : (int)strlen(s);
+    if (n > 0 && is_file(path = xprintf("%.*s/%s", n, s, name))) return path;
+    s = colon ? colon + 1 : s + n;
+  }
+  const char *classes = getenv("NUTC_CLASSES");
+  if (classes && *classes && is_file(path = xprintf("%s/%s", classes, name))) return path;
+  return NULL;
+}
+
+static void add_cfile(Program *prog, const char *path) {
+  const char *key = canonical(path);
+  for (int i = 0; i < prog->cfiles.len; i++)
+    if (strcmp(prog->cfiles.data[i], key) == 0) return;
+  vec_push(&prog->cfiles, key);
+}
+
+/* a.nut brings in a.c when it exists. */
+static void add_c_beside(Program *prog, SrcFile *f) {
+  if (!ends_with(f->path, ".nut")) return;
+  const char *c = xprintf("%.*s.c", (int)(strlen(f->path) - 4), f->path);
+  if (is_file(c)) add_cfile(prog, c);
+}
+
+/* use "file" ;  — a .c file is recorded (and, inside a class, becomes an
+ * M_USE_C member in *c_member); any other file is parsed, once. */
+static void use_decl(Parser *P, Token *kw, Member **c_member) {
+  Token *str = expect_string(P, "a file name string after 'use'");
+  expect(P, ";", "after 'use'");
+  const char *name = str->str;
+  bool is_c = ends_with(name, ".c");
+  if (c_member && !is_c) error_at(str->pos, "only a C file can be used inside a class");
+  const char *path = *name ? find_file(P->file->dir, name) : NULL;
+  if (!path) error_at(str->pos, "cannot find '%s'", name);
+  if (is_c) {
+    add_cfile(P->prog, path);
+    if (c_member) {
+      *c_member = new_member(M_USE_C, str->pos, kw->doc);
+      (*c_member)->name = name;
+      (*c_member)->path = canonical(path);
+    }
+    return;
+  }
+  if (hashmap_get(&P->prog->file_by_path, canonical(path))) return;
+  SrcFile *f = srcfile_read(path);
+  if (!f) error_at(str->pos, "cannot read '%s'", name);
+  parse_file_into(P->prog, f);
+}
+
+/* ---- classes and tasks ------------------------------------------------------------ */
+
+/* The error for a second definition, with a note at the first.  error_at
+ * would unwind before the note, so the error is reported and parsing goes
+ * on; parse_file_into stops at the end of the file. */
+static void duplicate(const char *what, Token *name, Pos first) {
+  report_at(name->pos, "error", "duplicate %s '%s'", what, name->text);
+  note_at(first, "previous definition is here");
+}
+
+/* class Name [super A, B] { member* } */
+static void class_decl(Parser *P, Token *kw) {
+  Class *c = xalloc(sizeof *c);
+  Token *name = expect_name(P, "class name");
+  c->name = name->text;
+  c->pos = name->pos;
+  c->doc = kw->doc;
+  Class *prev = hashmap_get(&P->prog->class_by_name, c->name);
+  if (prev) duplicate("class", name, prev->pos);
+  if (consume(P, "super")) {
+    VEC(TypeRef) supers = {0};
+    do {
+      Token *s = expect_name(P, "superclass name");
+      if (at(P, "(")) error_at(P->tok->pos, "a superclass cannot take modifications");
+      vec_push(&supers, ((TypeRef){.name = s->text, .pos = s->pos}));
+    } while (consume(P, ","));
+    c->supers = supers.data;
+    c->nsupers = supers.len;
+  }
+  Token *lbrace = expect(P, "{", "to begin the class body");
+  c->nmembers = member_list(P, lbrace, &c->members);
+  if (prev) return;
+  hashmap_put(&P->prog->class_by_name, c->name, c);
+  vec_push(&P->prog->classes, c);
+}
+
+/* Appends x to arr[0..n), an arena array whose capacity is n rounded up to
+ * a power of two (the Task's arrays are plain pointer + count pairs). */
+#define PUSH(arr, n, x)                                                          \
+  do {                                                                           \
+    if (((n) & ((n) - 1)) == 0)                                                  \
+      (arr) = xrealloc_arr((arr), (size_t)(n), (n) ? 2 * (size_t)(n) : 1, sizeof *(arr)); \
+    (arr)[(n)++] = (x);                                                          \
+  } while (0)
+
+/* name = expr; `algorithm` is a keyword but also a setting name. */
+static Setting setting(Parser *P) {
+  Token *name = P->tok;
+  if (!equal(name, "algorithm")) name = expect_name(P, "setting name");
+  else advance(P);
+  expect(P, "=", "after the setting name");
+  return (Setting){name->text, expr(P), name->pos};
+}
+
+static void set_kind(Task *t, Token *kw, TaskKind kind) {
+  if (t->kind_set) error_at(kw->pos, "task kind already given");
+  t->kind = kind;
+  t->kind_set = true;
+  t->kind_pos = kw->pos;
+}
+
+static void given_item(Parser *P, Task *t) {
+  do {
+    Given g = {0};
+    g.pos = P->tok->pos;
+    g.target = ref(P, "name of a variable or parameter");
+    expect(P, "=", "after the name in 'given'");
+    g.value = expr(P);
+    PUSH(t->givens, t->ngivens, g);
+  } while (consume(P, ","));
+}
+
+static void transient_item(Parser *P, Task *t, Token *kw) {
+  set_kind(t, kw, TASK_TRANSIENT);
+  if (!consume(P, "(")) return;
+  if (!at(P, ")")) {
+    do PUSH(t->settings, t->nsettings, setting(P));
+    while (consume(P, ","));
+  }
+  expect(P, ")", "after the settings of 'transient'");
+}
+
+/* vary ref in [lo, hi] [= start] {, ...} */
+static void vary_item(Parser *P, Task *t) {
+  do {
+    Vary v = {0};
+    v.pos = P->tok->pos;
+    v.target = ref(P, "name of a parameter to vary");
+    expect(P, "in", "after the name in 'vary'");
+    expect(P, "[", "before the range of 'vary'");
+    v.lo = expr(P);
+    expect(P, ",", "between the bounds of 'vary'");
+    v.hi = expr(P);
+    expect(P, "]", "after the range of 'vary'");
+    if (consume(P, "=")) v.start = expr(P);
+    PUSH(t->varies, t->nvaries, v);
+  } while (consume(P, ","));
+}
+
+static void once(bool already, Token *kw) {
+  if (already) error_at(kw->pos, "'%s' already given in this task", kw->text);
+}
+
+/* One task item, up to and including its `;`. */
+static void task_item(Parser *P, Task *t) {
+  Token *kw = P->tok;
+  if (consume(P, "given")) given_item(P, t);
+  else if (consume(P, "find")) t->finds = ref_list(P, "name of a variable to find", &t->nfinds);
+  else if (consume(P, "static")) set_kind(t, kw, TASK_STATIC);
+  else if (consume(P, "steady")) set_kind(t, kw, TASK_STEADY);
+  else if (consume(P, "transient")) transient_item(P, t, kw);
+  else if (consume(P, "output")) {
+    once(t->output, kw);
+    t->output = expect_string(P, "a file name string after 'output'")->str;
+    t->output_pos = kw->pos;
+  } else if (consume(P, "plot")) t->plots = ref_list(P, "name of a variable to plot", &t->nplots);
+  else if (consume(P, "vary")) vary_item(P, t);
+  else if (consume(P, "minimize")) {
+    once(t->minimize, kw);
+    t->minimize = expr(P);
+    t->minimize_pos = kw->pos;
+  } else if (consume(P, "subject")) {
+    expect(P, "to", "after 'subject'");
+    do PUSH(t->constraints, t->nconstraints, expr(P));
+    while (consume(P, ","));
+  } else if (consume(P, "fit")) {
+    once(t->fit_file, kw);
+    t->fit_vars = ref_list(P, "name of a variable to fit", &t->nfit_vars);
+    expect(P, "to", "after the names in 'fit'");
+    t->fit_file = expect_string(P, "a file name string after 'to'")->str;
+    t->fit_pos = kw->pos;
+  } else if ((kw->kind == TK_IDENT || equal(kw, "algorithm")) && equal(kw + 1, "=")) {
+    PUSH(t->opt_settings, t->nopt_settings, setting(P));
+  } else {
+    error_at(kw->pos, "expected a task item (given, find, static, steady, transient, output, "
+             "plot, vary, minimize, subject to, fit or name = value) before %s", tok_desc(kw));
+  }
+  expect(P, ";", "after task item");
+}
+
+/* task Name on Type { item* } */
+static void task_decl(Parser *P, Token *kw) {
+  Task *t = xalloc(sizeof *t);
+  Token *name = expect_name(P, "task name");
+  t->name = name->text;
+  t->pos = name->pos;
+  t->doc = kw->doc;
+  Task *prev = hashmap_get(&P->prog->task_by_name, t->name);
+  if (prev) duplicate("task", name, prev->pos);
+  expect(P, "on", "after the task name");
+  t->on = *type_ref(P);
+  Token *lbrace = expect(P, "{", "to begin the task body");
+  while (!at(P, "}") && P->tok->kind != TK_EOF) task_item(P, t);
+  expect_rbrace(P, lbrace);
+  if (prev) return;
+  hashmap_put(&P->prog->task_by_name, t->name, t);
+  vec_push(&P->prog->tasks, t);
+}
+
+static bool is_member_keyword(Token *t) {
+  static const char *kws[] = {"param", "var", "alias", "rel", "for", "fun"};
+  for (size_t i = 0; i < sizeof kws / sizeof *kws; i++)
+    if (equal(t, kws[i])) return true;
+  return false;
+}
+
+/* program = { use | class | task } */
+static void top_level(Parser *P) {
+  Token *kw = P->tok;
+  if (consume(P, "use")) use_decl(P, kw, NULL);
+  else if (consume(P, "class")) class_decl(P, kw);
+  else if (consume(P, "task")) task_decl(P, kw);
+  else if (is_member_keyword(kw)) error_at(kw->pos, "'%s' must be inside a class", kw->text);
+  else error_at(kw->pos, "expected 'class', 'task' or 'use' before %s", tok_desc(kw));
+}
+
+void parse_file_into(Program *prog, SrcFile *f) {
+  const char *key = canonical(f->path);
+  if (hashmap_get(&prog->file_by_path, key)) return;
+  hashmap_put(&prog->file_by_path, key, f);
+  vec_push(&prog->files, f);
+  add_c_beside(prog, f);
+  int errors_before = nutc_error_count;
+  Parser P = {.prog = prog, .file = f, .tok = lex_file(f)};
+  while (P.tok->kind != TK_EOF) top_level(&P);
+  /* Errors that came with notes (duplicates) did not unwind. */
+  int errors = nutc_error_count - errors_before;
+  if (errors) error_plain("%d error%s in %s", errors, errors == 1 ? "" : "s", f->path);
+}
+
+Program *parse_program(const char **paths, int npaths) {
+  Program *prog = xalloc(sizeof *prog);
+  for (int i = 0; i < npaths; i++) {
+    SrcFile *f = srcfile_read(paths[i]);
+    if (!f) error_plain("cannot read '%s': %s", paths[i], strerror(errno));
+    parse_file_into(prog, f);
+  }
+  return prog;
+}
+
+/* ---- printing ---------------------------------------------------------------------- */
+
+const char *op_text(OpKind op) {
+  static const char *texts[] = {
+    [OP_ADD] = "+", [OP_SUB] = "-", [OP_MUL] = "*", [OP_DIV] = "/", [OP_POW] = "^",
+    [OP_LT] = "<", [OP_LE] = "<=", [OP_GT] = ">", [OP_GE] = ">=", [OP_EQ] = "==",
+    [OP_NE] = "!=", [OP_AND] = "and", [OP_OR] = "or", [OP_NEG] = "-", [OP_NOT] = "not",
+  };
+  return (unsigned)op < sizeof texts / sizeof *texts && texts[op] ? texts[op] : "?";
+}
+
+/* The shortest of %.15g, %.16g, %.17g that reads back as the same double. */
+static void print_num(Buf *out, double v) {
+  char s[64];
+  for (int prec = 15; prec <= 17; prec++) {
+    snprintf(s, sizeof s, "%.*g", prec, v);
+    if (strtod(s, NULL) == v) break;
+  }
+  buf_puts(out, s);
+}
+
+static void print_str(Buf *out, const char *s) {
+  buf_putc(out, '"');
+  for (; *s; s++) {
+    if (*s == '"' || *s == '\\') { buf_putc(out, '\\'); buf_putc(out, *s); }
+    else if (*s == '\n') buf_puts(out, "\\n");
+    else if (*s == '\t') buf_puts(out, "\\t");
+    else buf_putc(out, *s);
+  }
+  buf_putc(out, '"');
+}
+
+static void print_ref(Buf *out, const Ref *r) {
+  for (int i = 0; i < r->nsegs; i++) {
+    if (i) buf_putc(out, '.');
+    buf_puts(out, r->segs[i].name);
+    if (r->segs[i].index) {
+      buf_putc(out, '[');
+      expr_print(out, r->segs[i].index);
+      buf_putc(out, ']');
+    }
+  }
+}
+
+static void print_list(Buf *out, Expr **args, int n) {
+  for (int i = 0; i < n; i++) {
+    if (i) buf_puts(out, ", ");
+    expr_print(out, args[i]);
+  }
+}
+
+void expr_print(Buf *out, const Expr *e) {
+  if (!e) { buf_puts(out, "<null>"); return; }
+  switch (e->kind) {
+  case EX_NUM: print_num(out, e->num); return;
+  case EX_STR: print_str(out, e->str); return;
+  case EX_REF: print_ref(out, &e->ref); return;
+  case EX_CALL:
+    print_ref(out, &e->ref);
+    buf_putc(out, '(');
+    print_list(out, e->args, e->nargs);
+    buf_putc(out, ')');
+    return;
+  case EX_UNARY:
+    buf_printf(out, e->op == OP_NOT ? "(%s " : "(%s", op_text(e->op));
+    expr_print(out, e->lhs);
+    buf_putc(out, ')');
+    return;
+  case EX_BINARY:
+    buf_putc(out, '(');
+    expr_print(out, e->lhs);
+    buf_printf(out, " %s ", op_text(e->op));
+    expr_print(out, e->rhs);
+    buf_putc(out, ')');
+    return;
+  case EX_IF:
+    buf_puts(out, "(if ");
+    expr_print(out, e->cond);
+    buf_puts(out, " then ");
+    expr_print(out, e->lhs);
+    buf_puts(out, " else ");
+    expr_print(out, e->rhs);
+    buf_putc(out, ')');
+    return;
+  case EX_TUPLE:
+    buf_putc(out, '(');
+    print_list(out, e->args, e->nargs);
+    buf_putc(out, ')');
+    return;
+  }
+}
