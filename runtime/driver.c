@@ -1,0 +1,636 @@
+/* driver.c — nrt_main: the whole life of a generated simulator.
+ *
+ * A generated simulator is a table of callbacks (nrt_model) and a main()
+ * that calls nrt_main.  Here: the command line, one nrt_inst, the solve
+ * (static, steady, a sweep of one parameter) or the integration (transient),
+ * the CSV, the plot and the statistics.
+ *
+ * Exit status: 0 success, 1 the computation failed (the CSV keeps the rows
+ * written before the failure), 2 the command line is wrong.
+ *
+ * Error messages read "TASK: error: MESSAGE", MESSAGE being what the failing
+ * callback or solver wrote into the nrt_err, with the time or the swept
+ * value appended when the message does not say it. */
+#include "nutrt.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+#include <unistd.h>
+
+enum { EXIT_FAILED = 1, EXIT_USAGE = 2, DONE = -1 /* --help, --params: stop, status 0 */ };
+
+typedef struct Options {
+  int method;
+  double t0, t1, dt, rtol, atol;
+  const char *out_path;      /* NULL or "-": standard output */
+  const char *plot_path;     /* --plot; NULL: the model decides */
+  int stats, list_params, help;
+  const char *transient_opt; /* the first transient-only option given */
+} Options;
+
+/* The plotted columns of every output row, kept column by column. */
+typedef struct Keep {
+  int ncols;                 /* x, then the plotted outputs */
+  double **cols;
+  long n, cap;
+} Keep;
+
+typedef struct Run {
+  nrt_inst in;               /* first member: the integrator's ctx is &run->in
+                                (the inst, as generated code expects), and the
+                                adapters recover the run from it */
+  const nrt_model *m;
+  Options o;
+  double *y, *scratch, *row; /* states, their derivatives, one output row */
+  nrt_csv *csv;
+  int nplot;                 /* plotted outputs */
+  int *plot_out;             /* their indices into the outputs */
+  char *plot_file;           /* where the plot goes, NULL: no plot */
+  Keep keep;
+  nrt_ivp_stats ivp;
+  long points;               /* static points solved */
+} Run;
+
+/* ---- small helpers ------------------------------------------------------- */
+static int usage_error(const nrt_model *m, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static int usage_error(const nrt_model *m, const char *fmt, ...) {
+  va_list ap;
+  fprintf(stderr, "%s: error: ", m->task);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fputc('\n', stderr);
+  return EXIT_USAGE;
+}
+
+/* A whole string that is a finite number. */
+static int parse_number(const char *s, double *x) {
+  char *end;
+  *x = strtod(s, &end);
+  return end != s && *end == '\0' && isfinite(*x);
+}
+
+/* The shortest of %.15g / %.17g that reads back exactly. */
+static const char *show_number(char *buf, size_t size, double x) {
+  snprintf(buf, size, "%.15g", x);
+  if (strtod(buf, NULL) != x) snprintf(buf, size, "%.17g", x);
+  return buf;
+}
+
+static double wall_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void *alloc_array(int n, size_t size) { return calloc(n > 0 ? (size_t)n : 1, size); }
+
+/* ---- parameters on the command line ------------------------------------------ */
+static int edit_distance(const char *a, const char *b) {
+  size_t la = strlen(a), lb = strlen(b);
+  if (la > 64 || lb > 64) return 99;
+  int d[65][65];
+  for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
+  for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
+  for (size_t i = 1; i <= la; i++)
+    for (size_t j = 1; j <= lb; j++) {
+      int best = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+      if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
+      d[i][j] = best;
+    }
+  return d[la][lb];
+}
+
+static const char *last_segment(const char *name) {
+  const char *dot = strrchr(name, '.');
+  return dot ? dot + 1 : name;
+}
+
+/* A typo (a couple of edits), the same last segment ("A" for "orifice.A"),
+ * or a case slip. */
+static int is_close(const char *want, const char *have) {
+  int budget = strlen(want) < 4 ? 1 : 2;
+  return edit_distance(want, have) <= budget || strcmp(last_segment(want), last_segment(have)) == 0 ||
+         strcasecmp(want, have) == 0;
+}
+
+/* "; did you mean a, abc?" or the whole list when it is short. */
+static void suggest(const nrt_model *m, const char *name, char *buf, size_t size) {
+  size_t len = 0;
+  int found = 0;
+  buf[0] = '\0';
+  for (int i = 0; i < m->nparams && len < size; i++)
+    if (is_close(name, m->param_names[i]))
+      len += (size_t)snprintf(buf + len, size - len, "%s%s", found++ ? ", " : "; did you mean ",
+                              m->param_names[i]);
+  if (found) { if (len < size) snprintf(buf + len, size - len, "?"); return; }
+  if (m->nparams == 0) { snprintf(buf, size, "; the task has no parameters"); return; }
+  if (m->nparams > 12) { snprintf(buf, size, "; --params lists them"); return; }
+  for (int i = 0; i < m->nparams && len < size; i++)
+    len += (size_t)snprintf(buf + len, size - len, "%s%s", i ? ", " : "; the parameters are: ",
+                            m->param_names[i]);
+}
+
+static int find_param(const nrt_model *m, const char *name, size_t len) {
+  for (int i = 0; i < m->nparams; i++)
+    if (strlen(m->param_names[i]) == len && strncmp(m->param_names[i], name, len) == 0) return i;
+  return -1;
+}
+
+/* -p name=value */
+static int set_param(Run *r, const char *arg) {
+  const nrt_model *m = r->m;
+  const char *eq = strchr(arg, '=');
+  if (!eq || eq == arg) return usage_error(m, "-p expects name=value, got '%s'", arg);
+  int i = find_param(m, arg, (size_t)(eq - arg));
+  if (i < 0) {
+    char name[256], hint[768];
+    snprintf(name, sizeof name, "%.*s", (int)(eq - arg), arg);
+    suggest(m, name, hint, sizeof hint);
+    return usage_error(m, "-p %s: no parameter '%s'%s", arg, name, hint);
+  }
+  if (i == m->sweep_param)
+    return usage_error(m, "-p %s: '%s' is swept by the task; it cannot be set", arg, m->param_names[i]);
+  double x;
+  if (!parse_number(eq + 1, &x)) return usage_error(m, "-p %s: '%s' is not a number", arg, eq + 1);
+  r->in.p[i] = x;
+  r->in.pset[i] = 1;
+  return 0;
+}
+
+/* ---- options ------------------------------------------------------------------ */
+enum { OPT_P, OPT_T0, OPT_T1, OPT_DT, OPT_METHOD, OPT_RTOL, OPT_ATOL, OPT_OUT, OPT_PLOT };
+
+static const struct {
+  const char *name;
+  int id, transient;
+} value_options[] = {
+  {"-p", OPT_P, 0},          {"--t0", OPT_T0, 1},     {"--t1", OPT_T1, 1},
+  {"--dt", OPT_DT, 1},       {"--method", OPT_METHOD, 1}, {"--rtol", OPT_RTOL, 1},
+  {"--atol", OPT_ATOL, 1},   {"-o", OPT_OUT, 0},      {"--plot", OPT_PLOT, 0},
+};
+enum { NVALUE_OPTIONS = sizeof value_options / sizeof value_options[0] };
+
+/* The option's index when arg is "NAME", "NAME=VALUE" (long ones) or
+ * "-pVALUE"/"-oVALUE"; *attached receives an attached value. */
+static int match_option(const char *arg, const char **attached) {
+  for (int k = 0; k < NVALUE_OPTIONS; k++) {
+    const char *name = value_options[k].name;
+    size_t n = strlen(name);
+    if (strncmp(arg, name, n) != 0) continue;
+    if (arg[n] == '\0') { *attached = NULL; return k; }
+    if (name[1] == '-' && arg[n] == '=') { *attached = arg + n + 1; return k; }
+    if (name[1] != '-') { *attached = arg + n; return k; }
+  }
+  return -1;
+}
+
+static int positive(const nrt_model *m, const char *opt, const char *text, double *x) {
+  if (!parse_number(text, x)) return usage_error(m, "%s: '%s' is not a number", opt, text);
+  if (*x <= 0) return usage_error(m, "%s must be positive, got %s", opt, text);
+  return 0;
+}
+
+static int apply_option(Run *r, int id, const char *opt, const char *val) {
+  const nrt_model *m = r->m;
+  Options *o = &r->o;
+  switch (id) {
+  case OPT_P: return set_param(r, val);
+  case OPT_T0:
+    if (!parse_number(val, &o->t0)) return usage_error(m, "%s: '%s' is not a number", opt, val);
+    return 0;
+  case OPT_T1:
+    if (!parse_number(val, &o->t1)) return usage_error(m, "%s: '%s' is not a number", opt, val);
+    return 0;
+  case OPT_DT: return positive(m, opt, val, &o->dt);
+  case OPT_RTOL: return positive(m, opt, val, &o->rtol);
+  case OPT_ATOL: return positive(m, opt, val, &o->atol);
+  case OPT_METHOD:
+    o->method = nrt_method_parse(val);
+    if (o->method < 0) return usage_error(m, "--method: unknown method '%s' (rk4, dopri5, cvode, twolevel)", val);
+    return 0;
+  case OPT_OUT: o->out_path = val; return 0;
+  case OPT_PLOT: o->plot_path = val; return 0;
+  }
+  return 0;
+}
+
+static int parse_flag(Run *r, const char *arg) {
+  Options *o = &r->o;
+  if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) o->help = 1;
+  else if (strcmp(arg, "--params") == 0) o->list_params = 1;
+  else if (strcmp(arg, "--stats") == 0) o->stats = 1;
+  else return usage_error(r->m, "unknown option '%s' (--help lists the options)", arg);
+  return 0;
+}
+
+static int parse_options(Run *r, int argc, char **argv) {
+  const nrt_model *m = r->m;
+  for (int i = 1; i < argc; i++) {
+    const char *arg = argv[i], *val;
+    int k = match_option(arg, &val);
+    int st = k < 0 ? parse_flag(r, arg) : 0;
+    if (st) return st;
+    if (k < 0) continue;
+    if (!val) {
+      if (i + 1 >= argc) return usage_error(m, "option %s needs a value", value_options[k].name);
+      val = argv[++i];
+    }
+    if (value_options[k].transient && !r->o.transient_opt) r->o.transient_opt = value_options[k].name;
+    st = apply_option(r, value_options[k].id, value_options[k].name, val);
+    if (st) return st;
+  }
+  return 0;
+}
+
+/* Settings that only make sense together. */
+static int check_options(Run *r) {
+  const nrt_model *m = r->m;
+  const Options *o = &r->o;
+  if (m->kind != NRT_TRANSIENT && o->transient_opt)
+    return usage_error(m, "%s is a setting of transient tasks; task '%s' is %s", o->transient_opt, m->task,
+                       m->kind == NRT_STEADY ? "steady" : "static");
+  if (m->kind != NRT_TRANSIENT) return 0;
+  if (o->t1 < o->t0) return usage_error(m, "t1 = %.9g is before t0 = %.9g", o->t1, o->t0);
+  if (o->method == NRT_TWOLEVEL) return usage_error(m, "method twolevel is not available for this task");
+  return 0;
+}
+
+/* ---- --help and --params ------------------------------------------------------- */
+static const char *kind_name(int kind) {
+  return kind == NRT_TRANSIENT ? "transient" : kind == NRT_STEADY ? "steady" : "static";
+}
+
+static void print_help(const Run *r) {
+  const nrt_model *m = r->m;
+  char num[40];
+  printf("usage: %s [options]\n\n", m->task);
+  printf("Simulator of task '%s'%s%s, %s.\n", m->task, m->where ? " at " : "", m->where ? m->where : "",
+         kind_name(m->kind));
+  printf("Outputs (CSV columns):%s", m->kind == NRT_TRANSIENT ? " t" : "");
+  if (m->sweep_param >= 0) printf(" %s", m->param_names[m->sweep_param]);
+  for (int i = 0; i < m->nout; i++) printf(" %s", m->out_names[i]);
+  printf("\n\noptions:\n");
+  printf("  -p name=value    set a parameter (repeatable); see below\n");
+  if (m->kind == NRT_TRANSIENT) {
+    printf("  --t0 X           start time [s] (%s)\n", show_number(num, sizeof num, m->t0));
+    printf("  --t1 X           end time [s] (%s)\n", show_number(num, sizeof num, m->t1));
+    printf("  --dt X           step of rk4, output interval of the others [s] (%s)\n",
+           show_number(num, sizeof num, m->dt));
+    printf("  --method M       rk4 | dopri5 | cvode (%s)\n", nrt_method_name(m->method));
+    printf("  --rtol X         relative tolerance of dopri5, cvode (%s)\n",
+           show_number(num, sizeof num, m->rtol > 0 ? m->rtol : 1e-6));
+    printf("  --atol X         absolute tolerance of dopri5, cvode (%s)\n",
+           show_number(num, sizeof num, m->atol > 0 ? m->atol : 1e-9));
+  }
+  printf("  -o FILE.csv      the results (default: %s; - is standard output)\n",
+         m->output_path ? m->output_path : "standard output");
+  printf("  --plot FILE.svg  an SVG plot of the outputs\n");
+  printf("  --stats          solver statistics on standard error\n");
+  printf("  --params         list the parameters with their values and stop\n");
+  printf("  --help           this text\n");
+  printf("\nparameters:%s\n", m->nparams ? "" : " none");
+  for (int i = 0; i < m->nparams; i++)
+    printf("  %s = %s%s\n", m->param_names[i], show_number(num, sizeof num, m->param_defaults[i]),
+           i == m->sweep_param ? "  (swept)" : "");
+}
+
+/* After derive: the values the run would use (derived ones included). */
+static void print_params(const Run *r) {
+  const nrt_model *m = r->m;
+  int width = 0;
+  char num[40];
+  for (int i = 0; i < m->nparams; i++)
+    if ((int)strlen(m->param_names[i]) > width) width = (int)strlen(m->param_names[i]);
+  for (int i = 0; i < m->nparams; i++)
+    printf("%-*s = %s\n", width, m->param_names[i], show_number(num, sizeof num, r->in.p[i]));
+}
+
+/* ---- the instance ------------------------------------------------------------------ */
+static int alloc_run(Run *r) {
+  const nrt_model *m = r->m;
+  nrt_inst *in = &r->in;
+  in->p = alloc_array(m->nparams, sizeof *in->p);
+  in->pset = alloc_array(m->nparams, sizeof *in->pset);
+  in->v = alloc_array(m->nvars, sizeof *in->v);
+  in->pre = alloc_array(m->npre, sizeof *in->pre);
+  r->y = alloc_array(m->nstates, sizeof *r->y);
+  r->scratch = alloc_array(m->nstates, sizeof *r->scratch);
+  r->row = alloc_array(m->nout + 1, sizeof *r->row);
+  r->plot_out = alloc_array(m->nout, sizeof *r->plot_out);
+  if (!in->p || !in->pset || !in->v || !in->pre || !r->y || !r->scratch || !r->row || !r->plot_out) {
+    fprintf(stderr, "%s: error: out of memory\n", m->task);
+    return EXIT_FAILED;
+  }
+  for (int i = 0; i < m->nparams; i++) in->p[i] = m->param_defaults[i];
+  in->t = m->t0;
+  in->err.t = NAN;
+  in->solver.maxit = 50;
+  in->solver.rtol = 1e-10;
+  in->solver.atol = 1e-12;
+  r->o = (Options){.method = m->method, .t0 = m->t0, .t1 = m->t1, .dt = m->dt, .rtol = m->rtol,
+                   .atol = m->atol, .out_path = m->output_path};
+  return 0;
+}
+
+static void free_run(Run *r) {
+  free(r->in.p);
+  free(r->in.pset);
+  free(r->in.v);
+  free(r->in.pre);
+  free(r->y);
+  free(r->scratch);
+  free(r->row);
+  free(r->plot_out);
+  free(r->plot_file);
+  for (int c = 0; c < r->keep.ncols && r->keep.cols; c++) free(r->keep.cols[c]);
+  free(r->keep.cols);
+  nrt_csv_close(r->csv);
+}
+
+/* ---- failures ------------------------------------------------------------------------- */
+/* Whether a message already names a time: "t = 0.1", "t=0.1", "at t 0.1". */
+static int mentions_time(const char *msg) {
+  for (const char *s = msg; *s; s++) {
+    if (*s != 't' || (s > msg && (isalnum((unsigned char)s[-1]) || s[-1] == '_' || s[-1] == '.'))) continue;
+    const char *q = s + 1;
+    while (*q == ' ') q++;
+    if (*q == '=') return 1;
+  }
+  return 0;
+}
+
+/* "TASK: error: MESSAGE (at WHERE)"; where may be NULL. */
+static int report_failure(const Run *r, int status, const char *where) {
+  const nrt_err *e = &r->in.err;
+  const char *msg = e->msg[0] ? e->msg : nrt_status_name(status);
+  fprintf(stderr, "%s: error: %s", r->m->task, msg);
+  if (!isnan(e->t) && !mentions_time(msg)) fprintf(stderr, " (at t = %.9g)", e->t);
+  if (where) fprintf(stderr, " (at %s)", where);
+  fputc('\n', stderr);
+  return EXIT_FAILED;
+}
+
+/* A callback that failed without a message still gets one. */
+static int callback_failed(nrt_inst *in, int status, const char *what) {
+  if (!in->err.msg[0]) nrt_fail(&in->err, status, in->err.t, "%s failed: %s", what, nrt_status_name(status));
+  if (!in->err.status) in->err.status = status;
+  return status;
+}
+
+/* ---- output rows ---------------------------------------------------------------------------- */
+static int keep_row(Run *r, const double *row) {
+  Keep *k = &r->keep;
+  if (!k->ncols) return 0;
+  if (k->n == k->cap) {
+    long cap = k->cap ? 2 * k->cap : 1024;
+    for (int c = 0; c < k->ncols; c++) {
+      double *col = realloc(k->cols[c], (size_t)cap * sizeof *col);
+      if (!col) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory keeping rows for the plot");
+      k->cols[c] = col;
+    }
+    k->cap = cap;
+  }
+  k->cols[0][k->n] = row[0];
+  for (int s = 0; s < r->nplot; s++) k->cols[1 + s][k->n] = row[1 + r->plot_out[s]];
+  k->n++;
+  return 0;
+}
+
+/* row[0] is x (t or the swept value), row[1..] the outputs; a single static
+ * point writes no x column. */
+static int emit_row(Run *r, const double *row, int with_x, double t) {
+  if (nrt_csv_row(r->csv, with_x ? row : row + 1) != NRT_OK)
+    return nrt_fail(&r->in.err, NRT_EIO, t, "cannot write the results: the output is not writable");
+  return keep_row(r, row);
+}
+
+static int open_csv(Run *r, const char *xname) {
+  const nrt_model *m = r->m;
+  int n = m->nout + (xname ? 1 : 0);
+  const char **names = alloc_array(n, sizeof *names);
+  if (!names) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory");
+  int c = 0;
+  if (xname) names[c++] = xname;
+  for (int i = 0; i < m->nout; i++) names[c++] = m->out_names[i];
+  r->csv = nrt_csv_open(r->o.out_path, n, names, &r->in.err);
+  free(names);
+  return r->csv ? 0 : r->in.err.status;
+}
+
+/* ---- plot ---------------------------------------------------------------------------------------- */
+/* FILE.csv → FILE.svg; standard output → TASK.svg. */
+static char *plot_file_for(const Run *r) {
+  const char *out = r->o.out_path;
+  if (!out || strcmp(out, "-") == 0) out = r->m->task;
+  size_t n = strlen(out);
+  if (n > 4 && strcmp(out + n - 4, ".csv") == 0) n -= 4;
+  char *path = malloc(n + 5);
+  if (path) { memcpy(path, out, n); strcpy(path + n, ".svg"); }
+  return path;
+}
+
+/* Which outputs are plotted and where; allocates the kept columns. */
+static int plan_plot(Run *r) {
+  const nrt_model *m = r->m;
+  if (!r->o.plot_path && m->nplot <= 0) return 0;
+  if (m->kind != NRT_TRANSIENT && m->sweep_param < 0) {
+    fprintf(stderr, "%s: note: a single static point has nothing to plot; no plot written\n", m->task);
+    return 0;
+  }
+  r->plot_file = r->o.plot_path ? strdup(r->o.plot_path) : plot_file_for(r);
+  if (!r->plot_file) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory");
+  r->nplot = 0;
+  for (int s = 0; s < (m->nplot > 0 ? m->nplot : m->nout); s++) {
+    int idx = m->nplot > 0 ? m->plot_out[s] : s;
+    if (idx >= 0 && idx < m->nout) r->plot_out[r->nplot++] = idx;
+  }
+  r->keep.ncols = 1 + r->nplot;
+  r->keep.cols = calloc((size_t)r->keep.ncols, sizeof *r->keep.cols);
+  if (!r->keep.cols) { r->keep.ncols = 0; return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory"); }
+  return 0;
+}
+
+static int write_plot(Run *r, const char *xname) {
+  if (!r->plot_file || r->keep.n < 1) return 0;
+  const nrt_model *m = r->m;
+  const char **names = alloc_array(r->nplot, sizeof *names);
+  if (!names) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory");
+  for (int s = 0; s < r->nplot; s++) names[s] = m->out_names[r->plot_out[s]];
+  nrt_err err = {.t = NAN};
+  int st = nrt_plot_svg(r->plot_file, m->task, xname, (int)r->keep.n, r->keep.cols[0], r->nplot, names,
+                        (const double *const *)(r->keep.cols + 1), &err);
+  free(names);
+  if (st) fprintf(stderr, "%s: error: %s\n", m->task, err.msg);
+  return st ? EXIT_FAILED : 0;
+}
+
+/* ---- static and steady tasks -------------------------------------------------------------------- */
+static int solve_point(Run *r) {
+  nrt_inst *in = &r->in;
+  const nrt_model *m = r->m;
+  int st = m->solve(in);
+  if (st) return callback_failed(in, st, "solve");
+  m->output(in, r->row + 1);
+  r->points++;
+  return 0;
+}
+
+static int run_static(Run *r) {
+  int st = open_csv(r, NULL);
+  if (!st) st = solve_point(r);
+  if (!st) st = emit_row(r, r->row, 0, NAN);
+  return st ? report_failure(r, st, NULL) : 0;
+}
+
+/* One row per value of the swept parameter; each solve starts from the
+ * previous point's solution (v is kept), which follows a characteristic
+ * curve far more robustly than cold starts. */
+static int run_sweep(Run *r) {
+  const nrt_model *m = r->m;
+  nrt_inst *in = &r->in;
+  int k = m->sweep_param, n = m->sweep_n;
+  const char *name = m->param_names[k];
+  if (n < 1) {
+    fprintf(stderr, "%s: error: sweep of %s has %d points\n", m->task, name, n);
+    return EXIT_FAILED;
+  }
+  int st = open_csv(r, name);
+  if (st) return report_failure(r, st, NULL);
+  for (int i = 0; i < n; i++) {
+    double x = n == 1 ? m->sweep_a : m->sweep_a + (m->sweep_b - m->sweep_a) * i / (n - 1);
+    in->p[k] = x;
+    in->pset[k] = 1;
+    r->row[0] = x;
+    st = m->derive(in);
+    if (st) callback_failed(in, st, "derive");
+    if (!st) st = solve_point(r);
+    if (!st) st = emit_row(r, r->row, 1, NAN);
+    if (st) {
+      char where[300];
+      snprintf(where, sizeof where, "%s = %.9g, point %d of %d", name, x, i + 1, n);
+      return report_failure(r, st, where);
+    }
+  }
+  return 0;
+}
+
+/* ---- transient tasks ----------------------------------------------------------------------------- */
+/* The adapters: ctx is &run->in (first member of Run). */
+static int rhs_adapter(void *ctx, double t, const double *y, double *ydot) {
+  Run *r = ctx;
+  r->in.t = t;
+  int st = r->m->rhs(&r->in, t, y, ydot);
+  if (st && isnan(r->in.err.t)) r->in.err.t = t;
+  return st ? callback_failed(&r->in, st, "rhs") : 0;
+}
+
+/* The integrator's last rhs call may have been at another stage point: one
+ * more at (t, y) makes v consistent with the row written. */
+static int out_adapter(void *ctx, double t, const double *y) {
+  Run *r = ctx;
+  int st = rhs_adapter(ctx, t, y, r->scratch);
+  if (st) return st;
+  r->row[0] = t;
+  r->m->output(&r->in, r->row + 1);
+  return emit_row(r, r->row, 1, t);
+}
+
+static int step_adapter(void *ctx, double t, const double *y) {
+  Run *r = ctx;
+  r->in.t = t;
+  int st = r->m->step_done(&r->in, t, y);
+  if (st && isnan(r->in.err.t)) r->in.err.t = t;
+  return st ? callback_failed(&r->in, st, "step") : 0;
+}
+
+static int roots_adapter(void *ctx, double t, const double *y, double *g) {
+  Run *r = ctx;
+  r->in.t = t;
+  int st = r->m->roots(&r->in, t, y, g);
+  if (st && isnan(r->in.err.t)) r->in.err.t = t;
+  return st ? callback_failed(&r->in, st, "event function") : 0;
+}
+
+static int run_transient(Run *r) {
+  const nrt_model *m = r->m;
+  const Options *o = &r->o;
+  nrt_ivp_opts opts = {
+    .method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol,
+    .tstops = m->tstops, .ntstops = m->ntstops,
+    .nroots = m->roots ? m->nroots : 0, .roots = m->roots ? roots_adapter : NULL,
+    .on_step = m->step_done ? step_adapter : NULL,
+    .progress = isatty(2),
+  };
+  int st = open_csv(r, "t");
+  if (!st)
+    st = nrt_integrate(&opts, rhs_adapter, out_adapter, &r->in, m->nstates, r->y, &r->ivp, &r->in.err);
+  return st ? report_failure(r, st, NULL) : 0;
+}
+
+/* ---- statistics ---------------------------------------------------------------------------------------- */
+static void print_stats(const Run *r, double seconds) {
+  const nrt_model *m = r->m;
+  const nrt_ivp_stats *s = &r->ivp;
+  FILE *f = stderr;
+  fprintf(f, "%s: statistics\n", m->task);
+  if (m->kind == NRT_TRANSIENT) {
+    fprintf(f, "  method             %s\n", nrt_method_name(r->o.method));
+    fprintf(f, "  steps              %ld\n", s->steps);
+    fprintf(f, "  rejected steps     %ld\n", s->rejected);
+    fprintf(f, "  rhs evaluations    %ld\n", s->rhs_evals);
+    fprintf(f, "  Jacobians          %ld\n", s->jacobians);
+    fprintf(f, "  Newton iterations  %ld (integrator), %ld (loops in the model)\n", s->newton_iters,
+            r->in.newton.iterations);
+    fprintf(f, "  events             %ld\n", s->events);
+  } else {
+    fprintf(f, "  task               %s%s\n", kind_name(m->kind), m->sweep_param >= 0 ? " sweep" : "");
+    fprintf(f, "  points             %ld\n", r->points);
+    fprintf(f, "  Newton iterations  %ld (loops in the model, %ld solves, %ld Jacobians)\n",
+            r->in.newton.iterations, r->in.newton.calls, r->in.newton.jacobians);
+  }
+  fprintf(f, "  wall time          %.3g s\n", seconds);
+}
+
+/* ---- the simulator --------------------------------------------------------------------------------------- */
+static int simulate(Run *r) {
+  const nrt_model *m = r->m;
+  nrt_inst *in = &r->in;
+  double started = wall_seconds();
+  in->t = r->o.t0;
+  int st = m->derive(in);
+  if (st) return report_failure(r, callback_failed(in, st, "derive"), NULL);
+  if (r->o.list_params) { print_params(r); return DONE; }
+  st = m->start(in, r->y);
+  if (st) return report_failure(r, callback_failed(in, st, "start"), NULL);
+  st = plan_plot(r);
+  if (st) return report_failure(r, st, NULL);
+  const char *xname = m->kind == NRT_TRANSIENT ? "t" : m->sweep_param >= 0 ? m->param_names[m->sweep_param] : NULL;
+  int failed = m->kind == NRT_TRANSIENT ? run_transient(r) : m->sweep_param >= 0 ? run_sweep(r) : run_static(r);
+  /* the plot shows what was computed, also the way into a failure */
+  int plot_failed = xname ? write_plot(r, xname) : 0;
+  if (r->o.stats) print_stats(r, wall_seconds() - started);
+  return failed ? failed : plot_failed;
+}
+
+int nrt_main(const nrt_model *m, int argc, char **argv) {
+  Run run = {.m = m};
+  int st = alloc_run(&run);
+  if (!st) st = parse_options(&run, argc, argv);
+  if (!st && run.o.help) { print_help(&run); st = DONE; }
+  if (!st) st = check_options(&run);
+  if (!st) st = simulate(&run);
+  free_run(&run);
+  return st == DONE ? 0 : st;
+}
