@@ -129,6 +129,16 @@ static Ref *ref_list(Parser *P, const char *what, int *n) {
   return refs.data;
 }
 
+/* ref {, ref} appended to list[0..*n) (`find a; find b;` is `find a, b;`). */
+static Ref *append_ref_list(Parser *P, const char *what, Ref *list, int *n) {
+  int more;
+  Ref *refs = ref_list(P, what, &more);
+  Ref *all = xrealloc_arr(list, (size_t)*n, (size_t)(*n + more), sizeof *all);
+  memcpy(all + *n, refs, (size_t)more * sizeof *refs);
+  *n += more;
+  return all;
+}
+
 /* ---- expressions -------------------------------------------------------------- */
 
 static Expr *new_expr(ExprKind kind, Pos pos) {
@@ -795,7 +805,7 @@ static void once(bool already, Token *kw) {
 static void task_item(Parser *P, Task *t) {
   Token *kw = P->tok;
   if (consume(P, "given")) given_item(P, t);
-  else if (consume(P, "find")) t->finds = ref_list(P, "name of a variable to find", &t->nfinds);
+  else if (consume(P, "find")) t->finds = append_ref_list(P, "name of a variable to find", t->finds, &t->nfinds);
   else if (consume(P, "static")) set_kind(t, kw, TASK_STATIC);
   else if (consume(P, "steady")) set_kind(t, kw, TASK_STEADY);
   else if (consume(P, "transient")) transient_item(P, t, kw);
@@ -803,7 +813,7 @@ static void task_item(Parser *P, Task *t) {
     once(t->output, kw);
     t->output = expect_string(P, "a file name string after 'output'")->str;
     t->output_pos = kw->pos;
-  } else if (consume(P, "plot")) t->plots = ref_list(P, "name of a variable to plot", &t->nplots);
+  } else if (consume(P, "plot")) t->plots = append_ref_list(P, "name of a variable to plot", t->plots, &t->nplots);
   else if (consume(P, "vary")) vary_item(P, t);
   else if (consume(P, "minimize")) {
     once(t->minimize, kw);
