@@ -1,0 +1,3 @@
+// error: tests/bad/missing_use.nut:2:5: error: cannot find 'no_such_file.nut'
+use "no_such_file.nut";
+class A { }
