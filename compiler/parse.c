@@ -524,14 +524,11 @@ static Member *rel_decl(Parser *P, Token *kw) {
     VEC(Subtask) subs = {0};
     while (at(P, "[")) {
       vec_push(&subs, subtask(P));
-      if (!consume(P, ",")) break;
+      if (!consume(P, ",") && !at(P, "->")) error_at(P->tok->pos, "expected ',' or '->' after subtask");
     }
     m->subs = subs.data;
     m->nsubs = subs.len;
-    if (!at(P, "->")) {
-      if (at(P, "[")) error_at(P->tok->pos, "expected ',' between subtasks");
-      m->ins = method_inputs(P, expr(P), &m->nins);
-    }
+    if (!at(P, "->")) m->ins = method_inputs(P, expr(P), &m->nins);
     method_tail(P, m);
   } else {
     Expr *lhs = expr(P);

@@ -606,6 +606,9 @@ static void test_errors(void) {
      "test.nut:1:23: error: an 'if' expression inside an operation needs parentheses"},
     {"class A { var x[1:2]; }", "test.nut:1:18: error: expected ']' after array size"},
     {"task t A { }", "test.nut:1:8: error: expected 'on' after the task name"},
+    {"class A { rel [a -> b] c -> d { f }; }", "test.nut:1:24: error: expected ',' or '->' after subtask"},
+    {"class A { rel a, b = c; }", "test.nut:1:20: error: expected '->' in method"},
+    {"class A { rel a -> b, 2 { f }; }", "test.nut:1:23: error: expected a variable name in a method's output list before '2'"},
   };
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++)
     check_str(xprintf("error '%s'", cases[i][0]), first_error(cases[i][0]), cases[i][1]);
