@@ -513,7 +513,9 @@ static int run_sweep(Run *r) {
     in->p[k] = x;
     in->pset[k] = 1;
     r->row[0] = x;
-    st = m->derive(in);
+    in->err.msg[0] = '\0';   /* a failure must not inherit an earlier point's words */
+    in->err.t = NAN;
+    st = m->derive ? m->derive(in) : 0;
     if (st) callback_failed(in, st, "derive");
     if (!st) st = solve_point(r);
     if (!st) st = emit_row(r, r->row, 1, NAN);
@@ -609,10 +611,10 @@ static int simulate(Run *r) {
   nrt_inst *in = &r->in;
   double started = wall_seconds();
   in->t = r->o.t0;
-  int st = m->derive(in);
+  int st = m->derive ? m->derive(in) : 0;
   if (st) return report_failure(r, callback_failed(in, st, "derive"), NULL);
   if (r->o.list_params) { print_params(r); return DONE; }
-  st = m->start(in, r->y);
+  st = m->start ? m->start(in, r->y) : 0;
   if (st) return report_failure(r, callback_failed(in, st, "start"), NULL);
   st = plan_plot(r);
   if (st) return report_failure(r, st, NULL);
