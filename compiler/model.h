@@ -155,6 +155,8 @@ typedef struct Loop {
   int *tears; int ntears;      /* unknowns of the iteration */
   Step **inner; int ninner;    /* steps computing the other block vars from tears */
   int *resid; int nresid;      /* relations giving the residuals */
+  int *resid_var;              /* per residual: -1 (equation lhs - rhs) or the torn
+                                  output of a method (tear - method's value) */
   int *vars; int nvars;        /* all block vars */
   const char *solver;          /* "newton" | "kinsol" | "wegstein" */
 } Loop;
@@ -169,9 +171,11 @@ struct Step {
   int *subplans; int nsubplans;/* METHOD with subtasks: indices into Plan.subplans */
 };
 
+typedef struct StepVec { Step **data; int len, cap; } StepVec;
+
 typedef struct Plan {
   Model *m;
-  VEC(Step *) steps;
+  StepVec steps;
   bool *known;                 /* per var: known at the end */
   bool *is_input;              /* per var: known at the start */
   int nloops;

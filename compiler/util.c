@@ -222,7 +222,7 @@ void report_at(Pos p, const char *kind, const char *fmt, ...) {
   if (strcmp(kind, "error") == 0) nutc_error_count++;
 }
 
-static noreturn void unwind(void) {
+void nutc_unwind(void) {
   fflush(stderr);
   if (catch_point) longjmp(*catch_point, 1);
   exit(1);
@@ -234,7 +234,7 @@ void error_at(Pos p, const char *fmt, ...) {
   vreport(p, "error", fmt, ap);
   va_end(ap);
   nutc_error_count++;
-  unwind();
+  nutc_unwind();
 }
 
 void error_plain(const char *fmt, ...) {
@@ -245,7 +245,7 @@ void error_plain(const char *fmt, ...) {
   fputc('\n', stderr);
   va_end(ap);
   nutc_error_count++;
-  unwind();
+  nutc_unwind();
 }
 
 void warn_at(Pos p, const char *fmt, ...) {

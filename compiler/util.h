@@ -82,6 +82,8 @@ void note_at(Pos p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* Print without unwinding; the caller decides (used for lists of problems). */
 void report_at(Pos p, const char *kind, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 extern int nutc_error_count;
+/* After report_at(..., "error", ...) and notes: unwind as error_at does. */
+noreturn void nutc_unwind(void);
 
 /* Run fn(arg) so that error_at returns here with status 1 instead of
  * exiting (used by tests and the fuzzer).  Returns 0 when fn returned. */

@@ -90,6 +90,16 @@ int nrt_kinsol(nrt_resfn f, void *ctx, int n, double *x,
 int nrt_wegstein(nrt_fixfn g, void *ctx, int n, double *x,
                  const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
 
+/* ---- subtasks of methods -------------------------------------------------
+ * A C method with subtasks gets one `const nrt_subtask *` per subtask, before
+ * its inputs.  run computes the subtask's outputs from its inputs (the plan
+ * nutc made for [ins -> outs]); it returns 0 or a status. */
+typedef struct nrt_subtask {
+  int (*run)(void *ctx, const double *in, double *out);
+  void *ctx;
+  int nin, nout;
+} nrt_subtask;
+
 /* ---- initial value problems --------------------------------------------- */
 typedef int (*nrt_rhsfn)(void *ctx, double t, const double *y, double *ydot);
 /* called at every output time t0, t0+dt, ..., t1 (last exactly t1) */

@@ -1,0 +1,691 @@
+/*
+ * emit.c — the plan as readable C.
+ *
+ * The generated file holds the model's tables (parameters, outputs), one
+ * function running the planned steps in order, a residual function per
+ * algebraic loop, and an nrt_model handed to nrt_main().  Every step carries
+ * the file:line and the text of the relation it came from.
+ */
+#include "graph.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct Emit {
+  Plan *p;
+  Model *m;
+  FILE *out;
+  int *pre_index;     /* var → index into in->pre, or -1 */
+  bool transient;
+  int nfn;            /* helper functions made so far */
+  Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
+  VEC(FExpr *) roots; /* comparisons located as events */
+} Emit;
+
+/* ---- C text helpers ----------------------------------------------------------------- */
+static void c_string(Buf *b, const char *s) {
+  buf_putc(b, '"');
+  for (; *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"' || c == '\\') { buf_putc(b, '\\'); buf_putc(b, (char)c); }
+    else if (c == '\n') buf_puts(b, "\\n");
+    else if (c < 32 || c >= 127) buf_printf(b, "\\%03o", c);
+    else if (c == '?' ) buf_puts(b, "\\?");   /* no trigraphs */
+    else buf_putc(b, (char)c);
+  }
+  buf_putc(b, '"');
+}
+
+/* Text safe inside a C comment. */
+static void c_comment_text(Buf *b, const char *s) {
+  for (; s && *s; s++) {
+    if (s[0] == '*' && s[1] == '/') { buf_puts(b, "* /"); s++; continue; }
+    if (s[0] == '/' && s[1] == '*') { buf_puts(b, "/ *"); s++; continue; }
+    unsigned char c = (unsigned char)*s;
+    buf_putc(b, c < 32 ? ' ' : (char)c);
+  }
+}
+
+static void c_number(Buf *b, double v) {
+  if (isnan(v)) { buf_puts(b, "NAN"); return; }
+  if (isinf(v)) { buf_puts(b, v > 0 ? "INFINITY" : "(-INFINITY)"); return; }
+  char s[40];
+  for (int prec = 15; prec <= 17; prec++) {
+    snprintf(s, sizeof s, "%.*g", prec, v);
+    if (strtod(s, NULL) == v) break;
+  }
+  if (!strpbrk(s, ".eE")) strcat(s, ".0");
+  if (v < 0) buf_printf(b, "(%s)", s);
+  else buf_puts(b, s);
+}
+
+static const char *where(Model *m, int rel) {
+  return rel >= 0 ? pos_str(m->rels.data[rel].pos) : "task";
+}
+
+/* ---- expressions ----------------------------------------------------------------------- */
+static void expr(Emit *E, Buf *b, const FExpr *e);
+
+static void call_args(Emit *E, Buf *b, const FExpr *e, int from) {
+  for (int i = from; i < e->nargs; i++) {
+    if (i > from) buf_puts(b, ", ");
+    expr(E, b, e->args[i]);
+  }
+}
+
+static void call(Emit *E, Buf *b, const FExpr *e) {
+  static const char *const c_name[FN_COUNT] = {
+    [FN_SIN] = "sin", [FN_COS] = "cos", [FN_TAN] = "tan", [FN_ASIN] = "asin", [FN_ACOS] = "acos",
+    [FN_ATAN] = "atan", [FN_ATAN2] = "atan2", [FN_EXP] = "exp", [FN_LOG] = "log", [FN_LOG10] = "log10",
+    [FN_SQRT] = "sqrt", [FN_ABS] = "fabs", [FN_SIGN] = "sign_", [FN_TANH] = "tanh", [FN_SINH] = "sinh",
+    [FN_COSH] = "cosh", [FN_POW] = "pow", [FN_HYPOT] = "hypot", [FN_FLOOR] = "floor",
+    [FN_ASINH] = "asinh", [FN_ACOSH] = "acosh", [FN_ATANH] = "atanh",
+  };
+  switch (e->id) {
+  case FN_MIN: case FN_MAX: {   /* fmin(fmin(a, b), c) */
+    const char *f = e->id == FN_MIN ? "fmin(" : "fmax(";
+    for (int i = 1; i < e->nargs; i++) buf_puts(b, f);
+    expr(E, b, e->args[0]);
+    for (int i = 1; i < e->nargs; i++) { buf_puts(b, ", "); expr(E, b, e->args[i]); buf_putc(b, ')'); }
+    return;
+  }
+  case FN_STEP: buf_puts(b, "nrt_sig_step(t, "); call_args(E, b, e, 0); buf_putc(b, ')'); return;
+  case FN_RAMP: buf_puts(b, "nrt_sig_ramp(t, "); call_args(E, b, e, 0); buf_putc(b, ')'); return;
+  case FN_SINE:
+    buf_puts(b, "nrt_sig_sine(t, ");
+    call_args(E, b, e, 0);
+    for (int i = e->nargs; i < 4; i++) buf_puts(b, ", 0.0");
+    buf_putc(b, ')');
+    return;
+  case FN_PULSE:
+    buf_puts(b, "nrt_sig_pulse(t, ");
+    call_args(E, b, e, 0);
+    if (e->nargs < 5) buf_puts(b, ", 0.0");
+    buf_putc(b, ')');
+    return;
+  default:
+    buf_printf(b, "%s(", c_name[e->id]);
+    call_args(E, b, e, 0);
+    buf_putc(b, ')');
+  }
+}
+
+static const char *c_op(OpKind op) {
+  switch (op) {
+  case OP_ADD: return "+";  case OP_SUB: return "-";  case OP_MUL: return "*";
+  case OP_DIV: return "/";  case OP_LT: return "<";   case OP_LE: return "<=";
+  case OP_GT: return ">";   case OP_GE: return ">=";  case OP_EQ: return "==";
+  case OP_NE: return "!=";  case OP_AND: return "&&"; case OP_OR: return "||";
+  default: return "?";
+  }
+}
+
+static void expr(Emit *E, Buf *b, const FExpr *e) {
+  Model *m = E->m;
+  switch (e->kind) {
+  case FX_NUM: c_number(b, e->num); return;
+  case FX_VAR: buf_printf(b, "V[%d]", var_rep(m, e->id)); return;
+  case FX_PARAM: buf_printf(b, "P[%d]", e->id); return;
+  case FX_TIME: buf_puts(b, "t"); return;
+  case FX_PRE: {
+    int v = var_rep(m, e->id);
+    if (E->transient && E->pre_index[v] >= 0) buf_printf(b, "in->pre[%d]", E->pre_index[v]);
+    else buf_printf(b, "V[%d]", v);
+    return;
+  }
+  case FX_TABLE: buf_printf(b, "nrt_table_eval(TABLES[%d], t)", e->id); return;
+  case FX_CALL: call(E, b, e); return;
+  case FX_UNARY:
+    buf_puts(b, e->op == OP_NEG ? "(-" : "(!");
+    expr(E, b, e->a);
+    buf_putc(b, ')');
+    return;
+  case FX_BINARY:
+    if (e->op == OP_POW) {
+      buf_puts(b, "pow(");
+      expr(E, b, e->a);
+      buf_puts(b, ", ");
+      expr(E, b, e->b);
+      buf_putc(b, ')');
+      return;
+    }
+    buf_putc(b, '(');
+    expr(E, b, e->a);
+    buf_printf(b, " %s ", c_op(e->op));
+    expr(E, b, e->b);
+    buf_putc(b, ')');
+    return;
+  case FX_IF:
+    buf_putc(b, '(');
+    expr(E, b, e->c);
+    buf_puts(b, " ? ");
+    expr(E, b, e->a);
+    buf_puts(b, " : ");
+    expr(E, b, e->b);
+    buf_putc(b, ')');
+    return;
+  }
+}
+
+/* Comparisons become event functions (a - b) so that a switch is located. */
+static void collect_roots(Emit *E, const FExpr *e) {
+  if (!e || E->roots.len >= 64) return;
+  if (e->kind == FX_BINARY && e->op >= OP_LT && e->op <= OP_NE) vec_push(&E->roots, (FExpr *)e);
+  collect_roots(E, e->a);
+  collect_roots(E, e->b);
+  collect_roots(E, e->c);
+  for (int i = 0; i < e->nargs; i++) collect_roots(E, e->args[i]);
+}
+
+/* ---- steps ------------------------------------------------------------------------------ */
+static void step_comment(Emit *E, Buf *b, const char *indent, Step *s) {
+  Model *m = E->m;
+  buf_printf(b, "%s/* %s", indent, where(m, s->rel));
+  if (s->rel >= 0) { buf_puts(b, ": "); c_comment_text(b, m->rels.data[s->rel].text); }
+  else if (s->how) { buf_puts(b, ": "); c_comment_text(b, s->how); }
+  buf_puts(b, " */\n");
+}
+
+static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent);
+
+static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
+  Model *m = E->m;
+  buf_printf(b, "%sif (in->diagnose && !isfinite(V[%d])) return not_finite(in, t, %d, ", indent, v, v);
+  Buf w = {0};
+  buf_printf(&w, "%s (%s)", where(m, s->rel), s->rel >= 0 ? m->rels.data[s->rel].text : s->how);
+  c_string(b, w.data);
+  free(w.data);
+  buf_puts(b, ");\n");
+}
+
+static void emit_assign(Emit *E, Buf *b, const char *indent, Step *s) {
+  Model *m = E->m;
+  step_comment(E, b, indent, s);
+  buf_printf(b, "%sV[%d] = ", indent, s->var);
+  expr(E, b, s->expr);
+  buf_puts(b, ";  /* ");
+  c_comment_text(b, m->vars.data[s->var].name);
+  buf_puts(b, " */\n");
+  if (E->transient) collect_roots(E, s->expr);
+  check_value(E, b, indent, s->var, s);
+}
+
+/* r = lhs - rhs of relation rel */
+static void residual(Emit *E, Buf *b, int rel) {
+  FRel *r = &E->m->rels.data[rel];
+  buf_putc(b, '(');
+  expr(E, b, r->lhs);
+  buf_puts(b, ") - (");
+  expr(E, b, r->rhs);
+  buf_putc(b, ')');
+  if (E->transient) { collect_roots(E, r->lhs); collect_roots(E, r->rhs); }
+}
+
+static void emit_solve1(Emit *E, Buf *b, const char *indent, Step *s) {
+  Model *m = E->m;
+  int k = ++E->nfn;
+  Buf *f = &E->funcs;
+  buf_printf(f, "/* %s solved numerically for %s: ", where(m, s->rel), m->vars.data[s->var].name);
+  c_comment_text(f, m->rels.data[s->rel].text);
+  buf_printf(f, " */\nstatic int solve%d(void *ctx, const double *x, double *r) {\n"
+                "  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n  V[%d] = x[0];\n  r[0] = ", k, s->var);
+  residual(E, f, s->rel);
+  buf_puts(f, ";\n  return 0;\n}\n\n");
+  step_comment(E, b, indent, s);
+  buf_printf(b, "%s{ double x = V[%d];  /* %s */\n", indent, s->var, m->vars.data[s->var].name);
+  buf_printf(b, "%s  int s = nrt_newton(solve%d, in, 1, &x, &in->solver, &in->newton, &in->err);\n", indent, k);
+  buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
+  Buf w = {0};
+  buf_printf(&w, "solving %s (%s) for %s", m->rels.data[s->rel].text, where(m, s->rel), m->vars.data[s->var].name);
+  c_string(b, w.data);
+  free(w.data);
+  buf_printf(b, ");\n%s  V[%d] = x;\n%s}\n", indent, s->var, indent);
+  check_value(E, b, indent, s->var, s);
+}
+
+static void emit_subplan(Emit *E, Plan *sp, int k) {
+  Model *m = E->m;
+  Buf body = {0};
+  emit_steps(E, &body, sp->steps.data, sp->steps.len, "  ");
+  Buf *f = &E->funcs;
+  buf_printf(f, "/* subtask: [");
+  for (int i = 0; i < sp->sub_nins; i++) buf_printf(f, "%s%s", i ? ", " : "", m->vars.data[var_rep(m, sp->sub_ins[i])].name);
+  buf_puts(f, " -> ");
+  for (int i = 0; i < sp->sub_nouts; i++) buf_printf(f, "%s%s", i ? ", " : "", m->vars.data[var_rep(m, sp->sub_outs[i])].name);
+  buf_printf(f, "] */\nstatic int sub%d(void *ctx, const double *x, double *out) {\n  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n", k);
+  for (int i = 0; i < sp->sub_nins; i++) buf_printf(f, "  V[%d] = x[%d];\n", var_rep(m, sp->sub_ins[i]), i);
+  buf_puts(f, body.data ? body.data : "");
+  for (int i = 0; i < sp->sub_nouts; i++) buf_printf(f, "  out[%d] = V[%d];\n", i, var_rep(m, sp->sub_outs[i]));
+  buf_puts(f, "  return 0;\n}\n\n");
+  free(body.data);
+}
+
+static void emit_method(Emit *E, Buf *b, const char *indent, Step *s) {
+  Model *m = E->m;
+  FRel *rel = &m->rels.data[s->rel];
+  step_comment(E, b, indent, s);
+  int first = E->nfn + 1;
+  for (int k = 0; k < s->nsubplans; k++) emit_subplan(E, E->p->subplans.data[s->subplans[k]], ++E->nfn);
+  Buf w = {0};
+  buf_printf(&w, "method %s (%s)", rel->fn, where(m, s->rel));
+  if (strcmp(rel->fn, "wegstein") == 0) {
+    int n = rel->nouts;
+    buf_printf(b, "%s{ double x[%d];\n", indent, n);
+    for (int i = 0; i < n; i++) { buf_printf(b, "%s  x[%d] = ", indent, i); expr(E, b, rel->ins[i]); buf_puts(b, ";\n"); }
+    buf_printf(b, "%s  int s = nrt_wegstein(sub%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, first, n);
+    buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
+    c_string(b, w.data);
+    buf_puts(b, ");\n");
+    for (int i = 0; i < n; i++) buf_printf(b, "%s  V[%d] = x[%d];\n", indent, var_rep(m, rel->outs[i]), i);
+    buf_printf(b, "%s}\n", indent);
+    free(w.data);
+    return;
+  }
+  buf_printf(b, "%s{ double o[%d];\n", indent, rel->nouts);
+  for (int k = 0; k < s->nsubplans; k++) {
+    Plan *sp = E->p->subplans.data[s->subplans[k]];
+    buf_printf(b, "%s  nrt_subtask st%d = {sub%d, in, %d, %d};\n", indent, k, first + k, sp->sub_nins, sp->sub_nouts);
+  }
+  buf_printf(b, "%s  int s = %s(", indent, rel->fn);
+  int narg = 0;
+  for (int k = 0; k < s->nsubplans; k++) buf_printf(b, "%s&st%d", narg++ ? ", " : "", k);
+  for (int i = 0; i < rel->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->ins[i]); }
+  for (int i = 0; i < rel->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
+  buf_puts(b, ");\n");
+  buf_printf(b, "%s  if (s) return nrt_fail(&in->err, NRT_EUSER, t, \"%%s returned status %%d\", ", indent);
+  c_string(b, w.data);
+  buf_puts(b, ", s);\n");
+  for (int i = 0; i < rel->nouts; i++) {
+    int v = var_rep(m, rel->outs[i]);
+    buf_printf(b, "%s  V[%d] = o[%d];  /* %s */\n", indent, v, i, m->vars.data[v].name);
+  }
+  buf_printf(b, "%s}\n", indent);
+  free(w.data);
+}
+
+/* Methods inside a loop write torn outputs to residuals instead of V. */
+static void emit_loop_method(Emit *E, Buf *b, Loop *L, Step *s, int *nres) {
+  Model *m = E->m;
+  FRel *rel = &m->rels.data[s->rel];
+  step_comment(E, b, "  ", s);
+  buf_printf(b, "  { double o[%d];\n    int s = %s(", rel->nouts, rel->fn);
+  int narg = 0;
+  for (int i = 0; i < rel->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->ins[i]); }
+  for (int i = 0; i < rel->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
+  buf_printf(b, ");\n    if (s) return nrt_fail(&in->err, NRT_EUSER, t, \"method %s (%s) returned status %%d\", s);\n",
+             rel->fn, where(m, s->rel));
+  for (int i = 0; i < rel->nouts; i++) {
+    int v = var_rep(m, rel->outs[i]);
+    int res = -1;
+    for (int k = 0; k < L->nresid; k++)
+      if (L->resid[k] == s->rel && L->resid_var[k] == v) res = k;
+    if (res >= 0) { buf_printf(b, "    r[%d] = V[%d] - o[%d];\n", res, v, i); (*nres)++; }
+    else buf_printf(b, "    V[%d] = o[%d];\n", v, i);
+  }
+  buf_puts(b, "  }\n");
+}
+
+static void loop_title(Emit *E, Buf *b, Loop *L) {
+  Model *m = E->m;
+  buf_printf(b, "loop %d over ", L->id);
+  for (int i = 0; i < L->ntears && i < 6; i++) buf_printf(b, "%s%s", i ? ", " : "", m->vars.data[L->tears[i]].name);
+  if (L->ntears > 6) buf_printf(b, " and %d more", L->ntears - 6);
+  buf_puts(b, " (");
+  for (int i = 0; i < L->nresid && i < 4; i++) buf_printf(b, "%s%s", i ? ", " : "", where(m, L->resid[i]));
+  if (L->nresid > 4) buf_puts(b, ", ...");
+  buf_putc(b, ')');
+}
+
+static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
+  Model *m = E->m;
+  Loop *L = s->loop;
+  int k = ++E->nfn;
+  Buf body = {0};
+  for (int i = 0; i < L->ntears; i++)
+    buf_printf(&body, "  V[%d] = x[%d];  /* tear: %s */\n", L->tears[i], i, m->vars.data[L->tears[i]].name);
+  int nres = 0;
+  for (int i = 0; i < L->ninner; i++) {
+    Step *st = L->inner[i];
+    if (st->kind == ST_METHOD) emit_loop_method(E, &body, L, st, &nres);
+    else {
+      step_comment(E, &body, "  ", st);
+      buf_printf(&body, "  V[%d] = ", st->var);
+      expr(E, &body, st->expr);
+      buf_printf(&body, ";  /* %s */\n", m->vars.data[st->var].name);
+      if (E->transient) collect_roots(E, st->expr);
+    }
+  }
+  for (int i = 0; i < L->nresid; i++) {
+    if (L->resid_var[i] >= 0) continue;
+    buf_printf(&body, "  /* residual %d: %s: ", i, where(m, L->resid[i]));
+    c_comment_text(&body, m->rels.data[L->resid[i]].text);
+    buf_printf(&body, " */\n  r[%d] = ", i);
+    residual(E, &body, L->resid[i]);
+    buf_puts(&body, ";\n");
+  }
+  Buf title = {0};
+  loop_title(E, &title, L);
+  Buf *f = &E->funcs;
+  buf_puts(f, "/* ");
+  c_comment_text(f, title.data);
+  buf_printf(f, ": residuals of the torn relations */\nstatic int loop%d(void *ctx, const double *x, double *r) {\n"
+                "  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n%s  return 0;\n}\n\n", k, body.data);
+  free(body.data);
+  int n = L->ntears;
+  const char *solver = strcmp(L->solver, "kinsol") == 0 ? "nrt_kinsol" : "nrt_newton";
+  buf_printf(b, "%s/* ", indent);
+  c_comment_text(b, title.data);
+  buf_printf(b, ", solved by %s */\n", solver + 4);
+  buf_printf(b, "%s{ double x[%d], r[%d];\n", indent, n, n);
+  for (int i = 0; i < n; i++) buf_printf(b, "%s  x[%d] = V[%d];\n", indent, i, L->tears[i]);
+  buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, solver, k, n);
+  buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
+  c_string(b, title.data);
+  buf_printf(b, ");\n%s  loop%d(in, x, r);  /* leave the block's variables at the solution */\n%s}\n", indent, k, indent);
+  for (int i = 0; i < L->nvars; i++) check_value(E, b, indent, L->vars[i], s);
+  free(title.data);
+}
+
+static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent) {
+  for (int i = 0; i < n; i++) {
+    Step *s = steps[i];
+    switch (s->kind) {
+    case ST_ASSIGN: emit_assign(E, b, indent, s); break;
+    case ST_SOLVE1: emit_solve1(E, b, indent, s); break;
+    case ST_METHOD: emit_method(E, b, indent, s); break;
+    case ST_LOOP: emit_loop(E, b, indent, s); break;
+    }
+  }
+}
+
+/* ---- parameters ---------------------------------------------------------------------------- */
+static void param_deps(Model *m, const FExpr *e, int *order, int *state, int *n, int id);
+
+static void visit_param(Model *m, int id, int *order, int *state, int *n) {
+  if (state[id] == 2) return;
+  if (state[id] == 1) error_at(m->params.data[id].pos, "parameter '%s' depends on itself", m->params.data[id].name);
+  state[id] = 1;
+  if (m->params.data[id].value) param_deps(m, m->params.data[id].value, order, state, n, id);
+  state[id] = 2;
+  order[(*n)++] = id;
+}
+
+static void param_deps(Model *m, const FExpr *e, int *order, int *state, int *n, int id) {
+  if (!e) return;
+  if (e->kind == FX_VAR || e->kind == FX_PRE || e->kind == FX_TIME || e->kind == FX_TABLE)
+    error_at(e->pos, "parameter '%s' must be computed from numbers and parameters only", m->params.data[id].name);
+  if (e->kind == FX_PARAM) visit_param(m, e->id, order, state, n);
+  param_deps(m, e->a, order, state, n, id);
+  param_deps(m, e->b, order, state, n, id);
+  param_deps(m, e->c, order, state, n, id);
+  for (int i = 0; i < e->nargs; i++) param_deps(m, e->args[i], order, state, n, id);
+}
+
+static void emit_params(Emit *E) {
+  Model *m = E->m;
+  FILE *out = E->out;
+  int np = m->params.len;
+  Buf b = {0};
+  buf_printf(&b, "static const char *const param_names[%d] = {\n", np ? np : 1);
+  for (int i = 0; i < np; i++) { buf_puts(&b, "  "); c_string(&b, m->params.data[i].name); buf_puts(&b, ",\n"); }
+  if (!np) buf_puts(&b, "  \"\"\n");
+  buf_printf(&b, "};\nstatic const double param_defaults[%d] = {\n", np ? np : 1);
+  for (int i = 0; i < np; i++) {
+    buf_puts(&b, "  ");
+    c_number(&b, m->params.data[i].is_num ? m->params.data[i].num : 0);
+    buf_puts(&b, m->params.data[i].is_num ? ",\n" : ",  /* derived */\n");
+  }
+  if (!np) buf_puts(&b, "  0\n");
+  buf_puts(&b, "};\n\n/* parameters given by expressions, in dependency order (-p overrides) */\n"
+               "static int derive(nrt_inst *in) {\n");
+  int *order = xalloc(sizeof(int) * (size_t)(np + 1)), *state = xalloc(sizeof(int) * (size_t)(np + 1)), n = 0;
+  for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
+  for (int k = 0; k < n; k++) {
+    FParam *p = &m->params.data[order[k]];
+    if (p->is_num || !p->value) continue;
+    buf_printf(&b, "  if (!in->pset[%d]) P[%d] = ", order[k], order[k]);
+    expr(E, &b, p->value);
+    buf_puts(&b, ";  /* ");
+    c_comment_text(&b, p->name);
+    buf_puts(&b, " */\n");
+  }
+  buf_puts(&b, "  (void)in;\n  return 0;\n}\n\n");
+  fputs(b.data, out);
+  free(b.data);
+}
+
+/* ---- the whole file ------------------------------------------------------------------------ */
+static void emit_prototypes(Emit *E) {
+  Model *m = E->m;
+  HashMap seen = {0};
+  for (int r = 0; r < m->rels.len; r++) {
+    FRel *rel = &m->rels.data[r];
+    if (rel->kind != REL_METHOD || strcmp(rel->fn, "wegstein") == 0 || hashmap_get(&seen, rel->fn)) continue;
+    hashmap_put(&seen, rel->fn, rel);
+    fprintf(E->out, "int %s(", rel->fn);
+    int n = 0;
+    for (int i = 0; i < rel->nsubs; i++) fprintf(E->out, "%sconst nrt_subtask *", n++ ? ", " : "");
+    for (int i = 0; i < rel->nins; i++) fprintf(E->out, "%sdouble", n++ ? ", " : "");
+    for (int i = 0; i < rel->nouts; i++) fprintf(E->out, "%sdouble *", n++ ? ", " : "");
+    fprintf(E->out, ");  /* %s */\n", pos_str(rel->pos));
+  }
+}
+
+static void emit_header(Emit *E) {
+  Model *m = E->m;
+  Task *task = m->task;
+  Buf b = {0};
+  buf_puts(&b, "/* Generated by nutc " NUTC_VERSION " from ");
+  c_comment_text(&b, task->pos.file->path);
+  buf_printf(&b, ", task %s (%s).\n", task->name, pos_str(task->pos));
+  buf_printf(&b, " * %s task: %d variables, %d parameters, %d relations; the plan has %d steps and %d loops.\n",
+             m->kind == TASK_STATIC ? "static" : m->kind == TASK_STEADY ? "steady" : "transient",
+             m->vars.len, m->params.len, m->rels.len, E->p->steps.len, E->p->nloops);
+  buf_puts(&b, " * Each step names the relation it came from; `nutc plan` tells why. Do not edit:\n"
+               " * change the class files and generate again. */\n"
+               "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n#include \"nutrt.h\"\n\n"
+               "#define P (in->p)\n#define V (in->v)\n");
+  if (m->tables.len) buf_puts(&b, "#define TABLES ((nrt_table **)in->user)\n");
+  buf_puts(&b, "\nstatic inline double sign_(double x) { return (x > 0) - (x < 0); }\n\n");
+  fputs(b.data, E->out);
+  free(b.data);
+  emit_prototypes(E);
+  if (m->vars.len <= 5000) {
+    fputs("\n/* variables:\n", E->out);
+    for (int v = 0; v < m->vars.len; v++)
+      if (var_rep(m, v) == v) {
+        Buf n = {0};
+        c_comment_text(&n, m->vars.data[v].name);
+        fprintf(E->out, " *   V[%d] %s\n", v, n.data);
+        free(n.data);
+      }
+    fputs(" */\n", E->out);
+  }
+  fputs("\n/* A value that is not finite: name the relation that made it. */\n"
+        "static int not_finite(nrt_inst *in, double t, int v, const char *rel) {\n"
+        "  return nrt_fail(&in->err, NRT_ENAN, t, \"%s gave a value that is not a number (%g)\", rel, in->v[v]);\n}\n\n"
+        "/* A solver failed: say which loop or relation, then why. */\n"
+        "static int failed(nrt_inst *in, int s, double t, const char *what) {\n"
+        "  char why[sizeof in->err.msg];\n"
+        "  snprintf(why, sizeof why, \"%s\", in->err.msg);\n"
+        "  return nrt_fail(&in->err, s, t, \"%s: %s\", what, why);\n}\n\n", E->out);
+}
+
+static void emit_start(Emit *E) {
+  Model *m = E->m;
+  Buf b = {0};
+  buf_puts(&b, "/* start values: initial states and first guesses of the iterations */\n"
+               "static int start(nrt_inst *in, double *y) {\n  double t = ");
+  c_number(&b, m->t0);
+  buf_puts(&b, ";\n  (void)t; (void)y;\n");
+  if (m->tables.len) {
+    buf_printf(&b, "  if (!in->user) {\n    nrt_table **tab = calloc(%d, sizeof *tab);\n    in->user = tab;\n", m->tables.len);
+    for (int i = 0; i < m->tables.len; i++) {
+      buf_printf(&b, "    tab[%d] = nrt_table_load(", i);
+      c_string(&b, m->tables.data[i]);
+      buf_printf(&b, ", NULL, &in->err);\n    if (!tab[%d]) return in->err.status ? in->err.status : NRT_EIO;\n", i);
+    }
+    buf_puts(&b, "  }\n");
+  }
+  for (int v = 0; v < m->vars.len; v++) {
+    if (var_rep(m, v) != v || !m->vars.data[v].start) continue;
+    buf_printf(&b, "  V[%d] = ", v);
+    expr(E, &b, m->vars.data[v].start);
+    buf_puts(&b, ";\n");
+  }
+  for (int i = 0; i < E->p->nstates; i++) buf_printf(&b, "  y[%d] = V[%d];\n", i, E->p->states[i]);
+  for (int i = 0; i < E->p->npre; i++) buf_printf(&b, "  in->pre[%d] = V[%d];\n", i, E->p->pre_vars[i]);
+  buf_puts(&b, "  return 0;\n}\n\n");
+  fputs(b.data, E->out);
+  free(b.data);
+}
+
+static void emit_transient_parts(Emit *E) {
+  Model *m = E->m;
+  Plan *p = E->p;
+  FILE *out = E->out;
+  fputs("/* the right-hand side: states in, derivatives out */\n"
+        "static int rhs(nrt_inst *in, double t, const double *y, double *ydot) {\n  in->t = t;\n", out);
+  for (int i = 0; i < p->nstates; i++) fprintf(out, "  V[%d] = y[%d];\n", p->states[i], i);
+  fputs("  int s = steps(in, t);\n  if (s) return s;\n", out);
+  for (int i = 0; i < p->nstates; i++)
+    fprintf(out, "  ydot[%d] = V[%d];  /* der(%s) */\n", i, var_rep(m, m->vars.data[p->states[i]].der), m->vars.data[p->states[i]].name);
+  fprintf(out, "  for (int i = 0; i < %d; i++)\n    if (!isfinite(ydot[i])) {  /* find the relation that made it */\n"
+               "      in->diagnose = 1;\n      s = steps(in, t);\n      in->diagnose = 0;\n"
+               "      return s ? s : nrt_fail(&in->err, NRT_ENAN, t, \"a derivative is not a number\");\n    }\n"
+               "  return 0;\n}\n\n", p->nstates);
+  if (p->npre) {
+    fputs("/* after each accepted step: the memory read by pre() */\n"
+          "static int step_done(nrt_inst *in, double t, const double *y) {\n"
+          "  double ydot[NSTATES > 0 ? NSTATES : 1];\n  int s = rhs(in, t, y, ydot);\n  if (s) return s;\n", out);
+    for (int i = 0; i < p->npre; i++) fprintf(out, "  in->pre[%d] = V[%d];\n", i, p->pre_vars[i]);
+    fputs("  return 0;\n}\n\n", out);
+  }
+  if (E->roots.len) {
+    Buf b = {0};
+    buf_puts(&b, "/* event functions: the model switches where one of these changes sign */\n"
+                 "static int roots(nrt_inst *in, double t, const double *y, double *g) {\n"
+                 "  double ydot[NSTATES > 0 ? NSTATES : 1];\n  int s = rhs(in, t, y, ydot);\n  if (s) return s;\n");
+    for (int i = 0; i < E->roots.len; i++) {
+      FExpr *c = E->roots.data[i];
+      buf_printf(&b, "  g[%d] = ", i);
+      expr(E, &b, c->a);
+      buf_puts(&b, " - ");
+      buf_putc(&b, '(');
+      expr(E, &b, c->b);
+      buf_puts(&b, ");  /* ");
+      buf_puts(&b, pos_str(c->pos));
+      buf_puts(&b, " */\n");
+    }
+    buf_puts(&b, "  return 0;\n}\n\n");
+    fputs(b.data, out);
+    free(b.data);
+  }
+}
+
+typedef VEC(double) DoubleVec;
+
+/* Times where a given signal jumps: the integrator stops there. */
+static void collect_stops(Model *m, const FExpr *e, DoubleVec *stops) {
+  if (!e) return;
+  if (e->kind == FX_CALL) {
+    FExpr **a = e->args;
+    if (e->id == FN_STEP && a[2]->kind == FX_NUM) vec_push(stops, a[2]->num);
+    if (e->id == FN_RAMP && a[0]->kind == FX_NUM && a[1]->kind == FX_NUM) { vec_push(stops, a[0]->num); vec_push(stops, a[1]->num); }
+    if (e->id == FN_PULSE && e->nargs == 4 && a[2]->kind == FX_NUM && a[3]->kind == FX_NUM) {
+      vec_push(stops, a[2]->num); vec_push(stops, a[2]->num + a[3]->num);
+    }
+    for (int i = 0; i < e->nargs; i++) collect_stops(m, e->args[i], stops);
+  }
+  collect_stops(m, e->a, stops);
+  collect_stops(m, e->b, stops);
+  collect_stops(m, e->c, stops);
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static void emit_model(Emit *E) {
+  Model *m = E->m;
+  Plan *p = E->p;
+  FILE *out = E->out;
+  Buf b = {0};
+  buf_printf(&b, "static const char *const out_names[%d] = {", m->nfinds);
+  for (int i = 0; i < m->nfinds; i++) { if (i) buf_puts(&b, ", "); c_string(&b, m->find_names[i]); }
+  buf_puts(&b, "};\n");
+  if (m->nplots) {
+    buf_printf(&b, "static const int plot_out[%d] = {", m->nplots);
+    for (int i = 0; i < m->nplots; i++) buf_printf(&b, "%s%d", i ? ", " : "", m->plots[i]);
+    buf_puts(&b, "};\n");
+  }
+  DoubleVec stops = {0};
+  for (int v = 0; v < m->vars.len; v++)
+    if (var_rep(m, v) == v && m->vars.data[v].given) collect_stops(m, m->vars.data[v].given, &stops);
+  if (stops.len) {
+    qsort(stops.data, (size_t)stops.len, sizeof(double), cmp_double);
+    buf_printf(&b, "static const double tstops[%d] = {", stops.len);
+    for (int i = 0; i < stops.len; i++) { if (i) buf_puts(&b, ", "); c_number(&b, stops.data[i]); }
+    buf_puts(&b, "};\n");
+  }
+  buf_puts(&b, "\nstatic void output(nrt_inst *in, double *row) {\n");
+  for (int i = 0; i < m->nfinds; i++) buf_printf(&b, "  row[%d] = V[%d];\n", i, var_rep(m, m->finds[i]));
+  buf_puts(&b, "}\n\n");
+  if (!E->transient) buf_puts(&b, "static int solve(nrt_inst *in) {\n  in->diagnose = 1;  /* one pass: check every value */\n  return steps(in, in->t);\n}\n\n");
+  static const char *const kinds[] = {"NRT_STATIC", "NRT_STEADY", "NRT_TRANSIENT"};
+  buf_puts(&b, "static const nrt_model model = {\n  .task = ");
+  c_string(&b, m->task->name);
+  buf_puts(&b, ",\n  .where = ");
+  c_string(&b, pos_str(m->task->pos));
+  buf_printf(&b, ",\n  .kind = %s,\n  .nparams = %d, .nvars = %d, .nstates = %d, .npre = %d,\n",
+             kinds[m->kind], m->params.len, m->vars.len, p->nstates, p->npre);
+  buf_printf(&b, "  .param_names = param_names, .param_defaults = param_defaults,\n"
+                 "  .nout = %d, .out_names = out_names,\n  .sweep_param = %d, .sweep_a = ", m->nfinds, m->sweep_param);
+  c_number(&b, m->sweep_a);
+  buf_puts(&b, ", .sweep_b = ");
+  c_number(&b, m->sweep_b);
+  buf_printf(&b, ", .sweep_n = %d,\n  .method = NRT_%s,\n  .t0 = ", m->sweep_n,
+             strcmp(m->method, "rk4") == 0 ? "RK4" : strcmp(m->method, "dopri5") == 0 ? "DOPRI5" :
+             strcmp(m->method, "cvode") == 0 ? "CVODE" : "TWOLEVEL");
+  c_number(&b, m->t0); buf_puts(&b, ", .t1 = ");
+  c_number(&b, m->t1); buf_puts(&b, ", .dt = ");
+  c_number(&b, m->dt); buf_puts(&b, ", .rtol = ");
+  c_number(&b, m->rtol); buf_puts(&b, ", .atol = ");
+  c_number(&b, m->atol);
+  buf_puts(&b, ",\n");
+  if (stops.len) buf_printf(&b, "  .tstops = tstops, .ntstops = %d,\n", stops.len);
+  buf_printf(&b, "  .nroots = %d,\n  .output_path = ", E->roots.len);
+  if (m->output) c_string(&b, m->output); else buf_puts(&b, "NULL");
+  buf_printf(&b, ",\n  .nplot = %d, .plot_out = %s,\n", m->nplots, m->nplots ? "plot_out" : "NULL");
+  buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
+                 "  .output = output,\n};\n\nint main(int argc, char **argv) { return nrt_main(&model, argc, argv); }\n",
+             E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
+             p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL");
+  fputs(b.data, out);
+  free(b.data);
+}
+
+void emit_c(Plan *p, FILE *out) {
+  Emit E = {0};
+  E.p = p; E.m = p->m; E.out = out;
+  E.transient = p->m->kind == TASK_TRANSIENT;
+  Model *m = p->m;
+  E.pre_index = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
+  for (int v = 0; v < m->vars.len; v++) E.pre_index[v] = -1;
+  for (int i = 0; i < p->npre; i++) E.pre_index[p->pre_vars[i]] = i;
+  emit_header(&E);
+  fprintf(out, "#define NSTATES %d\n\n", p->nstates);
+  emit_params(&E);
+  emit_start(&E);
+  Buf body = {0};
+  emit_steps(&E, &body, p->steps.data, p->steps.len, "  ");
+  fputs(E.funcs.data ? E.funcs.data : "", out);
+  fprintf(out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t) {\n  in->t = t;\n%s  return 0;\n}\n\n",
+          p->steps.len, body.data ? body.data : "");
+  free(body.data);
+  free(E.funcs.data);
+  if (E.transient) emit_transient_parts(&E);
+  emit_model(&E);
+}

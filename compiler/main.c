@@ -1,0 +1,267 @@
+/*
+ * main.c — the nutc command line: check, plan, graph, emit, build, run.
+ */
+#include "graph.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static const char usage[] =
+  "usage: nutc COMMAND FILE [options]\n"
+  "\n"
+  "  nutc check FILE...                  parse and check every class and task\n"
+  "  nutc plan  FILE [-t TASK]           the plan in words: steps, loops, multi-port forms\n"
+  "  nutc graph FILE [-t TASK] [--all] [-o X.dot]   the oriented graph as Graphviz DOT\n"
+  "  nutc emit  FILE [-t TASK] [-o X.c]  the generated C\n"
+  "  nutc build FILE [-t TASK] -o X      a standalone simulator\n"
+  "  nutc run   FILE [-t TASK] [simulator options]   build and run it; CSV on stdout\n"
+  "\n"
+  "simulator options: -p name=value, --t1 T, --dt DT, --method rk4|dopri5|cvode|twolevel,\n"
+  "  --rtol R, --atol A, -o FILE.csv, --plot FILE.svg, --stats, --params, --help\n"
+  "\n"
+  "environment: NUTPATH (where `use` looks), NUTC_HOME (the nutc tree), CC, NUTC_SIM_CFLAGS\n";
+
+typedef struct Args {
+  const char *cmd;
+  const char *files[64]; int nfiles;
+  const char *task;
+  const char *out;
+  bool all;
+  const char *why;
+  char **rest; int nrest;    /* passed to the simulator */
+} Args;
+
+/* ---- where nutc lives ----------------------------------------------------------------- */
+static const char *exe_dir(void) {
+  static char dir[PATH_MAX];
+  if (dir[0]) return dir;
+  ssize_t n = readlink("/proc/self/exe", dir, sizeof dir - 1);
+  if (n <= 0) { strcpy(dir, "."); return dir; }
+  dir[n] = 0;
+  char *slash = strrchr(dir, '/');
+  if (slash) *slash = 0;
+  return dir;
+}
+
+/* The tree holding runtime/ and classes/: NUTC_HOME, else the parent of the binary's directory. */
+static const char *home_dir(void) {
+  const char *h = getenv("NUTC_HOME");
+  if (h && *h) return h;
+  return xprintf("%s/..", exe_dir());
+}
+
+/* ---- front end ------------------------------------------------------------------------- */
+static Program *load(Args *a) {
+  if (!getenv("NUTC_CLASSES")) setenv("NUTC_CLASSES", xprintf("%s/classes", home_dir()), 1);
+  for (int i = 0; i < a->nfiles; i++) {
+    struct stat st;
+    if (stat(a->files[i], &st) != 0) error_plain("cannot read '%s': %s", a->files[i], strerror(errno));
+    if (S_ISDIR(st.st_mode)) error_plain("'%s' is a directory, not a class file", a->files[i]);
+  }
+  return parse_program(a->files, a->nfiles);
+}
+
+static SrcFile *main_file(Program *prog) { return prog->files.data[0]; }
+
+static Plan *plan_for(Args *a, Program *prog) {
+  Task *t = find_task(prog, a->task, main_file(prog));
+  Model *m = flatten_task(prog, t);
+  return plan_task(m);
+}
+
+static int cmd_check(Args *a) {
+  Program *prog = load(a);
+  for (int i = 0; i < prog->classes.len; i++) flatten_check_class(prog, prog->classes.data[i]);
+  for (int i = 0; i < prog->tasks.len; i++) plan_task(flatten_task(prog, prog->tasks.data[i]));
+  printf("%s: %d classes, %d tasks: ok\n", a->files[0], prog->classes.len, prog->tasks.len);
+  return 0;
+}
+
+static FILE *open_out(const char *path) {
+  if (!path || strcmp(path, "-") == 0) return stdout;
+  FILE *f = fopen(path, "w");
+  if (!f) error_plain("cannot write '%s': %s", path, strerror(errno));
+  return f;
+}
+
+static int close_out(FILE *f, const char *path) {
+  if (f == stdout) return fflush(f) == 0 ? 0 : 1;
+  if (fclose(f) != 0) error_plain("cannot write '%s': %s", path, strerror(errno));
+  return 0;
+}
+
+static int cmd_plan(Args *a) {
+  Plan *p = plan_for(a, load(a));
+  plan_print(p, stdout);
+  return 0;
+}
+
+static int cmd_graph(Args *a) {
+  Program *prog = load(a);
+  Task *t = find_task(prog, a->task, main_file(prog));
+  Model *m = flatten_task(prog, t);
+  Plan *p = a->all ? NULL : plan_task(m);
+  FILE *f = open_out(a->out);
+  graph_print_dot(m, p, a->all, f);
+  return close_out(f, a->out);
+}
+
+static int cmd_emit(Args *a) {
+  Plan *p = plan_for(a, load(a));
+  FILE *f = open_out(a->out);
+  emit_c(p, f);
+  return close_out(f, a->out);
+}
+
+/* ---- building a simulator -------------------------------------------------------------- */
+static int run_argv(char **argv) {
+  pid_t pid = fork();
+  if (pid < 0) error_plain("cannot start %s: %s", argv[0], strerror(errno));
+  if (pid == 0) {
+    execvp(argv[0], argv);
+    fprintf(stderr, "nutc: error: cannot run %s: %s\n", argv[0], strerror(errno));
+    _exit(127);
+  }
+  int status;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) error_plain("waiting for %s: %s", argv[0], strerror(errno));
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+typedef VEC(char *) ArgVec;
+
+/* Splits a space-separated flag list into argv words. */
+static void push_words(ArgVec *argv, const char *s) {
+  while (s && *s) {
+    while (*s == ' ') s++;
+    const char *e = s;
+    while (*e && *e != ' ') e++;
+    if (e > s) vec_push(argv, xstrndup(s, (size_t)(e - s)));
+    s = e;
+  }
+}
+
+static void compile(Plan *p, const char *csrc, const char *exe) {
+  const char *home = home_dir();
+  ArgVec argv = {0};
+  const char *cc = getenv("CC");
+  vec_push(&argv, xstrdup(cc && *cc ? cc : "cc"));
+  push_words(&argv, NUTC_CFLAGS);
+  vec_push(&argv, xstrdup("-std=c11"));
+  vec_push(&argv, xstrdup("-D_POSIX_C_SOURCE=200809L"));
+  push_words(&argv, getenv("NUTC_SIM_CFLAGS"));
+  vec_push(&argv, xprintf("-I%s/runtime", home));
+  vec_push(&argv, xstrdup(csrc));
+  for (int i = 0; i < p->m->cfiles.len; i++) {
+    vec_push(&argv, xprintf("-I%s", srcfile_from_string(p->m->cfiles.data[i], "")->dir));
+    vec_push(&argv, xstrdup(p->m->cfiles.data[i]));
+  }
+  vec_push(&argv, xprintf("%s/libnutrt.a", getenv("NUTC_LIBDIR") ? getenv("NUTC_LIBDIR") : exe_dir()));
+  push_words(&argv, NUTC_RT_LIBS);
+  vec_push(&argv, xstrdup("-o"));
+  vec_push(&argv, xstrdup(exe));
+  vec_push(&argv, NULL);
+  if (run_argv(argv.data) != 0) error_plain("the C compiler failed on the generated code (%s)", csrc);
+}
+
+static char *temp_dir(void) {
+  const char *tmp = getenv("TMPDIR");
+  char *dir = xprintf("%s/nutc-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+  if (!mkdtemp(dir)) error_plain("cannot make a temporary directory: %s", strerror(errno));
+  return dir;
+}
+
+static void build(Args *a, Plan *p, const char *exe, const char *dir) {
+  const char *csrc = xprintf("%s/%s.c", dir, p->m->task->name);
+  FILE *f = open_out(csrc);
+  emit_c(p, f);
+  close_out(f, csrc);
+  compile(p, csrc, exe);
+  (void)a;
+}
+
+static void remove_tree(const char *dir, const char *const *files, int n) {
+  for (int i = 0; i < n; i++) unlink(files[i]);
+  rmdir(dir);
+}
+
+static int cmd_build(Args *a) {
+  if (!a->out) error_plain("build needs -o SIMULATOR");
+  Plan *p = plan_for(a, load(a));
+  char *dir = temp_dir();
+  build(a, p, a->out, dir);
+  const char *files[] = {xprintf("%s/%s.c", dir, p->m->task->name)};
+  remove_tree(dir, files, 1);
+  return 0;
+}
+
+static int cmd_run(Args *a) {
+  Plan *p = plan_for(a, load(a));
+  char *dir = temp_dir();
+  const char *exe = xprintf("%s/%s", dir, p->m->task->name);
+  build(a, p, exe, dir);
+  ArgVec argv = {0};
+  vec_push(&argv, (char *)exe);
+  for (int i = 0; i < a->nrest; i++) vec_push(&argv, a->rest[i]);
+  vec_push(&argv, NULL);
+  fflush(stdout);
+  int status = run_argv(argv.data);
+  const char *files[] = {exe, xprintf("%s/%s.c", dir, p->m->task->name)};
+  remove_tree(dir, files, 2);
+  return status;
+}
+
+/* ---- arguments ----------------------------------------------------------------------------- */
+static Args parse_args(int argc, char **argv) {
+  Args a = {0};
+  a.cmd = argv[1];
+  bool run = strcmp(a.cmd, "run") == 0;
+  a.rest = xalloc(sizeof(char *) * (size_t)argc);
+  for (int i = 2; i < argc; i++) {
+    const char *s = argv[i];
+    bool has_next = i + 1 < argc;
+    if (strcmp(s, "-t") == 0 && has_next) { a.task = argv[++i]; continue; }
+    if (strcmp(s, "--all") == 0 && !run) { a.all = true; continue; }
+    if (strcmp(s, "--why") == 0 && has_next && !run) { a.why = argv[++i]; continue; }
+    if (strcmp(s, "-o") == 0 && has_next && !run) { a.out = argv[++i]; continue; }
+    if (s[0] == '-' && !run) error_plain("unknown option '%s' for '%s' (see nutc --help)", s, a.cmd);
+    if (s[0] != '-' && a.nfiles == 0) { a.files[a.nfiles++] = s; continue; }
+    if (s[0] != '-' && !run) {
+      if (a.nfiles == 64) error_plain("too many files");
+      a.files[a.nfiles++] = s;
+      continue;
+    }
+    a.rest[a.nrest++] = argv[i];
+  }
+  if (a.nfiles == 0) error_plain("'%s' needs a class file (see nutc --help)", a.cmd);
+  if (a.nfiles > 1 && strcmp(a.cmd, "check") != 0) error_plain("'%s' takes one class file", a.cmd);
+  return a;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+    fputs(usage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (strcmp(argv[1], "--version") == 0) { printf("nutc %s\n", NUTC_VERSION); return 0; }
+  static const struct { const char *name; int (*fn)(Args *); } cmds[] = {
+    {"check", cmd_check}, {"plan", cmd_plan}, {"graph", cmd_graph},
+    {"emit", cmd_emit}, {"build", cmd_build}, {"run", cmd_run},
+  };
+  for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
+    if (strcmp(argv[1], cmds[i].name) == 0) {
+      Args a = parse_args(argc, argv);
+      int status = cmds[i].fn(&a);
+      arena_free_all();
+      return status;
+    }
+  fprintf(stderr, "nutc: error: unknown command '%s'\n%s", argv[1], usage);
+  return 2;
+}

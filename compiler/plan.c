@@ -1,0 +1,767 @@
+/*
+ * plan.c — which relation computes each variable, in which order.
+ *
+ *  1. value propagation (structural synthesis): a worklist fires every
+ *     equation with one unknown it can be solved for, every method whose
+ *     inputs are known, every method with subtasks whose subtasks plan;
+ *  2. the rest is matched (Hopcroft–Karp) and split into strongly connected
+ *     blocks (Tarjan); a block of one is a step, a larger one an algebraic
+ *     loop, torn greedily so that the solver iterates on few unknowns;
+ *  3. pruning backwards from the goals.
+ * A goal that stays unknown is a structural diagnosis, with file:line.
+ */
+#include "graph.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct Planner {
+  Model *m;
+  Graph *g;
+  Plan *p;
+  bool *known;
+  bool *fired;
+  bool *excluded;   /* relations that may not fire (inside a subtask: the method itself) */
+  int *count;       /* EQ: unknown vars; METHOD: unknown inputs */
+  int *queue, qhead, qtail;
+  bool *queued;
+  VEC(int) pending_subs;  /* methods with subtasks whose inputs are known */
+  StepVec *steps;
+  int *computed_by; /* var → rel, -1 input */
+} Planner;
+
+static Step *new_step(StepKind kind, int rel, int var) {
+  Step *s = xalloc(sizeof *s);
+  s->kind = kind; s->rel = rel; s->var = var;
+  return s;
+}
+
+/* ---- propagation -------------------------------------------------------------------- */
+static void enqueue(Planner *P, int r) {
+  if (P->queued[r] || P->fired[r] || P->excluded[r]) return;
+  P->queued[r] = true;
+  P->queue[P->qtail++ % (P->g->nrels + 1)] = r;
+}
+
+static void set_known(Planner *P, int v, bool wake) {
+  if (P->known[v]) return;
+  P->known[v] = true;
+  Graph *g = P->g;
+  for (int k = g->vr_start[v]; k < g->vr_start[v + 1]; k++) {
+    int r = g->vr[k];
+    FRel *rel = &P->m->rels.data[r];
+    if (rel->kind == REL_METHOD) {
+      bool as_input = false;
+      for (int i = 0; i < g->rv[r].n; i++)
+        if (g->rv[r].occ[i].var == v && !g->rv[r].occ[i].is_out) as_input = true;
+      if (!as_input) continue;
+      if (--P->count[r] == 0 && wake) enqueue(P, r);
+    } else if (--P->count[r] <= 1 && wake) {
+      enqueue(P, r);
+    }
+  }
+}
+
+static int only_unknown(Planner *P, int r, bool *solvable) {
+  RelVars *rv = &P->g->rv[r];
+  for (int i = 0; i < rv->n; i++)
+    if (!P->known[rv->occ[i].var]) { *solvable = rv->occ[i].solvable; return rv->occ[i].var; }
+  return -1;
+}
+
+static void fire_eq(Planner *P, int r, int v, bool wake) {
+  FRel *rel = &P->m->rels.data[r];
+  FExpr *x = fx_solve_for(P->m, rel->lhs, rel->rhs, v);
+  Step *s = new_step(x ? ST_ASSIGN : ST_SOLVE1, r, v);
+  s->expr = x;
+  s->how = x ? "symbolic" : "numeric";
+  vec_push(P->steps, s);
+  P->fired[r] = true;
+  P->computed_by[v] = r;
+  set_known(P, v, wake);
+}
+
+static bool method_has_unknown_out(Planner *P, int r) {
+  FRel *rel = &P->m->rels.data[r];
+  for (int i = 0; i < rel->nouts; i++)
+    if (!P->known[var_rep(P->m, rel->outs[i])]) return true;
+  return false;
+}
+
+static void fire_method(Planner *P, int r, Step *s, bool wake) {
+  FRel *rel = &P->m->rels.data[r];
+  if (!s) s = new_step(ST_METHOD, r, -1);
+  s->how = "method";
+  vec_push(P->steps, s);
+  P->fired[r] = true;
+  for (int i = 0; i < rel->nouts; i++) {
+    int v = var_rep(P->m, rel->outs[i]);
+    if (P->known[v]) continue;
+    P->computed_by[v] = r;
+    set_known(P, v, wake);
+  }
+}
+
+static void propagate(Planner *P) {
+  while (P->qhead < P->qtail) {
+    int r = P->queue[P->qhead++ % (P->g->nrels + 1)];
+    P->queued[r] = false;
+    if (P->fired[r] || P->excluded[r]) continue;
+    FRel *rel = &P->m->rels.data[r];
+    if (rel->kind == REL_METHOD) {
+      if (P->count[r] != 0 || !method_has_unknown_out(P, r)) continue;
+      if (rel->nsubs) { vec_push(&P->pending_subs, r); continue; }
+      fire_method(P, r, NULL, true);
+      continue;
+    }
+    if (P->count[r] != 1) continue;
+    bool solvable = false;
+    int v = only_unknown(P, r, &solvable);
+    if (v >= 0 && solvable) fire_eq(P, r, v, true);
+  }
+}
+
+/* ---- methods with subtasks ------------------------------------------------------------------ */
+static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, const int *goals,
+                       int ngoals, bool diagnose);
+
+static bool try_subtasks(Planner *P) {
+  bool progress = false;
+  for (int i = 0; i < P->pending_subs.len; i++) {
+    int r = P->pending_subs.data[i];
+    if (P->fired[r] || !method_has_unknown_out(P, r)) continue;
+    FRel *rel = &P->m->rels.data[r];
+    Step *s = new_step(ST_METHOD, r, -1);
+    s->nsubplans = rel->nsubs;
+    s->subplans = xalloc(sizeof(int) * (size_t)rel->nsubs);
+    bool ok = true;
+    for (int k = 0; k < rel->nsubs && ok; k++) {
+      FSub *sub = &rel->subs[k];
+      bool *known = xalloc((size_t)P->g->nvars);
+      memcpy(known, P->known, (size_t)P->g->nvars);
+      for (int j = 0; j < sub->nins; j++) known[var_rep(P->m, sub->ins[j])] = true;
+      int *goals = xalloc(sizeof(int) * (size_t)sub->nouts);
+      for (int j = 0; j < sub->nouts; j++) goals[j] = var_rep(P->m, sub->outs[j]);
+      Plan *sp = plan_with(P->m, P->g, known, r, goals, sub->nouts, false);
+      if (!sp) { ok = false; break; }
+      sp->sub_nins = sub->nins; sp->sub_ins = sub->ins;
+      sp->sub_nouts = sub->nouts; sp->sub_outs = sub->outs;
+      vec_push(&P->p->subplans, sp);
+      s->subplans[k] = P->p->subplans.len - 1;
+    }
+    if (!ok) continue;
+    fire_method(P, r, s, true);
+    progress = true;
+  }
+  return progress;
+}
+
+/* ---- matching (Hopcroft–Karp) on what propagation left ------------------------------------- */
+typedef struct Slot { int rel; int var; } Slot;   /* var: fixed output for method slots, else -1 */
+
+typedef struct Match {
+  VEC(Slot) slots;
+  int *slot_var;    /* slot → var or -1 */
+  int *var_slot;    /* var → slot or -1 */
+  int *dist;
+} Match;
+
+static bool slot_can_take(Planner *P, Slot *s, Occ *o) {
+  if (P->known[o->var]) return false;
+  if (s->var >= 0) return o->var == s->var;
+  return o->solvable && !o->is_out;
+}
+
+static bool hk_bfs(Planner *P, Match *M, int *q) {
+  int n = M->slots.len, head = 0, tail = 0;
+  bool found = false;
+  for (int s = 0; s < n; s++) {
+    if (M->slot_var[s] < 0) { M->dist[s] = 0; q[tail++] = s; }
+    else M->dist[s] = -1;
+  }
+  while (head < tail) {
+    int s = q[head++];
+    RelVars *rv = &P->g->rv[M->slots.data[s].rel];
+    for (int i = 0; i < rv->n; i++) {
+      if (!slot_can_take(P, &M->slots.data[s], &rv->occ[i])) continue;
+      int t = M->var_slot[rv->occ[i].var];
+      if (t < 0) found = true;
+      else if (M->dist[t] < 0) { M->dist[t] = M->dist[s] + 1; q[tail++] = t; }
+    }
+  }
+  return found;
+}
+
+/* Augmenting path search from slot s0, iterative so that long chains do
+ * not overflow the C stack. */
+static bool hk_dfs(Planner *P, Match *M, int s0, int *stack_s, int *stack_i) {
+  int top = 0;
+  stack_s[0] = s0; stack_i[0] = 0;
+  while (top >= 0) {
+    int s = stack_s[top];
+    RelVars *rv = &P->g->rv[M->slots.data[s].rel];
+    bool advanced = false;
+    while (stack_i[top] < rv->n) {
+      Occ *o = &rv->occ[stack_i[top]++];
+      if (!slot_can_take(P, &M->slots.data[s], o)) continue;
+      int t = M->var_slot[o->var];
+      if (t < 0) {   /* free var: flip the path */
+        for (int k = top; k >= 0; k--) {
+          int sk = stack_s[k];
+          RelVars *rk = &P->g->rv[M->slots.data[sk].rel];
+          int v = rk->occ[stack_i[k] - 1].var;
+          M->slot_var[sk] = v;
+          M->var_slot[v] = sk;
+        }
+        return true;
+      }
+      if (M->dist[t] == M->dist[s] + 1) {
+        stack_s[++top] = t; stack_i[top] = 0;
+        advanced = true;
+        break;
+      }
+    }
+    if (!advanced) { M->dist[s] = -1; top--; }
+  }
+  return false;
+}
+
+static Match *match_rest(Planner *P) {
+  Match *M = xalloc(sizeof *M);
+  Model *m = P->m;
+  for (int r = 0; r < P->g->nrels; r++) {
+    if (P->fired[r] || P->excluded[r]) continue;
+    FRel *rel = &m->rels.data[r];
+    if (rel->kind == REL_METHOD) {
+      for (int i = 0; i < rel->nouts; i++) {
+        int v = var_rep(m, rel->outs[i]);
+        if (!P->known[v]) vec_push(&M->slots, ((Slot){r, v}));
+      }
+    } else if (P->count[r] > 0) {
+      vec_push(&M->slots, ((Slot){r, -1}));
+    }
+  }
+  int n = M->slots.len, nv = P->g->nvars;
+  M->slot_var = xalloc(sizeof(int) * (size_t)(n + 1));
+  M->var_slot = xalloc(sizeof(int) * (size_t)(nv + 1));
+  M->dist = xalloc(sizeof(int) * (size_t)(n + 1));
+  for (int s = 0; s < n; s++) M->slot_var[s] = -1;
+  for (int v = 0; v < nv; v++) M->var_slot[v] = -1;
+  int *q = xalloc(sizeof(int) * (size_t)(n + 1));
+  int *ss = xalloc(sizeof(int) * (size_t)(n + 1)), *si = xalloc(sizeof(int) * (size_t)(n + 1));
+  while (hk_bfs(P, M, q))
+    for (int s = 0; s < n; s++)
+      if (M->slot_var[s] < 0) hk_dfs(P, M, s, ss, si);
+  return M;
+}
+
+/* ---- blocks (Tarjan, iterative) ---------------------------------------------------------- */
+typedef struct Blocks {
+  int *order;       /* slots, block by block, dependencies first */
+  int *start;       /* block b = order[start[b] .. start[b+1]) */
+  int nblocks;
+} Blocks;
+
+/* The k-th successor of slot s: the slot matched to a var the relation
+ * needs; method slots of one relation also point at each other. */
+static int slot_succ(Planner *P, Match *M, int s, int k, int *method_next) {
+  Slot *sl = &M->slots.data[s];
+  RelVars *rv = &P->g->rv[sl->rel];
+  if (k < rv->n) {
+    Occ *o = &rv->occ[k];
+    if (P->known[o->var] || o->var == M->slot_var[s]) return -1;
+    if (o->is_out) return -1;
+    return M->var_slot[o->var];
+  }
+  if (k == rv->n && method_next[s] >= 0) return method_next[s];
+  return -2;   /* no more */
+}
+
+static Blocks *tarjan(Planner *P, Match *M) {
+  int n = M->slots.len;
+  Blocks *B = xalloc(sizeof *B);
+  B->order = xalloc(sizeof(int) * (size_t)(n + 1));
+  B->start = xalloc(sizeof(int) * (size_t)(n + 2));
+  int *index = xalloc(sizeof(int) * (size_t)(n + 1)), *low = xalloc(sizeof(int) * (size_t)(n + 1));
+  bool *on = xalloc((size_t)(n + 1));
+  int *stack = xalloc(sizeof(int) * (size_t)(n + 1)), sp = 0;
+  int *cs = xalloc(sizeof(int) * (size_t)(n + 1)), *ck = xalloc(sizeof(int) * (size_t)(n + 1));
+  int *method_next = xalloc(sizeof(int) * (size_t)(n + 1));
+  for (int s = 0; s < n; s++) { index[s] = -1; method_next[s] = -1; }
+  /* ring of the slots of each method */
+  for (int s = 0; s < n; s++) {
+    if (M->slots.data[s].var < 0 || method_next[s] >= 0) continue;
+    int first = s, prev = s;
+    for (int t = s + 1; t < n && M->slots.data[t].rel == M->slots.data[s].rel; t++) { method_next[prev] = t; prev = t; }
+    if (prev != first) method_next[prev] = first;
+  }
+  int counter = 0, out = 0;
+  for (int root = 0; root < n; root++) {
+    if (index[root] >= 0 || M->slot_var[root] < 0) continue;
+    int top = 0;
+    cs[0] = root; ck[0] = 0;
+    index[root] = low[root] = counter++;
+    stack[sp++] = root; on[root] = true;
+    while (top >= 0) {
+      int s = cs[top];
+      int t = slot_succ(P, M, s, ck[top]++, method_next);
+      if (t == -2) {   /* s finished */
+        if (low[s] == index[s]) {
+          B->start[B->nblocks++] = out;
+          int w;
+          do { w = stack[--sp]; on[w] = false; B->order[out++] = w; } while (w != s);
+        }
+        top--;
+        if (top >= 0) { int u = cs[top]; if (low[s] < low[u]) low[u] = low[s]; }
+        continue;
+      }
+      if (t < 0 || M->slot_var[t] < 0) continue;
+      if (index[t] < 0) {
+        index[t] = low[t] = counter++;
+        stack[sp++] = t; on[t] = true;
+        cs[++top] = t; ck[top] = 0;
+      } else if (on[t] && index[t] < low[s]) {
+        low[s] = index[t];
+      }
+    }
+  }
+  B->start[B->nblocks] = out;
+  return B;
+}
+
+/* ---- loops: greedy tearing inside a block ------------------------------------------------- */
+static int tear_score(Planner *P, int v) {
+  Graph *g = P->g;
+  int occ = g->vr_start[v + 1] - g->vr_start[v];
+  return (P->m->vars.data[v].start ? 1 << 20 : 0) + occ;
+}
+
+static int cmp_score_desc(const void *a, const void *b) {
+  const int *x = a, *y = b;
+  return y[1] != x[1] ? y[1] - x[1] : x[0] - y[0];
+}
+
+static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
+  Model *m = P->m;
+  Loop *L = xalloc(sizeof *L);
+  L->id = ++P->p->nloops;
+  L->vars = vars; L->nvars = nvars;
+  VEC(Step *) inner = {0};
+  VEC(int) tears = {0}, resid = {0}, resid_var = {0};
+  bool *used = xalloc((size_t)nrels);
+  /* candidates for tearing, best first */
+  int *cand = xalloc(sizeof(int) * 2 * (size_t)nvars);
+  for (int i = 0; i < nvars; i++) { cand[2 * i] = vars[i]; cand[2 * i + 1] = tear_score(P, vars[i]); }
+  qsort(cand, (size_t)nvars, 2 * sizeof(int), cmp_score_desc);
+  int next_cand = 0, nknown = 0;
+  for (;;) {
+    bool progress = true;
+    while (progress) {   /* propagate inside the block */
+      progress = false;
+      for (int i = 0; i < nrels; i++) {
+        if (used[i]) continue;
+        int r = rels[i];
+        FRel *rel = &m->rels.data[r];
+        RelVars *rv = &P->g->rv[r];
+        if (rel->kind == REL_METHOD) {
+          bool ready = true;
+          for (int k = 0; k < rv->n; k++)
+            if (!rv->occ[k].is_out && !P->known[rv->occ[k].var]) ready = false;
+          if (!ready) continue;
+          Step *s = new_step(ST_METHOD, r, -1);
+          s->how = "method";
+          vec_push(&inner, s);
+          used[i] = true; progress = true;
+          for (int k = 0; k < rel->nouts; k++) {
+            int v = var_rep(m, rel->outs[k]);
+            if (P->known[v]) { vec_push(&resid, r); vec_push(&resid_var, v); }
+            else { P->known[v] = true; P->computed_by[v] = r; nknown++; }
+          }
+          continue;
+        }
+        int unknown = -1, nunk = 0;
+        for (int k = 0; k < rv->n; k++)
+          if (!P->known[rv->occ[k].var]) { unknown = rv->occ[k].var; nunk++; }
+        if (nunk != 1) continue;
+        FExpr *x = fx_solve_for(m, rel->lhs, rel->rhs, unknown);
+        if (!x) continue;
+        Step *s = new_step(ST_ASSIGN, r, unknown);
+        s->expr = x; s->how = "symbolic";
+        vec_push(&inner, s);
+        used[i] = true; progress = true;
+        P->known[unknown] = true; P->computed_by[unknown] = r; nknown++;
+      }
+    }
+    if (nknown == nvars) break;
+    while (P->known[cand[2 * next_cand]]) next_cand++;
+    int t = cand[2 * next_cand];
+    vec_push(&tears, t);
+    P->known[t] = true; P->computed_by[t] = -2; nknown++;
+  }
+  for (int i = 0; i < nrels; i++)
+    if (!used[i]) { vec_push(&resid, rels[i]); vec_push(&resid_var, -1); }
+  if (resid.len != tears.len)
+    error_at(m->rels.data[rels[0]].pos, "internal error: loop %d has %d tear variables but %d residuals",
+             L->id, tears.len, resid.len);
+  L->tears = tears.data; L->ntears = tears.len;
+  L->inner = inner.data; L->ninner = inner.len;
+  L->resid = resid.data; L->resid_var = resid_var.data; L->nresid = resid.len;
+  const char *want = m->loop_solver;
+  L->solver = want ? want : L->ntears > 40 ? "kinsol" : "newton";
+  Step *s = new_step(ST_LOOP, -1, -1);
+  s->loop = L;
+  s->how = L->solver;
+  return s;
+}
+
+/* Solve the blocks in order; a block that needs an undetermined variable is
+ * skipped (the diagnosis reports it if a goal needs it). */
+static void solve_blocks(Planner *P, Match *M, Blocks *B) {
+  Model *m = P->m;
+  int *block_of = xalloc(sizeof(int) * (size_t)(M->slots.len + 1));
+  for (int b = 0; b < B->nblocks; b++)
+    for (int k = B->start[b]; k < B->start[b + 1]; k++) block_of[B->order[k]] = b;
+  for (int b = 0; b < B->nblocks; b++) {
+    int lo = B->start[b], hi = B->start[b + 1];
+    VEC(int) rels = {0};
+    VEC(int) vars = {0};
+    bool ready = true;
+    for (int k = lo; k < hi; k++) {
+      int s = B->order[k];
+      vec_push(&vars, M->slot_var[s]);
+      int r = M->slots.data[s].rel;
+      if (rels.len == 0 || rels.data[rels.len - 1] != r) vec_push(&rels, r);
+    }
+    /* every other variable of the block's relations must be known now */
+    for (int i = 0; i < rels.len && ready; i++) {
+      RelVars *rv = &P->g->rv[rels.data[i]];
+      for (int k = 0; k < rv->n && ready; k++) {
+        int v = rv->occ[k].var;
+        if (P->known[v]) continue;
+        int s = M->var_slot[v];
+        if (s < 0 || block_of[s] != b) ready = false;
+      }
+    }
+    if (!ready) continue;
+    int r0 = rels.data[0];
+    if (rels.len == 1 && m->rels.data[r0].kind == REL_METHOD) {
+      if (m->rels.data[r0].nsubs) { vec_push(&P->pending_subs, r0); continue; }
+      fire_method(P, r0, NULL, false);
+    } else if (rels.len == 1 && vars.len == 1) {
+      fire_eq(P, r0, vars.data[0], false);
+    } else {
+      Step *s = make_loop(P, rels.data, rels.len, vars.data, vars.len);
+      for (int i = 0; i < rels.len; i++) P->fired[rels.data[i]] = true;
+      vec_push(P->steps, s);
+      /* make_loop marked the vars known without waking relations */
+      for (int i = 0; i < vars.len; i++) { P->known[vars.data[i]] = false; set_known(P, vars.data[i], false); }
+    }
+  }
+}
+
+/* ---- pruning -------------------------------------------------------------------------------- */
+static void mark_rel_inputs(Planner *P, int r, bool *needed) {
+  RelVars *rv = &P->g->rv[r];
+  for (int k = 0; k < rv->n; k++)
+    if (!rv->occ[k].is_out) needed[rv->occ[k].var] = true;
+}
+
+static bool step_needed(Planner *P, Step *s, bool *needed) {
+  Model *m = P->m;
+  switch (s->kind) {
+  case ST_ASSIGN: case ST_SOLVE1: return needed[s->var];
+  case ST_METHOD: {
+    FRel *rel = &m->rels.data[s->rel];
+    for (int i = 0; i < rel->nouts; i++)
+      if (needed[var_rep(m, rel->outs[i])]) return true;
+    return false;
+  }
+  case ST_LOOP:
+    for (int i = 0; i < s->loop->nvars; i++)
+      if (needed[s->loop->vars[i]]) return true;
+    return false;
+  }
+  return false;
+}
+
+static void prune(Planner *P, const int *goals, int ngoals) {
+  StepVec *steps = P->steps;
+  bool *needed = xalloc((size_t)P->g->nvars + 1);
+  for (int i = 0; i < ngoals; i++) needed[goals[i]] = true;
+  int keep = 0;
+  bool *kept = xalloc((size_t)steps->len + 1);
+  for (int i = steps->len - 1; i >= 0; i--) {
+    Step *s = steps->data[i];
+    if (!step_needed(P, s, needed)) continue;
+    kept[i] = true; keep++;
+    if (s->kind == ST_LOOP) {
+      for (int k = 0; k < s->loop->ninner; k++) mark_rel_inputs(P, s->loop->inner[k]->rel, needed);
+      for (int k = 0; k < s->loop->nresid; k++) mark_rel_inputs(P, s->loop->resid[k], needed);
+    } else if (s->rel >= 0) {
+      mark_rel_inputs(P, s->rel, needed);
+      /* a subtask reads what was known when its method fired */
+      for (int k = 0; k < s->nsubplans; k++) {
+        Plan *sp = P->p->subplans.data[s->subplans[k]];
+        for (int j = 0; j < sp->steps.len; j++)
+          if (sp->steps.data[j]->rel >= 0) mark_rel_inputs(P, sp->steps.data[j]->rel, needed);
+      }
+    } else if (s->expr) {
+      /* a given or held value: its expression holds no variables */
+    }
+  }
+  int j = 0;
+  for (int i = 0; i < steps->len; i++)
+    if (kept[i]) steps->data[j++] = steps->data[i];
+  P->p->nrels_pruned = steps->len - j;
+  steps->len = j;
+  (void)keep;
+}
+
+/* ---- diagnosis ---------------------------------------------------------------------------------- */
+static void diagnose(Planner *P, Match *M, const int *goals, int ngoals) {
+  Model *m = P->m;
+  Pos where = m->task ? m->task->pos : (Pos){0};
+  Buf names = {0};
+  int nmissing = 0;
+  for (int i = 0; i < ngoals; i++)
+    if (!P->known[goals[i]]) {
+      buf_printf(&names, "%s'%s'", nmissing ? ", " : "", m->vars.data[goals[i]].name);
+      nmissing++;
+    }
+  report_at(where, "error", "task '%s': cannot compute %s", m->task ? m->task->name : "?", names.data);
+  int shown = 0;
+  for (int v = 0; v < P->g->nvars && M; v++) {
+    if (P->known[v] || var_rep(m, v) != v || M->var_slot[v] >= 0) continue;
+    if (P->g->vr_start[v + 1] == P->g->vr_start[v]) continue;
+    if (shown++ < 12)
+      note_at(m->vars.data[v].pos, "under-determined: no relation is left to compute '%s'; give it, or add a relation",
+              m->vars.data[v].name);
+  }
+  for (int i = 0; i < ngoals; i++)
+    if (!P->known[goals[i]] && P->g->vr_start[goals[i] + 1] == P->g->vr_start[goals[i]])
+      note_at(m->vars.data[goals[i]].pos, "'%s' occurs in no relation", m->vars.data[goals[i]].name);
+  int over = 0;
+  for (int s = 0; M && s < M->slots.len; s++) {
+    if (M->slot_var[s] >= 0) continue;
+    int r = M->slots.data[s].rel;
+    if (over++ < 12)
+      note_at(m->rels.data[r].pos, "over-determined: this relation has no variable left to compute: %s",
+              m->rels.data[r].text ? m->rels.data[r].text : "");
+  }
+  free(names.data);
+  nutc_unwind();
+}
+
+/* An equation whose variables are all known but that the plan never used
+ * would be silently violated: an over-determined task. */
+static void check_unused(Planner *P, const int *goals, int ngoals) {
+  Model *m = P->m;
+  (void)goals; (void)ngoals;
+  for (int r = 0; r < P->g->nrels; r++) {
+    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ) continue;
+    RelVars *rv = &P->g->rv[r];
+    bool all_known = rv->n > 0;
+    for (int k = 0; k < rv->n; k++) all_known &= P->known[rv->occ[k].var];
+    if (!all_known) continue;
+    bool inputs_only = true;
+    for (int k = 0; k < rv->n; k++) inputs_only &= P->p->is_input[rv->occ[k].var];
+    report_at(m->rels.data[r].pos, "error",
+              "over-determined: %s are already known, so this relation cannot also hold: %s",
+              inputs_only ? "its variables are all given" : "its variables", m->rels.data[r].text);
+    Buf b = {0};
+    for (int k = 0; k < rv->n; k++) {
+      int v = rv->occ[k].var;
+      buf_printf(&b, "%s%s (%s)", k ? ", " : "", m->vars.data[v].name,
+                 P->p->is_input[v] ? "given" : P->computed_by[v] >= 0 ? pos_str(m->rels.data[P->computed_by[v]].pos) : "loop");
+    }
+    note_at(m->task ? m->task->pos : (Pos){0}, "in task '%s': %s; give fewer inputs or remove a relation",
+            m->task ? m->task->name : "?", b.data);
+    free(b.data);
+    nutc_unwind();
+  }
+}
+
+/* ---- driver ------------------------------------------------------------------------------------- */
+static Planner *new_planner(Model *m, Graph *g, Plan *p, const bool *known, int exclude_rel) {
+  Planner *P = xalloc(sizeof *P);
+  int nv = g->nvars, nr = g->nrels;
+  P->m = m; P->g = g; P->p = p;
+  P->known = xalloc((size_t)nv + 1);
+  P->fired = xalloc((size_t)nr + 1);
+  P->excluded = xalloc((size_t)nr + 1);
+  P->queued = xalloc((size_t)nr + 1);
+  P->count = xalloc(sizeof(int) * (size_t)(nr + 1));
+  P->queue = xalloc(sizeof(int) * (size_t)(nr + 1));
+  P->computed_by = xalloc(sizeof(int) * (size_t)(nv + 1));
+  P->steps = &p->steps;
+  for (int v = 0; v < nv; v++) P->computed_by[v] = -1;
+  if (exclude_rel >= 0) P->excluded[exclude_rel] = true;
+  for (int r = 0; r < nr; r++) {
+    RelVars *rv = &g->rv[r];
+    bool method = m->rels.data[r].kind == REL_METHOD;
+    for (int k = 0; k < rv->n; k++)
+      if (!(method && rv->occ[k].is_out)) P->count[r]++;
+  }
+  for (int v = 0; v < nv; v++)
+    if (known[v]) set_known(P, v, false);
+  for (int r = 0; r < nr; r++) {
+    bool method = m->rels.data[r].kind == REL_METHOD;
+    if (method ? P->count[r] == 0 : P->count[r] <= 1) enqueue(P, r);
+  }
+  return P;
+}
+
+static bool all_known(Planner *P, const int *goals, int ngoals) {
+  for (int i = 0; i < ngoals; i++)
+    if (!P->known[goals[i]]) return false;
+  return true;
+}
+
+static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, const int *goals,
+                       int ngoals, bool report) {
+  Plan *p = xalloc(sizeof *p);
+  p->m = m;
+  p->is_input = xalloc((size_t)g->nvars + 1);
+  memcpy(p->is_input, known, (size_t)g->nvars);
+  Planner *P = new_planner(m, g, p, known, exclude_rel);
+  Match *M = NULL;
+  for (int round = 0; round < 4 && !all_known(P, goals, ngoals); round++) {
+    propagate(P);
+    while (try_subtasks(P)) propagate(P);
+    if (all_known(P, goals, ngoals)) break;
+    M = match_rest(P);
+    Blocks *B = tarjan(P, M);
+    int before = p->steps.len;
+    solve_blocks(P, M, B);
+    propagate(P);
+    while (try_subtasks(P)) propagate(P);
+    if (p->steps.len == before) break;
+  }
+  if (!all_known(P, goals, ngoals)) {
+    if (!report) return NULL;
+    if (!M) M = match_rest(P);
+    diagnose(P, M, goals, ngoals);
+  }
+  if (report) check_unused(P, goals, ngoals);
+  int before = p->steps.len;
+  prune(P, goals, ngoals);
+  p->nrels_used = before - p->nrels_pruned;
+  p->known = P->known;
+  return p;
+}
+
+/* ---- the task's knowns and goals ----------------------------------------------------------------- */
+static bool is_state(Model *m, int v) { return var_rep(m, v) == v && m->vars.data[v].der >= 0; }
+
+/* steady: a state moves when its derivative follows from the given
+ * velocities (directly or through kinematic relations); it is held at its
+ * start value and its derivative is computed.  Every other der is 0. */
+static bool *steady_moving(Model *m, Graph *g, const bool *given) {
+  bool *moving = xalloc((size_t)g->nvars + 1);
+  bool *known = xalloc((size_t)g->nvars + 1);
+  memcpy(known, given, (size_t)g->nvars);
+  for (bool changed = true; changed;) {
+    changed = false;
+    Plan scratch = {0};
+    scratch.m = m;
+    Planner *P = new_planner(m, g, &scratch, known, -1);
+    propagate(P);
+    for (int v = 0; v < g->nvars; v++) {
+      if (!is_state(m, v) || moving[v] || given[v]) continue;
+      int d = var_rep(m, m->vars.data[v].der);
+      if (P->known[d]) { moving[v] = true; known[v] = true; changed = true; }
+    }
+  }
+  return moving;
+}
+
+static Step *value_step(int var, FExpr *e, const char *how) {
+  Step *s = new_step(ST_ASSIGN, -1, var);
+  s->expr = e; s->how = how;
+  return s;
+}
+
+Plan *plan_task(Model *m) {
+  bool transient = m->kind == TASK_TRANSIENT;
+  Graph *g = graph_build(m, !transient);
+  int nv = g->nvars;
+  bool *known = xalloc((size_t)nv + 1);
+  VEC(Step *) pre_steps = {0};
+  VEC(int) goals = {0};
+  VEC(int) states = {0};
+  for (int v = 0; v < nv; v++)
+    if (var_rep(m, v) == v && m->vars.data[v].given) {
+      known[v] = true;
+      vec_push(&pre_steps, value_step(v, m->vars.data[v].given, "given"));
+    }
+  bool *moving = m->kind == TASK_STEADY ? steady_moving(m, g, known) : NULL;
+  for (int v = 0; v < nv; v++) {
+    if (!is_state(m, v)) continue;
+    int d = var_rep(m, m->vars.data[v].der);
+    if (m->vars.data[v].given) {   /* a given coordinate: its derivative is the signal's */
+      FExpr *dd = fx_time_derivative(m, m->vars.data[v].given);
+      if (!dd) error_at(m->vars.data[v].pos, "der(%s) is needed, but its given value cannot be differentiated in time", m->vars.data[v].name);
+      known[d] = true;
+      vec_push(&pre_steps, value_step(d, dd, "derivative of the given signal"));
+      continue;
+    }
+    if (transient) {
+      known[v] = true;
+      vec_push(&states, v);
+      vec_push(&goals, d);
+    } else if (moving && moving[v]) {
+      known[v] = true;
+      FExpr *start = m->vars.data[v].start ? m->vars.data[v].start : fx_num(0, m->vars.data[v].pos);
+      vec_push(&pre_steps, value_step(v, start, "held at its start value (steady motion)"));
+    } else {
+      known[d] = true;
+      vec_push(&pre_steps, value_step(d, fx_num(0, m->vars.data[v].pos), transient ? "" : m->kind == TASK_STEADY ? "steady: der = 0" : "static: der = 0"));
+    }
+  }
+  for (int i = 0; i < m->nfinds; i++) vec_push(&goals, var_rep(m, m->finds[i]));
+  Plan *p = plan_with(m, g, known, -1, goals.data, goals.len, true);
+  /* the values known from the start come first */
+  VEC(Step *) all = {0};
+  for (int i = 0; i < pre_steps.len; i++) vec_push(&all, pre_steps.data[i]);
+  for (int i = 0; i < p->steps.len; i++) vec_push(&all, p->steps.data[i]);
+  p->steps.data = all.data; p->steps.len = all.len; p->steps.cap = all.cap;
+  p->states = states.data; p->nstates = states.len;
+  VEC(int) pre = {0};
+  for (int v = 0; v < nv; v++)
+    if (m->vars.data[v].uses_pre && transient) {
+      int r = var_rep(m, v);
+      bool dup = false;
+      for (int k = 0; k < pre.len; k++) dup |= pre.data[k] == r;
+      if (!dup) vec_push(&pre, r);
+    }
+  p->pre_vars = pre.data; p->npre = pre.len;
+  return p;
+}
+
+/* ---- for graph output ------------------------------------------------------------------------------ */
+static void orient_steps(Plan *p, Step **steps, int n, int *computed_by, int *loop_of_rel, bool *rel_used, int loop) {
+  Model *m = p->m;
+  for (int i = 0; i < n; i++) {
+    Step *s = steps[i];
+    if (s->kind == ST_LOOP) {
+      orient_steps(p, s->loop->inner, s->loop->ninner, computed_by, loop_of_rel, rel_used, s->loop->id);
+      for (int k = 0; k < s->loop->nresid; k++) {
+        rel_used[s->loop->resid[k]] = true;
+        loop_of_rel[s->loop->resid[k]] = s->loop->id;
+      }
+      continue;
+    }
+    if (s->rel < 0) continue;
+    rel_used[s->rel] = true;
+    loop_of_rel[s->rel] = loop;
+    if (s->var >= 0) computed_by[s->var] = s->rel;
+    if (s->kind == ST_METHOD) {
+      FRel *rel = &m->rels.data[s->rel];
+      for (int k = 0; k < rel->nouts; k++) computed_by[var_rep(m, rel->outs[k])] = s->rel;
+    }
+  }
+}
+
+void plan_orientation(Plan *p, int *computed_by, int *loop_of_rel, bool *rel_used) {
+  orient_steps(p, p->steps.data, p->steps.len, computed_by, loop_of_rel, rel_used, 0);
+}
