@@ -61,7 +61,7 @@ static void c_number(Buf *b, double v) {
 }
 
 static const char *where(Model *m, int rel) {
-  return rel >= 0 ? pos_str(m->rels.data[rel].pos) : "task";
+  return rel >= 0 ? pos_str(m->rels.data[rel].pos) : "task input";
 }
 
 /* ---- expressions ----------------------------------------------------------------------- */

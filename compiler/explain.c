@@ -72,7 +72,7 @@ static void print_step(Plan *p, FILE *out, Step *s, const char *num, int depth) 
 static void print_steps(Plan *p, FILE *out, Step **steps, int n, const char *prefix, int depth) {
   for (int i = 0; i < n; i++) {
     char num[64];
-    if (*prefix) snprintf(num, sizeof num, "%s.%d", prefix, i + 1);
+    if (*prefix) snprintf(num, sizeof num, "%s%d.", prefix, i + 1);
     else snprintf(num, sizeof num, "%d.", i + 1);
     print_step(p, out, steps[i], num, depth);
   }
@@ -146,8 +146,14 @@ void plan_print(Plan *p, FILE *out) {
   for (int v = 0; v < m->vars.len; v++) nvars += var_rep(m, v) == v;
   fprintf(out, "  %d variables (%d before merging connections), %d parameters, %d relations, %d states\n",
           nvars, m->vars.len, m->params.len, m->rels.len, p->nstates);
-  fprintf(out, "  plan: %d steps, %d loops; %d relations not needed for the goals\n", p->steps.len, p->nloops,
-          m->rels.len - p->nrels_used);
+  int *computed_by = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
+  int *loop_of = xalloc(sizeof(int) * (size_t)(m->rels.len + 1));
+  bool *used = xalloc((size_t)m->rels.len + 1);
+  plan_orientation(p, computed_by, loop_of, used);
+  int nused = 0;
+  for (int r = 0; r < m->rels.len; r++) nused += used[r];
+  fprintf(out, "  plan: %d steps, %d loops; %d of %d relations used, the rest not needed for the goals\n",
+          p->steps.len, p->nloops, nused, m->rels.len);
   if (m->kind == TASK_TRANSIENT) {
     fputs("  states:", out);
     for (int i = 0; i < p->nstates; i++) fprintf(out, " %s", var_name(m, p->states[i]));

@@ -882,7 +882,7 @@ void parse_file_into(Program *prog, SrcFile *f) {
   while (P.tok->kind != TK_EOF) top_level(&P);
   /* Errors that came with notes (duplicates) did not unwind. */
   int errors = nutc_error_count - errors_before;
-  if (errors) error_plain("%d error%s in %s", errors, errors == 1 ? "" : "s", f->path);
+  if (errors) nutc_unwind();
 }
 
 Program *parse_program(const char **paths, int npaths) {

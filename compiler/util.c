@@ -39,8 +39,12 @@ void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
   return p;
 }
 
+static HashMap interned;
+
+/* Everything allocated goes, interned names included. */
 void arena_free_all(void) {
   while (arena) { Block *n = arena->next; free(arena); arena = n; }
+  interned = (HashMap){0};
 }
 
 char *xstrndup(const char *s, size_t n) {
@@ -99,7 +103,6 @@ void hashmap_put(HashMap *m, const char *key, void *val) {
 }
 
 /* ---- interning ---------------------------------------------------------------- */
-static HashMap interned;
 
 const char *intern(const char *s, size_t len) {
   char tmp[256];

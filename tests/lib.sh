@@ -18,11 +18,15 @@ csv_get() {
     END { if (!c) { print "nan"; exit } r = row < 0 ? n + 1 + row : row; print v[r] }' "$1"
 }
 
+# A number as text: mawk compares NaN as equal to everything, so the
+# actual value must look like a finite number before it is compared.
+NUM_RE='^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$'
+
 # expect_near NAME ACTUAL EXPECTED RTOL [ATOL]
 expect_near() {
-  awk -v n="$1" -v a="$2" -v e="$3" -v r="$4" -v t="${5:-0}" 'BEGIN {
+  awk -v n="$1" -v a="$2" -v e="$3" -v r="$4" -v t="${5:-0}" -v re="$NUM_RE" 'BEGIN {
     d = a - e; if (d < 0) d = -d; m = e < 0 ? -e : e
-    if (a == a + 0 && d <= r * m + t) print "PASS " n
+    if (a ~ re && e ~ re && d <= r * m + t) print "PASS " n
     else printf "FAIL %s: got %s, want %s\n", n, a, e }'
 }
 

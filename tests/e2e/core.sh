@@ -1,0 +1,40 @@
+# Compiler core end to end: static and steady tasks against closed forms.
+. tests/lib.sh
+D=tests/e2e/core
+
+run_task $D/triangle.nut sides
+expect_near triangle.c "$(csv_get $TEST_OUT/sides.csv c)" "$(awk 'BEGIN{print sqrt(13)}')" 1e-12
+expect_near triangle.S "$(csv_get $TEST_OUT/sides.csv S)" "$(awk 'BEGIN{print 3*4*sin(atan2(0,-1)/3)/2}')" 1e-12
+# alpha from the law of sines, beta from the angle sum
+alpha=$(awk 'BEGIN{pi=atan2(0,-1); s=3*sin(pi/3)/sqrt(13); print atan2(s, sqrt(1-s*s))}')
+expect_near triangle.alpha "$(csv_get $TEST_OUT/sides.csv alpha)" "$alpha" 1e-9
+expect_near triangle.beta "$(csv_get $TEST_OUT/sides.csv beta)" "$(awk -v a=$alpha 'BEGIN{print atan2(0,-1)*2/3 - a}')" 1e-9
+"$NUTC" plan $D/triangle.nut -t sides >$TEST_OUT/triangle.plan
+expect_grep triangle.loop "loop 1: 2 unknowns, solved by newton on 1 tear variable" $TEST_OUT/triangle.plan
+run_task $D/triangle.nut angle
+expect_near triangle.gamma "$(csv_get $TEST_OUT/angle.csv gamma)" "$(awk 'BEGIN{print atan2(1,0)}')" 1e-12
+expect_near triangle.S_right "$(csv_get $TEST_OUT/angle.csv S)" 6 1e-12
+
+run_task $D/orifices.nut flow
+k='ka=0.62*2e-6*sqrt(2/870); kb=0.62*1e-6*sqrt(2/870); ps=21e6; pt=0.3e6'
+expect_near orifices.Q "$(csv_get $TEST_OUT/flow.csv Q)" "$(awk "BEGIN{$k; print ka*kb*sqrt((ps-pt)/(ka^2+kb^2))}")" 1e-10
+expect_near orifices.pm "$(csv_get $TEST_OUT/flow.csv pm)" "$(awk "BEGIN{$k; print (ka^2*ps+kb^2*pt)/(ka^2+kb^2)}")" 1e-10
+run_task $D/orifices.nut curve
+expect_true orifices.sweep_rows "$(wc -l <$TEST_OUT/curve.csv) == 12"
+expect_grep orifices.sweep_header "^ps,Q,pm$" $TEST_OUT/curve.csv
+expect_near orifices.sweep_point5 "$(csv_get $TEST_OUT/curve.csv Q 5)" "$(awk "BEGIN{$k; ps=9e6; print ka*kb*sqrt((ps-pt)/(ka^2+kb^2))}")" 1e-10
+expect_near orifices.sweep_ps5 "$(csv_get $TEST_OUT/curve.csv ps 5)" 9e6 1e-15
+
+run_task $D/method.nut valve
+expect_near method.c_function "$(csv_get $TEST_OUT/valve.csv Q)" "$(awk 'BEGIN{print 2e-8*sqrt(3e6)}')" 1e-14
+run_task $D/method.nut valve -p p1=1e5
+expect_grep method.status_names_relation "method orifice_q (.*method.nut:7) returned status 3" $TEST_OUT/valve.err
+run_task $D/method.nut dottie
+expect_near method.wegstein_subtask "$(csv_get $TEST_OUT/dottie.csv xs)" 0.7390851332151607 1e-9
+
+run_task $D/steady.nut moving
+expect_near steady.F "$(csv_get $TEST_OUT/moving.csv F)" 2.0 1e-12
+expect_near steady.x_held "$(csv_get $TEST_OUT/moving.csv x)" 0.1 1e-15
+run_task $D/steady.nut rest
+expect_near static.x "$(csv_get $TEST_OUT/rest.csv x)" 0.4 1e-12
+expect_near static.v "$(csv_get $TEST_OUT/rest.csv v)" 0 0 1e-15
