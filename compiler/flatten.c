@@ -880,11 +880,13 @@ static FExpr *param_ref(int id, Pos pos) {
   return e;
 }
 
-static const char *ref_name(Ref *r) {
+static const char *ref_name(Flat *F, Ref *r, Inst *root) {
   Buf b = {0};
   for (int i = 0; i < r->nsegs; i++) {
     if (i) buf_putc(&b, '.');
     buf_puts(&b, r->segs[i].name);
+    if (r->segs[i].index)
+      buf_printf(&b, "[%ld]", int_value(F, r->segs[i].index, root, NULL, "an index"));
   }
   const char *s = xstrdup(b.data ? b.data : "");
   free(b.data);
@@ -914,7 +916,7 @@ static void apply_givens(Flat *F, Inst *root) {
     Given *g = &task->givens[i];
     Target t = resolve_ref(F, &g->target, root, NULL);
     if (t.kind != T_VAR && t.kind != T_PARAM)
-      error_at(g->target.pos, "'%s' is not a variable or parameter and cannot be given", ref_name(&g->target));
+      error_at(g->target.pos, "'%s' is not a variable or parameter and cannot be given", ref_name(F, &g->target, root));
     bool sweep = g->value->kind == EX_CALL && g->value->ref.nsegs == 1 &&
                  strcmp(g->value->ref.segs[0].name, "sweep") == 0;
     int var = t.kind == T_VAR ? t.id : -1;
@@ -929,7 +931,7 @@ static void apply_givens(Flat *F, Inst *root) {
     }
     int r = var_rep(m, var);
     if (m->vars.data[r].given)
-      error_at(g->pos, "'%s' is given twice (it is connected to an already given variable)", ref_name(&g->target));
+      error_at(g->pos, "'%s' is given twice (it is connected to an already given variable)", ref_name(F, &g->target, root));
     if (v->kind == FX_NUM) v = param_ref(add_given_param(F, m->vars.data[var].name, g->pos, v->num), g->pos);
     m->vars.data[r].given = v;
   }
@@ -989,9 +991,9 @@ static void apply_finds(Flat *F, Inst *root) {
   m->find_names = xalloc(sizeof(char *) * (size_t)task->nfinds);
   for (int i = 0; i < task->nfinds; i++) {
     Target t = resolve_ref(F, &task->finds[i], root, NULL);
-    if (t.kind != T_VAR) error_at(task->finds[i].pos, "'%s' is not a variable; find takes variables", ref_name(&task->finds[i]));
+    if (t.kind != T_VAR) error_at(task->finds[i].pos, "'%s' is not a variable; find takes variables", ref_name(F, &task->finds[i], root));
     m->finds[i] = t.id;
-    m->find_names[i] = ref_name(&task->finds[i]);
+    m->find_names[i] = ref_name(F, &task->finds[i], root);
   }
   m->nplots = task->nplots;
   m->plots = xalloc(sizeof(int) * (size_t)(task->nplots ? task->nplots : 1));
@@ -1000,7 +1002,7 @@ static void apply_finds(Flat *F, Inst *root) {
     int k = -1;
     for (int j = 0; j < m->nfinds; j++)
       if (t.kind == T_VAR && var_rep(m, m->finds[j]) == var_rep(m, t.id)) k = j;
-    if (k < 0) error_at(task->plots[i].pos, "plot '%s': only variables in 'find' can be plotted", ref_name(&task->plots[i]));
+    if (k < 0) error_at(task->plots[i].pos, "plot '%s': only variables in 'find' can be plotted", ref_name(F, &task->plots[i], root));
     m->plots[i] = k;
   }
 }

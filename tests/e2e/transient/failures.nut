@@ -1,0 +1,13 @@
+// Numerical failures must name the relation and the time, and keep the CSV.
+class Drain {
+  var y = 1, z;
+  rel der(y) = -1 + 0*z;
+  rel z = sqrt(y);
+}
+task nan on Drain { find y; transient(t1 = 2, dt = 0.1, method = rk4); output "nan.csv"; }
+class NoRoot {
+  var y = 0, w = 0.1;
+  rel w*exp(w) + w^2 = 1 - 2*time;
+  rel der(y) = w;
+}
+task noroot on NoRoot { find y, w; transient(t1 = 1, dt = 0.1, method = rk4); output "noroot.csv"; }
