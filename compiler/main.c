@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 static const char usage[] =
@@ -57,7 +58,10 @@ static const char *home_dir(void) {
 }
 
 /* ---- front end ------------------------------------------------------------------------- */
+static void phase(const char *name);
+
 static Program *load(Args *a) {
+  phase(NULL);
   if (!getenv("NUTC_CLASSES")) setenv("NUTC_CLASSES", xprintf("%s/classes", home_dir()), 1);
   for (int i = 0; i < a->nfiles; i++) {
     struct stat st;
@@ -69,10 +73,31 @@ static Program *load(Args *a) {
 
 static SrcFile *main_file(Program *prog) { return prog->files.data[0]; }
 
+/* NUTC_TIMES=1 prints how long each pass took (for bench/). */
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double phase_start;
+
+static void phase(const char *name) {
+  const char *env = getenv("NUTC_TIMES");
+  bool on = env && *env && *env != '0';
+  double t = now();
+  if (on && name) fprintf(stderr, "nutc: %-8s %.3f s\n", name, t - phase_start);
+  phase_start = t;
+}
+
 static Plan *plan_for(Args *a, Program *prog) {
+  phase("parse");
   Task *t = find_task(prog, a->task, main_file(prog));
   Model *m = flatten_task(prog, t);
-  return plan_task(m);
+  phase("flatten");
+  Plan *p = plan_task(m);
+  phase("plan");
+  return p;
 }
 
 static int cmd_check(Args *a) {
@@ -116,7 +141,9 @@ static int cmd_emit(Args *a) {
   Plan *p = plan_for(a, load(a));
   FILE *f = open_out(a->out);
   emit_c(p, f);
-  return close_out(f, a->out);
+  int status = close_out(f, a->out);
+  phase("emit");
+  return status;
 }
 
 /* ---- building a simulator -------------------------------------------------------------- */
@@ -183,7 +210,9 @@ static void build(Args *a, Plan *p, const char *exe, const char *dir) {
   FILE *f = open_out(csrc);
   emit_c(p, f);
   close_out(f, csrc);
+  phase("emit");
   compile(p, csrc, exe);
+  phase("cc");
   (void)a;
 }
 
