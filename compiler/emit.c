@@ -21,6 +21,14 @@ typedef struct Emit {
   int nfn;            /* helper functions made so far */
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
   VEC(FExpr *) roots; /* comparisons located as events */
+  bool no_roots;      /* emitting a second copy of steps: events already known */
+  /* the two-level partition (transient tasks) */
+  int nsub;
+  const char **sub_names;
+  int *state_sub;     /* per state */
+  VEC(int) coup;      /* coupling variables */
+  VEC(int) coup_sub;  /* their producer */
+  Buf *sub_bodies;
 } Emit;
 
 /* ---- C text helpers ----------------------------------------------------------------- */
@@ -170,7 +178,7 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
 
 /* Comparisons become event functions (a - b) so that a switch is located. */
 static void collect_roots(Emit *E, const FExpr *e) {
-  if (!e || E->roots.len >= 64) return;
+  if (!e || E->roots.len >= 64 || E->no_roots) return;
   if (e->kind == FX_BINARY && e->op >= OP_LT && e->op <= OP_NE) vec_push(&E->roots, (FExpr *)e);
   collect_roots(E, e->a);
   collect_roots(E, e->b);
@@ -659,12 +667,165 @@ static void emit_model(Emit *E) {
   buf_printf(&b, "  .nroots = %d,\n  .output_path = ", E->roots.len);
   if (m->output) c_string(&b, m->output); else buf_puts(&b, "NULL");
   buf_printf(&b, ",\n  .nplot = %d, .plot_out = %s,\n", m->nplots, m->nplots ? "plot_out" : "NULL");
+  if (E->nsub)
+    buf_printf(&b, "  .nsubsys = %d, .subsys_names = subsys_names, .state_subsys = state_subsys,\n"
+                   "  .ncoup = %d, .coup_vars = coup_vars, .coup_state = coup_state, .coup_subsys = coup_subsys,\n"
+                   "  .coup_names = coup_names, .sub_rhs = sub_rhs,\n", E->nsub, E->coup.len);
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
                  "  .output = output,\n};\n\nint main(int argc, char **argv) { return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
              p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL");
   fputs(b.data, out);
   free(b.data);
+}
+
+/* ---- the two-level partition ---------------------------------------------------------------
+ * A subsystem is a top-level component of the task's class (relations of
+ * the class itself form one more, "(root)").  Each step belongs to the
+ * subsystem that declared its relation; givens belong to all.  A coupling
+ * variable is one a subsystem reads but another computes (or integrates). */
+static const char *top_segment(const char *owner) {
+  size_t n = strcspn(owner, ".[");
+  return n ? xstrndup(owner, n) : "(root)";
+}
+
+static int step_rel(Step *s) {
+  if (s->kind == ST_LOOP) return s->loop->nresid ? s->loop->resid[0] : s->loop->inner[0]->rel;
+  return s->rel;
+}
+
+static int sub_index(Emit *E, const char *name, StrVec *names) {
+  for (int i = 0; i < names->len; i++)
+    if (strcmp(names->data[i], name) == 0) return i;
+  vec_push(names, name);
+  E->nsub = names->len;
+  return names->len - 1;
+}
+
+/* The variables step s computes. */
+static int step_outputs(Model *m, Step *s, int *out, int max) {
+  int n = 0;
+  if (s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) out[n++] = s->var;
+  else if (s->kind == ST_LOOP) for (int i = 0; i < s->loop->nvars && n < max; i++) out[n++] = s->loop->vars[i];
+  else {
+    FRel *r = &m->rels.data[s->rel];
+    for (int i = 0; i < r->nouts && n < max; i++) out[n++] = var_rep(m, r->outs[i]);
+  }
+  return n;
+}
+
+static void mark_reads(Graph *g, int rel, int s, const int *var_sub, bool *is_coup, Emit *E) {
+  RelVars *rv = &g->rv[rel];
+  for (int k = 0; k < rv->n; k++) {
+    int v = rv->occ[k].var, p = var_sub[v];
+    if (p < 0 || p == s || is_coup[v]) continue;
+    is_coup[v] = true;
+    vec_push(&E->coup, v);
+    vec_push(&E->coup_sub, p);
+  }
+}
+
+static void partition(Emit *E) {
+  Model *m = E->m;
+  Plan *p = E->p;
+  StrVec names = {0};
+  int nv = m->vars.len;
+  int *var_sub = xalloc(sizeof(int) * (size_t)(nv + 1));
+  int *step_sub = xalloc(sizeof(int) * (size_t)(p->steps.len + 1));
+  int *outs = xalloc(sizeof(int) * (size_t)(nv + 1));
+  for (int v = 0; v < nv; v++) var_sub[v] = -1;
+  for (int i = 0; i < p->steps.len; i++) {
+    Step *s = p->steps.data[i];
+    int r = step_rel(s);
+    step_sub[i] = r < 0 ? -1 : sub_index(E, top_segment(m->rels.data[r].owner), &names);
+    int n = step_outputs(m, s, outs, nv);
+    for (int k = 0; k < n; k++) var_sub[outs[k]] = step_sub[i];
+  }
+  E->state_sub = xalloc(sizeof(int) * (size_t)(p->nstates + 1));
+  for (int i = 0; i < p->nstates; i++) {
+    int x = p->states[i], d = var_rep(m, m->vars.data[x].der);
+    int sub = var_sub[d] >= 0 ? var_sub[d] : sub_index(E, top_segment(m->vars.data[x].name), &names);
+    E->state_sub[i] = sub;
+    var_sub[x] = sub;
+  }
+  Graph *g = graph_build(m, false);
+  bool *is_coup = xalloc((size_t)nv + 1);
+  for (int i = 0; i < p->steps.len; i++) {
+    Step *s = p->steps.data[i];
+    if (step_sub[i] < 0) continue;
+    if (s->kind == ST_LOOP) {
+      for (int k = 0; k < s->loop->ninner; k++) mark_reads(g, s->loop->inner[k]->rel, step_sub[i], var_sub, is_coup, E);
+      for (int k = 0; k < s->loop->nresid; k++) mark_reads(g, s->loop->resid[k], step_sub[i], var_sub, is_coup, E);
+    } else {
+      mark_reads(g, s->rel, step_sub[i], var_sub, is_coup, E);
+    }
+  }
+  E->sub_names = names.data;
+  /* each subsystem's steps, givens included, in plan order */
+  E->sub_bodies = xalloc(sizeof(Buf) * (size_t)(E->nsub + 1));
+  Step **list = xalloc(sizeof(Step *) * (size_t)(p->steps.len + 1));
+  E->no_roots = true;
+  for (int sub = 0; sub < E->nsub; sub++) {
+    int n = 0;
+    for (int i = 0; i < p->steps.len; i++)
+      if (step_sub[i] < 0 || step_sub[i] == sub) list[n++] = p->steps.data[i];
+    emit_steps(E, &E->sub_bodies[sub], list, n, "  ");
+  }
+  E->no_roots = false;
+}
+
+static void emit_int_table(Buf *b, const char *name, const int *v, int n) {
+  buf_printf(b, "static const int %s[%d] = {", name, n ? n : 1);
+  for (int i = 0; i < n; i++) buf_printf(b, "%s%d", i ? ", " : "", v[i]);
+  buf_puts(b, n ? "};\n" : "0};\n");
+}
+
+static void emit_twolevel_parts(Emit *E) {
+  Model *m = E->m;
+  Plan *p = E->p;
+  Buf b = {0};
+  for (int sub = 0; sub < E->nsub; sub++) {
+    buf_printf(&b, "/* subsystem %d: %s */\nstatic int steps_%d(nrt_inst *in, double t) {\n  in->t = t;\n%s  return 0;\n}\n\n",
+               sub, E->sub_names[sub], sub, E->sub_bodies[sub].data ? E->sub_bodies[sub].data : "");
+    free(E->sub_bodies[sub].data);
+  }
+  buf_puts(&b, "/* the derivatives of one subsystem's states; the others' variables it reads\n"
+               " * (the coupling variables) are where the two-level method put them */\n"
+               "static int sub_rhs(nrt_inst *in, int sub, double t, const double *y, double *ydot) {\n"
+               "  int s;\n  switch (sub) {\n");
+  for (int sub = 0; sub < E->nsub; sub++) {
+    buf_printf(&b, "  case %d:\n", sub);
+    for (int i = 0; i < p->nstates; i++)
+      if (E->state_sub[i] == sub) buf_printf(&b, "    V[%d] = y[%d];\n", p->states[i], i);
+    buf_printf(&b, "    if ((s = steps_%d(in, t))) return s;\n", sub);
+    for (int i = 0; i < p->nstates; i++)
+      if (E->state_sub[i] == sub) buf_printf(&b, "    ydot[%d] = V[%d];\n", i, var_rep(m, m->vars.data[p->states[i]].der));
+    buf_puts(&b, "    return 0;\n");
+  }
+  buf_puts(&b, "  }\n  return NRT_EARG;\n}\n\n");
+  buf_printf(&b, "static const char *const subsys_names[%d] = {", E->nsub);
+  for (int i = 0; i < E->nsub; i++) { if (i) buf_puts(&b, ", "); c_string(&b, E->sub_names[i]); }
+  buf_puts(&b, "};\n");
+  emit_int_table(&b, "state_subsys", E->state_sub, p->nstates);
+  emit_int_table(&b, "coup_vars", E->coup.data, E->coup.len);
+  emit_int_table(&b, "coup_subsys", E->coup_sub.data, E->coup.len);
+  int *coup_state = xalloc(sizeof(int) * (size_t)(E->coup.len + 1));
+  for (int j = 0; j < E->coup.len; j++) {
+    coup_state[j] = -1;
+    for (int i = 0; i < p->nstates; i++)
+      if (p->states[i] == E->coup.data[j]) coup_state[j] = i;
+  }
+  emit_int_table(&b, "coup_state", coup_state, E->coup.len);
+  buf_printf(&b, "static const char *const coup_names[%d] = {", E->coup.len ? E->coup.len : 1);
+  for (int j = 0; j < E->coup.len; j++) { if (j) buf_puts(&b, ", "); c_string(&b, m->vars.data[E->coup.data[j]].name); }
+  buf_puts(&b, E->coup.len ? "};\n\n" : "\"\"};\n\n");
+  fputs(b.data, E->out);
+  free(b.data);
+}
+
+/* Two-level code doubles the steps: only when asked for, or small. */
+static bool wants_twolevel(Emit *E) {
+  return E->transient && (strcmp(E->m->method, "twolevel") == 0 || E->p->steps.len <= 2000);
 }
 
 void emit_c(Plan *p, FILE *out) {
@@ -681,11 +842,15 @@ void emit_c(Plan *p, FILE *out) {
   emit_start(&E);
   Buf body = {0};
   emit_steps(&E, &body, p->steps.data, p->steps.len, "  ");
+  bool twolevel = wants_twolevel(&E);
+  if (twolevel) partition(&E);
   fputs(E.funcs.data ? E.funcs.data : "", out);
   fprintf(out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t) {\n  in->t = t;\n%s  return 0;\n}\n\n",
           p->steps.len, body.data ? body.data : "");
   free(body.data);
   free(E.funcs.data);
   if (E.transient) emit_transient_parts(&E);
+  if (twolevel) emit_twolevel_parts(&E);
+  E.nsub = twolevel ? E.nsub : 0;
   emit_model(&E);
 }

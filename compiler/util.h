@@ -35,6 +35,10 @@ void arena_free_all(void);
     (v)->data[(v)->len++] = (x);                                              \
   } while (0)
 
+/* Named vectors, for passing to functions (each VEC() is its own type). */
+typedef VEC(int) IntVec;
+typedef VEC(const char *) StrVec;
+
 /* ---- interned names: equal names are equal pointers ---------------------- */
 const char *intern(const char *s, size_t len);
 const char *intern_str(const char *s);

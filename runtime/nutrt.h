@@ -215,7 +215,39 @@ typedef struct nrt_model {
   int (*step_done)(nrt_inst *in, double t, const double *y);   /* may be NULL */
   int (*roots)(nrt_inst *in, double t, const double *y, double *g);  /* may be NULL */
   void (*output)(nrt_inst *in, double *row);   /* find values, after solve/rhs */
+
+  /* the two-level method (the paper's section 4): subsystems, each with its
+   * own integrator, coupled by Wegstein iteration on the variables that
+   * pass between them.  nsubsys == 0: not available for this task. */
+  int nsubsys;
+  const char *const *subsys_names;
+  const int *state_subsys;     /* per state: its subsystem */
+  int ncoup;
+  const int *coup_vars;        /* per coupling variable: its index into v */
+  const int *coup_state;       /* the state it is (index into y), or -1 */
+  const int *coup_subsys;      /* the subsystem that computes it */
+  const char *const *coup_names;
+  /* derivatives of subsystem s's states only (other entries untouched);
+   * coupling inputs are read from v, where the runtime put them */
+  int (*sub_rhs)(nrt_inst *in, int s, double t, const double *y, double *ydot);
 } nrt_model;
+
+/* ---- the two-level method ----------------------------------------------- */
+typedef struct nrt_twolevel_stats {
+  long steps;          /* macro steps */
+  long iterations;     /* coupling evaluations, all steps */
+  long max_iterations; /* in one step */
+  long failures;       /* steps where the iteration did not converge */
+  long hist[6];        /* steps that took 1, 2, 3, 4, 5, >5 iterations */
+} nrt_twolevel_stats;
+
+/* Integrates m's subsystems with RK4 over each output step dt, each with
+ * `substeps` steps of its own, the coupling variables interpolated linearly
+ * across the step and iterated (Wegstein) to |G(c) - c| <= rtol*scale.
+ * out is called at every output time; y holds y(t0), receives y(t1). */
+int nrt_twolevel(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *opts, int substeps,
+                 nrt_outfn out, void *out_ctx, double *y, nrt_ivp_stats *stats,
+                 nrt_twolevel_stats *tl, nrt_err *err);
 
 /* The whole simulator: parses -p name=value, --t1, --dt, --method, --rtol,
  * --atol, -o FILE.csv, --plot FILE.svg, --stats, --help; runs; writes
