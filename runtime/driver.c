@@ -53,6 +53,7 @@ typedef struct Run {
   char *plot_file;           /* where the plot goes, NULL: no plot */
   Keep keep;
   nrt_ivp_stats ivp;
+  nrt_twolevel_stats tl;
   long points;               /* static points solved */
 } Run;
 
@@ -263,7 +264,9 @@ static int check_options(Run *r) {
                        m->kind == NRT_STEADY ? "steady" : "static");
   if (m->kind != NRT_TRANSIENT) return 0;
   if (o->t1 < o->t0) return usage_error(m, "t1 = %.9g is before t0 = %.9g", o->t1, o->t0);
-  if (o->method == NRT_TWOLEVEL) return usage_error(m, "method twolevel is not available for this task");
+  if (o->method == NRT_TWOLEVEL && m->nsubsys == 0)
+    return usage_error(m, "method twolevel is not available for this task: it has no subsystems "
+                          "(generate it with method = twolevel, or keep it small)");
   return 0;
 }
 
@@ -576,7 +579,9 @@ static int run_transient(Run *r) {
     .progress = isatty(2),
   };
   int st = open_csv(r, "t");
-  if (!st)
+  if (!st && o->method == NRT_TWOLEVEL)
+    st = nrt_twolevel(m, &r->in, &opts, 1, out_adapter, r, r->y, &r->ivp, &r->tl, &r->in.err);
+  else if (!st)
     st = nrt_integrate(&opts, rhs_adapter, out_adapter, &r->in, m->nstates, r->y, &r->ivp, &r->in.err);
   return st ? report_failure(r, st, NULL) : 0;
 }
@@ -596,6 +601,14 @@ static void print_stats(const Run *r, double seconds) {
     fprintf(f, "  Newton iterations  %ld (integrator), %ld (loops in the model)\n", s->newton_iters,
             r->in.newton.iterations);
     fprintf(f, "  events             %ld\n", s->events);
+    if (r->o.method == NRT_TWOLEVEL) {
+      const nrt_twolevel_stats *tl = &r->tl;
+      fprintf(f, "  two-level          %d subsystems, %d coupling variables\n", m->nsubsys, m->ncoup);
+      fprintf(f, "  coupling           mean %.3f iterations per step, max %ld, %ld iterations in all\n",
+              tl->steps ? (double)tl->iterations / (double)tl->steps : 0.0, tl->max_iterations, tl->iterations);
+      fprintf(f, "  steps by iterations  1: %ld  2: %ld  3: %ld  4: %ld  5: %ld  >5: %ld\n", tl->hist[0],
+              tl->hist[1], tl->hist[2], tl->hist[3], tl->hist[4], tl->hist[5]);
+    }
   } else {
     fprintf(f, "  task               %s%s\n", kind_name(m->kind), m->sweep_param >= 0 ? " sweep" : "");
     fprintf(f, "  points             %ld\n", r->points);
