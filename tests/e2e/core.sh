@@ -38,3 +38,9 @@ expect_near steady.x_held "$(csv_get $TEST_OUT/moving.csv x)" 0.1 1e-15
 run_task $D/steady.nut rest
 expect_near static.x "$(csv_get $TEST_OUT/rest.csv x)" 0.4 1e-12
 expect_near static.v "$(csv_get $TEST_OUT/rest.csv v)" 0 0 1e-15
+
+run_task $D/chain.nut far
+expect_near chain.value "$(csv_get $TEST_OUT/far.csv 'x[100000]')" 3 0
+"$NUTC" plan $D/chain.nut >$TEST_OUT/chain.plan
+expect_grep chain.one_variable "  1 variables (100000 before merging connections)" $TEST_OUT/chain.plan
+expect_grep chain.one_step "plan: 1 steps, 0 loops" $TEST_OUT/chain.plan
