@@ -21,6 +21,8 @@
 #define MAX_FUN_DEPTH 100
 #define MAX_ARRAY 100000000
 
+NutcLimits nutc_limits = {10000000, 30000000, 100000000};
+
 typedef struct Inst Inst;
 
 typedef enum { SYM_PARAM, SYM_VAR, SYM_COMP, SYM_ALIAS, SYM_FUN } SymKind;
@@ -65,6 +67,7 @@ typedef struct Env {
 
 typedef struct Flat {
   Model *m;
+  long elems, iterations;  /* against nutc_limits */
   VEC(Inst *) insts;
   VEC(Sym *) param_syms;   /* by param id */
   VEC(Sym *) var_syms;     /* by var id (start values) */
@@ -96,6 +99,19 @@ static bool is_subclass(Flat *F, Class *c, Class *base, int depth) {
   for (int i = 0; i < c->nsupers; i++) {
     Class *s = hashmap_get(&F->m->prog->class_by_name, c->supers[i].name);
     if (s && is_subclass(F, s, base, depth + 1)) return true;
+  }
+  return false;
+}
+
+/* A class choice may put a subclass of the declared class, or of one of its
+ * bases, in its place: `var oil: HLP22` may become MIL5606 when both are
+ * Liquids (DESIGN.md's `task cold on Drive(oil: MIL5606(T = -20))`). */
+static bool may_replace(Flat *F, Class *got, Class *want, int depth) {
+  if (is_subclass(F, got, want, 0)) return true;
+  if (depth > MAX_INST_DEPTH) return false;
+  for (int i = 0; i < want->nsupers; i++) {
+    Class *s = hashmap_get(&F->m->prog->class_by_name, want->supers[i].name);
+    if (s && may_replace(F, got, s, depth + 1)) return true;
   }
   return false;
 }
@@ -149,7 +165,15 @@ static int new_param(Flat *F, Inst *in, Sym *s) {
   return F->m->params.len - 1;
 }
 
+/* One more variable, relation or instance: the model stays within nutc_limits. */
+static void count_elem(Flat *F, Pos pos) {
+  if (++F->elems > nutc_limits.elems)
+    error_at(pos, "model too large: more than %ld variables, relations and instances (the limit)",
+             nutc_limits.elems);
+}
+
 static int new_var(Flat *F, const char *name, Pos pos, const char *descr, Sym *s) {
+  count_elem(F, pos);
   FVar v = {0};
   v.name = name; v.pos = pos; v.descr = descr;
   v.der_of = -1; v.der = -1;
@@ -318,6 +342,8 @@ static int array_size(Flat *F, Member *mb, Inst *in) {
   if (!mb->dim) return 0;
   long n = int_value(F, mb->dim, in, NULL, "an array size");
   if (n < 1) error_at(mb->dim->pos, "array size of '%s' must be at least 1, not %ld", mb->name, n);
+  if (n > nutc_limits.array)
+    error_at(mb->dim->pos, "array size of '%s' is %ld; the limit is %ld", mb->name, n, nutc_limits.array);
   return (int)n;
 }
 
@@ -362,9 +388,9 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
       vec_push(&s->mods, down);
     } else if (ma->mod->type) {
       Class *want = lookup_class(F, s->decl->type), *got = lookup_class(F, ma->mod->type);
-      if (!is_subclass(F, got, want, 0))
-        error_at(ma->mod->type->pos, "class '%s' is not a subclass of '%s', the class of '%s'",
-                 got->name, want->name, s->decl->name);
+      if (!may_replace(F, got, want, 0))
+        error_at(ma->mod->type->pos, "class '%s' cannot replace '%s', the class of '%s': it is not a subclass "
+                 "of '%s' or of one of its bases", got->name, want->name, s->decl->name, want->name);
       s->type = ma->mod->type;
       for (int k = 0; k < ma->mod->type->nmods; k++) {
         ModApp inner = {&ma->mod->type->mods[k], ma->scope, 0};
@@ -381,6 +407,7 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
 }
 
 static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, ModList *mods) {
+  count_elem(F, cls->pos);
   Inst *in = xalloc(sizeof *in);
   in->path = path; in->cls = cls; in->parent = parent;
   in->depth = parent ? parent->depth + 1 : 0;
@@ -701,6 +728,7 @@ static void add_equation(Flat *F, Member *mb, Inst *in, FExpr *lhs, FExpr *rhs) 
   FRel r = {0};
   r.kind = REL_EQ; r.pos = mb->pos; r.text = mb->text; r.owner = in->path;
   r.lhs = lhs; r.rhs = rhs;
+  count_elem(F, mb->pos);
   vec_push(&F->m->rels, r);
 }
 
@@ -764,6 +792,7 @@ static void flatten_method(Flat *F, Member *mb, Inst *in, Env *env) {
       error_at(mb->fn_pos, "wegstein needs one subtask [x -> g] with as many outputs as inputs, "
                            "start values x0 of the same length, and as many results: rel [x -> g], x0 -> xs { wegstein };");
   }
+  count_elem(F, mb->pos);
   vec_push(&F->m->rels, r);
 }
 
@@ -777,6 +806,8 @@ static void flatten_for(Flat *F, Member *mb, Inst *in, Env *env) {
     if (k != M_EQ && k != M_METHOD && k != M_FOR)
       error_at(mb->body[i]->pos, "only relations and loops may appear inside 'for'");
   }
+  if (hi >= lo && (F->iterations += hi - lo + 1) > nutc_limits.iterations)
+    error_at(mb->pos, "'for' loops would run more than %ld times in all (the limit)", nutc_limits.iterations);
   Env loop = {.up = env, .name = mb->name, .is_int = true};
   for (long i = lo; i <= hi; i++) {
     loop.ival = i;

@@ -44,3 +44,14 @@ expect_near chain.value "$(csv_get $TEST_OUT/far.csv 'x[100000]')" 3 0
 "$NUTC" plan $D/chain.nut >$TEST_OUT/chain.plan
 expect_grep chain.one_variable "  1 variables (100000 before merging connections)" $TEST_OUT/chain.plan
 expect_grep chain.one_step "plan: 1 steps, 0 loops" $TEST_OUT/chain.plan
+
+# shared liquid: a and b see the drive's oil; own has its own default Liquid
+E='function E(p) { return 1/(1/(14*p + 1.84e9) + 0.005/(p + 1e5)) }
+   function rho(r15, T, p) { return r15/(1 + (4 + 0.1*T)*1e-4*(T - 15))*(1 + p/E(p)) }'
+run_task $D/components.nut warm
+expect_near components.bound_rho "$(csv_get $TEST_OUT/warm.csv a.rho)" "$(awk "$E"' BEGIN { print rho(872, 40, 1e7) }')" 1e-13
+expect_near components.bound_E "$(csv_get $TEST_OUT/warm.csv b.E)" "$(awk "$E"' BEGIN { print E(0) }')" 1e-13
+expect_near components.unbound "$(csv_get $TEST_OUT/warm.csv own.rho)" "$(awk "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13
+run_task $D/components.nut cold
+expect_near components.class_choice "$(csv_get $TEST_OUT/cold.csv a.rho)" "$(awk "$E"' BEGIN { print rho(860, -20, 1e7) }')" 1e-13
+expect_near components.choice_not_leaking "$(csv_get $TEST_OUT/cold.csv own.rho)" "$(awk "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13
