@@ -260,10 +260,10 @@ int nrt_main(const nrt_model *m, int argc, char **argv);
  * generated code does not call these. */
 
 /* Forward-difference Jacobian of f at x, where r = f(x); J row-major n×n.
- * The perturbation of x_j is sqrt(eps)*max(|x_j|, floor), enlarged when the
- * residuals cannot see it (an unknown at zero has no scale of its own);
+ * The perturbation of x_j is sqrt(eps)*max(|x_j|, floor), enlarged for the
+ * rows that cannot resolve it (an unknown at zero has no scale of its own);
  * typ[j] receives the magnitude it was sized for (h_j/sqrt(eps)).
- * work: 2n doubles.  Adds the evaluations to *fevals.  Returns 0, f's own
+ * work: 3n doubles.  Adds the evaluations to *fevals.  Returns 0, f's own
  * status, or NRT_ENAN. */
 int nrt_fd_jacobian(nrt_resfn f, void *ctx, int n, const double *x, const double *r,
                     double floor, double *J, double *typ, double *work, long *fevals,

@@ -1,0 +1,275 @@
+/* kinsol.c — nrt_kinsol: the nrt_newton contract, solved by SUNDIALS KINSOL
+ * (Newton with line search, dense difference-quotient Jacobian).
+ *
+ * KINSOL's own difference quotients perturb u_j by sqrt(eps)*max(|u_j|,
+ * 1/uscale_j), and it stops on ||fscale*F||.  Both scalings come from one
+ * Jacobian of ours at the start (nrt_fd_jacobian): 1/uscale_j is the
+ * magnitude that made the residuals notice u_j, fscale is the row scaling
+ * that makes residuals in Pa and in m³/s comparable. */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "nutrt.h"
+
+/* What the residual wrapper needs, and the first callback failure. */
+typedef struct kin_user {
+  nrt_resfn f;
+  void *ctx;
+  int n;
+  int status;   /* non-zero: the callback failed with this status */
+} kin_user;
+
+/* The SUNDIALS objects of one solve; every field NULL until created. */
+typedef struct kin_run {
+  SUNContext sunctx;
+  void *mem;
+  N_Vector u, uscale, fscale;
+  SUNMatrix J;
+  SUNLinearSolver ls;
+} kin_run;
+
+/* Our own work arrays: start residual, Jacobian, scalings. */
+typedef struct kin_work {
+  double *r, *J, *typ, *D, *fdwork, *dx;
+  int *piv;
+  long fevals, jacobians;
+} kin_work;
+
+static int kin_residual(N_Vector u, N_Vector fu, void *user_data) {
+  kin_user *ku = user_data;
+  double *r = N_VGetArrayPointer(fu);
+  int st = ku->f(ku->ctx, N_VGetArrayPointer(u), r);
+  if (st) {
+    ku->status = st;
+    return -1;   /* unrecoverable: KINSOL stops, we pass st back */
+  }
+  for (int i = 0; i < ku->n; i++)
+    if (!isfinite(r[i])) return 1;   /* recoverable: outside the domain */
+  return 0;
+}
+
+/* KINSOL would print its errors on stderr; we report them ourselves. */
+static void kin_silent(int code, const char *module, const char *function, char *msg,
+                       void *data) {
+  (void)code, (void)module, (void)function, (void)msg, (void)data;
+}
+
+static int work_alloc(kin_work *w, int n) {
+  double *block = calloc((size_t)n * n + 8 * (size_t)n, sizeof *block);
+  w->piv = calloc(n, sizeof *w->piv);
+  if (!block || !w->piv) {
+    free(block);
+    free(w->piv);
+    return NRT_ENOMEM;
+  }
+  w->J = block;
+  w->r = w->J + (size_t)n * n;
+  w->typ = w->r + n;
+  w->D = w->typ + n;
+  w->dx = w->D + n;
+  w->fdwork = w->dx + n;   /* 3n */
+  return NRT_OK;
+}
+
+static void work_free(kin_work *w) {
+  free(w->J);
+  free(w->piv);
+}
+
+static void run_free(kin_run *k) {
+  if (k->mem) KINFree(&k->mem);
+  if (k->ls) SUNLinSolFree(k->ls);
+  if (k->J) SUNMatDestroy(k->J);
+  if (k->u) N_VDestroy(k->u);
+  if (k->uscale) N_VDestroy(k->uscale);
+  if (k->fscale) N_VDestroy(k->fscale);
+  if (k->sunctx) SUNContext_Free(&k->sunctx);
+}
+
+static int zero_column(int n, const double *J) {
+  for (int j = 0; j < n; j++) {
+    int zero = 1;
+    for (int i = 0; i < n && zero; i++) zero = J[i * n + j] == 0;
+    if (zero) return j;
+  }
+  return -1;
+}
+
+/* Residual and Jacobian at x: the scalings, and the Newton correction dx.
+ * Also the start-point checks nrt_newton makes. */
+static int newton_look(nrt_resfn f, void *ctx, int n, const double *x, double atol,
+                       kin_work *w, nrt_err *err) {
+  int st = f(ctx, x, w->r);
+  w->fevals++;
+  if (st) return st;
+  for (int i = 0; i < n; i++)
+    if (!isfinite(w->r[i]))
+      return nrt_fail(err, NRT_ENAN, NAN, "residual of equation #%d is NaN/Inf at %s", i,
+                      w->jacobians ? "the KINSOL result" : "the start point");
+  st = nrt_fd_jacobian(f, ctx, n, x, w->r, atol, w->J, w->typ, w->fdwork, &w->fevals, err);
+  if (st) return st;
+  w->jacobians++;
+  nrt_row_scale(n, w->J, w->typ, w->r, w->D);
+  int k = zero_column(n, w->J);
+  if (k >= 0)
+    return nrt_fail(err, NRT_ESINGULAR, NAN,
+                    "singular Jacobian: no residual depends on unknown #%d (= %g)", k, x[k]);
+  for (int i = 0; i < n; i++) w->dx[i] = -w->r[i];
+  double *lu = w->J;   /* J is not needed after the scalings */
+  if (nrt_lu_factor(n, lu, w->piv))
+    return nrt_fail(err, NRT_ESINGULAR, NAN,
+                    "singular Jacobian: the column of unknown #%d depends on the others",
+                    w->piv[0]);
+  nrt_lu_solve(n, lu, w->piv, w->dx);
+  return NRT_OK;
+}
+
+static int step_within_tol(int n, const double *dx, const double *x, double rtol,
+                           double atol) {
+  for (int i = 0; i < n; i++)
+    if (!(fabs(dx[i]) <= rtol * fabs(x[i]) + atol)) return 0;
+  return 1;
+}
+
+static int kin_setup(kin_run *k, kin_user *ku, int n, const double *x, const kin_work *w,
+                     int maxit, double rtol) {
+  if (SUNContext_Create(NULL, &k->sunctx)) return -1;
+  k->u = N_VNew_Serial(n, k->sunctx);
+  k->uscale = N_VNew_Serial(n, k->sunctx);
+  k->fscale = N_VNew_Serial(n, k->sunctx);
+  k->J = SUNDenseMatrix(n, n, k->sunctx);
+  if (!k->u || !k->uscale || !k->fscale || !k->J) return -1;
+  double *u = N_VGetArrayPointer(k->u), *us = N_VGetArrayPointer(k->uscale);
+  memcpy(u, x, n * sizeof *u);
+  for (int j = 0; j < n; j++) us[j] = 1 / w->typ[j];
+  memcpy(N_VGetArrayPointer(k->fscale), w->D, n * sizeof *u);
+  /* steps are limited in units of the start scaling (uscale): a Newton step
+   * beyond 1e5 typical magnitudes is divergence, not progress */
+  k->ls = SUNLinSol_Dense(k->u, k->J, k->sunctx);
+  k->mem = KINCreate(k->sunctx);
+  if (!k->ls || !k->mem) return -1;
+  if (KINInit(k->mem, kin_residual, k->u) || KINSetUserData(k->mem, ku) ||
+      KINSetErrHandlerFn(k->mem, kin_silent, NULL) || KINSetLinearSolver(k->mem, k->ls, k->J) ||
+      KINSetNumMaxIters(k->mem, maxit) || KINSetMaxSetupCalls(k->mem, 1) ||
+      KINSetFuncNormTol(k->mem, 1e-14) || KINSetScaledStepTol(k->mem, rtol) ||
+      KINSetMaxNewtonStep(k->mem, 1e5 * sqrt(n)))
+    return -1;
+  return 0;
+}
+
+static double scaled_residual(int n, const double *D, const double *r) {
+  double m = 0;
+  for (int i = 0; i < n; i++) m = fmax(m, fabs(D[i] * r[i]));
+  return m;
+}
+
+/* A KINSOL failure flag as our status and message. */
+static int kin_failure(int flag, kin_run *k, int n, const kin_work *w, nrt_err *err) {
+  long its = 0;
+  double fnorm = NAN;
+  KINGetNumNonlinSolvIters(k->mem, &its);
+  KINGetFuncNorm(k->mem, &fnorm);
+  char *name = KINGetReturnFlagName(flag);
+  const char *flagname = name ? name : "?";
+  int st;
+  switch (flag) {
+  case KIN_LSETUP_FAIL:
+  case KIN_LSOLVE_FAIL:
+  case KIN_LINSOLV_NO_RECOVERY:
+    st = nrt_fail(err, NRT_ESINGULAR, NAN,
+                  "KINSOL: singular Jacobian (%s) after %ld iterations", flagname, its);
+    break;
+  case KIN_FIRST_SYSFUNC_ERR:
+  case KIN_REPTD_SYSFUNC_ERR:
+  case KIN_SYSFUNC_FAIL:
+    st = nrt_fail(err, NRT_ENAN, NAN,
+                  "KINSOL: residual NaN/Inf (%s) after %ld iterations", flagname, its);
+    break;
+  case KIN_MAXITER_REACHED:
+  case KIN_LINESEARCH_NONCONV:
+  case KIN_MXNEWT_5X_EXCEEDED:
+  case KIN_LINESEARCH_BCFAIL:
+  case KIN_STEP_LT_STPTOL:
+    st = nrt_fail(err, NRT_ENOCONV, NAN,
+                  "KINSOL did not converge (%s) after %ld iterations (scaled residual "
+                  "%.3g)",
+                  flagname, its, flag == KIN_STEP_LT_STPTOL ? scaled_residual(n, w->D, w->r)
+                                                            : fnorm);
+    break;
+  default:
+    st = nrt_fail(err, NRT_ESUNDIALS, NAN, "KINSOL failed: %s", flagname);
+  }
+  free(name);
+  return st;
+}
+
+/* KINSOL stops with KIN_STEP_LT_STPTOL both at a root and when stuck; a
+ * fresh Newton correction within tolerance tells which. */
+static int verify_root(nrt_resfn f, void *ctx, int n, const double *x, double rtol,
+                       double atol, kin_work *w, nrt_err *err) {
+  int st = newton_look(f, ctx, n, x, atol, w, err);
+  if (st) return st;
+  return step_within_tol(n, w->dx, x, rtol, atol) ? NRT_OK : -1;
+}
+
+static int kin_solve(nrt_resfn f, void *ctx, int n, double *x, int maxit, double rtol,
+                     double atol, kin_work *w, long kstats[3], nrt_err *err) {
+  int st = newton_look(f, ctx, n, x, atol, w, err);
+  if (st) return st;
+  if (scaled_residual(n, w->D, w->r) <= 1e-14) return NRT_OK;
+  kin_user ku = {.f = f, .ctx = ctx, .n = n};
+  kin_run k = {0};
+  if (kin_setup(&k, &ku, n, x, w, maxit, rtol)) {
+    run_free(&k);
+    return nrt_fail(err, NRT_ESUNDIALS, NAN, "KINSOL: setting up the solver failed");
+  }
+  int flag = KINSol(k.mem, k.u, KIN_LINESEARCH, k.uscale, k.fscale);
+  memcpy(x, N_VGetArrayPointer(k.u), n * sizeof *x);
+  long fe = 0, lfe = 0;
+  KINGetNumNonlinSolvIters(k.mem, &kstats[0]);
+  KINGetNumFuncEvals(k.mem, &fe);
+  KINGetNumLinFuncEvals(k.mem, &lfe);
+  KINGetNumJacEvals(k.mem, &kstats[2]);
+  kstats[1] = fe + lfe;
+  if (ku.status) st = ku.status;
+  else if (flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK) st = NRT_OK;
+  else if (flag == KIN_STEP_LT_STPTOL) {
+    st = verify_root(f, ctx, n, x, rtol, atol, w, err);
+    if (st < 0) st = kin_failure(flag, &k, n, w, err);
+  } else st = kin_failure(flag, &k, n, w, err);
+  run_free(&k);
+  return st;
+}
+
+int nrt_kinsol(nrt_resfn f, void *ctx, int n, double *x, const nrt_solver_opts *opts,
+               nrt_solver_stats *stats, nrt_err *err) {
+  int maxit = opts && opts->maxit > 0 ? opts->maxit : 50;
+  double rtol = opts && opts->rtol > 0 ? opts->rtol : 1e-10;
+  double atol = opts && opts->atol > 0 ? opts->atol : 1e-12;
+  kin_work w = {0};
+  long kstats[3] = {0, 0, 0};   /* KINSOL's iterations, evaluations, Jacobians */
+  int st = NRT_OK;
+  if (n < 0) st = nrt_fail(err, NRT_EARG, NAN, "KINSOL: negative system size %d", n);
+  else if (n > 0 && work_alloc(&w, n))
+    st = nrt_fail(err, NRT_ENOMEM, NAN, "KINSOL: out of memory for %d unknowns", n);
+  else if (n > 0) {
+    st = kin_solve(f, ctx, n, x, maxit, rtol, atol, &w, kstats, err);
+    work_free(&w);
+  }
+  if (stats) {
+    stats->iterations += kstats[0];
+    stats->fevals += kstats[1] + w.fevals;
+    stats->jacobians += kstats[2] + w.jacobians;
+    stats->calls++;
+    if (st) stats->failures++;
+  }
+  return st;
+}
