@@ -1,0 +1,100 @@
+// electrics.nut -- flight control computer, torque motor, position sensor.
+use "ports.nut";
+use "mechanics.nut";
+
+/// Input stage of the flight control computer: the control input voltage
+/// Uin from the (auto)pilot draws the control input current Iin = Uin/Rin.
+class InputStage super ElecTwoPort {
+  param Rin = 10e3 "input resistance [Ohm]; assumption";
+  rel I1 = U1/Rin;
+}
+
+/// Flight control computer (servo amplifier of the position loop):
+///   eU = Uin - Uf - Ud                         error voltage [V]
+///   Ue = Usat*tanh(Ka*eU/Usat)                 smooth output saturation
+///   Ud = Kdp*(pL - pLf) + Kdv*vr               damper voltage
+///   der(pLf) = (pL - pLf)/tdp                  (pL = p1ch - p2ch)
+/// The damper voltage is a dynamic (high-passed) load-pressure feedback,
+/// which damps the load resonance and vanishes in statics and steady-state
+/// motion, plus an optional rate term Kdv*vr (the paper's fbetSt uses vr).
+class FlightControlComputer super Element {
+  param Rin = 10e3 "input resistance [Ohm]; assumption";
+  param Ka = 10 "amplifier gain [V/V]";
+  param Usat = 8 "output voltage limit [V]";
+  param Kdp = 3e-7 "dynamic pressure feedback gain [V/Pa]";
+  param tdp = 0.2 "time constant of the pressure high-pass [s]";
+  param Kdv = 0 "rate feedback gain [V*s/m]";
+  var inp: InputStage(Rin = Rin);
+  var Uin "control input voltage [V]", Iin "control input current [A]";
+  var Uf "position feedback voltage [V]", Ud "damper voltage [V]", eU "error voltage [V]";
+  var Ue "output voltage to the torque motor [V]";
+  var pL "load pressure p1ch - p2ch [Pa]", pLf = 0 "low-passed load pressure [Pa]", vr "rod velocity [m/s]";
+  rel inp.U1 = Uin;
+  rel inp.I1 = Iin;
+  rel der(pLf) = (pL - pLf)/tdp;
+  rel Ud = Kdp*(pL - pLf) + Kdv*vr;
+  rel eU = Uin - Uf - Ud;
+  rel Ue = Usat*tanh(Ka*eU/Usat);
+}
+
+/// Torque motor coil: Lc*der(Ie) = Ue - Rc*Ie - Kb*ome.  With Kb = 0 the
+/// back-emf is neglected (a current-feedback servo amplifier cancels it).
+class Coil super Element {
+  param Rc = 1000 "coil resistance [Ohm]; Moog 30 class, 8 mA rated";
+  param Lc = 0.5 "coil inductance [H]; assumption (L/R = 0.5 ms)";
+  param Kb = 0 "back-emf constant [V*s/rad]";
+  var Ue "coil voltage [V]", Ie = 0 "coil current [A]", ome "armature angular velocity [rad/s]";
+  rel Lc*der(Ie) = Ue - Rc*Ie - Kb*ome;
+}
+
+/// Electromechanical transducer (torque motor) with armature/flapper and the
+/// feedback spring to the spool (force feedback, PHYSICS.md):
+///   Td = Kt*Ie + Km*fie                            (Km: magnetic spring, > 0 destabilising)
+///   Fw = Kw*((r + b)*fie + zsp)                    (feedback spring force)
+///   Ja*der(ome) = Td - Kat*fie - Ba*ome + r*Fhd - (r + b)*Fw - Tstop
+///   der(fie) = ome,  h = r*fie                     (flapper shift at the nozzles)
+/// Tstop: elastic stops at flapper travel +-hmax (BacklashLaw).
+class TorqueMotor super Element {
+  param Kt = 6.0 "torque constant [N*m/A]";
+  param Km = 8 "magnetic spring [N*m/rad]";
+  param Kat = 16 "armature pivot (flexure tube) stiffness [N*m/rad]";
+  param Ja = 2e-7 "armature and flapper inertia [kg*m2]";
+  param Ba = 1.2e-3 "armature damping [N*m*s/rad]";
+  param r = 8.5e-3 "pivot to nozzle axis [m]";
+  param b = 15e-3 "nozzle axis to feedback spring ball [m]";
+  param Kw = 3000 "feedback spring stiffness [N/m]";
+  param hmax = 30.5e-6 "flapper travel to the stops [m]; PHYSICS.md";
+  param kstop = 200 "stop stiffness [N*m/rad]";
+  param dstop = 2e-3 "stop damping [N*m*s/rad]";
+  param Rc = 1000 "coil resistance [Ohm]";
+  param Lc = 0.5 "coil inductance [H]";
+  param Kb = 0 "back-emf constant [V*s/rad]";
+  var coil: Coil(Rc = Rc, Lc = Lc, Kb = Kb);
+  var stop: BacklashLaw(b = 2*hmax/r, c = kstop, d = dstop, cgap = 0);
+  var Ue "coil voltage [V]", Ie "coil current (the paper's Ie) [A]";
+  var fie = 0 "armature angle (the paper's fie) [rad]", ome = 0 "armature angular velocity [rad/s]";
+  var h "flapper shift at the nozzles [m]", zsp "spool shift [m]";
+  var Fhd "jet force on the flapper, +h [N]", Fw "feedback spring force [N]", Td "magnetic torque [N*m]";
+  rel coil.Ue = Ue;
+  rel coil.Ie = Ie;
+  rel coil.ome = ome;
+  rel Td = Kt*Ie + Km*fie;
+  rel Fw = Kw*((r + b)*fie + zsp);
+  rel Ja*der(ome) = Td - Kat*fie - Ba*ome + r*Fhd - (r + b)*Fw - stop.F(fie, ome);
+  rel der(fie) = ome;
+  rel h = r*fie;
+}
+
+/// Position sensor (LVDT with demodulator): gain Ks and a second-order
+/// filter (PHYSICS.md: 310 rad/s, zeta 0.5):
+///   der(xf) = vf,  der(vf) = wf^2*(x - xf) - 2*zf*wf*vf,  Uf = Ks*xf.
+class PositionSensor super Element {
+  param Ks = 100 "sensor gain [V/m]; +-6 V over +-60 mm";
+  param wf = 310 "filter natural frequency [rad/s]; PHYSICS.md";
+  param zf = 0.5 "filter damping ratio [-]; PHYSICS.md";
+  var x "measured displacement [m]", xf = 0 "filtered displacement [m]", vf = 0 "its rate [m/s]";
+  var Uf "feedback voltage [V]";
+  rel der(xf) = vf;
+  rel der(vf) = wf^2*(x - xf) - 2*zf*wf*vf;
+  rel Uf = Ks*xf;
+}

@@ -1,0 +1,239 @@
+// mechanics.nut -- translational and rotational elements.
+//
+// Compliances are written with a DEFLECTION state (der(dx) = v1 - v2), not
+// with the positions of both ends: then `static` gives v1 = v2 = 0 and the
+// deflection from the force, and `steady` gives v1 = v2 (both ends move
+// together) with the deflection from the force -- the same equations serve
+// static, steady-state motion and transients.  Positions are carried by
+// explicit position variables where an element needs them (crank, chambers).
+use "ports.nut";
+
+// ---------------------------------------------------------------- laws ----
+
+/// Smooth Stribeck friction law (PHYSICS.md):
+///   F(v) = sqrt(2e)*(Fbrk - Fc)*exp(-(v/vSt)^2)*v/vSt + Fc*tanh(v/vCoul) + f*v,
+///   vSt = vbrk*sqrt(2), vCoul = vbrk/10.
+/// F(0) = 0 and F is smooth: no stick state, so Newton and explicit integrators
+/// accept it; the peak |F| = Fbrk is reached near |v| = vbrk.  Also used for
+/// torques (F [N*m], v [rad/s], f [N*m*s/rad]).
+class StribeckLaw {
+  param vbrk = 0.01 "breakaway velocity [m/s] (or [rad/s])";
+  param f = 0 "viscous coefficient [N*s/m] (or [N*m*s/rad])";
+  param vSt = vbrk*sqrt(2) "Stribeck velocity [m/s]";
+  param vCoul = vbrk/10 "Coulomb velocity threshold [m/s]";
+  fun F(v, Fc, Fbrk) = sqrt(2*exp(1))*(Fbrk - Fc)*exp(-(v/vSt)^2)*v/vSt + Fc*tanh(v/vCoul) + f*v;
+}
+
+/// Backlash with elastic contact (PHYSICS.md): total play b (gap b/2 on each
+/// side), contact stiffness c, contact damping d.  Smooth dead zone
+///   dz(x) = x + (sqrt((x - b/2)^2 + eps^2) - sqrt((x + b/2)^2 + eps^2))/2
+/// (x - b/2 beyond the right contact, x + b/2 beyond the left, 0 inside),
+/// contact indicator w(x) = dz'(x) in [0, 1].  The contact force
+///   Fc = c*dz(x) + d*w(x)*v   is limited so that contact never pulls
+/// (if dz > 0 then max(Fc, 0) else min(Fc, 0)); cgap*x is a weak stiffness
+/// inside the play, so that a static force always has exactly one deflection
+/// (Newton never meets a zero slope).
+class BacklashLaw {
+  param b = 1e-4 "total play [m] (or [rad])";
+  param c = 1e7 "contact stiffness [N/m] (or [N*m/rad])";
+  param d = 0 "contact damping [N*s/m] (or [N*m*s/rad])";
+  param cgap = 1e-3*c "stiffness inside the play [N/m]; regularisation";
+  param eps = 0.02*b "smoothing of the contact corners [m]";
+  fun dz(x) = x + 0.5*(sqrt((x - 0.5*b)^2 + eps^2) - sqrt((x + 0.5*b)^2 + eps^2));
+  fun w(x) = 1 + 0.5*((x - 0.5*b)/sqrt((x - 0.5*b)^2 + eps^2) - (x + 0.5*b)/sqrt((x + 0.5*b)^2 + eps^2));
+  fun Fcon(x, v) = c*dz(x) + d*w(x)*v;
+  fun F(x, v) = cgap*x + (if dz(x) > 0 then max(Fcon(x, v), 0) else min(Fcon(x, v), 0));
+}
+
+// ------------------------------------------------------- translational ----
+
+/// Mass: m*der(v) = F1 - F2; both ports move with v.
+class Mass super TransFourPort {
+  param m = 1 "mass [kg]";
+  var v = 0 "velocity [m/s]";
+  rel m*der(v) = F1 - F2;
+  rel v1 = v;
+  rel v2 = v;
+}
+
+/// Linear spring, deflection state dx (compression for v1 > v2).
+class Spring super TransFourPort {
+  param c = 1e6 "stiffness [N/m]";
+  var dx = 0 "deflection [m]";
+  rel der(dx) = v1 - v2;
+  rel F1 = c*dx;
+  rel F2 = F1;
+}
+
+/// Linear damper.
+class Damper super TransFourPort {
+  param d = 1e3 "damping [N*s/m]";
+  rel F1 = d*(v1 - v2);
+  rel F2 = F1;
+}
+
+/// Spring and damper in parallel (Kelvin-Voigt), deflection state dx.
+class SpringDamper super TransFourPort {
+  param c = 1e6 "stiffness [N/m]";
+  param d = 0 "damping [N*s/m]";
+  var dx = 0 "deflection [m]";
+  rel der(dx) = v1 - v2;
+  rel F1 = c*dx + d*(v1 - v2);
+  rel F2 = F1;
+}
+
+/// Smooth Stribeck friction between the two ports (relative velocity v1 - v2).
+class Friction super TransFourPort {
+  param Fc = 100 "Coulomb force [N]";
+  param Fbrk = 1.3*Fc "breakaway force [N]";
+  param vbrk = 0.01 "breakaway velocity [m/s]";
+  param f = 0 "viscous coefficient [N*s/m]";
+  var law: StribeckLaw(vbrk = vbrk, f = f);
+  rel F1 = law.F(v1 - v2, Fc, Fbrk);
+  rel F2 = F1;
+}
+
+/// Backlash with elastic contact between the two ports, deflection state dx.
+class Backlash super TransFourPort {
+  param b = 1e-4 "total play [m]";
+  param c = 1e7 "contact stiffness [N/m]";
+  param d = 0 "contact damping [N*s/m]";
+  var law: BacklashLaw(b = b, c = c, d = d);
+  var dx = 0 "relative displacement [m]";
+  rel der(dx) = v1 - v2;
+  rel F1 = law.F(dx, v1 - v2);
+  rel F2 = F1;
+}
+
+// ---------------------------------------------------------- rotational ----
+
+/// Rotational inertia: J*der(om) = T1 - T2.
+class Inertia super RotFourPort {
+  param J = 1 "moment of inertia [kg*m2]";
+  var om = 0 "angular velocity [rad/s]";
+  rel J*der(om) = T1 - T2;
+  rel om1 = om;
+  rel om2 = om;
+}
+
+/// Torsion spring and damper, twist state dfi.
+class TorsionSpring super RotFourPort {
+  param c = 1e5 "torsional stiffness [N*m/rad]";
+  param d = 0 "torsional damping [N*m*s/rad]";
+  var dfi = 0 "twist [rad]";
+  rel der(dfi) = om1 - om2;
+  rel T1 = c*dfi + d*(om1 - om2);
+  rel T2 = T1;
+}
+
+/// Rotational damper.
+class RotDamper super RotFourPort {
+  param d = 1 "damping [N*m*s/rad]";
+  rel T1 = d*(om1 - om2);
+  rel T2 = T1;
+}
+
+/// Smooth Stribeck friction torque (relative angular velocity om1 - om2).
+class RotFriction super RotFourPort {
+  param Tc = 10 "Coulomb torque [N*m]";
+  param Tbrk = 1.3*Tc "breakaway torque [N*m]";
+  param ombrk = 0.01 "breakaway angular velocity [rad/s]";
+  param f = 0 "viscous coefficient [N*m*s/rad]";
+  var law: StribeckLaw(vbrk = ombrk, f = f);
+  rel T1 = law.F(om1 - om2, Tc, Tbrk);
+  rel T2 = T1;
+}
+
+/// Torsion elasticity with backlash (elastic contact): the play b in series
+/// with the torsional stiffness c; twist state fibl.
+class RotBacklash super RotFourPort {
+  param b = 1e-4 "total angular play [rad]";
+  param c = 1e6 "torsional stiffness in contact [N*m/rad]";
+  param d = 0 "torsional damping in contact [N*m*s/rad]";
+  var law: BacklashLaw(b = b, c = c, d = d);
+  var fibl = 0 "twist including the play [rad]";
+  rel der(fibl) = om1 - om2;
+  rel T1 = law.F(fibl, om1 - om2);
+  rel T2 = T1;
+}
+
+// ------------------------------------------------ crank and aileron ----
+
+/// Crank mechanism (the paper's Fig. 13): a crank of radius r on the aileron
+/// shaft, its pin driven by an actuator whose far eye is fixed at distance L0
+/// (mid stroke: actuator perpendicular to the crank, fic = 0, xr = 0).
+/// Kinematics, with the pin at (r*sin fic, r*cos fic) and the eye at (-L0, r):
+///   l(fic) = sqrt((L0 + r*sin fic)^2 + (r*cos fic - r)^2),  xr = kxr(fic) = l - L0,
+///   kvr(fic) = dl/dfic = r*(L0*cos fic + r*sin fic)/l      (vr = kvr*omc),
+///   kFr(fic) = kvr(fic)  (virtual work; friction is a separate element).
+/// Left port (Fr, vr): translational, rod side; right port (TFr, omc): shaft.
+class Crank super Element {
+  param r = 0.155 "crank radius (lever arm) [m]";
+  param L0 = 0.45 "actuator eye-to-pin length at mid stroke [m]";
+  var Fr "rod force on the crank pin, along the actuator [N]", vr "rod end velocity [m/s]";
+  var TFr "crank torque from the rod force [N*m]", omc "crank angular velocity [rad/s]";
+  var fic "crank angle [rad]", xr "rod end displacement [m]";
+  alias left = (Fr, vr) "translational port (rod)";
+  alias right = (TFr, omc) "rotational port (shaft)";
+  fun l(f) = sqrt((L0 + r*sin(f))^2 + (r*cos(f) - r)^2);
+  fun kxr(f) = l(f) - L0;
+  fun kvr(f) = r*(L0*cos(f) + r*sin(f))/l(f);
+  fun kFr(f) = kvr(f);
+  rel xr = kxr(fic);
+  rel vr = kvr(fic)*omc;
+  rel TFr = kFr(fic)*Fr;
+}
+
+/// Aerodynamic hinge torque coefficients and flight condition.  Sign
+/// convention: fi > 0 trailing edge down; a positive torque turns the surface
+/// trailing edge down.  Tp = q*S*c*(Ch0 + Cha*alpha + Chd*fi).
+class HingeAero {
+  param q = 10e3 "dynamic pressure [Pa]; ~128 m/s at sea level";
+  param S = 2.5 "aileron area [m2]; assumption (large transport outboard aileron)";
+  param c = 0.5 "aileron mean chord aft of the hinge [m]; assumption";
+  param Ch0 = 0 "hinge moment coefficient at zero (symmetric section) [-]";
+  param Cha = -0.25 "dCh/dalpha [1/rad]; typical plain flap, aerodynamic balance";
+  param Chd = -0.55 "dCh/ddelta [1/rad]; typical plain flap, aerodynamic balance";
+  param alpha = 0.05 "wing angle of attack at the aileron [rad]";
+  fun Tp(fi) = q*S*c*(Ch0 + Cha*alpha + Chd*fi);
+}
+
+/// Aileron: surface inertia I on its hinge, driven through torsion elasticity
+/// with backlash (twist fit, the crank/shaft side at left) and loaded by the
+/// aerodynamic hinge torque Tp(fi), the dead-weight torque Tm(fi) and the
+/// bearing friction Tf(om).  T is the torque the surface delivers to an
+/// external load (T > 0 resists fi > 0).  Ta = total shaft torque except
+/// inertia and damping (the paper's Ta).
+///   I*der(om) = Tsh + Tp + Tm - Tf - T,   der(fi) = om,   fic = fi + fit.
+class Aileron super Element {
+  param I = 177 "moment of inertia of surface and crank about the hinge [kg*m2]; PHYSICS.md";
+  param ca = 5e6 "torsional stiffness between crank and surface [N*m/rad]; assumption (torque tube)";
+  param da = 0 "torsional damping [N*m*s/rad]";
+  param bl = 1e-4 "crank mechanism backlash (total) [rad]";
+  param ma = 60 "surface mass [kg]; assumption";
+  param rcg = 0.05 "centre of gravity behind the hinge [m]; assumption (mass balanced)";
+  param fim = 0 "wing dihedral/attitude angle added in the dead weight [rad]";
+  param Tfc = 20 "bearing Coulomb friction [N*m]; assumption";
+  param Tfbrk = 30 "bearing breakaway friction [N*m]; assumption";
+  param ombrk = 0.01 "breakaway angular velocity [rad/s]";
+  param Tfv = 50 "bearing viscous friction [N*m*s/rad]; assumption";
+  var aero: HingeAero;
+  var tor: RotBacklash(b = bl, c = ca, d = da);
+  var fr: StribeckLaw(vbrk = ombrk, f = Tfv);
+  var fi = 0 "aileron position angle [rad]", om = 0 "aileron angular velocity [rad/s]";
+  var fic "crank angle [rad]", omc "crank angular velocity [rad/s]";
+  var Tsh "shaft torque from the crank through the torsion [N*m]", T "torque delivered to an external load [N*m]";
+  var Tp "aerodynamic hinge torque [N*m]", Tm "dead-weight torque [N*m]", Tf "bearing friction torque [N*m]";
+  var Ta "total torque except inertia and damping [N*m]";
+  alias left = (Tsh, omc) "crank side";
+  alias right = (T, om) "external load";
+  rel tor.left = left;
+  rel tor.om2 = om;
+  rel fic = fi + tor.fibl;
+  rel Tp = aero.Tp(fi);
+  rel Tm = ma*g*rcg*cos(fi + fim);
+  rel Tf = fr.F(om, Tfc, Tfbrk);
+  rel Ta = tor.T2 + Tp + Tm;
+  rel I*der(om) = Ta - Tf - T;
+  rel der(fi) = om;
+}
