@@ -47,10 +47,29 @@ sanitize:
 	@ASAN_OPTIONS=detect_leaks=0 NUTC_SIM_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all" \
 	  sh tests/run.sh build-san
 
+# libFuzzer over lexer, parser, flattening, planning and emission (fuzz/fuzz_nutc.c),
+# seeded with every .nut file of the project; FUZZ_TIME seconds, FUZZ_JOBS workers.
+FUZZ_TIME ?= 600
+FUZZ_JOBS ?= 1
+FUZZ_SRC = $(filter-out compiler/main.c,$(COMPILER_SRC))
+
+$(BUILD)/fuzz_nutc: fuzz/fuzz_nutc.c $(FUZZ_SRC) compiler/*.h
+	@mkdir -p $(BUILD)
+	clang -std=c11 -g -O2 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+	  $(CPPFLAGS) -o $@ fuzz/fuzz_nutc.c $(FUZZ_SRC) -lm
+
+fuzz: $(BUILD)/fuzz_nutc
+	@mkdir -p $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds
+	@find . -name '*.nut' -not -path './build*' | while read -r f; do \
+	  cp "$$f" "$(BUILD)/fuzz-seeds/$$(echo "$$f" | sed 's|^\./||; s|/|_|g')"; done
+	$(BUILD)/fuzz_nutc -dict=fuzz/nut.dict -max_total_time=$(FUZZ_TIME) -timeout=10 -rss_limit_mb=2048 \
+	  -max_len=8192 -jobs=$(FUZZ_JOBS) -workers=$(FUZZ_JOBS) -artifact_prefix=$(BUILD)/ \
+	  $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds
+
 demo: all
 	@sh examples/aileron/demo.sh
 
 clean:
 	rm -rf build build-san tests/out
 
-.PHONY: all deps test sanitize demo clean
+.PHONY: all deps test sanitize fuzz demo clean

@@ -116,6 +116,12 @@ typedef struct Model {
 
 int var_rep(Model *m, int v);          /* union-find representative */
 
+/* Size limits of one model (flatten.c), so that no input exhausts memory or
+ * time: the size of one array, the variables + relations + instances of the
+ * whole model, the iterations of all `for` loops.  The fuzzer lowers them. */
+typedef struct NutcLimits { long array, elems, iterations; } NutcLimits;
+extern NutcLimits nutc_limits;
+
 /* Instantiate the task's class and produce the flat model; fatal errors. */
 Model *flatten_task(Program *prog, Task *task);
 /* Only classes: check every class instantiates with defaults (nutc check). */
