@@ -18,31 +18,39 @@ use "mechanics.nut";
 /// equal to Cd*A*sqrt(2|dp|/rho)*sign(dp) for |dp| >> pcr and laminar
 /// (Q proportional to dp) below; pcr is the drop at the critical Reynolds
 /// number Re_cr, Re = 4Q/(pi*dh*nu): pcr = rho/2*(Re_cr*nu*pi*dh/(4*Cd*A))^2.
-/// Area A and hydraulic diameter dh are given by the subclass.
+/// Each subclass states Q = q(p1, p2, area, hydraulic diameter) with the
+/// area written out (not through the variables A, dh, which are outputs):
+/// an equation with fewer auxiliary unknowns leaves the planner no
+/// ill-conditioned inversion (e.g. the law solved for dh) to choose.
 class OrificeLaw super HydFourPort {
   param Cd = 0.62 "discharge coefficient [-]; sharp edge, turbulent";
   param Re_cr = 10 "critical Reynolds number [-]; Merritt: sharp-edged orifices are turbulent above ~10";
   var oil: Liquid;
   var A "flow area [m2]", dh "hydraulic diameter [m]", Q "flow [m3/s]";
   var rho "density at the mean pressure [kg/m3]", pcr "laminar/turbulent transition pressure drop [Pa]";
-  rel rho = oil.rho(0.5*(p1 + p2));
-  rel pcr = 0.5*rho*(Re_cr*oil.nu(0.5*(p1 + p2))*pi*dh/(4*Cd*A))^2;
-  rel Q = Cd*A*sqrt(2/rho)*(p1 - p2)/((p1 - p2)^2 + pcr^2)^0.25;
+  fun rhom(pa, pb) = oil.rho(0.5*(pa + pb));
+  fun pcrit(pa, pb, Af, df) = 0.5*rhom(pa, pb)*(Re_cr*oil.nu(0.5*(pa + pb))*pi*df/(4*Cd*Af))^2;
+  fun q(pa, pb, Af, df) = Cd*Af*sqrt(2/rhom(pa, pb))*(pa - pb)/((pa - pb)^2 + pcrit(pa, pb, Af, df)^2)^0.25;
   rel Q1 = Q;
   rel Q2 = Q;
+  rel rho = rhom(p1, p2);
+  rel pcr = pcrit(p1, p2, A, dh);
 }
 
 /// Variable orifice: flow area A is an input variable (kept >= Amin smoothly).
 class VariableOrifice super OrificeLaw {
   param Amin = 1e-14 "smallest area [m2]; keeps pcr finite";
   var Av "commanded area [m2]";
-  rel A = sqrt(Av^2 + Amin^2);
+  fun Ae(a) = sqrt(a^2 + Amin^2);
+  rel Q = q(p1, p2, Ae(Av), sqrt(4*Ae(Av)/pi));
+  rel A = Ae(Av);
   rel dh = sqrt(4*A/pi);
 }
 
 /// Sharp-edged orifice of diameter d.
 class SharpOrifice super OrificeLaw {
   param d = 1e-3 "orifice diameter [m]";
+  rel Q = q(p1, p2, pi*d^2/4, d);
   rel A = pi*d^2/4;
   rel dh = d;
 }
@@ -54,8 +62,9 @@ class LaminarResistance super HydFourPort {
   param d = 0.5e-3 "diameter [m]";
   var oil: Liquid;
   var Q "flow [m3/s]", RL "laminar resistance [Pa*s/m3]";
-  rel RL = 128*oil.mu(0.5*(p1 + p2))*l/(pi*d^4);
-  rel p1 - p2 = RL*Q;
+  fun rl(pa, pb) = 128*oil.mu(0.5*(pa + pb))*l/(pi*d^4);
+  rel p1 - p2 = rl(p1, p2)*Q;
+  rel RL = rl(p1, p2);
   rel Q1 = Q;
   rel Q2 = Q;
 }
@@ -75,11 +84,15 @@ class Line super HydFourPort {
   param Q0 = 0 "start flow [m3/s]";
   var oil: Liquid;
   var Q = Q0 "flow [m3/s]", rho "density [kg/m3]", RL "[Pa*s/m3]", RT "[Pa*s2/m6]", L "inertance [kg/m4]";
-  rel rho = oil.rho(0.5*(p1 + p2));
-  rel RL = 150*l*oil.nu(0.5*(p1 + p2))*rho/(pi*d^4);
-  rel RT = 8*rho*(zeta + lambda*l/d)/(pi^2*d^4);
-  rel L = 4*rho*l/(pi*d^2);
-  rel p1 - p2 = RL*Q + RT*Q*abs(Q) + L*der(Q);
+  fun rhom(pa, pb) = oil.rho(0.5*(pa + pb));
+  fun rl(pa, pb) = 150*l*oil.nu(0.5*(pa + pb))*rhom(pa, pb)/(pi*d^4);
+  fun rt(pa, pb) = 8*rhom(pa, pb)*(zeta + lambda*l/d)/(pi^2*d^4);
+  fun li(pa, pb) = 4*rhom(pa, pb)*l/(pi*d^2);
+  rel p1 - p2 = rl(p1, p2)*Q + rt(p1, p2)*Q*abs(Q) + li(p1, p2)*der(Q);
+  rel rho = rhom(p1, p2);
+  rel RL = rl(p1, p2);
+  rel RT = rt(p1, p2);
+  rel L = li(p1, p2);
   rel Q1 = Q;
   rel Q2 = Q;
 }
@@ -125,7 +138,7 @@ class Chamber super HydFourPort {
   rel p2 = p;
   rel V = max(V0 + sgn*Aw*xw, Vmin);
   rel Qw = sgn*Aw*vw;
-  rel der(p) = 1/(1/oil.E(p) + 1/Ewall)/V*(Q1 - Q2 - Qw);
+  rel der(p) = 1/(1/oil.E(p) + 1/Ewall)/max(V0 + sgn*Aw*xw, Vmin)*(Q1 - Q2 - Qw);
 }
 
 // ---------------------------------------------------- servo valve slits ----
@@ -164,17 +177,25 @@ class ServoSlit super HydFourPort {
   var z "spool shift [m]", x "signed slit width [m]", xo "slit opening [m]", L "overlap length [m]";
   var a "metering gap (FzQ) [m]", Q "flow from left to right [m3/s]", Fz "flow force on the spool, +z [N]";
   var rho "density [kg/m3]", RT "turbulent resistance [Pa*s2/m6]", RL "laminar resistance [Pa*s/m3]";
-  rel x = z0 + dir*z;
-  rel xo = 0.5*(x + sqrt(x^2 + re^2));
-  rel L = xo - x;
-  rel a = sqrt(xo^2 + cr^2);
-  rel rho = oil.rho(0.5*(p1 + p2));
-  rel RT = rho/(2*(Cd*w*a)^2);
-  rel RL = 12*oil.mu(0.5*(p1 + p2))*L/(w*cr^3*(1 + 1.5*ecc^2)) + RT*Re_cr*w*oil.nu(0.5*(p1 + p2))/2;
-  rel Q = 2*(p1 - p2)/(RL + sqrt(RL^2 + 4*RT*abs(p1 - p2)));
+  fun xf(zz) = z0 + dir*zz;
+  fun xof(zz) = 0.5*(xf(zz) + sqrt(xf(zz)^2 + re^2));
+  fun Lf(zz) = xof(zz) - xf(zz);
+  fun af(zz) = sqrt(xof(zz)^2 + cr^2);
+  fun rhom(pa, pb) = oil.rho(0.5*(pa + pb));
+  fun rt(pa, pb, zz) = rhom(pa, pb)/(2*(Cd*w*af(zz))^2);
+  fun rl(pa, pb, zz) = 12*oil.mu(0.5*(pa + pb))*Lf(zz)/(w*cr^3*(1 + 1.5*ecc^2)) + rt(pa, pb, zz)*Re_cr*w*oil.nu(0.5*(pa + pb))/2;
+  fun q(pa, pb, zz) = 2*(pa - pb)/(rl(pa, pb, zz) + sqrt(rl(pa, pb, zz)^2 + 4*rt(pa, pb, zz)*abs(pa - pb)));
+  rel Q = q(p1, p2, z);
   rel Q1 = Q;
   rel Q2 = Q;
-  rel Fz = -dir*rho*Q^2*cos(theta)/(Cd/Cv*w*a);
+  rel x = xf(z);
+  rel xo = xof(z);
+  rel L = Lf(z);
+  rel a = af(z);
+  rel rho = rhom(p1, p2);
+  rel RT = rt(p1, p2, z);
+  rel RL = rl(p1, p2, z);
+  rel Fz = -dir*rhom(p1, p2)*Q^2*cos(theta)/(Cd/Cv*w*af(z));
 }
 
 /// Servo valve slit pair with tee coupling IE (the paper's RS13 / RS24,
@@ -223,7 +244,9 @@ class NozzleFlapper super OrificeLaw {
   param eg = 0.2e-6 "smoothing of the gap near contact [m]";
   param AN = pi*DN^2/4 "nozzle area [m2]";
   var h "flapper shift from the centre [m]", xg "nozzle-flapper gap [m]", Fh "jet force on the flapper, +h [N]";
-  rel xg = 0.5*(xf0 - dir*h + sqrt((xf0 - dir*h)^2 + eg^2));
+  fun xgf(hh) = 0.5*(xf0 - dir*hh + sqrt((xf0 - dir*hh)^2 + eg^2));
+  rel Q = q(p1, p2, pi*DN*xgf(h), 2*xgf(h));
+  rel xg = xgf(h);
   rel A = pi*DN*xg;
   rel dh = 2*xg;
   rel Fh = -dir*AN*(p1 - p2);

@@ -49,7 +49,7 @@ task torque_motor on TorqueMotor {
 
 /// A line's pressure drop at a given flow (no inertance in statics).
 task line_dp on Line(l = 0.3, d = 8e-3) {
-  given Q = sweep(0, 6e-4, 4), p2 = 0.3e6;
+  given Q1 = sweep(0, 6e-4, 4), p2 = 0.3e6;   // (given Q: see docs/aileron.md, compiler notes)
   find p1, RL, RT, L;
   static;
 }
