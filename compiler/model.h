@@ -80,6 +80,7 @@ typedef struct FRel {
   FExpr **ins; int nins;
   int *outs; int nouts;
   FSub *subs; int nsubs;
+  bool implied;        /* der(x) = y with x given: y follows from the signal */
 } FRel;
 
 typedef struct Elem {   /* an element instance with ports, for multi-port forms */
@@ -112,6 +113,9 @@ typedef struct Model {
   double t0, t1, dt, rtol, atol;
   const char *output;
   const char *loop_solver;     /* newton | wegstein | kinsol | NULL (auto) */
+  /* optimisation (optimize.c): NULL when the task does not optimise */
+  struct Optim *optim;
+  int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
 } Model;
 
 int var_rep(Model *m, int v);          /* union-find representative */

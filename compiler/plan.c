@@ -558,7 +558,7 @@ static void check_unused(Planner *P, const int *goals, int ngoals) {
   Model *m = P->m;
   (void)goals; (void)ngoals;
   for (int r = 0; r < P->g->nrels; r++) {
-    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ) continue;
+    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ || m->rels.data[r].implied) continue;
     RelVars *rv = &P->g->rv[r];
     bool all_known = rv->n > 0;
     for (int k = 0; k < rv->n; k++) all_known &= P->known[rv->occ[k].var];
@@ -681,8 +681,32 @@ static Step *value_step(int var, FExpr *e, const char *how) {
   return s;
 }
 
+/* x given as a signal and der(x) = y: y is the signal's derivative, given
+ * too (and so on: der(y) = z ...), so that a task may give an angle and
+ * still find what depends on its velocity and acceleration. */
+static void derive_givens(Model *m) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int r = 0; r < m->rels.len; r++) {
+      FRel *rel = &m->rels.data[r];
+      if (rel->kind != REL_EQ || rel->implied || rel->lhs->kind != FX_VAR || rel->rhs->kind != FX_VAR) continue;
+      int a = var_rep(m, rel->lhs->id), b = var_rep(m, rel->rhs->id);
+      int d = m->vars.data[a].der_of >= 0 ? a : m->vars.data[b].der_of >= 0 ? b : -1;
+      if (d < 0) continue;
+      int x = var_rep(m, m->vars.data[d].der_of), y = d == a ? b : a;
+      if (!m->vars.data[x].given || m->vars.data[y].given || m->vars.data[y].der_of >= 0) continue;
+      FExpr *dx = fx_time_derivative(m, m->vars.data[x].given);
+      if (!dx) continue;
+      m->vars.data[y].given = dx;
+      rel->implied = true;
+      changed = true;
+    }
+  }
+}
+
 Plan *plan_task(Model *m) {
   bool transient = m->kind == TASK_TRANSIENT;
+  derive_givens(m);
   Graph *g = graph_build(m, !transient);
   int nv = g->nvars;
   bool *known = xalloc((size_t)nv + 1);
