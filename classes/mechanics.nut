@@ -37,8 +37,8 @@ class BacklashLaw {
   param b = 1e-4 "total play [m] (or [rad])";
   param c = 1e7 "contact stiffness [N/m] (or [N*m/rad])";
   param d = 0 "contact damping [N*s/m] (or [N*m*s/rad])";
-  param cgap = 1e-3*c "stiffness inside the play [N/m]; regularisation";
-  param eps = 0.02*b "smoothing of the contact corners [m]";
+  param cgap = 1e-2*c "stiffness inside the play [N/m]; regularisation";
+  param eps = 0.1*b "smoothing of the contact corners [m]";
   fun dz(x) = x + 0.5*(sqrt((x - 0.5*b)^2 + eps^2) - sqrt((x + 0.5*b)^2 + eps^2));
   fun w(x) = 1 + 0.5*((x - 0.5*b)/sqrt((x - 0.5*b)^2 + eps^2) - (x + 0.5*b)/sqrt((x + 0.5*b)^2 + eps^2));
   fun Fcon(x, v) = c*dz(x) + d*w(x)*v;

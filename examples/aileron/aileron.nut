@@ -394,7 +394,7 @@ task static_fi on Ehpcs {
 /// Static characteristic: holding torque against the aileron angle at Uin = 0
 /// (servo stiffness, then the pressure limit +-(ps - pt)*A*r).
 task static_sweep on Ehpcs {
-  given fi = sweep(-0.15, 0.15, 61), Uin = 0, pp = 21e6, pt = 0.3e6;
+  given fi = sweep(0.0025, 0.1, 40), Uin = 0, pp = 21e6, pt = 0.3e6;
   find T, Iin, Qp, Qt, p1ch, p2ch, zsp, xs;
   static;
 }
@@ -402,7 +402,7 @@ task static_sweep on Ehpcs {
 /// Steady-state motion at om with the valve driven open (Uin = 2 V puts the
 /// current at its 8 mA limit): torque, current, flows.
 task steady_om on Ehpcs {
-  given om = 0.2, Uin = 2, pp = 21e6, pt = 0.3e6;
+  given om = 0.01, Uin = 2, pp = 21e6, pt = 0.3e6;
   find T, Iin, Qp, Qt;
   steady;
 }
@@ -410,7 +410,7 @@ task steady_om on Ehpcs {
 /// Steady characteristic: load torque against aileron rate at full valve
 /// opening (the drive's torque-speed curve).
 task steady_sweep on Ehpcs {
-  given om = sweep(0, 0.5, 26), Uin = 2, pp = 21e6, pt = 0.3e6;
+  given om = sweep(0.01, 0.5, 50), Uin = 2, pp = 21e6, pt = 0.3e6;
   find T, Iin, Qp, Qt, p1ch, p2ch, zsp;
   steady;
 }
