@@ -7,6 +7,7 @@
  * the file:line and the text of the relation it came from.
  */
 #include "graph.h"
+#include "optimize.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -174,6 +175,12 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
     buf_putc(b, ')');
     return;
   }
+}
+
+void emit_fx_c(Model *m, Buf *b, const FExpr *e) {
+  Emit E = {0};
+  E.m = m;
+  expr(&E, b, e);
 }
 
 /* Comparisons become event functions (a - b) so that a switch is located. */
@@ -642,6 +649,7 @@ static void emit_model(Emit *E) {
   for (int i = 0; i < m->nfinds; i++) buf_printf(&b, "  row[%d] = V[%d];\n", i, var_rep(m, m->finds[i]));
   buf_puts(&b, "}\n\n");
   if (!E->transient) buf_puts(&b, "static int solve(nrt_inst *in) {\n  in->diagnose = 1;  /* one pass: check every value */\n  return steps(in, in->t);\n}\n\n");
+  if (m->optim) optim_emit(m, &b);
   static const char *const kinds[] = {"NRT_STATIC", "NRT_STEADY", "NRT_TRANSIENT"};
   buf_puts(&b, "static const nrt_model model = {\n  .task = ");
   c_string(&b, m->task->name);
@@ -671,6 +679,7 @@ static void emit_model(Emit *E) {
     buf_printf(&b, "  .nsubsys = %d, .subsys_names = subsys_names, .state_subsys = state_subsys,\n"
                    "  .ncoup = %d, .coup_vars = coup_vars, .coup_state = coup_state, .coup_subsys = coup_subsys,\n"
                    "  .coup_names = coup_names, .sub_rhs = sub_rhs,\n", E->nsub, E->coup.len);
+  if (m->optim) buf_puts(&b, "  .optim = &optim,\n");
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
                  "  .output = output,\n};\n\nint main(int argc, char **argv) { return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",

@@ -11,7 +11,7 @@
  *    equalities; `a = b` between two variables is merged by union-find.
  * 3. task: givens, finds and settings.
  */
-#include "model.h"
+#include "optimize.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -73,6 +73,7 @@ typedef struct Flat {
   VEC(Sym *) var_syms;     /* by var id (start values) */
   VEC(int) param_state;    /* 0 unresolved, 1 resolving, 2 done */
   int fun_depth;
+  AggHook agg; void *agg_ctx;   /* aggregates of task expressions (optimize.c) */
 } Flat;
 
 static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use);
@@ -268,8 +269,38 @@ static double const_eval(Flat *F, FExpr *e, Pos pos) {
   error_at(e->pos.file ? e->pos : pos, "expected a constant expression (numbers and parameters only)");
 }
 
+static Env *env_find(Env *env, const char *name);
+
+/* Indices and bounds are mostly numbers, loop variables and sums of them:
+ * those are evaluated here, without building flat expressions. */
+static bool quick_int(Expr *e, Env *env, double *v) {
+  double a, b;
+  switch (e->kind) {
+  case EX_NUM: *v = e->num; return true;
+  case EX_REF: {
+    if (e->ref.nsegs != 1 || e->ref.segs[0].index) return false;
+    Env *bound = env_find(env, e->ref.segs[0].name);
+    if (!bound || !bound->is_int) return false;
+    *v = (double)bound->ival;
+    return true;
+  }
+  case EX_UNARY:
+    if (e->op != OP_NEG || !quick_int(e->lhs, env, &a)) return false;
+    *v = -a;
+    return true;
+  case EX_BINARY:
+    if ((e->op != OP_ADD && e->op != OP_SUB && e->op != OP_MUL) || !quick_int(e->lhs, env, &a) ||
+        !quick_int(e->rhs, env, &b))
+      return false;
+    *v = e->op == OP_ADD ? a + b : e->op == OP_SUB ? a - b : a * b;
+    return true;
+  default: return false;
+  }
+}
+
 static long int_value(Flat *F, Expr *e, Inst *scope, Env *env, const char *what) {
-  double v = const_eval(F, resolve_expr(F, e, scope, env), e->pos);
+  double v;
+  if (!quick_int(e, env, &v)) v = const_eval(F, resolve_expr(F, e, scope, env), e->pos);
   if (!isfinite(v) || v != floor(v) || fabs(v) > MAX_ARRAY)
     error_at(e->pos, "%s must be a whole number of at most %d, not %.17g", what, MAX_ARRAY, v);
   return (long)v;
@@ -641,6 +672,10 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
     Target t = resolve_ref(F, &e->ref, scope, env);
     if (t.kind != T_FUN) error_at(e->pos, "'%s' is not a function", name);
     return inline_fun(F, e, t, scope, env);
+  }
+  if (F->agg && e->nargs == 1) {
+    FExpr *a = F->agg(F->agg_ctx, e, name);
+    if (a) return a;
   }
   if (strcmp(name, "der") == 0 || strcmp(name, "pre") == 0) {
     if (e->nargs != 1 || e->args[0]->kind != EX_REF)
@@ -1016,7 +1051,7 @@ static void apply_settings(Flat *F, Inst *root) {
 static void apply_finds(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
-  if (!task->nfinds) error_at(task->pos, "task '%s' has no 'find': say which variables to compute", task->name);
+  if (!task->nfinds && !task->nvaries) error_at(task->pos, "task '%s' has no 'find': say which variables to compute", task->name);
   m->nfinds = task->nfinds;
   m->finds = xalloc(sizeof(int) * (size_t)task->nfinds);
   m->find_names = xalloc(sizeof(char *) * (size_t)task->nfinds);
@@ -1050,7 +1085,39 @@ Model *flatten_task(Program *prog, Task *task) {
   apply_settings(F, root);
   apply_givens(F, root);
   apply_finds(F, root);
+  TaskScope scope = {F, root};
+  optim_flatten(F->m, &scope);
   return F->m;
+}
+
+/* ---- the task's scope, for optimize.c ------------------------------------------------------------ */
+struct TaskScope { Flat *F; Inst *root; };
+
+void scope_set_hook(TaskScope *s, AggHook hook, void *ctx) { s->F->agg = hook; s->F->agg_ctx = ctx; }
+FExpr *scope_expr(TaskScope *s, Expr *e) { return resolve_expr(s->F, e, s->root, NULL); }
+const char *scope_ref_name(TaskScope *s, Ref *r) { return ref_name(s->F, r, s->root); }
+int scope_new_var(TaskScope *s, const char *name, Pos pos) { return new_var(s->F, name, pos, NULL, NULL); }
+
+double scope_const(TaskScope *s, Expr *e, const char *what) {
+  double v = const_eval(s->F, resolve_expr(s->F, e, s->root, NULL), e->pos);
+  if (!isfinite(v)) error_at(e->pos, "%s must be a finite number, not %g", what, v);
+  return v;
+}
+
+int scope_target(TaskScope *s, Ref *r, int *id, const char **what) {
+  Target t = resolve_ref(s->F, r, s->root, NULL);
+  *id = t.id;
+  switch (t.kind) {
+  case T_VAR: return 1;
+  case T_PARAM: return 2;
+  case T_COMP: *what = "a component"; break;
+  case T_ALIAS: *what = "an alias"; break;
+  case T_FUN: *what = "a function"; break;
+  case T_TIME: *what = "the time"; break;
+  case T_ARRAY: *what = "an array (give an index)"; break;
+  default: *what = "not a parameter"; break;
+  }
+  return 0;
 }
 
 void flatten_check_class(Program *prog, Class *cls) {

@@ -99,6 +99,8 @@ static void expect_rbrace(Parser *P, Token *lbrace) {
 /* a.b[expr].c — one optional index per name. */
 static Ref ref(Parser *P, const char *what) {
   VEC(RefSeg) segs = {0};
+  RefSeg first[4];      /* most references have one or two names: no vector */
+  int nfirst = 0;
   Ref r = {0};
   r.pos = P->tok->pos;
   do {
@@ -112,11 +114,18 @@ static Ref ref(Parser *P, const char *what) {
       leave(P);
       if (at(P, "[")) error_at(P->tok->pos, "only one index per name is allowed");
     }
-    vec_push(&segs, seg);
+    if (nfirst < 4 && !segs.data) first[nfirst++] = seg;
+    else {
+      for (int i = 0; i < nfirst; i++) vec_push(&segs, first[i]);
+      nfirst = 0;
+      vec_push(&segs, seg);
+    }
     what = "name after '.'";
   } while (consume(P, "."));
-  r.segs = segs.data;
-  r.nsegs = segs.len;
+  if (segs.data) { r.segs = segs.data; r.nsegs = segs.len; return r; }
+  r.segs = xalloc(sizeof *r.segs * (size_t)nfirst);
+  memcpy(r.segs, first, sizeof *r.segs * (size_t)nfirst);
+  r.nsegs = nfirst;
   return r;
 }
 

@@ -743,6 +743,7 @@ Plan *plan_task(Model *m) {
     }
   }
   for (int i = 0; i < m->nfinds; i++) vec_push(&goals, var_rep(m, m->finds[i]));
+  for (int i = 0; i < m->nextra_goals; i++) vec_push(&goals, var_rep(m, m->extra_goals[i]));
   Plan *p = plan_with(m, g, known, -1, goals.data, goals.len, true);
   /* the values known from the start come first */
   VEC(Step *) all = {0};

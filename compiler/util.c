@@ -9,33 +9,66 @@
 #include <string.h>
 
 /* ---- arena ------------------------------------------------------------------
- * Big blocks chained together; a request larger than a block gets its own. */
+ * Big blocks chained together, from calloc, so that memory comes zeroed and
+ * is never cleared twice (nothing is freed before arena_free_all).  Requests
+ * of BIG bytes or more (the data of long vectors) are chunks of their own,
+ * kept in a doubly linked list, that xrealloc_arr grows with realloc: no
+ * copy left behind at every doubling, and large pages are mapped lazily. */
 typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[]; } Block;
 static Block *arena;
+static size_t arena_block = 1u << 20;   /* grows to 64 MiB with the arena */
+
+typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
+static Big *bigs;
+#define BIG ((size_t)1 << 16)
 
 static noreturn void out_of_memory(void) {
   fputs("nutc: error: out of memory\n", stderr);
   exit(1);
 }
 
+static void *big_alloc(size_t size) {
+  Big *b = calloc(1, sizeof(Big) + size);
+  if (!b) out_of_memory();
+  b->size = size;
+  b->next = bigs;
+  if (bigs) bigs->prev = b;
+  bigs = b;
+  return b->data;
+}
+
 void *xalloc(size_t size) {
   size = (size + 15) & ~(size_t)15;
+  if (size >= BIG) return big_alloc(size);
   if (!arena || arena->used + size > arena->cap) {
-    size_t cap = size > (1u << 20) ? size : (1u << 20);
-    Block *b = malloc(sizeof(Block) + cap);
+    Block *b = calloc(1, sizeof(Block) + arena_block);
     if (!b) out_of_memory();
-    b->next = arena; b->used = 0; b->cap = cap;
+    b->next = arena; b->used = 0; b->cap = arena_block;
     arena = b;
+    if (arena_block < (64u << 20)) arena_block *= 2;
   }
   void *p = (char *)arena->data + arena->used;
   arena->used += size;
-  memset(p, 0, size);
   return p;
 }
 
+/* old held at least oldn elements; when oldn*elem >= BIG it is a Big chunk
+ * (every request that large is one) and is grown in place. */
 void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
+  if (newn && elem > SIZE_MAX / newn) out_of_memory();
+  size_t size = (newn * elem + 15) & ~(size_t)15;
+  if (old && oldn * elem >= BIG && size >= BIG) {
+    Big *b = (Big *)((char *)old - offsetof(Big, data));
+    Big *nb = realloc(b, sizeof(Big) + size);
+    if (!nb) out_of_memory();
+    if (size > nb->size) memset((char *)nb->data + nb->size, 0, size - nb->size);
+    nb->size = size;
+    if (nb->prev) nb->prev->next = nb; else bigs = nb;
+    if (nb->next) nb->next->prev = nb;
+    return nb->data;
+  }
   void *p = xalloc(newn * elem);
-  if (old) memcpy(p, old, oldn * elem);
+  if (old) memcpy(p, old, (oldn < newn ? oldn : newn) * elem);
   return p;
 }
 
@@ -44,6 +77,8 @@ static HashMap interned;
 /* Everything allocated goes, interned names included. */
 void arena_free_all(void) {
   while (arena) { Block *n = arena->next; free(arena); arena = n; }
+  while (bigs) { Big *n = bigs->next; free(bigs); bigs = n; }
+  arena_block = 1u << 20;
   interned = (HashMap){0};
 }
 
@@ -75,7 +110,8 @@ static uint64_t hash_str(const char *s, size_t len) {
 }
 
 static void hashmap_grow(HashMap *m) {
-  HashMap nm = {xalloc(sizeof(HashEntry) * (m->cap ? 2 * m->cap : 64)), m->cap ? 2 * m->cap : 64, 0};
+  int cap = m->cap ? 2 * m->cap : 8;   /* small first: one map per instance */
+  HashMap nm = {xalloc(sizeof(HashEntry) * (size_t)cap), cap, 0};
   for (int i = 0; i < m->cap; i++)
     if (m->buckets[i].key) hashmap_put(&nm, m->buckets[i].key, m->buckets[i].val);
   *m = nm;

@@ -410,7 +410,7 @@ task steady_om on Ehpcs {
 /// Steady characteristic: load torque against aileron rate at full valve
 /// opening (the drive's torque-speed curve).
 task steady_sweep on Ehpcs {
-  given om = sweep(0.01, 0.5, 50), Uin = 2, pp = 21e6, pt = 0.3e6;
+  given om = sweep(0.01, 0.4, 40), Uin = 2, pp = 21e6, pt = 0.3e6;
   find T, Iin, Qp, Qt, p1ch, p2ch, zsp;
   steady;
 }

@@ -15,7 +15,7 @@ run() {  # run TASK [simulator options]: CSV and SVG named after the task
   "$NUTC" run "$MODEL" -t "$task" -o "$task.csv" --plot "$task.svg" "$@" 2>"$task.log" || {
     echo "demo: task $task failed:" >&2; cat "$task.log" >&2; exit 1; }
   end=$(date +%s.%N)
-  printf '  %-22s %6.2f s  %s\n' "$task" "$(echo "$end - $start" | bc 2>/dev/null || echo 0)" "$OUT/$task.csv"
+  printf '  %-22s %6.2f s  %s\n' "$task" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$OUT/$task.csv"
 }
 echo "aileron EHPCS (examples/aileron/aileron.nut), results in $OUT:"
 echo " static and steady-state (Table 1, rows 1-2):"
