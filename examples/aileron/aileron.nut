@@ -85,7 +85,7 @@ class AileronParams {
   param kpp = 2e-5 "piston seal pressure coefficient [m2]; choice";
   param Fcr = 150 "rod seal Coulomb friction at p = 0 [N]; choice";
   param kpr = 1e-5 "rod seal pressure coefficient [m2]; choice";
-  param vbrk = 5e-3 "seal breakaway velocity [m/s]; choice";
+  param vbrk = 0.025 "seal breakaway velocity [m/s]; choice: RK4 at dt = 1e-5 needs (Fc/(vbrk/10))/m_red < 2.8/dt (docs/aileron.md)";
   param d5 = 0.1e-3 "piston orifice diameter (Q5) [m]; choice";
   param mcy = 12 "cylinder body mass [kg]; choice";
   param kfix = 1.25e7 "fixing (mount) stiffness [N/m]; P";
