@@ -1073,6 +1073,8 @@ static void apply_finds(Flat *F, Inst *root) {
   }
 }
 
+struct TaskScope { Flat *F; Inst *root; };
+
 Model *flatten_task(Program *prog, Task *task) {
   Flat *F = new_flat(prog, task);
   Class *cls = hashmap_get(&prog->class_by_name, task->on.name);
@@ -1091,7 +1093,6 @@ Model *flatten_task(Program *prog, Task *task) {
 }
 
 /* ---- the task's scope, for optimize.c ------------------------------------------------------------ */
-struct TaskScope { Flat *F; Inst *root; };
 
 void scope_set_hook(TaskScope *s, AggHook hook, void *ctx) { s->F->agg = hook; s->F->agg_ctx = ctx; }
 FExpr *scope_expr(TaskScope *s, Expr *e) { return resolve_expr(s->F, e, s->root, NULL); }

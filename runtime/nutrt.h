@@ -185,6 +185,41 @@ typedef struct nrt_inst {
   void *user;
 } nrt_inst;
 
+/* ---- optimisation and identification (optim.c, NLopt) --------------------
+ * A task with `vary` describes its optimisation with an nrt_optim.  One
+ * evaluation is one run of the model with p[vary_param[i]] = x[i]: sample()
+ * computes the aggregates' arguments at every output point, the runtime
+ * aggregates them (NRT_AGG_*) into v[agg_var[k]], then finish() computes
+ * f[0] = the objective and f[1..ncons] = the constraints (c <= 0, or h = 0
+ * when cons_eq).  A fit (nfit > 0) has no finish for the objective: it is
+ * the least squares of v[fit_var[j]] against the data columns. */
+enum { NRT_AGG_FINAL, NRT_AGG_INITIAL, NRT_AGG_MAX, NRT_AGG_MIN, NRT_AGG_INTEGRAL, NRT_AGG_MEAN,
+       NRT_AGG_RATE /* (final - initial) / span: mean of an integral state */ };
+
+typedef struct nrt_optim {
+  int nvary;
+  const int *vary_param;
+  const double *vary_lo, *vary_hi, *vary_start;
+  int nagg;
+  const int *agg_kind, *agg_var;
+  void (*sample)(nrt_inst *in, double t, double *a);   /* a[k]: aggregate k's argument */
+  int ncons;
+  const int *cons_eq;
+  const char *const *cons_text;
+  void (*finish)(nrt_inst *in, double *f);             /* f[0], f[1..ncons] */
+  const char *objective_text;                          /* NULL for a fit */
+  const char *fit_path;                                /* data file (first column t or swept) */
+  int nfit;
+  const int *fit_var;
+  const char *const *fit_names;                        /* their columns */
+  const char *algorithm;                               /* bobyqa, cobyla, ... */
+  double xtol, ftol, maxtime;                          /* 0: not used */
+  long maxeval;
+  int penalize;                                        /* a failed run: penalty, not error */
+  double penalty;                                      /* NAN: automatic */
+  double fdstep;                                       /* 0: automatic */
+} nrt_optim;
+
 typedef struct nrt_model {
   const char *task;          /* task name */
   const char *where;         /* "file:line" of the task */
@@ -230,6 +265,8 @@ typedef struct nrt_model {
   /* derivatives of subsystem s's states only (other entries untouched);
    * coupling inputs are read from v, where the runtime put them */
   int (*sub_rhs)(nrt_inst *in, int s, double t, const double *y, double *ydot);
+
+  const nrt_optim *optim;      /* NULL: the task does not optimise */
 } nrt_model;
 
 /* ---- the two-level method ----------------------------------------------- */
@@ -254,6 +291,40 @@ int nrt_twolevel(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *opts, int
  * results; prints errors as "TASK: error: ..." on stderr.  Returns the exit
  * status for main(). */
 int nrt_main(const nrt_model *m, int argc, char **argv);
+
+/* ---- optimisation: the runtime side --------------------------------------- */
+/* Command-line settings of an optimisation (driver.c fills, optim.c reads). */
+typedef struct nrt_optim_args {
+  const char *trace;        /* --trace FILE.csv: every simulation */
+  const char *response;     /* --response FILE.csv: the outputs at the optimum */
+  const char *data;         /* --data FILE.csv: instead of the task's fit file */
+  const char *algorithm;    /* --algorithm NAME */
+  long maxeval;             /* --maxeval N (0: the task's) */
+  const char *out_path;     /* -o: the result (NULL: stdout) */
+  const char *plot_path;    /* the plot, NULL: none */
+  int stats;
+} nrt_optim_args;
+
+/* One run of the model as it stands in `in` (p set by the caller): derive,
+ * start, then the task's solve, sweep or integration, with sample(ctx, in,
+ * x) at every output point (x: t, the swept value, or NAN for a static
+ * point) and no CSV, plot or progress bar.  Failures are returned with the
+ * whole message in in->err.  stats (may be NULL) receives the integrator's
+ * counts.  (driver.c) */
+typedef int (*nrt_samplefn)(void *ctx, nrt_inst *in, double x);
+int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nrt_samplefn sample,
+                  void *ctx, nrt_ivp_stats *stats);
+
+/* The optimisation of m->optim: runs, writes the result, the trace, the
+ * response and the plot; returns the exit status (0, 1 failed).  The vary
+ * values start from p when set with -p (in->pset), else from vary_start. */
+int nrt_optimize(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, const nrt_optim_args *args);
+/* "bobyqa" → its NLopt algorithm; -1 when unknown.  Capabilities: */
+int nrt_optim_algorithm(const char *name, int *ineq, int *eq, int *gradient);
+const char *nrt_optim_algorithms(void);   /* "bobyqa, cobyla, ..." */
+
+/* A table's points (the data of a fit). */
+int nrt_table_points(const nrt_table *tab, const double **t, const double **v);
 
 /* ---- runtime internals ---------------------------------------------------
  * Shared between the runtime's own files (newton.c/kinsol.c, ode.c/cvode.c);
