@@ -1,7 +1,7 @@
 /*
  * main.c — the nutc command line: check, plan, graph, emit, build, run.
  */
-#include "graph.h"
+#include "explain.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -17,8 +17,10 @@ static const char usage[] =
   "usage: nutc COMMAND FILE [options]\n"
   "\n"
   "  nutc check FILE...                  parse and check every class and task\n"
-  "  nutc plan  FILE [-t TASK]           the plan in words: steps, loops, multi-port forms\n"
-  "  nutc graph FILE [-t TASK] [--all] [-o X.dot]   the oriented graph as Graphviz DOT\n"
+  "  nutc plan  FILE [-t TASK] [--why X] the plan in words: steps, loops, multi-port forms;\n"
+  "                                      --why X: how X is computed, or what to give for it\n"
+  "  nutc graph FILE [-t TASK] [--all] [--svg] [-o OUT]   the oriented graph as Graphviz DOT\n"
+  "                                      (--all: before planning; --svg: rendered by dot)\n"
   "  nutc emit  FILE [-t TASK] [-o X.c]  the generated C\n"
   "  nutc build FILE [-t TASK] -o X      a standalone simulator\n"
   "  nutc run   FILE [-t TASK] [simulator options]   build and run it; CSV on stdout\n"
@@ -33,7 +35,7 @@ typedef struct Args {
   const char *files[64]; int nfiles;
   const char *task;
   const char *out;
-  bool all;
+  bool all, svg;
   const char *why;
   char **rest; int nrest;    /* passed to the simulator */
 } Args;
@@ -122,19 +124,60 @@ static int close_out(FILE *f, const char *path) {
 }
 
 static int cmd_plan(Args *a) {
+  if (a->why) {
+    Program *prog = load(a);
+    Model *m = flatten_task(prog, find_task(prog, a->task, main_file(prog)));
+    plan_why(m, a->why, stdout);
+    return 0;
+  }
   Plan *p = plan_for(a, load(a));
   plan_print(p, stdout);
   return 0;
 }
 
+/* The directory of PATH that holds an executable `name`, or NULL. */
+static const char *in_path(const char *name) {
+  const char *path = getenv("PATH");
+  while (path && *path) {
+    const char *colon = strchr(path, ':');
+    size_t n = colon ? (size_t)(colon - path) : strlen(path);
+    const char *cand = xprintf("%.*s/%s", (int)n, n ? path : ".", name);
+    if (access(cand, X_OK) == 0) return cand;
+    path += n + (colon ? 1 : 0);
+    if (!colon) break;
+  }
+  return NULL;
+}
+
+static int run_argv(char **argv);
+
 static int cmd_graph(Args *a) {
   Program *prog = load(a);
   Task *t = find_task(prog, a->task, main_file(prog));
   Model *m = flatten_task(prog, t);
+  const char *dot = NULL;
+  if (a->svg && !(dot = in_path("dot")))
+    error_plain("--svg renders the graph with Graphviz, but 'dot' is not installed (Debian: apt-get install graphviz);\n"
+                "  without --svg, nutc graph writes the DOT text, which any Graphviz viewer reads");
   Plan *p = a->all ? NULL : plan_task(m);
-  FILE *f = open_out(a->out);
+  if (!a->svg) {
+    FILE *f = open_out(a->out);
+    graph_print_dot(m, p, a->all, f);
+    return close_out(f, a->out);
+  }
+  const char *tmp = getenv("TMPDIR");
+  char *gv = xprintf("%s/nutc-graph-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+  int fd = mkstemp(gv);
+  if (fd < 0) error_plain("cannot make a temporary file: %s", strerror(errno));
+  FILE *f = fdopen(fd, "w");
   graph_print_dot(m, p, a->all, f);
-  return close_out(f, a->out);
+  if (fclose(f) != 0) { unlink(gv); error_plain("cannot write '%s': %s", gv, strerror(errno)); }
+  char *argv[] = {(char *)dot, "-Tsvg", gv, a->out ? "-o" : NULL, (char *)a->out, NULL};
+  fflush(stdout);
+  int status = run_argv(argv);
+  unlink(gv);
+  if (status != 0) error_plain("dot failed (status %d) rendering the graph", status);
+  return 0;
 }
 
 static int cmd_emit(Args *a) {
@@ -258,6 +301,7 @@ static Args parse_args(int argc, char **argv) {
     bool has_next = i + 1 < argc;
     if (strcmp(s, "-t") == 0 && has_next) { a.task = argv[++i]; continue; }
     if (strcmp(s, "--all") == 0 && !run) { a.all = true; continue; }
+    if (strcmp(s, "--svg") == 0 && !run) { a.svg = true; continue; }
     if (strcmp(s, "--why") == 0 && has_next && !run) { a.why = argv[++i]; continue; }
     if (strcmp(s, "-o") == 0 && has_next && !run) { a.out = argv[++i]; continue; }
     if (s[0] == '-' && !run) error_plain("unknown option '%s' for '%s' (see nutc --help)", s, a.cmd);

@@ -10,7 +10,7 @@
  *  3. pruning backwards from the goals.
  * A goal that stays unknown is a structural diagnosis, with file:line.
  */
-#include "graph.h"
+#include "explain.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -518,66 +518,34 @@ static void prune(Planner *P, const int *goals, int ngoals) {
 }
 
 /* ---- diagnosis ---------------------------------------------------------------------------------- */
+/* The report itself is diagnose.c's: hand it what the planner knows, with a
+ * fresh matching of what is left (propagation may have moved on since the
+ * last one), and the equation that cannot hold as well (or -1). */
+static void diagnose_with(Planner *P, const int *goals, int ngoals, int unused_rel) {
+  Match *M = match_rest(P);
+  int n = M->slots.len;
+  int *rel = xalloc(sizeof(int) * (size_t)(n + 1)), *fix = xalloc(sizeof(int) * (size_t)(n + 1));
+  for (int s = 0; s < n; s++) { rel[s] = M->slots.data[s].rel; fix[s] = M->slots.data[s].var; }
+  DiagInput d = {P->m, P->g, P->p, P->known, P->fired, P->excluded, P->computed_by, goals, ngoals,
+                 n, rel, fix, M->slot_var, M->var_slot, unused_rel};
+  diagnose_report(&d);
+}
+
 static void diagnose(Planner *P, Match *M, const int *goals, int ngoals) {
-  Model *m = P->m;
-  Pos where = m->task ? m->task->pos : (Pos){0};
-  Buf names = {0};
-  int nmissing = 0;
-  for (int i = 0; i < ngoals; i++)
-    if (!P->known[goals[i]]) {
-      buf_printf(&names, "%s'%s'", nmissing ? ", " : "", m->vars.data[goals[i]].name);
-      nmissing++;
-    }
-  report_at(where, "error", "task '%s': cannot compute %s", m->task ? m->task->name : "?", names.data);
-  int shown = 0;
-  for (int v = 0; v < P->g->nvars && M; v++) {
-    if (P->known[v] || var_rep(m, v) != v || M->var_slot[v] >= 0) continue;
-    if (P->g->vr_start[v + 1] == P->g->vr_start[v]) continue;
-    if (shown++ < 12)
-      note_at(m->vars.data[v].pos, "under-determined: no relation is left to compute '%s'; give it, or add a relation",
-              m->vars.data[v].name);
-  }
-  for (int i = 0; i < ngoals; i++)
-    if (!P->known[goals[i]] && P->g->vr_start[goals[i] + 1] == P->g->vr_start[goals[i]])
-      note_at(m->vars.data[goals[i]].pos, "'%s' occurs in no relation", m->vars.data[goals[i]].name);
-  int over = 0;
-  for (int s = 0; M && s < M->slots.len; s++) {
-    if (M->slot_var[s] >= 0) continue;
-    int r = M->slots.data[s].rel;
-    if (over++ < 12)
-      note_at(m->rels.data[r].pos, "over-determined: this relation has no variable left to compute: %s",
-              m->rels.data[r].text ? m->rels.data[r].text : "");
-  }
-  free(names.data);
-  nutc_unwind();
+  (void)M;
+  diagnose_with(P, goals, ngoals, -1);
 }
 
 /* An equation whose variables are all known but that the plan never used
  * would be silently violated: an over-determined task. */
 static void check_unused(Planner *P, const int *goals, int ngoals) {
   Model *m = P->m;
-  (void)goals; (void)ngoals;
   for (int r = 0; r < P->g->nrels; r++) {
-    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ || m->rels.data[r].implied) continue;
+    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ) continue;
     RelVars *rv = &P->g->rv[r];
     bool all_known = rv->n > 0;
     for (int k = 0; k < rv->n; k++) all_known &= P->known[rv->occ[k].var];
-    if (!all_known) continue;
-    bool inputs_only = true;
-    for (int k = 0; k < rv->n; k++) inputs_only &= P->p->is_input[rv->occ[k].var];
-    report_at(m->rels.data[r].pos, "error",
-              "over-determined: %s are already known, so this relation cannot also hold: %s",
-              inputs_only ? "its variables are all given" : "its variables", m->rels.data[r].text);
-    Buf b = {0};
-    for (int k = 0; k < rv->n; k++) {
-      int v = rv->occ[k].var;
-      buf_printf(&b, "%s%s (%s)", k ? ", " : "", m->vars.data[v].name,
-                 P->p->is_input[v] ? "given" : P->computed_by[v] >= 0 ? pos_str(m->rels.data[P->computed_by[v]].pos) : "loop");
-    }
-    note_at(m->task ? m->task->pos : (Pos){0}, "in task '%s': %s; give fewer inputs or remove a relation",
-            m->task ? m->task->name : "?", b.data);
-    free(b.data);
-    nutc_unwind();
+    if (all_known) diagnose_with(P, goals, ngoals, r);
   }
 }
 
