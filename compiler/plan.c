@@ -28,6 +28,7 @@ typedef struct Planner {
   VEC(int) pending_subs;  /* methods with subtasks whose inputs are known */
   StepVec *steps;
   int *computed_by; /* var → rel, -1 input */
+  int *rel_local;   /* make_loop: relation → its index in the block, else -1 */
 } Planner;
 
 static Step *new_step(StepKind kind, int rel, int var) {
@@ -341,6 +342,37 @@ static int cmp_score_desc(const void *a, const void *b) {
   return y[1] != x[1] ? y[1] - x[1] : x[0] - y[0];
 }
 
+/* A variable of the block being torn became known: wake the block's
+ * relations that hold it (worklist, so that a long chain is linear). */
+typedef struct Tearing {
+  int *rels, nrels;
+  int *nunk;          /* per local relation: unknowns (a method: unknown inputs) */
+  int *work, head, tail;
+  bool *queued, *used;
+} Tearing;
+
+static void tear_push(Tearing *T, int i) {
+  if (T->queued[i] || T->used[i]) return;
+  T->queued[i] = true;
+  T->work[T->tail++ % (T->nrels + 1)] = i;
+}
+
+static void tear_known(Planner *P, Tearing *T, int v) {
+  Graph *g = P->g;
+  for (int k = g->vr_start[v]; k < g->vr_start[v + 1]; k++) {
+    int r = g->vr[k], i = P->rel_local[r];
+    if (i < 0 || T->used[i]) continue;
+    if (P->m->rels.data[r].kind == REL_METHOD) {
+      RelVars *rv = &g->rv[r];
+      bool input = false;
+      for (int j = 0; j < rv->n; j++) input |= rv->occ[j].var == v && !rv->occ[j].is_out;
+      if (input && --T->nunk[i] == 0) tear_push(T, i);
+    } else if (--T->nunk[i] <= 1) {
+      tear_push(T, i);
+    }
+  }
+}
+
 static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   Model *m = P->m;
   Loop *L = xalloc(sizeof *L);
@@ -354,50 +386,62 @@ static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   for (int i = 0; i < nvars; i++) { cand[2 * i] = vars[i]; cand[2 * i + 1] = tear_score(P, vars[i]); }
   qsort(cand, (size_t)nvars, 2 * sizeof(int), cmp_score_desc);
   int next_cand = 0, nknown = 0;
+  if (!P->rel_local) {
+    P->rel_local = xalloc(sizeof(int) * (size_t)(P->g->nrels + 1));
+    for (int r = 0; r < P->g->nrels; r++) P->rel_local[r] = -1;
+  }
+  Tearing T = {rels, nrels, xalloc(sizeof(int) * (size_t)nrels), xalloc(sizeof(int) * (size_t)(nrels + 1)),
+               0, 0, xalloc((size_t)nrels), used};
+  for (int i = 0; i < nrels; i++) {
+    P->rel_local[rels[i]] = i;
+    RelVars *rv = &P->g->rv[rels[i]];
+    bool method = m->rels.data[rels[i]].kind == REL_METHOD;
+    for (int k = 0; k < rv->n; k++)
+      if (!P->known[rv->occ[k].var] && !(method && rv->occ[k].is_out)) T.nunk[i]++;
+    if (method ? T.nunk[i] == 0 : T.nunk[i] <= 1) tear_push(&T, i);
+  }
   for (;;) {
-    bool progress = true;
-    while (progress) {   /* propagate inside the block */
-      progress = false;
-      for (int i = 0; i < nrels; i++) {
-        if (used[i]) continue;
-        int r = rels[i];
-        FRel *rel = &m->rels.data[r];
-        RelVars *rv = &P->g->rv[r];
-        if (rel->kind == REL_METHOD) {
-          bool ready = true;
-          for (int k = 0; k < rv->n; k++)
-            if (!rv->occ[k].is_out && !P->known[rv->occ[k].var]) ready = false;
-          if (!ready) continue;
-          Step *s = new_step(ST_METHOD, r, -1);
-          s->how = "method";
-          vec_push(&inner, s);
-          used[i] = true; progress = true;
-          for (int k = 0; k < rel->nouts; k++) {
-            int v = var_rep(m, rel->outs[k]);
-            if (P->known[v]) { vec_push(&resid, r); vec_push(&resid_var, v); }
-            else { P->known[v] = true; P->computed_by[v] = r; nknown++; }
-          }
-          continue;
-        }
-        int unknown = -1, nunk = 0;
-        for (int k = 0; k < rv->n; k++)
-          if (!P->known[rv->occ[k].var]) { unknown = rv->occ[k].var; nunk++; }
-        if (nunk != 1) continue;
-        FExpr *x = fx_solve_for(m, rel->lhs, rel->rhs, unknown);
-        if (!x) continue;
-        Step *s = new_step(ST_ASSIGN, r, unknown);
-        s->expr = x; s->how = "symbolic";
+    while (T.head < T.tail) {   /* propagate inside the block */
+      int i = T.work[T.head++ % (nrels + 1)];
+      T.queued[i] = false;
+      if (used[i]) continue;
+      int r = rels[i];
+      FRel *rel = &m->rels.data[r];
+      RelVars *rv = &P->g->rv[r];
+      if (rel->kind == REL_METHOD) {
+        if (T.nunk[i] != 0) continue;
+        Step *s = new_step(ST_METHOD, r, -1);
+        s->how = "method";
         vec_push(&inner, s);
-        used[i] = true; progress = true;
-        P->known[unknown] = true; P->computed_by[unknown] = r; nknown++;
+        used[i] = true;
+        for (int k = 0; k < rel->nouts; k++) {
+          int v = var_rep(m, rel->outs[k]);
+          if (P->known[v]) { vec_push(&resid, r); vec_push(&resid_var, v); }
+          else { P->known[v] = true; P->computed_by[v] = r; nknown++; tear_known(P, &T, v); }
+        }
+        continue;
       }
+      if (T.nunk[i] != 1) continue;
+      int unknown = -1;
+      for (int k = 0; k < rv->n; k++)
+        if (!P->known[rv->occ[k].var]) unknown = rv->occ[k].var;
+      FExpr *x = unknown >= 0 ? fx_solve_for(m, rel->lhs, rel->rhs, unknown) : NULL;
+      if (!x) continue;
+      Step *s = new_step(ST_ASSIGN, r, unknown);
+      s->expr = x; s->how = "symbolic";
+      vec_push(&inner, s);
+      used[i] = true;
+      P->known[unknown] = true; P->computed_by[unknown] = r; nknown++;
+      tear_known(P, &T, unknown);
     }
     if (nknown == nvars) break;
     while (P->known[cand[2 * next_cand]]) next_cand++;
     int t = cand[2 * next_cand];
     vec_push(&tears, t);
     P->known[t] = true; P->computed_by[t] = -2; nknown++;
+    tear_known(P, &T, t);
   }
+  for (int i = 0; i < nrels; i++) P->rel_local[rels[i]] = -1;
   for (int i = 0; i < nrels; i++)
     if (!used[i]) { vec_push(&resid, rels[i]); vec_push(&resid_var, -1); }
   if (resid.len != tears.len)
