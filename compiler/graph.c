@@ -13,13 +13,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Where var sits in the relation being collected: occ_rel[var] == that
+ * relation + 1 when it is already listed, at occ_at[var] (graph_build's
+ * scratch), so that a relation of many variables is not searched. */
+static int *occ_rel, *occ_at, occ_cur;
+
 static void add_occ(Graph *g, RelVars *rv, int var, bool solvable, bool is_out) {
-  for (int i = 0; i < rv->n; i++)
-    if (rv->occ[i].var == var) {
-      rv->occ[i].solvable |= solvable;
-      rv->occ[i].is_out |= is_out;
-      return;
-    }
+  if (occ_rel[var] == occ_cur + 1) {
+    Occ *o = &rv->occ[occ_at[var]];
+    o->solvable |= solvable;
+    o->is_out |= is_out;
+    return;
+  }
+  occ_rel[var] = occ_cur + 1;
+  occ_at[var] = rv->n;
   if (rv->n == rv->cap) {
     int nc = rv->cap ? 2 * rv->cap : 4;
     rv->occ = xrealloc_arr(rv->occ, (size_t)rv->cap, (size_t)nc, sizeof *rv->occ);
@@ -65,9 +72,12 @@ Graph *graph_build(Model *m, bool pre_is_var) {
   g->nrels = m->rels.len;
   g->nvars = m->vars.len;
   g->rv = xalloc(sizeof(RelVars) * (size_t)(g->nrels ? g->nrels : 1));
+  occ_rel = xalloc(sizeof(int) * (size_t)(g->nvars + 1));
+  occ_at = xalloc(sizeof(int) * (size_t)(g->nvars + 1));
   for (int r = 0; r < g->nrels; r++) {
     FRel *rel = &m->rels.data[r];
     RelVars *rv = &g->rv[r];
+    occ_cur = r;
     if (rel->kind == REL_EQ) {
       collect(g, rv, rel->lhs, false);
       collect(g, rv, rel->rhs, false);
