@@ -718,7 +718,7 @@ static void derive_givens(Model *m) {
 
 Plan *plan_task(Model *m) {
   bool transient = m->kind == TASK_TRANSIENT;
-  derive_givens(m);
+  if (transient) derive_givens(m);
   Graph *g = graph_build(m, !transient);
   int nv = g->nvars;
   bool *known = xalloc((size_t)nv + 1);
