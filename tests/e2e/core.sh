@@ -10,7 +10,7 @@ alpha=$(awk 'BEGIN{pi=atan2(0,-1); s=3*sin(pi/3)/sqrt(13); print atan2(s, sqrt(1
 expect_near triangle.alpha "$(csv_get $TEST_OUT/sides.csv alpha)" "$alpha" 1e-9
 expect_near triangle.beta "$(csv_get $TEST_OUT/sides.csv beta)" "$(awk -v a=$alpha 'BEGIN{print atan2(0,-1)*2/3 - a}')" 1e-9
 "$NUTC" plan $D/triangle.nut -t sides >$TEST_OUT/triangle.plan
-expect_grep triangle.loop "loop 1: 2 unknowns, solved by newton on 1 tear variable" $TEST_OUT/triangle.plan
+expect_grep triangle.loop "loop 1 over 2 unknowns (beta, alpha): newton on 1 tear variable: alpha" $TEST_OUT/triangle.plan
 run_task $D/triangle.nut angle
 expect_near triangle.gamma "$(csv_get $TEST_OUT/angle.csv gamma)" "$(awk 'BEGIN{print atan2(1,0)}')" 1e-12
 expect_near triangle.S_right "$(csv_get $TEST_OUT/angle.csv S)" 6 1e-12
@@ -42,8 +42,8 @@ expect_near static.v "$(csv_get $TEST_OUT/rest.csv v)" 0 0 1e-15
 run_task $D/chain.nut far
 expect_near chain.value "$(csv_get $TEST_OUT/far.csv 'x[100000]')" 3 0
 "$NUTC" plan $D/chain.nut >$TEST_OUT/chain.plan
-expect_grep chain.one_variable "  1 variables (100000 before merging connections)" $TEST_OUT/chain.plan
-expect_grep chain.one_step "plan: 1 steps, 0 loops" $TEST_OUT/chain.plan
+expect_grep chain.one_variable "variables: 1 (100000 before merging connections)" $TEST_OUT/chain.plan
+expect_grep chain.one_step "plan: *1 step, 0 algebraic loops" $TEST_OUT/chain.plan
 
 # shared liquid: a and b see the drive's oil; own has its own default Liquid
 E='function E(p) { return 1/(1/(14*p + 1.84e9) + 0.005/(p + 1e5)) }
