@@ -436,6 +436,7 @@ static void print_value_step(Plan *p, FILE *out, Step *s, const char *num, int i
   }
   const char *how = s->how && *s->how ? s->how : "known";
   if (strcmp(how, "static: der = 0") == 0) how = "static: at rest";
+  if (strncmp(how, "held at its start value", 23) == 0) how = "held at its start value: steady motion";
   fprintf(out, "%*s%s %s = %s   (%s)\n", ind, "", num, var_name(m, s->var), b.data ? b.data : "?", how);
   free(b.data);
 }
@@ -490,7 +491,7 @@ static void print_step(Plan *p, Orient *o, FILE *out, Step *s, const char *num, 
         fprintf(out, "%*s%s residual: %s - %s(...), the torn output of the method\n", sub, "", rn,
                 var_name(m, L->resid_var[i]), r->fn);
       else
-        fprintf(out, "%*s%s residual: lhs - rhs\n", sub, "", rn);
+        fprintf(out, "%*s%s residual, iterated to zero:\n", sub, "", rn);
       print_origin(m, out, L->resid[i], "", sub + (int)strlen(rn) + 1);
     }
     break;
@@ -507,10 +508,10 @@ static void print_steps(Plan *p, Orient *o, FILE *out, Step **steps, int n, cons
 }
 
 /* ---- the whole plan ----------------------------------------------------------------------------------- */
-static void print_start(Model *m, FILE *out, int v) {
+static void print_start(Model *m, Buf *out, int v) {
   Buf b = {0};
   if (m->vars.data[v].start) pp_expr(m, &b, m->vars.data[v].start);
-  fprintf(out, "%s = %s", var_name(m, v), b.data ? b.data : "0");
+  buf_printf(out, "%s = %s", var_name(m, v), b.data ? b.data : "0");
   free(b.data);
 }
 
@@ -534,17 +535,24 @@ void plan_print(Plan *p, FILE *out) {
   if (!ngiven) fputs("nothing", out);
   fputs("\n  find:      ", out);
   for (int i = 0; i < m->nfinds; i++) fprintf(out, "%s%s", i ? ", " : "", m->find_names[i]);
-  fprintf(out, "\n  variables: %d (%d before merging connections), %d parameters\n", nvars, m->vars.len,
-          m->params.len);
+  fprintf(out, "\n  variables: %d (%d before merging connections), %d parameter%s\n", nvars, m->vars.len,
+          m->params.len, m->params.len == 1 ? "" : "s");
   int nused = 0;
   for (int r = 0; r < m->rels.len; r++) nused += o->rel_used[r];
   fprintf(out, "  relations: %d: %d used, %d pruned (not needed for the goals)\n", m->rels.len, nused,
           m->rels.len - nused);
   if (m->kind == TASK_TRANSIENT) {
-    fprintf(out, "  states:    %d", p->nstates);
-    for (int i = 0; i < p->nstates; i++) { fputs(i ? ", " : ": ", out); print_start(m, out, p->states[i]); }
-    fprintf(out, "%s\n  method:    %s, t = %g .. %g, dt = %g\n", p->nstates ? " (start values)" : "", m->method,
-            m->t0, m->t1, m->dt);
+    fprintf(out, "  states:    %d%s", p->nstates, p->nstates ? ", from their start values:" : "");
+    int col = 40;
+    for (int i = 0; i < p->nstates; i++) {
+      Buf b = {0};
+      print_start(m, &b, p->states[i]);
+      if (col + (int)b.len > 100) { fputs("\n            ", out); col = 12; }
+      fprintf(out, " %s%s", b.data, i + 1 < p->nstates ? "," : "");
+      col += (int)b.len + 2;
+      free(b.data);
+    }
+    fprintf(out, "\n  method:    %s, t = %g .. %g, dt = %g\n", m->method, m->t0, m->t1, m->dt);
   } else if (nstates_model) {
     fprintf(out, "  states:    %d, %s\n", nstates_model,
             m->kind == TASK_STATIC ? "at rest (every der = 0)" : "steady motion: der = 0 unless the velocity is given");

@@ -250,7 +250,7 @@ static void dot_cluster(DotCtx *c, FILE *out, int id, int ind) {
       const char *form = c->o ? elem_form(c->o, el) : NULL;
       if (form) { fputs(" — ", out); dot_escape(out, form); }
     }
-    fprintf(out, "\"; style=rounded; color=\"#9a9a9a\"; fontsize=11;\n");
+    fprintf(out, "\"; labelloc=t; style=rounded; color=\"#9a9a9a\"; fontsize=11;\n");
     ind += 2;
   }
   for (int i = 0; i < cl->rels.len; i++) dot_rel(c, out, cl->rels.data[i], ind);
@@ -303,7 +303,7 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out) {
   dot_escape(out, m->task ? m->task->name : "model");
   fputs("\" {\n  rankdir=LR; newrank=true; nodesep=0.25; ranksep=0.45;\n"
         "  node [fontname=\"Helvetica\", fontsize=10, margin=\"0.06,0.03\"];\n"
-        "  edge [color=\"#505050\", arrowsize=0.7];\n  graph [fontname=\"Helvetica\", fontsize=10, labelloc=b, label=\"", out);
+        "  edge [color=\"#505050\", arrowsize=0.7, fontname=\"Helvetica\"];\n  graph [fontname=\"Helvetica\", fontsize=10, labelloc=b, label=\"", out);
   if (m->task) {
     dot_escape(out, xprintf("task %s on %s (%s)%s", m->task->name, m->task->on.name, kinds[m->kind],
                             c.o ? "" : ": all relations, before planning"));
