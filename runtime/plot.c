@@ -1,17 +1,17 @@
 /* plot.c — an SVG plot of several series against one x, fit for a report.
  *
- * Layout: a title on top, then one panel per magnitude group (series whose
- * largest values differ by more than a factor of 20 would flatten each other
- * on a common axis), all sharing the x axis, whose tick labels and name sit
- * under the last panel.  Each panel has its own y axis, a light grid at the
+ * Layout: a title on top, then one panel per unit and magnitude group (an
+ * axis carries one unit, and series whose largest values differ by more than
+ * a factor of 20 would flatten each other on a common axis), all sharing the
+ * x axis, whose tick labels and name sit under the last panel.  Each panel has its own y axis, a light grid at the
  * ticks, and a legend to its right (outside the data, so it never hides a
  * curve).
  *
  * Ticks step by 1, 2 or 5 times a power of ten.  Tick labels are in
  * engineering notation with one SI prefix per axis; when the axis carries a
- * single unit that takes a prefix cleanly the unit is attached too
- * ("0, 100 ms, 200 ms", "5 MPa"), otherwise the prefix alone ("5 m") and the
- * unit is in the axis label.  Units are guessed from the last segment of a
+ * unit that takes a prefix cleanly the unit is attached too ("0, 100 ms,
+ * 200 ms", "5 MPa"), otherwise the prefix alone ("50 µ" for m³/s, which a
+ * prefix would turn into (µm)³/s) and the unit is in the axis label.  Units are guessed from the last segment of a
  * variable's dotted name (p… Pa, Q… m³/s, ...).
  *
  * NaN or infinite points break a line.  Long series are thinned to the
@@ -196,7 +196,6 @@ typedef struct Panel {
   Axis y;
   double top, height;
   char label[256];
-  int mixed_units;      /* the legend then says each series' unit */
 } Panel;
 
 typedef struct Plot {
@@ -220,11 +219,15 @@ static double series_magnitude(const Plot *p, int s) {
   return fmax(fabs(lo), fabs(hi));
 }
 
-/* Puts every series whose magnitude is within group_ratio of the largest one
- * not yet placed into one group, and repeats.  Series that are zero
- * throughout fit anywhere: they join the first panel.  Returns the group of
- * each series in `group`, numbered in the order the caller first names them. */
-static int group_by_magnitude(const Plot *p, int *group) {
+static int same_unit(const char *a, const char *b) { return a == b || (a && b && strcmp(a, b) == 0); }
+
+/* A panel's axis carries one unit, and series whose largest values differ
+ * by more than group_ratio would flatten each other: each panel takes the
+ * largest series not yet placed and every other one of its unit within that
+ * ratio.  A series that is zero throughout fits any scale: it joins the
+ * first panel of its unit.  Returns the number of panels and each series'
+ * panel in `group`, numbered in the order the caller first names them. */
+static int group_series(const Plot *p, int *group) {
   int ngroups = 0;
   for (int s = 0; s < p->nseries; s++) group[s] = -1;
   for (;;) {
@@ -232,14 +235,20 @@ static int group_by_magnitude(const Plot *p, int *group) {
     for (int s = 0; s < p->nseries; s++)
       if (group[s] < 0 && p->mags[s] > 0 && (anchor < 0 || p->mags[s] > p->mags[anchor])) anchor = s;
     if (anchor < 0) break;
+    const char *unit = unit_of(p->names[anchor]);
     for (int s = 0; s < p->nseries; s++)
-      if (group[s] < 0 && p->mags[s] > 0 && p->mags[s] * group_ratio >= p->mags[anchor]) group[s] = ngroups;
+      if (group[s] < 0 && p->mags[s] > 0 && p->mags[s] * group_ratio >= p->mags[anchor] &&
+          same_unit(unit_of(p->names[s]), unit))
+        group[s] = ngroups;
     ngroups++;
   }
-  if (!ngroups) ngroups = 1;
-  for (int s = 0; s < p->nseries; s++)
-    if (group[s] < 0) group[s] = 0;
-  /* renumber by first appearance */
+  for (int s = 0; s < p->nseries; s++) {
+    if (group[s] >= 0) continue;
+    for (int t = 0; t < p->nseries && group[s] < 0; t++)
+      if (group[t] >= 0 && same_unit(unit_of(p->names[t]), unit_of(p->names[s]))) group[s] = group[t];
+    if (group[s] < 0) group[s] = ngroups++;
+  }
+  if (!ngroups) return 1;   /* no series: one empty panel */
   int *order = malloc((size_t)ngroups * sizeof *order);
   if (!order) return -1;
   int next = 0;
@@ -251,34 +260,24 @@ static int group_by_magnitude(const Plot *p, int *group) {
   return ngroups;
 }
 
-/* The unit all members share, or NULL (also when some have none). */
-static const char *common_unit(const Plot *p, const Panel *pn) {
-  const char *u = unit_of(p->names[pn->members[0]]);
-  for (int i = 1; i < pn->n && u; i++) {
-    const char *v = unit_of(p->names[pn->members[i]]);
-    if (!v || strcmp(u, v) != 0) u = NULL;
-  }
-  return u;
+static const char *panel_unit(const Plot *p, const Panel *pn) {
+  return pn->n ? unit_of(p->names[pn->members[0]]) : NULL;
 }
 
-/* "p1, p2 [Pa]" or "fi [rad], I [A]"; shortened to what fits along the
- * panel's height (the legend names every series anyway). */
+/* "p1, p2 [Pa]"; just "[Pa]" when the names do not fit along the panel's
+ * height (the legend names every series anyway). */
 static void panel_label(const Plot *p, Panel *pn) {
-  const char *unit = common_unit(p, pn);
+  const char *unit = panel_unit(p, pn);
   size_t len = 0, cap = sizeof pn->label;
   int fits = (int)(pn->height / char_w) - 2;
   pn->label[0] = '\0';
-  for (int i = 0; i < pn->n && len < cap; i++) {
-    const char *name = p->names[pn->members[i]], *u = unit_of(name);
-    len += (size_t)snprintf(pn->label + len, cap - len, "%s%s", i ? ", " : "", name);
-    if (!unit && u && len < cap) len += (size_t)snprintf(pn->label + len, cap - len, " [%s]", u);
-  }
+  for (int i = 0; i < pn->n && len < cap; i++)
+    len += (size_t)snprintf(pn->label + len, cap - len, "%s%s", i ? ", " : "", p->names[pn->members[i]]);
   if (unit && len < cap) snprintf(pn->label + len, cap - len, " [%s]", unit);
   if (text_len(pn->label) > fits) {
     if (unit) snprintf(pn->label, cap, "[%s]", unit);
     else pn->label[0] = '\0';
   }
-  pn->mixed_units = !unit;
 }
 
 static Axis y_axis(const Plot *p, const Panel *pn) {
@@ -292,7 +291,7 @@ static Axis y_axis(const Plot *p, const Panel *pn) {
     count++;
   }
   widen_degenerate(count, &lo, &hi);
-  const char *unit = common_unit(p, pn);
+  const char *unit = panel_unit(p, pn);
   return make_axis(lo, hi, 0.05, pn->height / 32, takes_prefix(unit) ? unit : NULL);
 }
 
@@ -311,7 +310,7 @@ static int layout(Plot *p, nrt_err *err) {
   p->mags = malloc((size_t)(p->nseries ? p->nseries : 1) * sizeof *p->mags);
   if (!group || !p->mags) { free(group); return nrt_fail(err, NRT_ENOMEM, NAN, "plot: out of memory"); }
   for (int s = 0; s < p->nseries; s++) p->mags[s] = series_magnitude(p, s);
-  p->npanels = group_by_magnitude(p, group);
+  p->npanels = group_series(p, group);
   p->panels = p->npanels > 0 ? calloc((size_t)p->npanels, sizeof *p->panels) : NULL;
   if (!p->panels) { free(group); return nrt_fail(err, NRT_ENOMEM, NAN, "plot: out of memory"); }
   double h = p->npanels == 1 ? SINGLE_H : STACKED_H;
@@ -330,7 +329,7 @@ static int layout(Plot *p, nrt_err *err) {
   }
   free(group);
   for (int s = 0; s < p->nseries; s++) {
-    int len = text_len(p->names[s]) + (unit_of(p->names[s]) ? 8 : 0);
+    int len = text_len(p->names[s]);
     if (len > longest_name) longest_name = len;
   }
   double lo = 0, hi = 0;
@@ -499,12 +498,6 @@ static void draw_legend(const Plot *p, const Panel *pn) {
             p->legend_x, y, p->legend_x + 26, y, palette[s % NPALETTE]);
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" fill=\"#222\">", p->legend_x + 33, y + 4);
     put_escaped(f, p->names[s]);
-    const char *u = unit_of(p->names[s]);
-    if (pn->mixed_units && u) {
-      fputs("<tspan fill=\"#777\">&#160;[", f);
-      put_escaped(f, u);
-      fputs("]</tspan>", f);
-    }
     fputs("</text>\n", f);
   }
 }

@@ -152,12 +152,21 @@ static void test_plot_panels(void) {
   int st = nrt_plot_svg("panels.svg", "panels", "t", N, t, 4, names, ys, &err);
   if (!check_true("plot panels writes", st == NRT_OK, err.msg)) return;
   char *svg = read_all("panels.svg");
-  /* groups: {p1, p2} ~1e7, {fi} 0.2, {Q} 4.9e-3 (0.2/4.9e-3 > 20) */
+  /* groups: {p1, p2} Pa, {Q} m³/s, {fi} rad */
   check_true("plot three panels", count(svg, "<clipPath") == 3, "expected three panels");
   check_true("plot panels well formed", well_formed(svg), "unbalanced tags");
   check_true("plot panels legend", strstr(svg, ">p1<") && strstr(svg, ">p2<") && strstr(svg, ">Q<") &&
              strstr(svg, ">fi<"), "legend lacks a name");
   check_true("plot MPa ticks", strstr(svg, ">20 MPa<") != NULL, "no 20 MPa tick");
+  free(svg);
+
+  /* a current and a flow of the same size: an axis has one unit */
+  const char *mixed[] = {"Iin", "Qp"};
+  const double *same_size[] = {q, q};
+  nrt_plot_svg("units.svg", "units", "t", N, t, 2, mixed, same_size, &err);
+  svg = read_all("units.svg");
+  check_true("plot one unit per panel", count(svg, "<clipPath") == 2 && strstr(svg, ">Iin [A]<") &&
+             strstr(svg, ">Qp [m³/s]<"), "expected panels Iin [A] and Qp [m³/s]");
   free(svg);
 
   /* factor 5 apart: one panel */
