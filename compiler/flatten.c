@@ -736,6 +736,15 @@ static void expand_alias(Flat *F, Sym *s, Inst *owner, ExprList *out, int depth)
 
 /* An alias, or a whole variable array, as a list of variables; NULL when e is neither. */
 static ExprList *as_tuple(Flat *F, Expr *e, Inst *scope, Env *env) {
+  if (e->kind == EX_TUPLE) {   /* (p, Q): each element an alias, an array or an expression */
+    ExprList *l = xalloc(sizeof *l);
+    for (int i = 0; i < e->nargs; i++) {
+      ExprList *inner = as_tuple(F, e->args[i], scope, env);
+      if (inner) for (int k = 0; k < inner->len; k++) vec_push(l, inner->data[k]);
+      else vec_push(l, resolve_expr(F, e->args[i], scope, env));
+    }
+    return l;
+  }
   if (e->kind != EX_REF) return NULL;
   Target t = resolve_ref(F, &e->ref, scope, env);
   if (t.kind != T_ALIAS && t.kind != T_ARRAY) return NULL;
@@ -767,14 +776,20 @@ static void add_equation(Flat *F, Member *mb, Inst *in, FExpr *lhs, FExpr *rhs) 
   vec_push(&F->m->rels, r);
 }
 
+static const char *port_text(Expr *e) {
+  if (e->kind == EX_REF) return e->ref.segs[e->ref.nsegs - 1].name;
+  return e->kind == EX_TUPLE ? "(...)" : "an expression";
+}
+
 static void flatten_eq(Flat *F, Member *mb, Inst *in, Env *env) {
-  ExprList *l = as_tuple(F, mb->lhs, in, env), *r = l ? as_tuple(F, mb->rhs, in, env) : NULL;
-  if (l || r || (mb->rhs->kind == EX_REF && as_tuple(F, mb->rhs, in, env))) {
-    if (!l || !r) error_at(mb->pos, "an alias can only be connected to another alias of the same length");
+  ExprList *l = as_tuple(F, mb->lhs, in, env), *r = as_tuple(F, mb->rhs, in, env);
+  if (l || r) {
+    if (!l || !r)
+      error_at(mb->pos, "'%s' is a port: it can only be connected to another port (an alias or a tuple)",
+               port_text(l ? mb->lhs : mb->rhs));
     if (l->len != r->len)
-      error_at(mb->pos, "cannot connect '%s' (%d variables) to '%s' (%d variables)",
-               mb->lhs->ref.segs[mb->lhs->ref.nsegs - 1].name, l->len,
-               mb->rhs->ref.segs[mb->rhs->ref.nsegs - 1].name, r->len);
+      error_at(mb->pos, "cannot connect '%s' (%d variables) to '%s' (%d variables)", port_text(mb->lhs), l->len,
+               port_text(mb->rhs), r->len);
     for (int i = 0; i < l->len; i++) add_equation(F, mb, in, l->data[i], r->data[i]);
     return;
   }
