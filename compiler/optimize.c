@@ -41,10 +41,22 @@ static const char *algorithm_list(bool ineq, bool eq) {
   return b.data;
 }
 
+/* The expression as written, without the outer parentheses of the printer. */
 static const char *expr_text(const Expr *e) {
   Buf b = {0};
   expr_print(&b, e);
-  return b.data ? b.data : "";
+  char *s = b.data ? b.data : xstrdup("");
+  size_t n = strlen(s);
+  if (n >= 2 && s[0] == '(' && s[n - 1] == ')') {
+    int depth = 0;
+    size_t i = 0;
+    for (; i < n; i++) {
+      depth += s[i] == '(' ? 1 : s[i] == ')' ? -1 : 0;
+      if (depth == 0) break;
+    }
+    if (i == n - 1) { s[n - 1] = '\0'; s++; }
+  }
+  return s;
 }
 
 /* ---- aggregates ------------------------------------------------------------------ */

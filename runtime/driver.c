@@ -31,6 +31,8 @@ typedef struct Options {
   const char *plot_path;     /* --plot; NULL: the model decides */
   int stats, list_params, help;
   const char *transient_opt; /* the first transient-only option given */
+  nrt_optim_args optim;      /* --trace, --response, --data, --algorithm, --maxeval */
+  const char *optim_opt;     /* the first optimisation-only option given */
 } Options;
 
 /* The plotted columns of every output row, kept column by column. */
@@ -55,6 +57,8 @@ typedef struct Run {
   nrt_ivp_stats ivp;
   nrt_twolevel_stats tl;
   long points;               /* static points solved */
+  nrt_samplefn sample;       /* nrt_run_model: called at every output point instead of */
+  void *sample_ctx;          /* the CSV; failures are kept in in.err, not printed */
 } Run;
 
 /* ---- small helpers ------------------------------------------------------- */
@@ -171,15 +175,18 @@ static int set_param(Run *r, const char *arg) {
 }
 
 /* ---- options ------------------------------------------------------------------ */
-enum { OPT_P, OPT_T0, OPT_T1, OPT_DT, OPT_METHOD, OPT_RTOL, OPT_ATOL, OPT_OUT, OPT_PLOT };
+enum { OPT_P, OPT_T0, OPT_T1, OPT_DT, OPT_METHOD, OPT_RTOL, OPT_ATOL, OPT_OUT, OPT_PLOT,
+       OPT_TRACE, OPT_RESPONSE, OPT_DATA, OPT_ALGORITHM, OPT_MAXEVAL };
 
 static const struct {
   const char *name;
-  int id, transient;
+  int id, transient;         /* 1: transient tasks only, 2: optimisation tasks only */
 } value_options[] = {
   {"-p", OPT_P, 0},          {"--t0", OPT_T0, 1},     {"--t1", OPT_T1, 1},
   {"--dt", OPT_DT, 1},       {"--method", OPT_METHOD, 1}, {"--rtol", OPT_RTOL, 1},
   {"--atol", OPT_ATOL, 1},   {"-o", OPT_OUT, 0},      {"--plot", OPT_PLOT, 0},
+  {"--trace", OPT_TRACE, 2}, {"--response", OPT_RESPONSE, 2}, {"--data", OPT_DATA, 2},
+  {"--algorithm", OPT_ALGORITHM, 2}, {"--maxeval", OPT_MAXEVAL, 2},
 };
 enum { NVALUE_OPTIONS = sizeof value_options / sizeof value_options[0] };
 
@@ -223,6 +230,21 @@ static int apply_option(Run *r, int id, const char *opt, const char *val) {
     return 0;
   case OPT_OUT: o->out_path = val; return 0;
   case OPT_PLOT: o->plot_path = val; return 0;
+  case OPT_TRACE: o->optim.trace = val; return 0;
+  case OPT_RESPONSE: o->optim.response = val; return 0;
+  case OPT_DATA: o->optim.data = val; return 0;
+  case OPT_ALGORITHM:
+    if (nrt_optim_algorithm(val, NULL, NULL, NULL) < 0)
+      return usage_error(m, "--algorithm: unknown algorithm '%s' (%s)", val, nrt_optim_algorithms());
+    o->optim.algorithm = val;
+    return 0;
+  case OPT_MAXEVAL: {
+    double x;
+    if (positive(m, opt, val, &x)) return EXIT_USAGE;
+    if (x != floor(x) || x > 1e12) return usage_error(m, "%s: '%s' is not a whole number", opt, val);
+    o->optim.maxeval = (long)x;
+    return 0;
+  }
   }
   return 0;
 }
@@ -248,7 +270,8 @@ static int parse_options(Run *r, int argc, char **argv) {
       if (i + 1 >= argc) return usage_error(m, "option %s needs a value", value_options[k].name);
       val = argv[++i];
     }
-    if (value_options[k].transient && !r->o.transient_opt) r->o.transient_opt = value_options[k].name;
+    if (value_options[k].transient == 1 && !r->o.transient_opt) r->o.transient_opt = value_options[k].name;
+    if (value_options[k].transient == 2 && !r->o.optim_opt) r->o.optim_opt = value_options[k].name;
     st = apply_option(r, value_options[k].id, value_options[k].name, val);
     if (st) return st;
   }
@@ -259,6 +282,8 @@ static int parse_options(Run *r, int argc, char **argv) {
 static int check_options(Run *r) {
   const nrt_model *m = r->m;
   const Options *o = &r->o;
+  if (!m->optim && o->optim_opt)
+    return usage_error(m, "%s is an option of optimisation tasks (with 'vary'); task '%s' has none", o->optim_opt, m->task);
   if (m->kind != NRT_TRANSIENT && o->transient_opt)
     return usage_error(m, "%s is a setting of transient tasks; task '%s' is %s", o->transient_opt, m->task,
                        m->kind == NRT_STEADY ? "steady" : "static");
@@ -300,6 +325,13 @@ static void print_help(const Run *r) {
   printf("  -o FILE.csv      the results (default: %s; - is standard output)\n",
          m->output_path ? m->output_path : "standard output");
   printf("  --plot FILE.svg  an SVG plot of the outputs\n");
+  if (m->optim) {
+    printf("  --trace FILE.csv every simulation of the optimisation: vary values, objective, constraints\n");
+    printf("  --response FILE.csv  the outputs of the run at the optimum\n");
+    if (m->optim->nfit) printf("  --data FILE.csv  the measured data to fit (%s)\n", m->optim->fit_path);
+    printf("  --algorithm A    %s (%s)\n", nrt_optim_algorithms(), m->optim->algorithm);
+    printf("  --maxeval N      at most N evaluations of the objective (%ld)\n", m->optim->maxeval);
+  }
   printf("  --stats          solver statistics on standard error\n");
   printf("  --params         list the parameters with their values and stop\n");
   printf("  --help           this text\n");
@@ -374,14 +406,24 @@ static int mentions_time(const char *msg) {
   return 0;
 }
 
-/* "TASK: error: MESSAGE (at WHERE)"; where may be NULL. */
-static int report_failure(const Run *r, int status, const char *where) {
-  const nrt_err *e = &r->in.err;
+/* "TASK: error: MESSAGE (at WHERE)"; where may be NULL.  A sampled run
+ * (nrt_run_model) keeps the whole message in in.err instead. */
+static int report_failure(Run *r, int status, const char *where) {
+  nrt_err *e = &r->in.err;
   const char *msg = e->msg[0] ? e->msg : nrt_status_name(status);
-  fprintf(stderr, "%s: error: %s", r->m->task, msg);
-  if (!isnan(e->t) && !mentions_time(msg)) fprintf(stderr, " (at t = %.9g)", e->t);
-  if (where) fprintf(stderr, " (at %s)", where);
-  fputc('\n', stderr);
+  char at[80] = "", line[sizeof e->msg + 400];
+  if (!isnan(e->t) && !mentions_time(msg)) snprintf(at, sizeof at, " (at t = %.9g)", e->t);
+  snprintf(line, sizeof line, "%s%s%s%.300s%s", msg, at, where ? " (at " : "", where ? where : "", where ? ")" : "");
+  if (r->sample) {
+    size_t n = strlen(line);
+    if (n >= sizeof e->msg) n = sizeof e->msg - 1;
+    memcpy(e->msg, line, n);
+    e->msg[n] = '\0';
+    e->t = NAN;
+    if (!e->status) e->status = status;
+    return EXIT_FAILED;
+  }
+  fprintf(stderr, "%s: error: %s\n", r->m->task, line);
   return EXIT_FAILED;
 }
 
@@ -414,6 +456,7 @@ static int keep_row(Run *r, const double *row) {
 /* row[0] is x (t or the swept value), row[1..] the outputs; a single static
  * point writes no x column. */
 static int emit_row(Run *r, const double *row, int with_x, double t) {
+  if (r->sample) return r->sample(r->sample_ctx, &r->in, with_x ? row[0] : NAN);
   if (nrt_csv_row(r->csv, with_x ? row : row + 1) != NRT_OK)
     return nrt_fail(&r->in.err, NRT_EIO, t, "cannot write the results: the output is not writable");
   return keep_row(r, row);
@@ -421,6 +464,7 @@ static int emit_row(Run *r, const double *row, int with_x, double t) {
 
 static int open_csv(Run *r, const char *xname) {
   const nrt_model *m = r->m;
+  if (r->sample) return 0;
   int n = m->nout + (xname ? 1 : 0);
   const char **names = alloc_array(n, sizeof *names);
   if (!names) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory");
@@ -576,7 +620,7 @@ static int run_transient(Run *r) {
     .tstops = m->tstops, .ntstops = m->ntstops,
     .nroots = m->roots ? m->nroots : 0, .roots = m->roots ? roots_adapter : NULL,
     .on_step = m->step_done ? step_adapter : NULL,
-    .progress = isatty(2),
+    .progress = isatty(2) && !r->sample,
   };
   int st = open_csv(r, "t");
   if (!st && o->method == NRT_TWOLEVEL)
@@ -619,6 +663,8 @@ static void print_stats(const Run *r, double seconds) {
 }
 
 /* ---- the simulator --------------------------------------------------------------------------------------- */
+static int optimise(Run *r, double started);
+
 static int simulate(Run *r) {
   const nrt_model *m = r->m;
   nrt_inst *in = &r->in;
@@ -627,6 +673,7 @@ static int simulate(Run *r) {
   int st = m->derive ? m->derive(in) : 0;
   if (st) return report_failure(r, callback_failed(in, st, "derive"), NULL);
   if (r->o.list_params) { print_params(r); return DONE; }
+  if (m->optim) return optimise(r, started);
   st = m->start ? m->start(in, r->y) : 0;
   if (st) return report_failure(r, callback_failed(in, st, "start"), NULL);
   st = plan_plot(r);
@@ -637,6 +684,49 @@ static int simulate(Run *r) {
   int plot_failed = xname ? write_plot(r, xname) : 0;
   if (r->o.stats) print_stats(r, wall_seconds() - started);
   return failed ? failed : plot_failed;
+}
+
+/* ---- optimisation: the runs optim.c asks for ------------------------------------------------------ */
+static nrt_ivp_opts base_opts(const Options *o) {
+  return (nrt_ivp_opts){.method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol};
+}
+
+int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nrt_samplefn sample,
+                  void *ctx, nrt_ivp_stats *stats) {
+  Run r = {.m = m, .in = *in, .sample = sample, .sample_ctx = ctx};
+  r.o = (Options){.method = base->method, .t0 = base->t0, .t1 = base->t1, .dt = base->dt,
+                  .rtol = base->rtol, .atol = base->atol};
+  r.in.err = (nrt_err){.t = NAN};
+  r.in.t = r.o.t0;
+  r.y = alloc_array(m->nstates, sizeof *r.y);
+  r.scratch = alloc_array(m->nstates, sizeof *r.scratch);
+  r.row = alloc_array(m->nout + 1, sizeof *r.row);
+  int st = r.y && r.scratch && r.row ? 0 : nrt_fail(&r.in.err, NRT_ENOMEM, NAN, "out of memory");
+  if (!st && m->derive && (st = m->derive(&r.in))) callback_failed(&r.in, st, "derive");
+  if (!st && m->start && (st = m->start(&r.in, r.y))) callback_failed(&r.in, st, "start");
+  if (st) report_failure(&r, st, NULL);
+  else st = m->kind == NRT_TRANSIENT ? run_transient(&r) : m->sweep_param >= 0 ? run_sweep(&r) : run_static(&r);
+  if (st && !r.in.err.status) r.in.err.status = NRT_EUSER;
+  *in = r.in;
+  if (stats) *stats = r.ivp;
+  free(r.y);
+  free(r.scratch);
+  free(r.row);
+  return st ? in->err.status : 0;
+}
+
+static int optimise(Run *r, double started) {
+  nrt_ivp_opts base = base_opts(&r->o);
+  nrt_optim_args args = r->o.optim;
+  args.out_path = r->o.out_path;
+  args.stats = r->o.stats;
+  args.plot_path = r->o.plot_path;
+  char *plot = NULL;
+  if (!args.plot_path && r->m->nplot > 0) args.plot_path = plot = plot_file_for(r);
+  int st = nrt_optimize(r->m, &r->in, &base, &args);
+  free(plot);
+  if (r->o.stats) fprintf(stderr, "  wall time          %.3g s\n", wall_seconds() - started);
+  return st;
 }
 
 int nrt_main(const nrt_model *m, int argc, char **argv) {

@@ -234,3 +234,9 @@ void nrt_table_free(nrt_table *tab) {
   free(tab->v);
   free(tab);
 }
+
+int nrt_table_points(const nrt_table *tab, const double **t, const double **v) {
+  *t = tab->t;
+  *v = tab->v;
+  return tab->n;
+}
