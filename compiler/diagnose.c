@@ -160,8 +160,13 @@ static void decompose(D *d) {
     }
   }
   head = tail = 0;
-  for (int s = 0; s < ns; s++)
-    if (d->slot_var[s] < 0) { d->over_slot[s] = true; q[tail++] = s; }
+  for (int s = 0; s < ns; s++) {
+    if (d->slot_var[s] >= 0) continue;
+    RelVars *rv = &d->g->rv[d->in->slot_rel[s]];
+    bool takes = false;   /* a relation holding its unknowns only in conditions over-determines nothing */
+    for (int i = 0; i < rv->n && !takes; i++) takes = can_take(d, s, rv->occ[i].var);
+    if (takes) { d->over_slot[s] = true; q[tail++] = s; }
+  }
   while (head < tail) {
     int s = q[head++];
     RelVars *rv = &d->g->rv[d->in->slot_rel[s]];
@@ -181,6 +186,42 @@ static void print_vars(Model *m, const int *vars, int n) {
 }
 
 static int cmp_int(const void *a, const void *b) { return *(const int *)a - *(const int *)b; }
+
+/* Equations whose variables are all known but that were not used: they
+ * cannot hold as well.  Among states of a transient task this is a
+ * constraint the integrator cannot keep (a higher-index problem). */
+static bool report_known_unused(D *d) {
+  const DiagInput *in = d->in;
+  Model *m = d->m;
+  int shown = 0;
+  bool ties = false;
+  for (int r = 0; r < d->g->nrels; r++) {
+    if (in->fired[r] || (in->excluded && in->excluded[r]) || m->rels.data[r].kind != REL_EQ) continue;
+    RelVars *rv = &d->g->rv[r];
+    bool all = rv->n > 0;
+    for (int i = 0; i < rv->n; i++) all &= in->known[rv->occ[i].var];
+    if (!all) continue;
+    if (!shown++) fputs("  over-determined: these relations cannot hold as well, their variables are known already:\n", stderr);
+    fprintf(stderr, "    %s\n", rel_line(m, r));
+    VEC(int) states = {0};
+    for (int i = 0; i < rv->n; i++) {
+      int v = rv->occ[i].var;
+      if (m->kind == TASK_TRANSIENT && m->vars.data[v].der >= 0 && in->p->is_input[v]) vec_push(&states, v);
+    }
+    if (states.len) {
+      ties = true;
+      fputs("    it ties the state", stderr);
+      fputs(states.len == 1 ? " " : "s ", stderr);
+      print_vars(m, states.data, states.len);
+      fputs(", which the integrator moves on its own; write it for the derivative", stderr);
+      fputs(states.len == 1 ? " " : "s ", stderr);
+      for (int k = 0; k < states.len; k++)
+        fprintf(stderr, "%sder(%s)", k ? ", " : "", vname(m, states.data[k]));
+      fputs(" instead (with consistent start values)\n", stderr);
+    }
+  }
+  return ties;
+}
 
 /* ---- goals that cannot be computed ----------------------------------------------------------------- */
 static void report_missing(D *d) {
@@ -280,7 +321,7 @@ static void report_missing(D *d) {
     qsort(urels.data, (size_t)urels.len, sizeof(int), cmp_int);
     fprintf(stderr, "  under-determined: %d unknown%s (", uvars.len, uvars.len == 1 ? "" : "s");
     print_vars(m, uvars.data, uvars.len);
-    if (urels.len == 0) fputs(") and no relation left to compute them\n", stderr);
+    if (urels.len == 0) fprintf(stderr, ") and no relation to compute %s\n", uvars.len == 1 ? "it" : "them");
     else {
       fprintf(stderr, ") but only %d relation%s to compute them:\n", urels.len, urels.len == 1 ? "" : "s");
       for (int k = 0; k < urels.len && k < MAX_LINES; k++) fprintf(stderr, "    %s\n", rel_line(m, urels.data[k]));
@@ -288,10 +329,11 @@ static void report_missing(D *d) {
     }
     /* what the user could give: not the goals themselves; a derivative through its state */
     VEC(int) give = {0};
-    bool via_state = false;
+    bool via_state = false, only_goals = true;
+    for (int k = 0; k < uvars.len; k++) only_goals &= d->is_goal[uvars.data[k]];
     for (int k = 0; k < uvars.len; k++) {
       int v = uvars.data[k];
-      if (d->is_goal[v]) continue;
+      if (d->is_goal[v] && !only_goals) continue;   /* the goals are wanted, not given, unless nothing else will do */
       int x = m->vars.data[v].der_of;
       if (x >= 0) { v = var_rep(m, x); via_state = true; }
       bool dup = false;
@@ -316,7 +358,8 @@ static void report_missing(D *d) {
       print_vars(m, rel->subs[j].ins, rel->subs[j].nins);
       fputs(" -> ", stderr);
       print_vars(m, rel->subs[j].outs, rel->subs[j].nouts);
-      fprintf(stderr, "] of %s must be plannable from its inputs and what is known\n", rel_line(m, subtask_rels.data[k]));
+      fprintf(stderr, "] of %s cannot be planned: its outputs must follow from its inputs and what is known\n",
+              rel_line(m, subtask_rels.data[k]));
     }
   }
   /* conflicting relations among those left */
@@ -328,6 +371,8 @@ static void report_missing(D *d) {
     for (int k = 0; k < orels.len; k++) dup |= orels.data[k] == r;
     if (!dup) vec_push(&orels, r);
   }
+  if (report_known_unused(d) && uvars.len)
+    fputs("  (written for the derivatives, such a relation is the one the under-determined part lacks)\n", stderr);
   if (orels.len) {
     VEC(int) ovars = {0};
     for (int v = 0; v < nv; v++)
@@ -410,7 +455,7 @@ static void report_conflict(D *d) {
     }
   }
   if (lines >= MAX_LINES) fputs("    ...\n", stderr);
-  fprintf(stderr, "  these conflict (remove one of them, or give fewer inputs):\n");
+  fprintf(stderr, "  these conflict (remove one of them%s):\n", givens.len ? ", or give fewer inputs" : "");
   for (int k = 0; k < tail && k < MAX_LINES; k++) fprintf(stderr, "    %s\n", rel_line(m, rq[k]));
   if (tail > MAX_LINES) fprintf(stderr, "    ... and %d more relations\n", tail - MAX_LINES);
   if (givens.len) {
