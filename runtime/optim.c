@@ -802,7 +802,7 @@ int nrt_optimize(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, con
   if (o->hard) {
     fprintf(stderr, "%s: error: a simulation failed at ", task);
     print_point(o, o->fail_x, stderr);
-    fprintf(stderr, ": %s (after %ld evaluations; on_failure = penalty counts it as a penalty)\n", o->fail.msg, o->evals);
+    fprintf(stderr, ": %s (evaluation %ld; with on_failure = penalty it would count as a penalty)\n", o->fail.msg, o->evals);
   } else if (res < 0 && res != NLOPT_ROUNDOFF_LIMITED) {
     fprintf(stderr, "%s: error: %s: %s (NLopt %s%s%s)\n", task, alg, result_words(res), nlopt_result_to_string(res),
             nlopt_get_errmsg(o->opt) ? ": " : "", nlopt_get_errmsg(o->opt) ? nlopt_get_errmsg(o->opt) : "");
