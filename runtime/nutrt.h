@@ -127,6 +127,7 @@ typedef struct nrt_ivp_opts {
   int progress;       /* draw a progress bar on stderr */
 } nrt_ivp_opts;
 
+/* nrt_integrate adds to these (accumulated over calls, like nrt_solver_stats) */
 typedef struct nrt_ivp_stats {
   long steps, rejected, rhs_evals, jacobians, newton_iters, events;
 } nrt_ivp_stats;
