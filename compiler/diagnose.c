@@ -235,9 +235,13 @@ static void report_missing(D *d) {
     if (!in->known[in->goals[i]]) buf_printf(&names, "%s'%s'", nmissing++ ? ", " : "", vname(m, in->goals[i]));
   report_at(t ? t->pos : (Pos){0}, "error", "task '%s' cannot compute %s", t ? t->name : "?", names.data);
   free(names.data);
-  if (m->kind == TASK_TRANSIENT && in->p->nstates) {
+  VEC(int) states = {0};   /* the initial system of a transient task: states known, the rest solved */
+  for (int v = 0; m->kind == TASK_TRANSIENT && v < nv; v++)
+    if (var_rep(m, v) == v && m->vars.data[v].der >= 0 && in->p->is_input[v] && !m->vars.data[v].given)
+      vec_push(&states, v);
+  if (states.len) {
     fputs("  (at the start and at every step the states are known: ", stderr);
-    print_vars(m, in->p->states, in->p->nstates);
+    print_vars(m, states.data, states.len);
     fputs("; the rest is solved from them)\n", stderr);
   }
   prefer_goals_matched(d);

@@ -420,20 +420,25 @@ static void print_list(Model *m, FILE *out, const int *vars, int n, int limit) {
   if (n > limit) fprintf(out, " and %d more", n - limit);
 }
 
+/* A given or fixed value as the task wrote it: the number, the sweep, the signal. */
+static void value_text(Model *m, Buf *b, int var, const FExpr *e) {
+  if (e && e->kind == FX_PARAM && m->sweep_param == e->id) {
+    buf_printf(b, "sweep(");
+    put_num(b, m->sweep_a); buf_puts(b, ", "); put_num(b, m->sweep_b);
+    buf_printf(b, ", %d)", m->sweep_n);
+  } else if (e && e->kind == FX_PARAM && m->params.data[e->id].is_num &&
+             strcmp(m->params.data[e->id].name, var_name(m, var)) == 0) {
+    put_num(b, m->params.data[e->id].num);
+  } else if (e) {
+    pp_expr(m, b, e);
+  }
+}
+
 static void print_value_step(Plan *p, FILE *out, Step *s, const char *num, int ind) {
   Model *m = p->m;
   Buf b = {0};
   const FExpr *e = s->expr;
-  if (e && e->kind == FX_PARAM && m->sweep_param == e->id) {
-    buf_printf(&b, "sweep(");
-    put_num(&b, m->sweep_a); buf_puts(&b, ", "); put_num(&b, m->sweep_b);
-    buf_printf(&b, ", %d)", m->sweep_n);
-  } else if (e && e->kind == FX_PARAM && m->params.data[e->id].is_num &&
-             strcmp(m->params.data[e->id].name, var_name(m, s->var)) == 0) {
-    put_num(&b, m->params.data[e->id].num);
-  } else if (e) {
-    pp_expr(m, &b, e);
-  }
+  value_text(m, &b, s->var, e);
   const char *how = s->how && *s->how ? s->how : "known";
   if (strcmp(how, "static: der = 0") == 0) how = "static: at rest";
   if (strncmp(how, "held at its start value", 23) == 0) how = "held at its start value: steady motion";
@@ -542,8 +547,8 @@ void plan_print(Plan *p, FILE *out) {
   fprintf(out, "  relations: %d: %d used, %d pruned (not needed for the goals)\n", m->rels.len, nused,
           m->rels.len - nused);
   if (m->kind == TASK_TRANSIENT) {
-    fprintf(out, "  states:    %d%s", p->nstates, p->nstates ? ", from their start values:" : "");
-    int col = 40;
+    fprintf(out, "  states:    %d%s", p->nstates, p->nstates ? ", starting at" : "");
+    int col = 28;
     for (int i = 0; i < p->nstates; i++) {
       Buf b = {0};
       print_start(m, &b, p->states[i]);
@@ -582,7 +587,7 @@ void plan_why(Model *m, const char *name, FILE *out) {
   int r = var_rep(m, v);
   if (m->vars.data[r].given) {
     Buf b = {0};
-    pp_expr(m, &b, m->vars.data[r].given);
+    value_text(m, &b, r, m->vars.data[r].given);
     fprintf(out, "'%s' is given: %s = %s (%s)\n", name, m->vars.data[r].name, b.data ? b.data : "",
             pos_str(m->vars.data[r].given->pos));
     free(b.data);

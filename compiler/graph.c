@@ -191,7 +191,7 @@ static int cluster_of(DotCtx *c, const char *path) {
   vec_push(&c->cl, nc);
   int id = c->cl.len - 1;
   hashmap_put(&c->by_path, c->cl.data[id].path, (void *)(intptr_t)(id + 1));
-  if (parent >= 0) vec_push(&c->cl.data[parent].kids, id);
+  if (parent >= 0) vec_push(&c->cl.data[parent].kids, id);   /* (no call inside: c->cl stays put) */
   return id;
 }
 
@@ -292,11 +292,16 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out) {
     if (c.show_var[v] || c.show_var[d]) c.show_var[v] = c.show_var[d] = true;
   }
   cluster_of(&c, "");
-  for (int r = 0; r < nr; r++)
-    if (c.show_rel[r]) vec_push(&c.cl.data[cluster_of(&c, m->rels.data[r].owner)].rels, r);
-  for (int v = 0; v < nv; v++)
-    if (c.show_var[v] && var_rep(m, v) == v)
-      vec_push(&c.cl.data[cluster_of(&c, var_owner(m->vars.data[v].name))].vars, v);
+  for (int r = 0; r < nr; r++) {   /* cluster_of may grow c.cl: take the index first */
+    if (!c.show_rel[r]) continue;
+    int k = cluster_of(&c, m->rels.data[r].owner);
+    vec_push(&c.cl.data[k].rels, r);
+  }
+  for (int v = 0; v < nv; v++) {
+    if (!c.show_var[v] || var_rep(m, v) != v) continue;
+    int k = cluster_of(&c, var_owner(m->vars.data[v].name));
+    vec_push(&c.cl.data[k].vars, v);
+  }
 
   static const char *const kinds[] = {"static", "steady", "transient"};
   fputs("digraph \"", out);
