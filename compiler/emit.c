@@ -288,7 +288,9 @@ static void emit_method(Emit *E, Buf *b, const char *indent, Step *s) {
     int n = rel->nouts;
     buf_printf(b, "%s{ double x[%d];\n", indent, n);
     for (int i = 0; i < n; i++) { buf_printf(b, "%s  x[%d] = ", indent, i); expr(E, b, rel->ins[i]); buf_puts(b, ";\n"); }
-    buf_printf(b, "%s  int s = nrt_wegstein(sub%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, first, n);
+    /* q up to 0.9: Wegstein may damp an oscillating iteration, not only speed up a creeping one */
+    buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
+    buf_printf(b, "%s  int s = nrt_wegstein(sub%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, first, n);
     buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
     c_string(b, w.data);
     buf_puts(b, ");\n");

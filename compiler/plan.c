@@ -585,7 +585,8 @@ static void diagnose(Planner *P, Match *M, const int *goals, int ngoals) {
 static void check_unused(Planner *P, const int *goals, int ngoals) {
   Model *m = P->m;
   for (int r = 0; r < P->g->nrels; r++) {
-    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ) continue;
+    /* implied: der(x) = y with x given made y a given too (derive_givens) */
+    if (P->fired[r] || P->excluded[r] || m->rels.data[r].kind != REL_EQ || m->rels.data[r].implied) continue;
     RelVars *rv = &P->g->rv[r];
     bool all_known = rv->n > 0;
     for (int k = 0; k < rv->n; k++) all_known &= P->known[rv->occ[k].var];

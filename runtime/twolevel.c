@@ -72,7 +72,10 @@ static int advance(TL *T, int s, double *y) {
 }
 
 /* G(c): integrate every subsystem across the step fed with guess c, then
- * read what each produces at the step's end. */
+ * read the couplings at the step's end: states as integrated, algebraic
+ * couplings from the whole model at those states (its plan is in
+ * dependency order, so a chain of algebraic couplings needs no iteration;
+ * only what the subsystems' integrations did with the guess does). */
 static int evaluate(TL *T, const double *c, double *y, double *gc) {
   const nrt_model *m = T->m;
   memcpy(T->c1, c, sizeof(double) * (size_t)T->nc);
@@ -81,14 +84,11 @@ static int evaluate(TL *T, const double *c, double *y, double *gc) {
     int st = advance(T, s, y);
     if (st) return st;
   }
-  double t1 = T->t0 + T->h;
-  for (int s = 0; s < m->nsubsys; s++) {
-    int st = stage(T, s, t1, y, T->k1);
-    if (st) return st;
-    for (int j = 0; j < T->nc; j++)
-      if (m->coup_subsys[j] == s)
-        gc[j] = m->coup_state[j] >= 0 ? y[m->coup_state[j]] : T->in->v[m->coup_vars[j]];
-  }
+  T->rhs_evals++;
+  int st = m->rhs(T->in, T->t0 + T->h, y, T->k1);
+  if (st) return st;
+  for (int j = 0; j < T->nc; j++)
+    gc[j] = m->coup_state[j] >= 0 ? y[m->coup_state[j]] : T->in->v[m->coup_vars[j]];
   return 0;
 }
 
@@ -153,7 +153,7 @@ static int couple_step(TL *T, const nrt_ivp_opts *opts, double *c, double *scale
         double slope = (g[j] - gprev[j]) / (c[j] - cprev[j]);
         double q = slope / (slope - 1);
         if (!isfinite(q)) q = 0;
-        q = fmin(0, fmax(-5, q));
+        q = fmin(0.9, fmax(-5, q));   /* accelerate a creeping iteration, damp an oscillating one */
         next = q * c[j] + (1 - q) * g[j];
       }
       cprev[j] = c[j]; gprev[j] = g[j];

@@ -3,30 +3,30 @@
 D=tests/e2e/core
 
 run_task $D/triangle.nut sides
-expect_near triangle.c "$(csv_get $TEST_OUT/sides.csv c)" "$(awk 'BEGIN{print sqrt(13)}')" 1e-12
-expect_near triangle.S "$(csv_get $TEST_OUT/sides.csv S)" "$(awk 'BEGIN{print 3*4*sin(atan2(0,-1)/3)/2}')" 1e-12
+expect_near triangle.c "$(csv_get $TEST_OUT/sides.csv c)" "$(awk -v OFMT=%.17g 'BEGIN{print sqrt(13)}')" 1e-12
+expect_near triangle.S "$(csv_get $TEST_OUT/sides.csv S)" "$(awk -v OFMT=%.17g 'BEGIN{print 3*4*sin(atan2(0,-1)/3)/2}')" 1e-12
 # alpha from the law of sines, beta from the angle sum
-alpha=$(awk 'BEGIN{pi=atan2(0,-1); s=3*sin(pi/3)/sqrt(13); print atan2(s, sqrt(1-s*s))}')
+alpha=$(awk -v OFMT=%.17g 'BEGIN{pi=atan2(0,-1); s=3*sin(pi/3)/sqrt(13); print atan2(s, sqrt(1-s*s))}')
 expect_near triangle.alpha "$(csv_get $TEST_OUT/sides.csv alpha)" "$alpha" 1e-9
-expect_near triangle.beta "$(csv_get $TEST_OUT/sides.csv beta)" "$(awk -v a=$alpha 'BEGIN{print atan2(0,-1)*2/3 - a}')" 1e-9
+expect_near triangle.beta "$(csv_get $TEST_OUT/sides.csv beta)" "$(awk -v OFMT=%.17g -v a=$alpha 'BEGIN{print atan2(0,-1)*2/3 - a}')" 1e-9
 "$NUTC" plan $D/triangle.nut -t sides >$TEST_OUT/triangle.plan
 expect_grep triangle.loop "loop 1 over 2 unknowns (beta, alpha): newton on 1 tear variable: alpha" $TEST_OUT/triangle.plan
 run_task $D/triangle.nut angle
-expect_near triangle.gamma "$(csv_get $TEST_OUT/angle.csv gamma)" "$(awk 'BEGIN{print atan2(1,0)}')" 1e-12
+expect_near triangle.gamma "$(csv_get $TEST_OUT/angle.csv gamma)" "$(awk -v OFMT=%.17g 'BEGIN{print atan2(1,0)}')" 1e-12
 expect_near triangle.S_right "$(csv_get $TEST_OUT/angle.csv S)" 6 1e-12
 
 run_task $D/orifices.nut flow
 k='ka=0.62*2e-6*sqrt(2/870); kb=0.62*1e-6*sqrt(2/870); ps=21e6; pt=0.3e6'
-expect_near orifices.Q "$(csv_get $TEST_OUT/flow.csv Q)" "$(awk "BEGIN{$k; print ka*kb*sqrt((ps-pt)/(ka^2+kb^2))}")" 1e-10
-expect_near orifices.pm "$(csv_get $TEST_OUT/flow.csv pm)" "$(awk "BEGIN{$k; print (ka^2*ps+kb^2*pt)/(ka^2+kb^2)}")" 1e-10
+expect_near orifices.Q "$(csv_get $TEST_OUT/flow.csv Q)" "$(awk -v OFMT=%.17g "BEGIN{$k; print ka*kb*sqrt((ps-pt)/(ka^2+kb^2))}")" 1e-10
+expect_near orifices.pm "$(csv_get $TEST_OUT/flow.csv pm)" "$(awk -v OFMT=%.17g "BEGIN{$k; print (ka^2*ps+kb^2*pt)/(ka^2+kb^2)}")" 1e-10
 run_task $D/orifices.nut curve
 expect_true orifices.sweep_rows "$(wc -l <$TEST_OUT/curve.csv) == 12"
 expect_grep orifices.sweep_header "^ps,Q,pm$" $TEST_OUT/curve.csv
-expect_near orifices.sweep_point5 "$(csv_get $TEST_OUT/curve.csv Q 5)" "$(awk "BEGIN{$k; ps=9e6; print ka*kb*sqrt((ps-pt)/(ka^2+kb^2))}")" 1e-10
+expect_near orifices.sweep_point5 "$(csv_get $TEST_OUT/curve.csv Q 5)" "$(awk -v OFMT=%.17g "BEGIN{$k; ps=9e6; print ka*kb*sqrt((ps-pt)/(ka^2+kb^2))}")" 1e-10
 expect_near orifices.sweep_ps5 "$(csv_get $TEST_OUT/curve.csv ps 5)" 9e6 1e-15
 
 run_task $D/method.nut valve
-expect_near method.c_function "$(csv_get $TEST_OUT/valve.csv Q)" "$(awk 'BEGIN{print 2e-8*sqrt(3e6)}')" 1e-14
+expect_near method.c_function "$(csv_get $TEST_OUT/valve.csv Q)" "$(awk -v OFMT=%.17g 'BEGIN{print 2e-8*sqrt(3e6)}')" 1e-14
 run_task $D/method.nut valve -p p1=1e5
 expect_grep method.status_names_relation "method orifice_q (.*method.nut:7) returned status 3" $TEST_OUT/valve.err
 run_task $D/method.nut dottie
@@ -49,9 +49,9 @@ expect_grep chain.one_step "plan: *1 step, 0 algebraic loops" $TEST_OUT/chain.pl
 E='function E(p) { return 1/(1/(14*p + 1.84e9) + 0.005/(p + 1e5)) }
    function rho(r15, T, p) { return r15/(1 + (4 + 0.1*T)*1e-4*(T - 15))*(1 + p/E(p)) }'
 run_task $D/components.nut warm
-expect_near components.bound_rho "$(csv_get $TEST_OUT/warm.csv a.rho)" "$(awk "$E"' BEGIN { print rho(872, 40, 1e7) }')" 1e-13
-expect_near components.bound_E "$(csv_get $TEST_OUT/warm.csv b.E)" "$(awk "$E"' BEGIN { print E(0) }')" 1e-13
-expect_near components.unbound "$(csv_get $TEST_OUT/warm.csv own.rho)" "$(awk "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13
+expect_near components.bound_rho "$(csv_get $TEST_OUT/warm.csv a.rho)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print rho(872, 40, 1e7) }')" 1e-13
+expect_near components.bound_E "$(csv_get $TEST_OUT/warm.csv b.E)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print E(0) }')" 1e-13
+expect_near components.unbound "$(csv_get $TEST_OUT/warm.csv own.rho)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13
 run_task $D/components.nut cold
-expect_near components.class_choice "$(csv_get $TEST_OUT/cold.csv a.rho)" "$(awk "$E"' BEGIN { print rho(860, -20, 1e7) }')" 1e-13
-expect_near components.choice_not_leaking "$(csv_get $TEST_OUT/cold.csv own.rho)" "$(awk "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13
+expect_near components.class_choice "$(csv_get $TEST_OUT/cold.csv a.rho)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print rho(860, -20, 1e7) }')" 1e-13
+expect_near components.choice_not_leaking "$(csv_get $TEST_OUT/cold.csv own.rho)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13

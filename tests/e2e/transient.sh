@@ -4,56 +4,56 @@ D=tests/e2e/transient
 exact='BEGIN { print exp(-2) }'
 run_task $D/decay.nut rk4;         e1=$(csv_get $TEST_OUT/rk4.csv y -1)
 run_task $D/decay.nut rk4half;     e2=$(csv_get $TEST_OUT/rk4half.csv y -1)
-expect_near decay.rk4 "$e1" "$(awk "$exact")" 1e-8
+expect_near decay.rk4 "$e1" "$(awk -v OFMT=%.17g "$exact")" 1e-8
 expect_true decay.rk4_last_row_at_t1 "$(csv_get $TEST_OUT/rk4.csv t -1) == 1"
 expect_true decay.rk4_rows "$(wc -l <$TEST_OUT/rk4.csv) == 102"
 # RK4 is 4th order: halving dt divides the error by about 16
-ratio=$(awk -v a="$e1" -v b="$e2" 'BEGIN { x = exp(-2); print (a - x)/(b - x) }')
+ratio=$(awk -v OFMT=%.17g -v a="$e1" -v b="$e2" 'BEGIN { x = exp(-2); print (a - x)/(b - x) }')
 expect_near decay.rk4_order "$ratio" 16 0.1
 run_task $D/decay.nut dopri;       d1=$(csv_get $TEST_OUT/dopri.csv y -1)
 run_task $D/decay.nut dopri_tight; d2=$(csv_get $TEST_OUT/dopri_tight.csv y -1)
-expect_near decay.dopri_rtol4 "$d1" "$(awk "$exact")" 1e-3
-expect_near decay.dopri_rtol8 "$d2" "$(awk "$exact")" 1e-7
-expect_true decay.dopri_error_scales "$(awk -v a="$d1" -v b="$d2" 'BEGIN{x=exp(-2); ea=a-x; eb=b-x; if(ea<0)ea=-ea; if(eb<0)eb=-eb; print (eb*100 < ea) ? 1 : 0}') == 1"
+expect_near decay.dopri_rtol4 "$d1" "$(awk -v OFMT=%.17g "$exact")" 1e-3
+expect_near decay.dopri_rtol8 "$d2" "$(awk -v OFMT=%.17g "$exact")" 1e-7
+expect_true decay.dopri_error_scales "$(awk -v OFMT=%.17g -v a="$d1" -v b="$d2" 'BEGIN{x=exp(-2); ea=a-x; eb=b-x; if(ea<0)ea=-ea; if(eb<0)eb=-eb; print (eb*100 < ea) ? 1 : 0}') == 1"
 run_task $D/decay.nut cvode
-expect_near decay.cvode "$(csv_get $TEST_OUT/cvode.csv y -1)" "$(awk "$exact")" 1e-6
+expect_near decay.cvode "$(csv_get $TEST_OUT/cvode.csv y -1)" "$(awk -v OFMT=%.17g "$exact")" 1e-6
 
 run_task $D/oscillator.nut undamped
-expect_near osc.undamped_x "$(csv_get $TEST_OUT/undamped.csv x -1)" "$(awk 'BEGIN{print cos(6)}')" 1e-9
-expect_near osc.undamped_v "$(csv_get $TEST_OUT/undamped.csv v -1)" "$(awk 'BEGIN{print -2*sin(6)}')" 1e-9
+expect_near osc.undamped_x "$(csv_get $TEST_OUT/undamped.csv x -1)" "$(awk -v OFMT=%.17g 'BEGIN{print cos(6)}')" 1e-9
+expect_near osc.undamped_v "$(csv_get $TEST_OUT/undamped.csv v -1)" "$(awk -v OFMT=%.17g 'BEGIN{print -2*sin(6)}')" 1e-9
 # damped: zeta = c/(2 sqrt(k m)) = 0.1, wd = 2 sqrt(1 - 0.01)
 run_task $D/oscillator.nut damped
-expect_near osc.damped "$(csv_get $TEST_OUT/damped.csv x -1)" "$(awk 'BEGIN{z=0.1; w=2; wd=w*sqrt(1-z*z); t=3; print exp(-z*w*t)*(cos(wd*t)+z*w/wd*sin(wd*t))}')" 1e-7
+expect_near osc.damped "$(csv_get $TEST_OUT/damped.csv x -1)" "$(awk -v OFMT=%.17g 'BEGIN{z=0.1; w=2; wd=w*sqrt(1-z*z); t=3; print exp(-z*w*t)*(cos(wd*t)+z*w/wd*sin(wd*t))}')" 1e-7
 
 erlang='BEGIN { s = 0; f = 1; for (k = 0; k < 10; k++) { if (k) f *= k; s += (T/0.1)^k/f } print 1 - s*exp(-T/0.1) }'
 run_task $D/cascade.nut lag
-expect_near cascade.x10 "$(csv_get $TEST_OUT/lag.csv 'x[10]' -1)" "$(awk -v T=1 "$erlang")" 1e-7
-expect_near cascade.x10_mid "$(csv_get $TEST_OUT/lag.csv 'x[10]' 11)" "$(awk -v T=0.5 "$erlang")" 1e-7
-expect_near cascade.x1 "$(csv_get $TEST_OUT/lag.csv 'x[1]' -1)" "$(awk 'BEGIN{print 1-exp(-10)}')" 1e-9
+expect_near cascade.x10 "$(csv_get $TEST_OUT/lag.csv 'x[10]' -1)" "$(awk -v OFMT=%.17g -v T=1 "$erlang")" 1e-7
+expect_near cascade.x10_mid "$(csv_get $TEST_OUT/lag.csv 'x[10]' 11)" "$(awk -v OFMT=%.17g -v T=0.5 "$erlang")" 1e-7
+expect_near cascade.x1 "$(csv_get $TEST_OUT/lag.csv 'x[1]' -1)" "$(awk -v OFMT=%.17g 'BEGIN{print 1-exp(-10)}')" 1e-9
 run_task $D/cascade.nut lag_cvode
-expect_near cascade.cvode "$(csv_get $TEST_OUT/lag_cvode.csv 'x[10]' -1)" "$(awk -v T=1 "$erlang")" 1e-5
+expect_near cascade.cvode "$(csv_get $TEST_OUT/lag_cvode.csv 'x[10]' -1)" "$(awk -v OFMT=%.17g -v T=1 "$erlang")" 1e-5
 
 run_task $D/stiff.nut bdf
-expect_near stiff.cvode "$(csv_get $TEST_OUT/bdf.csv y -1)" "$(awk 'BEGIN{print cos(2)}')" 1e-6
+expect_near stiff.cvode "$(csv_get $TEST_OUT/bdf.csv y -1)" "$(awk -v OFMT=%.17g 'BEGIN{print cos(2)}')" 1e-6
 expect_status stiff.rk4_unstable 1 "$NUTC" run $D/stiff.nut -t explicit
 expect_grep stiff.rk4_names_nan "not a number" $TEST_OUT/last.err
 
 run_task $D/springs.nut swing
-expect_near springs.x1 "$(csv_get $TEST_OUT/swing.csv x1 -1)" "$(awk 'BEGIN{print cos(2*2)}')" 1e-9
-expect_near springs.x2 "$(csv_get $TEST_OUT/swing.csv x2 -1)" "$(awk 'BEGIN{print -cos(2*2)}')" 1e-9
+expect_near springs.x1 "$(csv_get $TEST_OUT/swing.csv x1 -1)" "$(awk -v OFMT=%.17g 'BEGIN{print cos(2*2)}')" 1e-9
+expect_near springs.x2 "$(csv_get $TEST_OUT/swing.csv x2 -1)" "$(awk -v OFMT=%.17g 'BEGIN{print -cos(2*2)}')" 1e-9
 "$NUTC" plan $D/springs.nut >$TEST_OUT/springs.plan
 expect_grep springs.loop_in_rhs "loop 1" $TEST_OUT/springs.plan
 
 for m in rk4 dopri cvode; do
   run_task $D/events.nut $m
-  expect_near events.$m "$(csv_get $TEST_OUT/$m.csv x -1)" "$(awk 'BEGIN{print 1 + 0.2*(2 - 0.877)}')" 1e-8
+  expect_near events.$m "$(csv_get $TEST_OUT/$m.csv x -1)" "$(awk -v OFMT=%.17g 'BEGIN{print 1 + 0.2*(2 - 0.877)}')" 1e-8
 done
 
 run_task $D/signals.nut stepped
 expect_near signals.step_before "$(csv_get $TEST_OUT/stepped.csv y 30)" 0 0 1e-15
-expect_near signals.step_after "$(csv_get $TEST_OUT/stepped.csv y -1)" "$(awk 'BEGIN{print 2*(1-exp(-0.7/0.05))}')" 1e-8
+expect_near signals.step_after "$(csv_get $TEST_OUT/stepped.csv y -1)" "$(awk -v OFMT=%.17g 'BEGIN{print 2*(1-exp(-0.7/0.05))}')" 1e-8
 run_task $D/signals.nut driven
-expect_near signals.der_of_given "$(csv_get $TEST_OUT/driven.csv v -1)" "$(awk 'BEGIN{pi=atan2(0,-1); print 0.5*0.2*2*pi*2*cos(2*pi*2*1)}')" 1e-12
+expect_near signals.der_of_given "$(csv_get $TEST_OUT/driven.csv v -1)" "$(awk -v OFMT=%.17g 'BEGIN{pi=atan2(0,-1); print 0.5*0.2*2*pi*2*cos(2*pi*2*1)}')" 1e-12
 
 cd $TEST_OUT
 expect_status failures.nan_status 1 "$NUTC" run ../../$D/failures.nut -t nan

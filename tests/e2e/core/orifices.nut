@@ -3,12 +3,12 @@
 // k = Cd A sqrt(2/rho).
 class Orifice {
   param Cd = 0.62, A = 1e-6, rho = 870;
-  var p1 = 1e7, p2 = 1e7, Q = 1e-4;
+  var p1, p2, Q;
   rel Q = Cd*A*sqrt(2/rho)*sqrt(p1 - p2);
 }
 class Series {
   var a: Orifice(A = 2e-6), b: Orifice;
-  var ps, pm, pt, Q;
+  var ps, pm = 6e5, pt, Q = 1e-5;   // a start inside the whole sweep's range
   rel a.p1 = ps;
   rel a.p2 = pm;
   rel b.p1 = pm;

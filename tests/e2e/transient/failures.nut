@@ -1,7 +1,7 @@
 // Numerical failures must name the relation and the time, and keep the CSV.
 class Drain {
   var y = 1, z;
-  rel der(y) = -1 + 0*z;
+  rel der(y) = -1 + 1e-30*z;
   rel z = sqrt(y);
 }
 task nan on Drain { find y; transient(t1 = 2, dt = 0.1, method = rk4); output "nan.csv"; }
