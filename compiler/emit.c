@@ -310,7 +310,7 @@ static void emit_method(Emit *E, Buf *b, const char *indent, Step *s) {
   for (int i = 0; i < rel->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->ins[i]); }
   for (int i = 0; i < rel->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
   buf_puts(b, ");\n");
-  buf_printf(b, "%s  if (s) return nrt_fail(&in->err, NRT_EUSER, t, \"%%s returned status %%d\", ", indent);
+  buf_printf(b, "%s  if (s) return nrt_fail(&in->err, NRT_EUSER, WHEN(t), \"%%s returned status %%d\", ", indent);
   c_string(b, w.data);
   buf_puts(b, ", s);\n");
   for (int i = 0; i < rel->nouts; i++) {
@@ -330,7 +330,7 @@ static void emit_loop_method(Emit *E, Buf *b, Loop *L, Step *s, int *nres) {
   int narg = 0;
   for (int i = 0; i < rel->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->ins[i]); }
   for (int i = 0; i < rel->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
-  buf_printf(b, ");\n    if (s) return nrt_fail(&in->err, NRT_EUSER, t, \"method %s (%s) returned status %%d\", s);\n",
+  buf_printf(b, ");\n    if (s) return nrt_fail(&in->err, NRT_EUSER, WHEN(t), \"method %s (%s) returned status %%d\", s);\n",
              rel->fn, where(m, s->rel));
   for (int i = 0; i < rel->nouts; i++) {
     int v = var_rep(m, rel->outs[i]);
@@ -504,6 +504,8 @@ static void emit_header(Emit *E) {
                "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n#include \"nutrt.h\"\n\n"
                "#define P (in->p)\n#define V (in->v)\n");
   if (m->tables.len) buf_puts(&b, "#define TABLES ((nrt_table **)in->user)\n");
+  /* failures of a static or steady task have no time */
+  buf_puts(&b, m->kind == TASK_TRANSIENT ? "#define WHEN(t) (t)\n" : "#define WHEN(t) ((void)(t), NAN)\n");
   buf_puts(&b, "\nstatic inline double sign_(double x) { return (x > 0) - (x < 0); }\n\n");
   fputs(b.data, E->out);
   free(b.data);
@@ -521,12 +523,12 @@ static void emit_header(Emit *E) {
   }
   fputs("\n/* A value that is not finite: name the relation that made it. */\n"
         "static int not_finite(nrt_inst *in, double t, int v, const char *rel) {\n"
-        "  return nrt_fail(&in->err, NRT_ENAN, t, \"%s gave a value that is not a number (%g)\", rel, in->v[v]);\n}\n\n"
+        "  return nrt_fail(&in->err, NRT_ENAN, WHEN(t), \"%s gave a value that is not a number (%g)\", rel, in->v[v]);\n}\n\n"
         "/* A solver failed: say which loop or relation, then why. */\n"
         "static int failed(nrt_inst *in, int s, double t, const char *what) {\n"
         "  char why[sizeof in->err.msg];\n"
         "  snprintf(why, sizeof why, \"%s\", in->err.msg);\n"
-        "  return nrt_fail(&in->err, s, t, \"%s: %s\", what, why);\n}\n\n", E->out);
+        "  return nrt_fail(&in->err, s, WHEN(t), \"%s: %s\", what, why);\n}\n\n", E->out);
 }
 
 static void emit_start(Emit *E) {

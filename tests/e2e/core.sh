@@ -28,7 +28,7 @@ expect_near orifices.sweep_ps5 "$(csv_get $TEST_OUT/curve.csv ps 5)" 9e6 1e-15
 run_task $D/method.nut valve
 expect_near method.c_function "$(csv_get $TEST_OUT/valve.csv Q)" "$(awk -v OFMT=%.17g 'BEGIN{print 2e-8*sqrt(3e6)}')" 1e-14
 run_task $D/method.nut valve -p p1=1e5
-expect_grep method.status_names_relation "method orifice_q (.*method.nut:7) returned status 3" $TEST_OUT/valve.err
+expect_grep method.status_names_relation "method orifice_q (.*method.nut:6) returned status 3" $TEST_OUT/valve.err
 run_task $D/method.nut dottie
 expect_near method.wegstein_subtask "$(csv_get $TEST_OUT/dottie.csv xs)" 0.7390851332151607 1e-9
 
