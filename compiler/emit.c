@@ -23,6 +23,11 @@ typedef struct Emit {
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
   VEC(FExpr *) roots; /* comparisons located as events */
   bool no_roots;      /* emitting a second copy of steps: events already known */
+  /* values made of numbers and parameters only are computed once, in derive() */
+  bool in_derive;     /* emitting derive() itself, or a cached value's text */
+  HashMap cache_map;  /* C text → slot + 1 */
+  Buf cache_code;     /* the assignments, for derive() */
+  int ncache;
   /* the two-level partition (transient tasks) */
   int nsub;
   const char **sub_names;
@@ -75,6 +80,58 @@ static const char *where(Model *m, int rel) {
 
 /* ---- expressions ----------------------------------------------------------------------- */
 static void expr(Emit *E, Buf *b, const FExpr *e);
+
+/* Numbers and parameters only (no variable, no time), memoised in the node. */
+static bool param_only(FExpr *e) {
+  if (!e) return true;
+  if (e->konst) return e->konst > 0;
+  bool k;
+  switch (e->kind) {
+  case FX_NUM: case FX_PARAM: k = true; break;
+  case FX_VAR: case FX_PRE: case FX_TIME: case FX_TABLE: k = false; break;
+  case FX_CALL:
+    k = e->id < FN_STEP;   /* signals read the time */
+    for (int i = 0; i < e->nargs && k; i++) k = param_only(e->args[i]);
+    break;
+  default: k = param_only(e->a) && param_only(e->b) && param_only(e->c); break;
+  }
+  e->konst = k ? 1 : -1;
+  return k;
+}
+
+/* The slot in P[] (after the parameters) holding the value of e. */
+static int cache_slot(Emit *E, const FExpr *e) {
+  Buf text = {0};
+  E->in_derive = true;
+  expr(E, &text, e);
+  E->in_derive = false;
+  intptr_t slot = (intptr_t)hashmap_get(&E->cache_map, text.data);
+  if (!slot) {
+    slot = ++E->ncache;
+    hashmap_put(&E->cache_map, xstrdup(text.data), (void *)slot);
+    buf_printf(&E->cache_code, "  P[%d] = %s;\n", E->m->params.len + (int)slot - 1, text.data);
+  }
+  free(text.data);
+  return E->m->params.len + (int)slot - 1;
+}
+
+/* x^n for a number n: multiplications for small whole n (pow is slow). */
+static bool power(Emit *E, Buf *b, const FExpr *e) {
+  if (e->b->kind != FX_NUM) return false;
+  double n = e->b->num;
+  /* the regularised orifice's (dp^2 + pcr^2)^(1/4) is common: two square roots */
+  const char *fn = n == 2 ? "sq_(" : n == 3 ? "cube_(" : n == 0.5 ? "sqrt(" : n == 0.25 ? "sqrt(sqrt(" :
+                   n == -0.5 ? "(1.0 / sqrt(" : n == -0.25 ? "(1.0 / sqrt(sqrt(" : NULL;
+  const char *close = n == 0.25 || n == -0.5 ? "))" : n == -0.25 ? ")))" : ")";
+  if (fn) { buf_puts(b, fn); expr(E, b, e->a); buf_puts(b, close); return true; }
+  if (n == (int)n && fabs(n) <= 16) {
+    buf_puts(b, "powi_(");
+    expr(E, b, e->a);
+    buf_printf(b, ", %d)", (int)n);
+    return true;
+  }
+  return false;
+}
 
 static void call_args(Emit *E, Buf *b, const FExpr *e, int from) {
   for (int i = from; i < e->nargs; i++) {
@@ -132,6 +189,10 @@ static const char *c_op(OpKind op) {
 
 static void expr(Emit *E, Buf *b, const FExpr *e) {
   Model *m = E->m;
+  if (!E->in_derive && e->kind != FX_NUM && e->kind != FX_PARAM && param_only((FExpr *)e)) {
+    buf_printf(b, "P[%d]", cache_slot(E, e));
+    return;
+  }
   switch (e->kind) {
   case FX_NUM: c_number(b, e->num); return;
   case FX_VAR: buf_printf(b, "V[%d]", var_rep(m, e->id)); return;
@@ -152,6 +213,7 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
     return;
   case FX_BINARY:
     if (e->op == OP_POW) {
+      if (power(E, b, e)) return;
       buf_puts(b, "pow(");
       expr(E, b, e->a);
       buf_puts(b, ", ");
@@ -456,6 +518,7 @@ static void emit_params(Emit *E) {
   if (!np) buf_puts(&b, "  0\n");
   buf_puts(&b, "};\n\n/* parameters given by expressions, in dependency order (-p overrides) */\n"
                "static int derive(nrt_inst *in) {\n");
+  E->in_derive = true;
   int *order = xalloc(sizeof(int) * (size_t)(np + 1)), *state = xalloc(sizeof(int) * (size_t)(np + 1)), n = 0;
   for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
   for (int k = 0; k < n; k++) {
@@ -467,9 +530,15 @@ static void emit_params(Emit *E) {
     c_comment_text(&b, p->name);
     buf_puts(&b, " */\n");
   }
+  E->in_derive = false;
+  if (E->ncache) {
+    buf_printf(&b, "  /* %d values made of parameters only, used by the steps */\n", E->ncache);
+    buf_puts(&b, E->cache_code.data);
+  }
   buf_puts(&b, "  (void)in;\n  return 0;\n}\n\n");
   fputs(b.data, out);
   free(b.data);
+  free(E->cache_code.data);
 }
 
 /* ---- the whole file ------------------------------------------------------------------------ */
@@ -506,7 +575,14 @@ static void emit_header(Emit *E) {
   if (m->tables.len) buf_puts(&b, "#define TABLES ((nrt_table **)in->user)\n");
   /* failures of a static or steady task have no time */
   buf_puts(&b, m->kind == TASK_TRANSIENT ? "#define WHEN(t) (t)\n" : "#define WHEN(t) ((void)(t), NAN)\n");
-  buf_puts(&b, "\nstatic inline double sign_(double x) { return (x > 0) - (x < 0); }\n\n");
+  buf_puts(&b, "\nstatic inline double sign_(double x) { return (x > 0) - (x < 0); }\n"
+               "static inline double sq_(double x) { return x * x; }\n"
+               "static inline double cube_(double x) { return x * x * x; }\n"
+               "static inline double powi_(double x, int n) {  /* x^n by squaring */\n"
+               "  double r = 1, b = n < 0 ? 1 / x : x;\n"
+               "  for (unsigned k = (unsigned)(n < 0 ? -n : n); k; k >>= 1, b *= b)\n"
+               "    if (k & 1) r *= b;\n"
+               "  return r;\n}\n\n");
   fputs(b.data, E->out);
   free(b.data);
   emit_prototypes(E);
@@ -659,8 +735,8 @@ static void emit_model(Emit *E) {
   c_string(&b, m->task->name);
   buf_puts(&b, ",\n  .where = ");
   c_string(&b, pos_str(m->task->pos));
-  buf_printf(&b, ",\n  .kind = %s,\n  .nparams = %d, .nvars = %d, .nstates = %d, .npre = %d,\n",
-             kinds[m->kind], m->params.len, m->vars.len, p->nstates, p->npre);
+  buf_printf(&b, ",\n  .kind = %s,\n  .nparams = %d, .ncache = %d, .nvars = %d, .nstates = %d, .npre = %d,\n",
+             kinds[m->kind], m->params.len, E->ncache, m->vars.len, p->nstates, p->npre);
   buf_printf(&b, "  .param_names = param_names, .param_defaults = param_defaults,\n"
                  "  .nout = %d, .out_names = out_names,\n  .sweep_param = %d, .sweep_a = ", m->nfinds, m->sweep_param);
   c_number(&b, m->sweep_a);
@@ -851,19 +927,29 @@ void emit_c(Plan *p, FILE *out) {
   for (int i = 0; i < p->npre; i++) E.pre_index[p->pre_vars[i]] = i;
   emit_header(&E);
   fprintf(out, "#define NSTATES %d\n\n", p->nstates);
-  emit_params(&E);
+  /* everything that emits expressions goes to memory first: derive(), which
+   * computes the cached parameter values they found, comes before it */
+  char *mid = NULL;
+  size_t midlen = 0;
+  E.out = open_memstream(&mid, &midlen);
+  if (!E.out) error_plain("out of memory");
   emit_start(&E);
   Buf body = {0};
   emit_steps(&E, &body, p->steps.data, p->steps.len, "  ");
   bool twolevel = wants_twolevel(&E);
   if (twolevel) partition(&E);
-  fputs(E.funcs.data ? E.funcs.data : "", out);
-  fprintf(out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t) {\n  in->t = t;\n%s  return 0;\n}\n\n",
+  fputs(E.funcs.data ? E.funcs.data : "", E.out);
+  fprintf(E.out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t) {\n  in->t = t;\n%s  return 0;\n}\n\n",
           p->steps.len, body.data ? body.data : "");
   free(body.data);
   free(E.funcs.data);
   if (E.transient) emit_transient_parts(&E);
   if (twolevel) emit_twolevel_parts(&E);
   E.nsub = twolevel ? E.nsub : 0;
+  fclose(E.out);
+  E.out = out;
+  emit_params(&E);
+  fwrite(mid, 1, midlen, out);
+  free(mid);
   emit_model(&E);
 }

@@ -225,6 +225,7 @@ static void compile(Plan *p, const char *csrc, const char *exe) {
   vec_push(&argv, xstrdup(cc && *cc ? cc : "cc"));
   push_words(&argv, NUTC_CFLAGS);
   vec_push(&argv, xstrdup("-std=c11"));
+  vec_push(&argv, xstrdup("-fno-math-errno"));   /* lets cc share repeated sqrt/exp of inlined funs */
   vec_push(&argv, xstrdup("-D_POSIX_C_SOURCE=200809L"));
   push_words(&argv, getenv("NUTC_SIM_CFLAGS"));
   vec_push(&argv, xprintf("-I%s/runtime", home));

@@ -37,6 +37,7 @@ struct FExpr {
   FExpr *a, *b, *c;    /* operands; IF: c ? a : b */
   FExpr **args; int nargs;   /* CALL */
   Pos pos;
+  signed char konst;   /* emit.c: 0 not yet known, 1 numbers and parameters only, -1 not */
 };
 
 /* ---- flat model ---------------------------------------------------------------- */

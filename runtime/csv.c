@@ -1,18 +1,20 @@
 /* csv.c — the result file: a header row of names, then one row of numbers
  * per output point, each printed with %.17g (round-trips a double exactly)
- * and flushed at once, so that the rows computed before a failure survive
- * it. */
+ * and flushed within 20 ms, so that the rows computed before a failure
+ * survive it. */
 #include "nutrt.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 struct nrt_csv {
   FILE *f;
   int ncols;
   int owned;   /* 0 for stdout: flushed but not closed */
+  double flushed;   /* wall-clock seconds of the last flush */
 };
 
 static int to_stdout(const char *path) { return !path || strcmp(path, "-") == 0; }
@@ -43,7 +45,16 @@ nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt
 int nrt_csv_row(nrt_csv *csv, const double *vals) {
   for (int i = 0; i < csv->ncols; i++) fprintf(csv->f, "%s%.17g", i ? "," : "", vals[i]);
   fputc('\n', csv->f);
-  return fflush(csv->f) != 0 || ferror(csv->f) ? NRT_EIO : NRT_OK;
+  /* flushed every 20 ms of wall time, not every row: a write per row was a
+   * third of a fast simulation.  Failures close the file, which flushes. */
+  struct timespec now;
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  double t = (double)now.tv_sec + 1e-9 * (double)now.tv_nsec;
+  if (t - csv->flushed >= 0.02) {
+    csv->flushed = t;
+    if (fflush(csv->f) != 0) return NRT_EIO;
+  }
+  return ferror(csv->f) ? NRT_EIO : NRT_OK;
 }
 
 void nrt_csv_close(nrt_csv *csv) {

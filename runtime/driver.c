@@ -356,7 +356,7 @@ static void print_params(const Run *r) {
 static int alloc_run(Run *r) {
   const nrt_model *m = r->m;
   nrt_inst *in = &r->in;
-  in->p = alloc_array(m->nparams, sizeof *in->p);
+  in->p = alloc_array(m->nparams + m->ncache, sizeof *in->p);   /* the cache follows the parameters */
   in->pset = alloc_array(m->nparams, sizeof *in->pset);
   in->v = alloc_array(m->nvars, sizeof *in->v);
   in->pre = alloc_array(m->npre, sizeof *in->pre);

@@ -226,6 +226,8 @@ typedef struct nrt_model {
   const char *where;         /* "file:line" of the task */
   int kind;                  /* NRT_STATIC | NRT_STEADY | NRT_TRANSIENT */
   int nparams, nvars, nstates, npre;
+  int ncache;                /* p has nparams + ncache entries: after the parameters,
+                                values computed from them once per derive() */
   const char *const *param_names;
   const double *param_defaults;
   int nout;                  /* find variables, in find order */
