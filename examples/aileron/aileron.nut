@@ -447,3 +447,13 @@ task torque_om on Ehpcs {
 
 // The torque transient with the angle given, fi(t), is in torque_fi.nut: it
 // needs der(om) with om = der(fi), the second derivative of the given signal.
+
+/// The same with the angle given, fi(t) = 1.6 mrad * sin(2 pi 2 t): der(fi) = om
+/// makes om the signal's derivative, and der(om) its second derivative.
+task torque_fi on Ehpcs {
+  given fi = sine(1.5915e-3, 2, 0, 0), Uin = 0, pp = 21e6, pt = 0.3e6;
+  find T, Iin, Qp, Qt;
+  transient(t1 = 0.5, dt = 1e-5, method = rk4);
+  output "torque_fi.csv";
+  plot T, Iin, Qp, Qt;
+}
