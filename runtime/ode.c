@@ -573,7 +573,18 @@ static int dp_run(ivp *v, double *y, double *work) {
     if (v->o.hmax > 0) h = fmin(h, v->o.hmax);
     int at_stop = t + 1.01 * h >= tstop;
     if (at_stop) h = tstop - t;
-    if ((st = dp_stages(&d, t, y, h))) break;
+    if ((st = dp_stages(&d, t, y, h)) == NRT_ENAN) {
+      /* a trial stage left the model's domain (a pressure below zero under
+       * a square root): a step too long, not yet a failure.  The model's
+       * message, which names the relation, stays for when h collapses. */
+      v->st.rejected++;
+      h *= 0.25;
+      rejected_last = 1;
+      if (h < 1e-14 * fmax(fabs(t), fabs(v->o.t1 - v->o.t0))) break;
+      st = NRT_OK;
+      continue;
+    }
+    if (st) break;
     double err = rms_scaled(v, d.yerr, y, d.ynew);
     if (!(err <= 1)) {   /* rejected, also when NaN */
       v->st.rejected++;
