@@ -9,13 +9,13 @@ NUTC="$ROOT/build/nutc"
 MODEL="$ROOT/examples/aileron/aileron.nut"
 mkdir -p "$OUT"
 cd "$OUT"
-run() {  # run TASK [simulator options]: CSV and SVG named after the task
-  task=$1; shift
+run() {  # run NAME TASK [simulator options]: NAME.csv, NAME.svg, NAME.log
+  name=$1; task=$2; shift 2
   start=$(date +%s.%N)
-  "$NUTC" run "$MODEL" -t "$task" -o "$task.csv" --plot "$task.svg" "$@" 2>"$task.log" || {
-    echo "demo: task $task failed:" >&2; cat "$task.log" >&2; exit 1; }
+  "$NUTC" run "$MODEL" -t "$task" -o "$name.csv" --plot "$name.svg" "$@" 2>"$name.log" || {
+    echo "demo: task $task failed:" >&2; cat "$name.log" >&2; exit 1; }
   end=$(date +%s.%N)
-  printf '  %-22s %6.2f s  %s\n' "$task" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$OUT/$task.csv"
+  printf '  %-22s %6.2f s  %s\n' "$name" "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$OUT/$name.csv"
 }
 echo "aileron EHPCS (examples/aileron/aileron.nut), results in $OUT:"
 echo " static and steady-state (Table 1, rows 1-2):"
@@ -23,16 +23,23 @@ echo " static and steady-state (Table 1, rows 1-2):"
 printf '  %-22s           %s\n' static_fi "$OUT/static_fi.csv"
 "$NUTC" run "$MODEL" -t steady_om -o steady_om.csv 2>steady_om.log
 printf '  %-22s           %s\n' steady_om "$OUT/steady_om.csv"
-run static_sweep
-run steady_sweep
+run static_sweep static_sweep
+run steady_sweep steady_sweep
 echo " transient responses (Table 1, rows 3-5):"
-run step_fi
-run step_om
-run torque_om
-run torque_fi
+run step_fi step_fi
+run step_om step_om
+run torque_om torque_om
+run torque_fi torque_fi
 echo " the position step again: Dormand-Prince, CVODE and the paper's two-level method:"
-run step_fi --method dopri5 --dt 1e-4 -o step_fi_dopri5.csv --plot step_fi_dopri5.svg
-run step_fi --method cvode --dt 1e-4 -o step_fi_cvode.csv --plot step_fi_cvode.svg
-run step_fi --method twolevel --stats -o step_fi_twolevel.csv --plot step_fi_twolevel.svg
-sed -n 's/^ *coupling */  two-level coupling: /p' step_fi.log
+run step_fi_dopri5 step_fi --method dopri5 --dt 1e-4
+run step_fi_cvode step_fi --method cvode --dt 1e-4
+run step_fi_twolevel step_fi --method twolevel --stats
+sed -n 's/^ *coupling */  two-level coupling: /p' step_fi_twolevel.log
+echo " identification and tuning (identify.nut, NLopt):"
+MODEL="$ROOT/examples/aileron/identify.nut"
+"$NUTC" run "$MODEL" -t measure -o measured.csv 2>measure.log
+run identify --data measured.csv
+sed -n 's/^identify: optimum /  identified: /p' identify.log
+run tune
+sed -n 's/^tune: optimum /  tuned: /p' tune.log
 echo "plots: $OUT/*.svg"
