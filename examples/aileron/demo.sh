@@ -36,10 +36,10 @@ run step_fi_cvode step_fi --method cvode --dt 1e-4
 run step_fi_twolevel step_fi --method twolevel --stats
 sed -n 's/^ *coupling */  two-level coupling: /p' step_fi_twolevel.log
 echo " identification and tuning (identify.nut, NLopt):"
-MODEL="$ROOT/examples/aileron/identify.nut"
-"$NUTC" run "$MODEL" -t measure -o measured.csv 2>measure.log
-run identify --data measured.csv
+IDENT="$ROOT/examples/aileron/identify.nut"
+"$NUTC" run "$IDENT" -t measure -o measured.csv 2>measure.log
+"$NUTC" run "$IDENT" -t identify --data measured.csv -o identify.csv --plot identify.svg 2>identify.log
 sed -n 's/^identify: optimum /  identified: /p' identify.log
-run tune
+"$NUTC" run "$IDENT" -t tune -o tune.csv --plot tune.svg 2>tune.log
 sed -n 's/^tune: optimum /  tuned: /p' tune.log
 echo "plots: $OUT/*.svg"
