@@ -377,6 +377,8 @@ static int rk4_run(ivp *v, double *y, double *work) {
       memcpy(y, ynew, n * sizeof *y);
       t = tnew;
       v->st.steps++;
+      /* outputs before on_step: at t_n, pre(x) is still x(t_{n-1}) */
+      if (t >= target && (st = write_outputs(v, t, y, NULL, NULL))) return st;
       if (v->o.on_step && (st = v->o.on_step(v->ctx, t, y))) return st;
       nrt_progress_update(&v->pb, t);
     }

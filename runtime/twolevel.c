@@ -207,8 +207,9 @@ int nrt_twolevel(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *opts, int
     }
     t = t1;
     stats->steps++;
-    if (opts->on_step && (st = opts->on_step(out_ctx, t, y))) goto done;
+    /* outputs before on_step: at t_n, pre(x) is still x(t_{n-1}) */
     if (out && (st = out(out_ctx, t, y))) goto done;
+    if (opts->on_step && (st = opts->on_step(out_ctx, t, y))) goto done;
     nrt_progress_update(&pb, t);
   }
   nrt_progress_end(&pb);
