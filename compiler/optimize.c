@@ -76,11 +76,13 @@ static bool has_time_leaf(const FExpr *e) {
   return false;
 }
 
-static int new_agg(Model *m, Optim *o, AggKind kind, FExpr *arg, Pos pos) {
-  Buf name = {0};
+/* A hidden variable for an aggregate, named as written: "max(fi)". */
+static int new_agg(Model *m, Optim *o, AggKind kind, FExpr *arg, const char *text, Pos pos) {
   static const char *const names[] = {"final", "initial", "max", "min", "integral", "mean", "rate"};
+  Buf name = {0};
   buf_printf(&name, "%s(", names[kind]);
-  fx_print(m, &name, arg);
+  if (text) buf_puts(&name, text);
+  else fx_print(m, &name, arg);
   buf_putc(&name, ')');
   OptAgg a = {kind, arg, scope_new_var(o->scope, xstrdup(name.data), pos), pos};
   free(name.data);
@@ -89,13 +91,8 @@ static int new_agg(Model *m, Optim *o, AggKind kind, FExpr *arg, Pos pos) {
 }
 
 /* integral(e) of a transient task: a hidden state q, der(q) = e, q(t0) = 0. */
-static int integral_state(Model *m, Optim *o, FExpr *e, Pos pos) {
-  Buf name = {0};
-  buf_puts(&name, "integral(");
-  fx_print(m, &name, e);
-  buf_putc(&name, ')');
-  const char *qname = xstrdup(name.data);
-  free(name.data);
+static int integral_state(Model *m, Optim *o, FExpr *e, const char *text, Pos pos) {
+  const char *qname = xprintf("integral(%s)", text);
   int q = scope_new_var(o->scope, qname, pos);
   int d = scope_new_var(o->scope, xprintf("der(%s)", qname), pos);
   m->vars.data[q].der = d;
@@ -103,7 +100,7 @@ static int integral_state(Model *m, Optim *o, FExpr *e, Pos pos) {
   m->vars.data[q].start = fx_num(0, pos);
   FRel r = {0};
   r.kind = REL_EQ; r.pos = pos; r.owner = "";
-  r.text = xprintf("der(%s) = %s  (the task's integral)", qname, qname + strlen("integral"));
+  r.text = xprintf("der(%s) = %s  (the task's integral)", qname, text);
   r.lhs = fx_var(d, pos);
   r.rhs = e;
   vec_push(&m->rels, r);
@@ -126,11 +123,12 @@ static FExpr *agg_hook(void *ctx, Expr *call, const char *name) {
   if (span && o->static_point)
     error_at(pos, "%s() needs a run over time or a sweep; a static point has no span", name);
   if (o->static_point) return arg;   /* one point: final, initial, max, min are the value */
+  const char *text = expr_text(call->args[0]);
   if (span && h->m->kind == TASK_TRANSIENT) {
-    int q = integral_state(h->m, o, arg, pos);
-    return fx_var(new_agg(h->m, o, kind == AGG_INTEGRAL ? AGG_FINAL : AGG_RATE, fx_var(q, pos), pos), pos);
+    int q = integral_state(h->m, o, arg, text, pos);
+    return fx_var(new_agg(h->m, o, kind == AGG_INTEGRAL ? AGG_FINAL : AGG_RATE, fx_var(q, pos), NULL, pos), pos);
   }
-  return fx_var(new_agg(h->m, o, (AggKind)kind, arg, pos), pos);
+  return fx_var(new_agg(h->m, o, (AggKind)kind, arg, text, pos), pos);
 }
 
 /* Variables (and time) outside aggregates: their final values. */
@@ -141,7 +139,7 @@ static FExpr *finalize(Model *m, Optim *o, FExpr *e, int first_hidden) {
     if (e->id >= first_hidden) return e;   /* an aggregate's value */
     /* fall through */
   case FX_TIME: case FX_TABLE:
-    return fx_var(new_agg(m, o, AGG_FINAL, e, e->pos), e->pos);
+    return fx_var(new_agg(m, o, AGG_FINAL, e, NULL, e->pos), e->pos);
   case FX_PRE:
     error_at(e->pos, "pre() has no meaning in an objective; use final(), initial(), max(), ...");
   default: break;

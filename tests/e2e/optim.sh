@@ -125,6 +125,23 @@ awk 'BEGIN { print "dp,Q"; for (i = 0; i <= 10; i++) { dp = 1e5 + (1e7 - 1e5)*i/
 run_opt $D/design.nut curve curve --data "$O/orifice_data.csv"
 expect_near sweep.Cd "$(csv_get "$O/curve.csv" Cd)" 0.62 1e-9
 
+# ---- each aggregate: y(t) = 1 - exp(-t/tau) on [0, 2] -------------------------------------
+tau=$(awk 'BEGIN { printf "%.17g", 2/log(10) }')
+for t in final_initial max_min bare; do
+  run_opt $D/aggregates.nut $t agg_$t
+  expect_near aggregates.$t "$(csv_get "$O/agg_$t.csv" tau)" "$tau" 1e-8
+done
+run_opt $D/aggregates.nut mean_half agg_mean
+tau=$(awk 'BEGIN { lo = 0.1; hi = 5; for (k = 0; k < 200; k++) { m = (lo + hi)/2; if (m*(1 - exp(-2/m)) > 1) hi = m; else lo = m }; printf "%.17g", m }')
+expect_near aggregates.mean "$(csv_get "$O/agg_mean.csv" tau)" "$tau" 1e-8
+# a sweep's integral is the trapezoid over its points (linear in Cd: exactly 0.62 back)
+I0=$(awk 'BEGIN { for (i = 0; i <= 10; i++) { dp = 1e5 + (1e7 - 1e5)*i/10; q = 0.62*1e-5*sqrt(2/870*dp)
+  if (i) s += 0.5*(dp - pd)*(q + qp); pd = dp; qp = q }; printf "%.17g", s }')
+run_opt $D/aggregates.nut sweep_integral agg_sweep -p I0="$I0"
+expect_near aggregates.sweep_trapezoid "$(csv_get "$O/agg_sweep.csv" Cd)" 0.62 1e-12
+"$NUTC" plan $D/oscillator.nut -t tune >"$O/tune.plan" 2>&1
+expect_grep aggregates.integral_is_a_state "der(integral((1 - x) ^ 2)) := (1 - x)^2" "$O/tune.plan"
+
 # ---- what the compiler refuses -----------------------------------------------------------
 E=$D/errors.nut
 refuse() {  # refuse NAME TASK MESSAGE
