@@ -489,7 +489,7 @@ static void print_step(Plan *p, Orient *o, FILE *out, Step *s, const char *num, 
     fputc('\n', out);
     print_steps(p, o, out, L->inner, L->ninner, num, sub);
     for (int i = 0; i < L->nresid; i++) {
-      char rn[80];
+      char rn[128];   /* num (< 80) and a number */
       snprintf(rn, sizeof rn, "%s%d.", num, L->ninner + i + 1);
       FRel *r = &m->rels.data[L->resid[i]];
       if (L->resid_var[i] >= 0)
