@@ -8,6 +8,7 @@
  * since the right-hand side may change there.  CVodeReInit resets CVODE's
  * counters, so they are harvested before each restart. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,6 +27,7 @@ typedef struct cv_user {
   void *ctx;
   int n, nroots;
   int status;        /* non-zero: a callback failed with this status */
+  int soft_status;   /* the last recoverable failure of the model (NaN, loop) */
   double nan_t;      /* last time the rhs gave NaN/Inf (NAN: never) */
   int *held;         /* root components held at zero since the last event */
 } cv_user;
@@ -50,6 +52,14 @@ static int cv_rhs(realtype t, N_Vector y, N_Vector ydot, void *data) {
   cv_user *u = data;
   double *f = N_VGetArrayPointer(ydot);
   int st = u->rhs(u->ctx, t, N_VGetArrayPointer(y), f);
+  if (st == NRT_ENAN || st == NRT_ENOCONV) {
+    /* the model left its domain or a loop inside it did not converge at a
+     * trial point: CVODE may retry with a smaller step.  Should it give up,
+     * the model's own message (which names the relation) is the report. */
+    u->soft_status = st;
+    u->nan_t = t;
+    return 1;
+  }
   if (st) {
     u->status = st;
     return -1;   /* unrecoverable: CVODE stops, we pass st back */
@@ -142,6 +152,9 @@ static int cv_failure(cv_run *r, int flag) {
   char *name = CVodeGetReturnFlagName(flag);
   const char *flagname = name ? name : "?";
   int st;
+  bool rhs_flag = flag == CV_FIRST_RHSFUNC_ERR || flag == CV_REPTD_RHSFUNC_ERR || flag == CV_RHSFUNC_FAIL ||
+                  flag == CV_CONV_FAILURE || flag == CV_ERR_FAILURE;
+  if (r->user.soft_status && rhs_flag) { free(name); return r->user.soft_status; }   /* the model's err */
   if (!isnan(r->user.nan_t) && (flag == CV_FIRST_RHSFUNC_ERR || flag == CV_REPTD_RHSFUNC_ERR ||
                                 flag == CV_RHSFUNC_FAIL || flag == CV_CONV_FAILURE ||
                                 flag == CV_ERR_FAILURE))
@@ -200,6 +213,11 @@ static int collapsed(cv_run *r, double t, int *tiny) {
     return NRT_OK;
   }
   if (++*tiny < 3) return NRT_OK;
+  if (r->user.soft_status) {   /* the model said why: keep its message, add the collapse */
+    char why[sizeof r->err->msg];
+    snprintf(why, sizeof why, "%s", r->err->msg);
+    return nrt_fail(r->err, r->user.soft_status, t, "%s; the step size collapsed to %g trying to pass it", why, h);
+  }
   if (!isnan(r->user.nan_t))
     return nrt_fail(r->err, NRT_ENAN, t,
                     "the right-hand side gives NaN/Inf just after t = %.17g (the step size "

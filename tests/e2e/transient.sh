@@ -67,3 +67,9 @@ expect_true failures.nan_csv_kept "$(grep -c . nan.csv) >= 11"
 expect_status failures.noroot_status 1 "$NUTC" run ../../$D/failures.nut -t noroot
 expect_grep failures.noroot_names_relation "failures.nut:10" last.err
 expect_true failures.noroot_csv_kept "$(grep -c . noroot.csv) >= 6"
+for m in dopri5 cvode; do
+  expect_status failures.nan_$m 1 "$NUTC" run ../../$D/failures.nut -t nan --method $m
+  expect_grep failures.nan_${m}_names_relation "failures.nut:5 (z = sqrt(y))" last.err
+done
+expect_status failures.noroot_cvode 1 "$NUTC" run ../../$D/failures.nut -t noroot --method cvode
+expect_grep failures.noroot_cvode_names_relation "failures.nut:10" last.err
