@@ -146,3 +146,19 @@ if [ -f docs/fig/FIGURES ]; then
     fi
   done
 fi
+
+# cli.md and the man page name every command and option nutc --help names
+"$NUTC" --help >"$DIR/help.txt"
+for word in check plan graph emit build run --why --all --svg -o -t -p --t1 --dt --method --rtol --atol --plot --stats --params \
+            NUTPATH NUTC_HOME CC NUTC_SIM_CFLAGS; do
+  grep -q -- "$word" "$DIR/help.txt" || { echo "FAIL docs.help_names_$word: nutc --help does not mention it"; continue; }
+  for doc in docs/cli.md docs/nutc.1; do
+    w=$word; [ "$doc" = docs/nutc.1 ] && w=$(printf '%s' "$word" | sed 's/-/\\\\-/g')
+    if grep -q -- "$w" "$doc"; then echo "PASS docs.$(basename $doc)_names_$word"
+    else echo "FAIL docs.$(basename $doc)_names_$word: not documented in $doc"; fi
+  done
+done
+if command -v groff >/dev/null 2>&1; then
+  groff -man -Tutf8 -ww -z docs/nutc.1 >"$DIR/groff.out" 2>&1
+  if [ -s "$DIR/groff.out" ]; then echo "FAIL docs.man_page_renders: $(head -3 "$DIR/groff.out")"; else echo "PASS docs.man_page_renders"; fi
+fi
