@@ -38,14 +38,17 @@ static const char *algorithm_list(bool ineq, bool eq) {
   for (int i = 0; i < NALGORITHMS; i++)
     if ((!ineq || algorithms[i].ineq) && (!eq || algorithms[i].eq))
       buf_printf(&b, "%s%s", b.len ? ", " : "", algorithms[i].name);
-  return b.data;
+  const char *s = xstrdup(b.data ? b.data : "");
+  free(b.data);
+  return s;
 }
 
 /* The expression as written, without the outer parentheses of the printer. */
 static const char *expr_text(const Expr *e) {
   Buf b = {0};
   expr_print(&b, e);
-  char *s = b.data ? b.data : xstrdup("");
+  char *s = xstrdup(b.data ? b.data : "");
+  free(b.data);
   size_t n = strlen(s);
   if (n >= 2 && s[0] == '(' && s[n - 1] == ')') {
     int depth = 0;
