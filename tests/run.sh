@@ -8,7 +8,10 @@
 BUILD=${1:-build}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 cd "$ROOT" || exit 2
-OUT=tests/out
+# each run its own scratch directory, so that runs side by side (a sanitizer
+# run, another developer's) do not clear each other's files; removed when
+# everything passed, kept for a look when something failed
+OUT=tests/out/$(basename "$BUILD").$$
 rm -rf "$OUT"; mkdir -p "$OUT"
 export NUTC="$ROOT/$BUILD/nutc" NUTC_BUILD="$ROOT/$BUILD" TEST_OUT="$ROOT/$OUT"
 RT_LIBS="-lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_nvecserial -lsundials_generic -lnlopt -lm"
@@ -63,5 +66,6 @@ for f in tests/e2e/*.sh; do
 done
 
 pass=$(grep -c '^PASS ' "$log"); fail=$(grep -c '^FAIL ' "$log")
+if [ "$fail" -eq 0 ]; then rm -rf "$OUT"; else echo "(test files kept in $OUT)"; fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]

@@ -59,17 +59,18 @@ run_task $D/pre.nut lagged
 expect_near pre.first_step "$(csv_get $TEST_OUT/lagged.csv w 2)" 0 0 1e-15
 expect_near pre.one_step_behind "$(csv_get $TEST_OUT/lagged.csv w -1)" 0.49 1e-12
 
+R=$PWD
 cd $TEST_OUT
-expect_status failures.nan_status 1 "$NUTC" run ../../$D/failures.nut -t nan
+expect_status failures.nan_status 1 "$NUTC" run "$R/$D/failures.nut" -t nan
 expect_grep failures.nan_names_relation "failures.nut:5" last.err
 expect_grep failures.nan_names_time "t = 1" last.err
 expect_true failures.nan_csv_kept "$(grep -c . nan.csv) >= 11"
-expect_status failures.noroot_status 1 "$NUTC" run ../../$D/failures.nut -t noroot
+expect_status failures.noroot_status 1 "$NUTC" run "$R/$D/failures.nut" -t noroot
 expect_grep failures.noroot_names_relation "failures.nut:10" last.err
 expect_true failures.noroot_csv_kept "$(grep -c . noroot.csv) >= 6"
 for m in dopri5 cvode; do
-  expect_status failures.nan_$m 1 "$NUTC" run ../../$D/failures.nut -t nan --method $m
+  expect_status failures.nan_$m 1 "$NUTC" run "$R/$D/failures.nut" -t nan --method $m
   expect_grep failures.nan_${m}_names_relation "failures.nut:5 (z = sqrt(y))" last.err
 done
-expect_status failures.noroot_cvode 1 "$NUTC" run ../../$D/failures.nut -t noroot --method cvode
+expect_status failures.noroot_cvode 1 "$NUTC" run "$R/$D/failures.nut" -t noroot --method cvode
 expect_grep failures.noroot_cvode_names_relation "failures.nut:10" last.err
