@@ -98,6 +98,10 @@ run_opt $D/design.nut tank tank_p -p r=0.5
 expect_near tank.start_from_p "$(csv_get "$O/tank_p.csv" r)" "$r" 1e-6
 expect_grep tank.start_from_p_used "(start 7.0685" "$O/tank_p.err"
 
+# ---- a steady task: F = c v + k x with x held at 0.1 ---------------------------------------
+run_opt $D/design.nut speed speed
+expect_near steady.speed "$(csv_get "$O/speed.csv" v)" "$(awk 'BEGIN { printf "%.17g", 3.5/3 }')" 1e-9
+
 # ---- Rosenbrock's valley, by every local algorithm: the minimum at (1, 1) ----------------
 for a in bobyqa neldermead sbplx lbfgs slsqp; do
   run_opt $D/design.nut valley valley_$a --algorithm $a

@@ -88,3 +88,21 @@ task curve on Orifice {
   fit Q to "orifice.csv";
   xtol = 1e-12;
 }
+
+/// Steady motion of a mass on a spring and a damper: F = c v + k x, x held.
+class MassDamper {
+  param m = 2, c = 3, k = 5;
+  var x = 0.1, v, F;
+  rel der(x) = v;
+  rel m*der(v) = F - c*v - k*x;
+}
+
+/// The speed at which the drive needs F = 4: v = (4 - k x)/c = 7/6.
+task speed on MassDamper {
+  given v = 0.5;
+  find F;
+  steady;
+  vary v in [0, 2];
+  minimize (F - 4)^2;
+  xtol = 1e-12;
+}
