@@ -196,7 +196,7 @@ static bool report_known_unused(D *d) {
   int shown = 0;
   bool ties = false;
   for (int r = 0; r < d->g->nrels; r++) {
-    if (in->fired[r] || (in->excluded && in->excluded[r]) || m->rels.data[r].kind != REL_EQ) continue;
+    if (in->fired[r] || (in->excluded && in->excluded[r]) || m->rels.data[r].kind != REL_EQ || m->rels.data[r].implied) continue;
     RelVars *rv = &d->g->rv[r];
     bool all = rv->n > 0;
     for (int i = 0; i < rv->n; i++) all &= in->known[rv->occ[i].var];

@@ -126,6 +126,8 @@ static void print_expr(Model *m, FILE *out, const FExpr *e) {
   free(b.data);
 }
 
+static int *derived_givens(Model *m);
+
 /* ---- orientation ------------------------------------------------------------------------------ */
 static bool path_inside(const char *owner, const char *path) {
   size_t n = strlen(path);
@@ -191,7 +193,8 @@ static void orient_loop(Orient *o, LoopScratch *S, Plan *p, Loop *L, bool sub) {
     use_rel(o, L->resid[i], L->id, sub);
     if (L->resid_var[i] >= 0) o->by[var_rep(p->m, L->resid_var[i])] = L->resid[i];
   }
-  for (int i = 0; i < L->nresid; i++)
+  long work = (long)L->nresid * L->nvars;   /* a breadth-first search per residual: bounded */
+  for (int i = 0; i < L->nresid && work <= 50000000L; i++)
     if (L->resid_var[i] < 0) match_residual(o, S, L->resid[i], L->id);
 }
 
@@ -242,6 +245,9 @@ Orient *plan_orient(Plan *p) {
     o->input[v] = var_rep(m, v) == v && p->is_input && p->is_input[v];
   }
   for (int i = 0; i < m->nfinds; i++) o->goal[var_rep(m, m->finds[i])] = true;
+  o->derived = derived_givens(m);
+  o->state = xalloc((size_t)nv + 1);
+  for (int i = 0; i < p->nstates; i++) o->state[p->states[i]] = true;
   LoopScratch S = {0};
   S.rel_seen = xalloc(sizeof(int) * (size_t)(nr + 1));
   S.prev_rel = xalloc(sizeof(int) * (size_t)(nr + 1));
@@ -256,18 +262,13 @@ Orient *plan_orient(Plan *p) {
 /* ---- multi-port forms ---------------------------------------------------------------------------- */
 enum { D_NONE, D_IN, D_OUT };
 
-static bool is_state(Plan *p, int v) {
-  for (int i = 0; i < p->nstates; i++)
-    if (p->states[i] == v) return true;
-  return false;
-}
 
 static int direction(Orient *o, Elem *el, int v) {
   Plan *p = o->p;
   Model *m = p->m;
   v = var_rep(m, v);
   int r = o->by[v];
-  if (m->kind == TASK_TRANSIENT && m->vars.data[v].der >= 0 && is_state(p, v))
+  if (o->state[v])
     r = o->by[var_rep(m, m->vars.data[v].der)];   /* integrated from the derivative */
   if (r >= 0 && path_inside(m->rels.data[r].owner, el->path)) return D_OUT;
   if (r >= 0 || o->input[v]) return D_IN;
@@ -434,12 +435,29 @@ static void value_text(Model *m, Buf *b, int var, const FExpr *e) {
   }
 }
 
-static void print_value_step(Plan *p, FILE *out, Step *s, const char *num, int ind) {
+/* der(x) = y with x given made y a given signal too (plan.c: derive_givens):
+ * per variable the x it came from, or -1. */
+static int *derived_givens(Model *m) {
+  int *from = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
+  for (int v = 0; v < m->vars.len; v++) from[v] = -1;
+  for (int r = 0; r < m->rels.len; r++) {
+    FRel *rel = &m->rels.data[r];
+    if (!rel->implied) continue;
+    int a = var_rep(m, rel->lhs->id), b = var_rep(m, rel->rhs->id);
+    int d = m->vars.data[a].der_of >= 0 ? a : b, y = d == a ? b : a;
+    from[y] = var_rep(m, m->vars.data[d].der_of);
+  }
+  return from;
+}
+
+static void print_value_step(Plan *p, Orient *o, FILE *out, Step *s, const char *num, int ind) {
   Model *m = p->m;
   Buf b = {0};
   const FExpr *e = s->expr;
   value_text(m, &b, s->var, e);
   const char *how = s->how && *s->how ? s->how : "known";
+  int x = strcmp(how, "given") == 0 ? o->derived[var_rep(m, s->var)] : -1;
+  if (x >= 0) how = xprintf("der(%s), from the given signal", var_name(m, x));
   if (strcmp(how, "static: der = 0") == 0) how = "static: at rest";
   if (strncmp(how, "held at its start value", 23) == 0) how = "held at its start value: steady motion";
   fprintf(out, "%*s%s %s = %s   (%s)\n", ind, "", num, var_name(m, s->var), b.data ? b.data : "?", how);
@@ -451,7 +469,7 @@ static void print_step(Plan *p, Orient *o, FILE *out, Step *s, const char *num, 
   int sub = ind + (int)strlen(num) + 1;   /* continuation lines line up after the number */
   switch (s->kind) {
   case ST_ASSIGN:
-    if (s->rel < 0) { print_value_step(p, out, s, num, ind); break; }
+    if (s->rel < 0) { print_value_step(p, o, out, s, num, ind); break; }
     fprintf(out, "%*s%s %s := ", ind, "", num, var_name(m, s->var));
     print_expr(m, out, s->expr);
     fputc('\n', out);
@@ -535,8 +553,9 @@ void plan_print(Plan *p, FILE *out) {
   }
   fputs("  given:     ", out);
   int k = 0;
-  for (int v = 0; v < m->vars.len; v++)
-    if (var_rep(m, v) == v && m->vars.data[v].given) fprintf(out, "%s%s", k++ ? ", " : "", m->vars.data[v].name);
+  for (int v = 0; v < m->vars.len; v++)   /* as the task gave them, not the derivatives that follow */
+    if (var_rep(m, v) == v && m->vars.data[v].given && o->derived[v] < 0)
+      fprintf(out, "%s%s", k++ ? ", " : "", m->vars.data[v].name);
   if (!ngiven) fputs("nothing", out);
   fputs("\n  find:      ", out);
   for (int i = 0; i < m->nfinds; i++) fprintf(out, "%s%s", i ? ", " : "", m->find_names[i]);
@@ -600,6 +619,7 @@ void plan_why(Model *m, const char *name, FILE *out) {
   m->find_names = xalloc(sizeof(char *));
   m->find_names[0] = name;
   m->nplots = 0;
+  m->nextra_goals = 0;
   Plan *p = plan_task(m);
   Orient *o = plan_orient(p);
   int nsteps = 0;

@@ -28,6 +28,8 @@ typedef struct Orient {
   bool *tear;
   bool *input;       /* known when the plan starts (given, held, der = 0, a state) */
   bool *goal;
+  bool *state;       /* a state of a transient (integrated) */
+  int *derived;      /* a given that follows from another's signal (der(x) = y, x given): x, else -1 */
   bool *elem_used;   /* per element (lazily): one of its relations is used */
 } Orient;
 

@@ -175,6 +175,7 @@ typedef struct DotCtx {
   bool *show_rel, *show_var, *input, *goal;
   VEC(Cluster) cl;
   HashMap by_path;
+  HashMap elem_by_path;
 } DotCtx;
 
 static int cluster_of(DotCtx *c, const char *path) {
@@ -235,14 +236,11 @@ static void dot_var(DotCtx *c, FILE *out, int v, const char *owner, int ind) {
 
 static void dot_cluster(DotCtx *c, FILE *out, int id, int ind) {
   Cluster *cl = &c->cl.data[id];
-  Model *m = c->m;
   bool top = !*cl->path;
   if (!top) {
     const char *dot = strrchr(cl->path, '.');
     const char *label = dot ? dot + 1 : cl->path;
-    Elem *el = NULL;
-    for (int i = 0; i < m->elems.len; i++)
-      if (strcmp(m->elems.data[i].path, cl->path) == 0) el = &m->elems.data[i];
+    Elem *el = hashmap_get(&c->elem_by_path, cl->path);
     fprintf(out, "%*ssubgraph cluster_%d {\n%*s  label=\"", ind, "", id, ind, "");
     dot_escape(out, label);
     if (el) {
@@ -291,6 +289,7 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out) {
     int d = var_rep(m, fv->der);
     if (c.show_var[v] || c.show_var[d]) c.show_var[v] = c.show_var[d] = true;
   }
+  for (int i = 0; i < m->elems.len; i++) hashmap_put(&c.elem_by_path, m->elems.data[i].path, &m->elems.data[i]);
   cluster_of(&c, "");
   for (int r = 0; r < nr; r++) {   /* cluster_of may grow c.cl: take the index first */
     if (!c.show_rel[r]) continue;
