@@ -340,8 +340,8 @@ static void trace_row(Opt *o, const double *x, const double *f, int fd, int st) 
 static int simulate(Opt *o, const double *x, double *f, int fd) {
   const nrt_optim *op = o->op;
   nrt_inst *in = o->in;
-  for (int i = 0; i < o->n; i++) {
-    in->p[op->vary_param[i]] = x[i];
+  for (int i = 0; i < o->n; i++) {   /* within the bounds, whatever the algorithm's rounding */
+    in->p[op->vary_param[i]] = fmin(fmax(x[i], o->lo[i]), o->hi[i]);
     in->pset[op->vary_param[i]] = 1;
   }
   o->npoints = 0;
