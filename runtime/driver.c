@@ -306,7 +306,14 @@ static void print_help(const Run *r) {
   printf("usage: %s [options]\n\n", m->task);
   printf("Simulator of task '%s'%s%s, %s.\n", m->task, m->where ? " at " : "", m->where ? m->where : "",
          kind_name(m->kind));
-  printf("Outputs (CSV columns):%s", m->kind == NRT_TRANSIENT ? " t" : "");
+  if (m->optim) {   /* the result is the optimum; the outputs are its --response */
+    printf("Optimises (CSV columns):");
+    for (int i = 0; i < m->optim->nvary; i++) printf(" %s", m->param_names[m->optim->vary_param[i]]);
+    printf(" objective\nResponse (--response):");
+  } else {
+    printf("Outputs (CSV columns):");
+  }
+  printf("%s", m->kind == NRT_TRANSIENT ? " t" : "");
   if (m->sweep_param >= 0) printf(" %s", m->param_names[m->sweep_param]);
   for (int i = 0; i < m->nout; i++) printf(" %s", m->out_names[i]);
   printf("\n\noptions:\n");
