@@ -64,14 +64,12 @@ static void c_comment_text(Buf *b, const char *s) {
 static void c_number(Buf *b, double v) {
   if (isnan(v)) { buf_puts(b, "NAN"); return; }
   if (isinf(v)) { buf_puts(b, v > 0 ? "INFINITY" : "(-INFINITY)"); return; }
-  char s[40];
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(s, sizeof s, "%.*g", prec, v);
-    if (strtod(s, NULL) == v) break;
-  }
-  if (!strpbrk(s, ".eE")) strcat(s, ".0");
-  if (v < 0) buf_printf(b, "(%s)", s);
-  else buf_puts(b, s);
+  Buf s = {0};
+  buf_number(&s, v);
+  const char *dot = strpbrk(s.data, ".eE") ? "" : ".0";   /* a double literal, not an int */
+  if (v < 0) buf_printf(b, "(%s%s)", s.data, dot);
+  else buf_printf(b, "%s%s", s.data, dot);
+  free(s.data);
 }
 
 static const char *where(Model *m, int rel) {

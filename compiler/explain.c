@@ -45,14 +45,7 @@
 static const char *var_name(Model *m, int v) { return m->vars.data[var_rep(m, v)].name; }
 
 /* ---- expressions with few parentheses ------------------------------------------------------ */
-static void put_num(Buf *b, double v) {
-  char s[40];
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(s, sizeof s, "%.*g", prec, v);
-    if (strtod(s, NULL) == v) break;
-  }
-  buf_puts(b, s);
-}
+static void put_num(Buf *b, double v) { buf_number(b, v); }
 
 static int prec_of(const FExpr *e) {
   switch (e->kind) {

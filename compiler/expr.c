@@ -142,18 +142,9 @@ bool fx_has_time(const FExpr *e) {
 }
 
 /* ---- printing as nut source ------------------------------------------------------- */
-static void print_num(Buf *b, double v) {
-  char s[40];
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(s, sizeof s, "%.*g", prec, v);
-    if (strtod(s, NULL) == v) break;
-  }
-  buf_puts(b, s);
-}
-
 void fx_print(Model *m, Buf *b, const FExpr *e) {
   switch (e->kind) {
-  case FX_NUM: print_num(b, e->num); break;
+  case FX_NUM: buf_number(b, e->num); break;
   case FX_VAR: buf_puts(b, m->vars.data[var_rep(m, e->id)].name); break;
   case FX_PARAM: buf_puts(b, m->params.data[e->id].name); break;
   case FX_TIME: buf_puts(b, "time"); break;

@@ -915,15 +915,7 @@ const char *op_text(OpKind op) {
   return (unsigned)op < sizeof texts / sizeof *texts && texts[op] ? texts[op] : "?";
 }
 
-/* The shortest of %.15g, %.16g, %.17g that reads back as the same double. */
-static void print_num(Buf *out, double v) {
-  char s[64];
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(s, sizeof s, "%.*g", prec, v);
-    if (strtod(s, NULL) == v) break;
-  }
-  buf_puts(out, s);
-}
+static void print_num(Buf *out, double v) { buf_number(out, v); }
 
 static void print_str(Buf *out, const char *s) {
   buf_putc(out, '"');

@@ -184,6 +184,15 @@ void buf_printf(Buf *b, const char *fmt, ...) {
   b->len += (size_t)n;
 }
 
+void buf_number(Buf *b, double v) {
+  char s[40];
+  for (int prec = 15; prec <= 17; prec++) {
+    snprintf(s, sizeof s, "%.*g", prec, v);
+    if (strtod(s, NULL) == v) break;
+  }
+  buf_puts(b, s);
+}
+
 /* ---- source files ---------------------------------------------------------------- */
 static const char *dir_of(const char *path) {
   const char *slash = strrchr(path, '/');

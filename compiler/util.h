@@ -54,6 +54,8 @@ typedef struct Buf { char *data; size_t len, cap; } Buf;
 void buf_putc(Buf *b, char c);
 void buf_puts(Buf *b, const char *s);
 void buf_printf(Buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* The shortest of %.15g, %.16g, %.17g that reads back as the same double. */
+void buf_number(Buf *b, double v);
 
 /* ---- source files and positions ------------------------------------------ */
 typedef struct SrcFile {
