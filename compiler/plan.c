@@ -680,7 +680,7 @@ static bool *steady_moving(Model *m, Graph *g, const bool *given) {
     Planner *P = new_planner(m, g, &scratch, known, -1);
     propagate(P);
     for (int v = 0; v < g->nvars; v++) {
-      if (!is_state(m, v) || moving[v] || given[v]) continue;
+      if (!is_state(m, v) || moving[v]) continue;
       int d = var_rep(m, m->vars.data[v].der);
       if (P->known[d]) { moving[v] = true; known[v] = true; changed = true; }
     }
@@ -735,6 +735,7 @@ Plan *plan_task(Model *m) {
   for (int v = 0; v < nv; v++) {
     if (!is_state(m, v)) continue;
     int d = var_rep(m, m->vars.data[v].der);
+    if (moving && moving[v] && m->vars.data[v].given) continue;   /* steady: held at its given value, moving */
     if (m->vars.data[v].given) {   /* a given coordinate: its derivative is the signal's */
       FExpr *dd = fx_time_derivative(m, m->vars.data[v].given);
       if (!dd) error_at(m->vars.data[v].pos, "der(%s) is needed, but its given value cannot be differentiated in time", m->vars.data[v].name);
