@@ -243,13 +243,26 @@ static int newton_direction(newton *nw, const double *x, int first) {
     return nrt_fail(nw->err, NRT_ESINGULAR, NAN,
                     "singular Jacobian: no residual depends on unknown #%d (= %g)", k,
                     x[k]);
+  /* The LU works on the equilibrated Jacobian E*J*diag(typ): each row in
+   * the units of its residual, each column in those of its unknown.  Its
+   * singularity test compares a pivot with its column, and unscaled, a
+   * column holding a force row (1e2 N/Pa) and flow rows (1e-12 m3/s/Pa)
+   * called the flow rows' pivot rounding noise. */
+  double *E = nw->fdwork;
+  for (int i = 0; i < n; i++) {
+    double m = 0;
+    for (int j = 0; j < n; j++) m = fmax(m, fabs(nw->J[i * n + j] * nw->typ[j]));
+    E[i] = m > 0 && isfinite(m) ? 1 / m : 1;
+    for (int j = 0; j < n; j++) nw->J[i * n + j] *= E[i] * nw->typ[j];
+  }
   if (nrt_lu_factor(n, nw->J, nw->piv))
     return nrt_fail(nw->err, NRT_ESINGULAR, NAN,
                     "singular Jacobian: the column of unknown #%d depends on the "
                     "others (after %ld iterations)",
                     nw->piv[0], nw->iterations);
-  for (int i = 0; i < n; i++) nw->dx[i] = -nw->r[i];
+  for (int i = 0; i < n; i++) nw->dx[i] = -E[i] * nw->r[i];
   nrt_lu_solve(n, nw->J, nw->piv, nw->dx);
+  for (int j = 0; j < n; j++) nw->dx[j] *= nw->typ[j];
   return NRT_OK;
 }
 
