@@ -322,7 +322,7 @@ static void report_missing(D *d) {
   }
   if (uvars.len) {
     qsort(uvars.data, (size_t)uvars.len, sizeof(int), cmp_int);
-    qsort(urels.data, (size_t)urels.len, sizeof(int), cmp_int);
+    if (urels.len) qsort(urels.data, (size_t)urels.len, sizeof(int), cmp_int);   /* data is NULL when empty */
     fprintf(stderr, "  under-determined: %d unknown%s (", uvars.len, uvars.len == 1 ? "" : "s");
     print_vars(m, uvars.data, uvars.len);
     if (urels.len == 0) fprintf(stderr, ") and no relation to compute %s\n", uvars.len == 1 ? "it" : "them");
