@@ -58,7 +58,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv) {
   if (!getenv("FUZZ_VERBOSE")) stderr = devnull;
   /* `use` finds the knowledge base as nutc would */
   if (!getenv("NUTPATH")) setenv("NUTPATH", "classes", 1);
-  nutc_limits = (NutcLimits){2000, 20000, 200000};   /* small models: many runs a second */
+  nutc_limits = (NutcLimits){200, 5000, 20000};   /* small models: many runs a second */
   return 0;
 }
 
