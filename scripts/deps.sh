@@ -7,6 +7,7 @@ need=""
 command -v cc >/dev/null 2>&1       || need="$need gcc"
 command -v make >/dev/null 2>&1     || need="$need make"
 command -v awk >/dev/null 2>&1      || need="$need gawk"
+command -v dot >/dev/null 2>&1      || need="$need graphviz"   # nutc graph --svg; the tests check DOT with it
 [ -z "$need" ] && exit 0
 echo "deps: installing$need" >&2
 SUDO=""
