@@ -248,7 +248,7 @@ static void report_missing(D *d) {
   decompose(d);
 
   /* the chain, breadth first from the goals */
-  bool *seen = xalloc((size_t)nv + 1);
+  bool *seen = xalloc((size_t)nv + 1);   /* the chain follows what the matched relations need */
   int *q = xalloc(sizeof(int) * (size_t)(nv + 1)), head = 0, tail = 0;
   int *buf = xalloc(sizeof(int) * (size_t)(d->g->nrels + nv + 64));
   for (int i = 0; i < in->ngoals; i++) {
@@ -292,32 +292,41 @@ static void report_missing(D *d) {
       }
       lines++;
     }
-    /* the region: everything the candidates of v hold */
-    int nc = candidates(d, v, buf, deg + 64);
-    int *cs = xalloc(sizeof(int) * (size_t)(nc + 1));
-    memcpy(cs, buf, sizeof(int) * (size_t)nc);
-    for (int k = 0; k < nc; k++) {
-      int n = needs(d, in->slot_rel[cs[k]], v, buf, d->g->nrels + nv + 64);
-      for (int j = 0; j < n; j++)
-        if (!seen[buf[j]]) { seen[buf[j]] = true; q[tail++] = buf[j]; }
-    }
   }
   if (lines >= MAX_LINES && tail > MAX_LINES) fprintf(stderr, "       ... (%d variables in this chain)\n", tail);
 
-  /* the under-determined part that the goals reach */
+  /* the region the goals reach: everything the relations that could
+   * compute them hold, and so on; its under-determined part */
+  bool *in_region = xalloc((size_t)nv + 1);
+  int *rq = xalloc(sizeof(int) * (size_t)(nv + 1)), rhead = 0, rtail = 0;
+  for (int i = 0; i < in->ngoals; i++) {
+    int x = in->goals[i];
+    if (!in->known[x] && !in_region[x]) { in_region[x] = true; rq[rtail++] = x; }
+  }
+  while (rhead < rtail) {
+    int v = rq[rhead++];
+    int deg = d->g->vr_start[v + 1] - d->g->vr_start[v];
+    int nc = candidates(d, v, buf, deg + 64);
+    int *cs = xalloc(sizeof(int) * (size_t)(nc + 1));
+    if (nc) memcpy(cs, buf, sizeof(int) * (size_t)nc);
+    for (int k = 0; k < nc; k++) {
+      int n = needs(d, in->slot_rel[cs[k]], v, buf, d->g->nrels + nv + 64);
+      for (int j = 0; j < n; j++)
+        if (!in_region[buf[j]]) { in_region[buf[j]] = true; rq[rtail++] = buf[j]; }
+    }
+  }
   VEC(int) uvars = {0};
   VEC(int) urels = {0};
+  bool *rel_listed = xalloc((size_t)d->g->nrels + 1);
   int nfree = 0;
-  for (int i = 0; i < tail; i++) {
-    int v = q[i];
+  for (int i = 0; i < rtail; i++) {
+    int v = rq[i];
     if (!d->under_var[v]) continue;
     vec_push(&uvars, v);
     if (d->var_slot[v] < 0) nfree++;
     else {
       int r = in->slot_rel[d->var_slot[v]];
-      bool dup = false;
-      for (int k = 0; k < urels.len; k++) dup |= urels.data[k] == r;
-      if (!dup) vec_push(&urels, r);
+      if (!rel_listed[r]) { rel_listed[r] = true; vec_push(&urels, r); }
     }
   }
   if (uvars.len) {
@@ -335,8 +344,13 @@ static void report_missing(D *d) {
     VEC(int) give = {0};
     bool via_state = false, only_goals = true;
     for (int k = 0; k < uvars.len; k++) only_goals &= d->is_goal[uvars.data[k]];
-    for (int k = 0; k < uvars.len; k++) {
-      int v = uvars.data[k];
+    VEC(int) order = {0};   /* the free variables first, then the rest as the region reaches them */
+    for (int i = 0; i < rtail; i++)
+      if (d->under_var[rq[i]] && d->var_slot[rq[i]] < 0) vec_push(&order, rq[i]);
+    for (int i = 0; i < rtail; i++)
+      if (d->under_var[rq[i]] && d->var_slot[rq[i]] >= 0) vec_push(&order, rq[i]);
+    for (int k = 0; k < order.len; k++) {
+      int v = order.data[k];
       if (d->is_goal[v] && !only_goals) continue;   /* the goals are wanted, not given, unless nothing else will do */
       int x = m->vars.data[v].der_of;
       if (x >= 0) { v = var_rep(m, x); via_state = true; }
