@@ -173,6 +173,7 @@ typedef struct DotCtx {
   Orient *o;          /* NULL: --all */
   Graph *g;
   bool *show_rel, *show_var, *input, *goal;
+  bool *zero, *held;   /* known from the start as 0 (der = 0), or held at the start value (steady) */
   VEC(Cluster) cl;
   HashMap by_path;
   HashMap elem_by_path;
@@ -220,15 +221,16 @@ static void dot_var(DotCtx *c, FILE *out, int v, const char *owner, int ind) {
   bool state = fv->der >= 0 && m->kind == TASK_TRANSIENT;
   bool tear = o && o->tear[v], loop = o && o->loop_of_var[v];
   const char *fill = c->goal[v] ? "#fff2b3" : c->input[v] ? (state ? "#d6e6ff" : "#cdeccd") : NULL;
-  if (fv->der_of >= 0 && c->input[v] && m->kind != TASK_TRANSIENT) fill = "#e8e8e8";
+  if (c->zero[v]) fill = "#e8e8e8";
   fprintf(out, "%*sv%d [shape=ellipse", ind, "", v);
   if (fill) fprintf(out, ", style=filled, fillcolor=\"%s\"", fill);
   if (c->goal[v]) fputs(", peripheries=2", out);
   if (loop) fprintf(out, ", color=\"#c00000\"%s", tear ? ", penwidth=2.5" : "");
   fputs(", label=\"", out);
   dot_escape(out, short_name(fv->name, owner));
-  if (fv->der_of >= 0 && c->input[v] && m->kind != TASK_TRANSIENT) fputs(" = 0", out);
+  if (c->zero[v]) fputs(" = 0", out);
   if (tear) fputs("\\n(tear)", out);
+  else if (c->held[v]) fputs("\\n(held)", out);
   else if (state && c->input[v]) fputs("\\n(state)", out);
   else if (c->input[v] && fv->given) fputs("\\n(given)", out);
   fputs("\"];\n", out);
@@ -269,6 +271,15 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out) {
   c.input = xalloc((size_t)nv + 1);
   c.goal = xalloc((size_t)nv + 1);
   for (int i = 0; i < m->nfinds; i++) c.goal[var_rep(m, m->finds[i])] = true;
+  c.zero = xalloc((size_t)nv + 1);
+  c.held = xalloc((size_t)nv + 1);
+  for (int i = 0; c.o && i < p->steps.len; i++) {
+    Step *s = p->steps.data[i];
+    if (s->kind != ST_ASSIGN || s->rel >= 0 || !s->expr || !s->how) continue;
+    int v = var_rep(m, s->var);
+    if (m->vars.data[v].der_of >= 0 && s->expr->kind == FX_NUM && s->expr->num == 0) c.zero[v] = true;
+    if (strncmp(s->how, "held", 4) == 0) c.held[v] = true;
+  }
   for (int v = 0; v < nv; v++) {
     if (var_rep(m, v) != v) continue;
     FVar *fv = &m->vars.data[v];
