@@ -10,6 +10,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <dirent.h>
+#include <utime.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -249,15 +251,117 @@ static char *temp_dir(void) {
   return dir;
 }
 
-static void build(Args *a, Plan *p, const char *exe, const char *dir) {
-  const char *csrc = xprintf("%s/%s.c", dir, p->m->task->name);
-  FILE *f = open_out(csrc);
-  emit_c(p, f);
-  close_out(f, csrc);
+/* ---- the simulator cache --------------------------------------------------------------------
+ * `nutc run` of an unchanged task reuses the simulator it built before:
+ * the key hashes the generated C, the compiler and its flags, the runtime
+ * library and the C methods' sources.  $NUTC_CACHE (else
+ * $XDG_CACHE_HOME/nutc, else ~/.cache/nutc); NUTC_CACHE=off disables it. */
+#define CACHE_KEEP 200   /* simulators kept; the oldest go first */
+
+static uint64_t fnv(uint64_t h, const void *data, size_t n) {
+  const unsigned char *p = data;
+  for (size_t i = 0; i < n; i++) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+static uint64_t fnv_str(uint64_t h, const char *s) { return fnv(h, s ? s : "", s ? strlen(s) + 1 : 1); }
+
+static uint64_t fnv_file(uint64_t h, const char *path) {
+  SrcFile *f = srcfile_read(path);
+  return f ? fnv(h, f->text, f->len) : fnv_str(h, path);
+}
+
+static const char *cache_dir(void) {
+  const char *c = getenv("NUTC_CACHE");
+  if (c && strcmp(c, "off") == 0) return NULL;
+  const char *dir = c && *c ? c : NULL;
+  if (!dir && getenv("XDG_CACHE_HOME") && *getenv("XDG_CACHE_HOME")) dir = xprintf("%s/nutc", getenv("XDG_CACHE_HOME"));
+  if (!dir && getenv("HOME") && *getenv("HOME")) dir = xprintf("%s/.cache/nutc", getenv("HOME"));
+  if (!dir) return NULL;
+  char *p = xstrdup(dir);   /* mkdir -p */
+  for (char *s = p + 1; *s; s++)
+    if (*s == '/') { *s = 0; mkdir(p, 0755); *s = '/'; }
+  mkdir(p, 0755);
+  struct stat st;
+  return stat(p, &st) == 0 && S_ISDIR(st.st_mode) && access(p, W_OK) == 0 ? p : NULL;
+}
+
+static uint64_t cache_key(Plan *p, const char *csrc, size_t len) {
+  uint64_t h = fnv(1469598103934665603ull, csrc, len);
+  h = fnv_str(h, getenv("CC"));
+  h = fnv_str(h, NUTC_CFLAGS);
+  h = fnv_str(h, getenv("NUTC_SIM_CFLAGS"));
+  h = fnv_str(h, NUTC_RT_LIBS);
+  struct stat st;
+  const char *lib = xprintf("%s/libnutrt.a", getenv("NUTC_LIBDIR") ? getenv("NUTC_LIBDIR") : exe_dir());
+  if (stat(lib, &st) == 0) {
+    h = fnv(h, &st.st_size, sizeof st.st_size);
+    h = fnv(h, &st.st_mtime, sizeof st.st_mtime);
+  }
+  for (int i = 0; i < p->m->cfiles.len; i++) h = fnv_file(h, p->m->cfiles.data[i]);
+  return h;
+}
+
+/* Keep the cache to CACHE_KEEP simulators, dropping the least recently used. */
+static void cache_trim(const char *dir) {
+  DIR *d = opendir(dir);
+  if (!d) return;
+  VEC(const char *) names = {0};
+  VEC(long) times = {0};
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    if (e->d_name[0] == '.') continue;
+    const char *path = xprintf("%s/%s", dir, e->d_name);
+    struct stat st;
+    if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    vec_push(&names, path);
+    vec_push(&times, (long)st.st_atime);
+  }
+  closedir(d);
+  while (names.len > CACHE_KEEP) {
+    int old = 0;
+    for (int i = 1; i < names.len; i++)
+      if (times.data[i] < times.data[old]) old = i;
+    unlink(names.data[old]);
+    names.data[old] = names.data[names.len - 1]; times.data[old] = times.data[names.len - 1];
+    names.len--; times.len--;
+  }
+}
+
+/* The simulator for plan p: from the cache, or built into it (or into a
+ * temporary directory when there is no cache: *tmpdir is then set). */
+static const char *simulator_for(Args *a, Plan *p, char **tmpdir) {
+  char *text = NULL;
+  size_t len = 0;
+  FILE *mem = open_memstream(&text, &len);
+  if (!mem) error_plain("out of memory");
+  emit_c(p, mem);
+  fclose(mem);
   phase("emit");
-  compile(p, csrc, exe);
+  const char *dir = cache_dir();
+  *tmpdir = NULL;
+  if (!dir) { *tmpdir = temp_dir(); dir = *tmpdir; }
+  uint64_t key = cache_key(p, text, len);
+  const char *exe = xprintf("%s/%s-%016llx", dir, p->m->task->name, (unsigned long long)key);
+  if (!*tmpdir && access(exe, X_OK) == 0) {
+    utime(exe, NULL);   /* recently used */
+    free(text);
+    phase("cache");
+    return exe;
+  }
+  const char *csrc = xprintf("%s.%d.c", exe, (int)getpid());
+  const char *part = xprintf("%s.%d.part", exe, (int)getpid());
+  FILE *f = open_out(csrc);
+  fwrite(text, 1, len, f);
+  close_out(f, csrc);
+  free(text);
+  compile(p, csrc, part);
+  unlink(csrc);
+  if (rename(part, exe) != 0) error_plain("cannot write '%s': %s", exe, strerror(errno));
   phase("cc");
+  if (!*tmpdir) cache_trim(dir);
   (void)a;
+  return exe;
 }
 
 static void remove_tree(const char *dir, const char *const *files, int n) {
@@ -265,29 +369,49 @@ static void remove_tree(const char *dir, const char *const *files, int n) {
   rmdir(dir);
 }
 
+static int copy_file(const char *from, const char *to) {
+  FILE *in = fopen(from, "rb");
+  if (!in) error_plain("cannot read '%s': %s", from, strerror(errno));
+  const char *part = xprintf("%s.part", to);
+  FILE *out = fopen(part, "wb");
+  if (!out) error_plain("cannot write '%s': %s", to, strerror(errno));
+  char buf[65536];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, in)) > 0)
+    if (fwrite(buf, 1, n, out) != n) error_plain("cannot write '%s': %s", to, strerror(errno));
+  fclose(in);
+  if (fclose(out) != 0 || chmod(part, 0755) != 0 || rename(part, to) != 0)
+    error_plain("cannot write '%s': %s", to, strerror(errno));
+  return 0;
+}
+
+static void drop_tmp(char *tmpdir, const char *exe) {
+  if (!tmpdir) return;
+  const char *files[] = {exe};
+  remove_tree(tmpdir, files, 1);
+}
+
 static int cmd_build(Args *a) {
   if (!a->out) error_plain("build needs -o SIMULATOR");
   Plan *p = plan_for(a, load(a));
-  char *dir = temp_dir();
-  build(a, p, a->out, dir);
-  const char *files[] = {xprintf("%s/%s.c", dir, p->m->task->name)};
-  remove_tree(dir, files, 1);
+  char *tmpdir;
+  const char *exe = simulator_for(a, p, &tmpdir);
+  copy_file(exe, a->out);
+  drop_tmp(tmpdir, exe);
   return 0;
 }
 
 static int cmd_run(Args *a) {
   Plan *p = plan_for(a, load(a));
-  char *dir = temp_dir();
-  const char *exe = xprintf("%s/%s", dir, p->m->task->name);
-  build(a, p, exe, dir);
+  char *tmpdir;
+  const char *exe = simulator_for(a, p, &tmpdir);
   ArgVec argv = {0};
   vec_push(&argv, (char *)exe);
   for (int i = 0; i < a->nrest; i++) vec_push(&argv, a->rest[i]);
   vec_push(&argv, NULL);
   fflush(stdout);
   int status = run_argv(argv.data);
-  const char *files[] = {exe, xprintf("%s/%s.c", dir, p->m->task->name)};
-  remove_tree(dir, files, 2);
+  drop_tmp(tmpdir, exe);
   return status;
 }
 
