@@ -10,6 +10,7 @@
 #include "optimize.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -464,16 +465,199 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   free(title.data);
 }
 
+/* ---- regular runs as C loops ---------------------------------------------------------------
+ * A `for` loop or an array of components flattens to many relations that
+ * differ only in the variables and parameters they use.  Consecutive
+ * statements of the same shape whose integers (indices) advance by constant
+ * strides become one C loop over k, a period of up to RUN_PERIOD statements
+ * repeating, so that the generated C and its compile time stay small for big
+ * regular models ("keep regular structure regular").  A statement is its
+ * code with every integer replaced by RUN_HOLE (the key, shared by all
+ * statements of that shape) and the integers in order (its slots). */
+#define RUN_HOLE '\001'    /* never in generated code: c_string escapes it */
+#define RUN_PERIOD 8
+#define RUN_MIN 4          /* repetitions that make a loop */
+
+typedef struct Stmt {
+  const char *key;       /* code shape, interned in Emit.run_keys; NULL: a step emitted as it is */
+  int *slot; int nslot;
+  Step *step;            /* its comment comes from the step (or NULL) */
+  const char *note;      /* trailing comment of the first line (a name), or NULL */
+} Stmt;
+typedef VEC(Stmt) StmtVec;
+
+static HashMap run_keys;  /* shapes of the current emit_c (reset there) */
+
+static bool ident_char(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+
+static Stmt stmt_of(const char *code, Step *s, const char *note) {
+  Buf key = {0};
+  VEC(int) slots = {0};
+  for (const char *c = code; *c;) {
+    if (*c == '"') {   /* a string literal: as it is */
+      buf_putc(&key, *c++);
+      while (*c && *c != '"') { if (*c == '\\' && c[1]) buf_putc(&key, *c++); buf_putc(&key, *c++); }
+      if (*c) buf_putc(&key, *c++);
+      continue;
+    }
+    if (*c >= '0' && *c <= '9' && (c == code || (!ident_char(c[-1]) && c[-1] != '.'))) {
+      const char *e = c;
+      while (*e >= '0' && *e <= '9') e++;
+      if (!ident_char(*e) && *e != '.' && e - c <= 9) {   /* an int */
+        vec_push(&slots, atoi(c));
+        buf_putc(&key, RUN_HOLE);
+        c = e;
+        continue;
+      }
+      while (ident_char(*e) || *e == '.' || ((*e == '+' || *e == '-') && (e[-1] == 'e' || e[-1] == 'E'))) e++;
+      while (c < e) buf_putc(&key, *c++);   /* a double literal */
+      continue;
+    }
+    buf_putc(&key, *c++);
+  }
+  const char *k = hashmap_get(&run_keys, key.data ? key.data : "");
+  if (!k) { k = xstrdup(key.data ? key.data : ""); hashmap_put(&run_keys, k, (void *)k); }
+  free(key.data);
+  Stmt st = {k, slots.data, slots.len, s, note};
+  return st;
+}
+
+/* k-th value of a slot: base + stride*k, as C text */
+static void run_index(Buf *b, int base, long long stride) {
+  if (!stride) buf_printf(b, "%d", base);
+  else if (stride == 1) buf_printf(b, "%d + k", base);
+  else if (stride == -1) buf_printf(b, "%d - k", base);
+  else buf_printf(b, "%d %c %lld*k", base, stride < 0 ? '-' : '+', stride < 0 ? -stride : stride);
+}
+
+/* The code of st, each slot j as base + stride[j]*k (stride NULL: as is);
+ * every line indented, the note after the first. */
+static void stmt_code(Buf *b, const char *indent, Stmt *st, const long long *stride, const char *note) {
+  int j = 0;
+  bool first = true;
+  buf_puts(b, indent);
+  for (const char *c = st->key; *c; c++) {
+    if (*c == RUN_HOLE) { run_index(b, st->slot[j], stride ? stride[j] : 0); j++; continue; }
+    if (*c == '\n') {
+      if (first && note) { buf_puts(b, "  /* "); c_comment_text(b, note); buf_puts(b, " */"); }
+      first = false;
+      buf_putc(b, '\n');
+      if (c[1]) buf_puts(b, indent);
+      continue;
+    }
+    buf_putc(b, *c);
+  }
+}
+
+/* How many repetitions of a period p start at st[i] (at least 2, or 0). */
+static int run_count(Stmt *st, int i, int n, int p) {
+  if (i + 2 * p > n) return 0;
+  for (int q = 0; q < p; q++) {
+    Stmt *a = &st[i + q], *b = &st[i + p + q];
+    if (!a->key || a->key != b->key || a->nslot != b->nslot) return 0;
+  }
+  int k = 2;
+  for (; i + (k + 1) * p <= n; k++) {
+    bool ok = true;
+    for (int q = 0; q < p && ok; q++) {
+      Stmt *a = &st[i + q], *b = &st[i + p + q], *c = &st[i + k * p + q];
+      if (c->key != a->key) { ok = false; break; }
+      for (int j = 0; j < a->nslot && ok; j++)
+        ok = (long long)c->slot[j] == a->slot[j] + (long long)k * ((long long)b->slot[j] - a->slot[j]);
+    }
+    if (!ok) break;
+  }
+  return k;
+}
+
+static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s);
+
+static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
+  char inner[64];
+  snprintf(inner, sizeof inner, "%s  ", indent);
+  for (int i = 0; i < n;) {
+    if (!st[i].key) { emit_one_step(E, b, indent, st[i].step); i++; continue; }
+    int best = 0, period = 1;
+    for (int p = 1; p <= RUN_PERIOD; p++) {
+      int k = run_count(st, i, n, p);
+      if (k >= RUN_MIN && k * p > best * period) { best = k; period = p; }
+    }
+    for (int j = i; j < i + (best ? best * period : 1); j++)   /* events, in step order */
+      if (E->transient && st[j].step && st[j].step->expr) collect_roots(E, st[j].step->expr);
+    if (!best) {
+      if (st[i].step) step_comment(E, b, indent, st[i].step);
+      stmt_code(b, indent, &st[i], NULL, st[i].note);
+      i++;
+      continue;
+    }
+    buf_printf(b, "%s/* %d times: */\n%sfor (int k = 0; k < %d; k++) {\n", indent, best, indent, best);
+    for (int q = 0; q < period; q++) {
+      Stmt *a = &st[i + q], *c = &st[i + period + q], *z = &st[i + (best - 1) * period + q];
+      long long *stride = xalloc(sizeof *stride * (size_t)(a->nslot + 1));
+      for (int j = 0; j < a->nslot; j++) stride[j] = (long long)c->slot[j] - a->slot[j];
+      if (a->step) step_comment(E, b, inner, a->step);
+      const char *note = a->note && z->note ? xprintf("%s .. %s", a->note, z->note) : NULL;
+      stmt_code(b, inner, a, stride, note);
+    }
+    buf_printf(b, "%s}\n", indent);
+    i += best * period;
+  }
+}
+
+/* An assignment step as a statement: the value, then its check. */
+static Stmt assign_stmt(Emit *E, Step *s) {
+  Model *m = E->m;
+  Buf code = {0};
+  buf_printf(&code, "V[%d] = ", s->var);
+  expr(E, &code, s->expr);
+  buf_puts(&code, ";\n");
+  check_value(E, &code, "", s->var, s);
+  Stmt st = stmt_of(code.data, s, m->vars.data[s->var].name);
+  free(code.data);
+  return st;
+}
+
+static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s) {
+  switch (s->kind) {
+  case ST_ASSIGN: emit_assign(E, b, indent, s); break;
+  case ST_SOLVE1: emit_solve1(E, b, indent, s); break;
+  case ST_METHOD: emit_method(E, b, indent, s); break;
+  case ST_LOOP: emit_loop(E, b, indent, s); break;
+  }
+}
+
 static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent) {
+  StmtVec st = {0};
   for (int i = 0; i < n; i++) {
     Step *s = steps[i];
-    switch (s->kind) {
-    case ST_ASSIGN: emit_assign(E, b, indent, s); break;
-    case ST_SOLVE1: emit_solve1(E, b, indent, s); break;
-    case ST_METHOD: emit_method(E, b, indent, s); break;
-    case ST_LOOP: emit_loop(E, b, indent, s); break;
-    }
+    if (s->kind == ST_ASSIGN && s->expr) vec_push(&st, assign_stmt(E, s));
+    else vec_push(&st, ((Stmt){NULL, NULL, 0, s, NULL}));
   }
+  emit_stmts(E, b, indent, st.data, st.len);
+}
+
+/* One line of code (with a trailing note, or NULL) as a statement. */
+static void push_line(StmtVec *v, const char *note, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void push_line(StmtVec *v, const char *note, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int n = vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  char *code = malloc((size_t)n + 2);
+  if (!code) error_plain("out of memory");
+  va_start(ap, fmt);
+  vsnprintf(code, (size_t)n + 1, fmt, ap);
+  va_end(ap);
+  strcat(code, "\n");
+  vec_push(v, stmt_of(code, NULL, note));
+  free(code);
+}
+
+/* The C text of an expression (malloc'ed; free it). */
+static char *expr_text(Emit *E, const FExpr *e) {
+  Buf b = {0};
+  expr(E, &b, e);
+  return b.data;
 }
 
 /* ---- parameters ---------------------------------------------------------------------------- */
@@ -519,19 +703,26 @@ static void emit_params(Emit *E) {
   E->in_derive = true;
   int *order = xalloc(sizeof(int) * (size_t)(np + 1)), *state = xalloc(sizeof(int) * (size_t)(np + 1)), n = 0;
   for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
+  StmtVec st = {0};
   for (int k = 0; k < n; k++) {
     FParam *p = &m->params.data[order[k]];
     if (p->is_num || !p->value) continue;
-    buf_printf(&b, "  if (!in->pset[%d]) P[%d] = ", order[k], order[k]);
-    expr(E, &b, p->value);
-    buf_puts(&b, ";  /* ");
-    c_comment_text(&b, p->name);
-    buf_puts(&b, " */\n");
+    char *x = expr_text(E, p->value);
+    push_line(&st, p->name, "if (!in->pset[%d]) P[%d] = %s;", order[k], order[k], x);
+    free(x);
   }
+  emit_stmts(E, &b, "  ", st.data, st.len);
   E->in_derive = false;
   if (E->ncache) {
     buf_printf(&b, "  /* %d values made of parameters only, used by the steps */\n", E->ncache);
-    buf_puts(&b, E->cache_code.data);
+    st.len = 0;
+    for (char *line = E->cache_code.data; *line;) {   /* "  P[k] = ...;\n" each */
+      char *nl = strchr(line, '\n');
+      *nl = 0;
+      push_line(&st, NULL, "%s", line + 2);
+      line = nl + 1;
+    }
+    emit_stmts(E, &b, "  ", st.data, st.len);
   }
   buf_puts(&b, "  (void)in;\n  return 0;\n}\n\n");
   fputs(b.data, out);
@@ -621,14 +812,16 @@ static void emit_start(Emit *E) {
     }
     buf_puts(&b, "  }\n");
   }
+  StmtVec st = {0};
   for (int v = 0; v < m->vars.len; v++) {
     if (var_rep(m, v) != v || !m->vars.data[v].start) continue;
-    buf_printf(&b, "  V[%d] = ", v);
-    expr(E, &b, m->vars.data[v].start);
-    buf_puts(&b, ";\n");
+    char *x = expr_text(E, m->vars.data[v].start);
+    push_line(&st, NULL, "V[%d] = %s;", v, x);
+    free(x);
   }
-  for (int i = 0; i < E->p->nstates; i++) buf_printf(&b, "  y[%d] = V[%d];\n", i, E->p->states[i]);
-  for (int i = 0; i < E->p->npre; i++) buf_printf(&b, "  in->pre[%d] = V[%d];\n", i, E->p->pre_vars[i]);
+  for (int i = 0; i < E->p->nstates; i++) push_line(&st, NULL, "y[%d] = V[%d];", i, E->p->states[i]);
+  for (int i = 0; i < E->p->npre; i++) push_line(&st, NULL, "in->pre[%d] = V[%d];", i, E->p->pre_vars[i]);
+  emit_stmts(E, &b, "  ", st.data, st.len);
   buf_puts(&b, "  return 0;\n}\n\n");
   fputs(b.data, E->out);
   free(b.data);
@@ -640,10 +833,18 @@ static void emit_transient_parts(Emit *E) {
   FILE *out = E->out;
   fputs("/* the right-hand side: states in, derivatives out */\n"
         "static int rhs(nrt_inst *in, double t, const double *y, double *ydot) {\n  in->t = t;\n", out);
-  for (int i = 0; i < p->nstates; i++) fprintf(out, "  V[%d] = y[%d];\n", p->states[i], i);
-  fputs("  int s = steps(in, t);\n  if (s) return s;\n", out);
+  StmtVec st = {0};
+  Buf b = {0};
+  for (int i = 0; i < p->nstates; i++) push_line(&st, NULL, "V[%d] = y[%d];", p->states[i], i);
+  emit_stmts(E, &b, "  ", st.data, st.len);
+  buf_puts(&b, "  int s = steps(in, t);\n  if (s) return s;\n");
+  st.len = 0;
   for (int i = 0; i < p->nstates; i++)
-    fprintf(out, "  ydot[%d] = V[%d];  /* der(%s) */\n", i, var_rep(m, m->vars.data[p->states[i]].der), m->vars.data[p->states[i]].name);
+    push_line(&st, m->vars.data[var_rep(m, m->vars.data[p->states[i]].der)].name, "ydot[%d] = V[%d];", i,
+              var_rep(m, m->vars.data[p->states[i]].der));
+  emit_stmts(E, &b, "  ", st.data, st.len);
+  fputs(b.data, out);
+  free(b.data);
   fprintf(out, "  for (int i = 0; i < %d; i++)\n    if (!isfinite(ydot[i])) {  /* find the relation that made it */\n"
                "      in->diagnose = 1;\n      s = steps(in, t);\n      in->diagnose = 0;\n"
                "      return s ? s : nrt_fail(&in->err, NRT_ENAN, t, \"a derivative is not a number\");\n    }\n"
@@ -652,7 +853,12 @@ static void emit_transient_parts(Emit *E) {
     fputs("/* after each accepted step: the memory read by pre() */\n"
           "static int step_done(nrt_inst *in, double t, const double *y) {\n"
           "  double ydot[NSTATES > 0 ? NSTATES : 1];\n  int s = rhs(in, t, y, ydot);\n  if (s) return s;\n", out);
-    for (int i = 0; i < p->npre; i++) fprintf(out, "  in->pre[%d] = V[%d];\n", i, p->pre_vars[i]);
+    StmtVec pre = {0};
+    Buf pb = {0};
+    for (int i = 0; i < p->npre; i++) push_line(&pre, NULL, "in->pre[%d] = V[%d];", i, p->pre_vars[i]);
+    emit_stmts(E, &pb, "  ", pre.data, pre.len);
+    fputs(pb.data ? pb.data : "", out);
+    free(pb.data);
     fputs("  return 0;\n}\n\n", out);
   }
   if (E->roots.len) {
@@ -918,6 +1124,7 @@ static bool wants_twolevel(Emit *E) {
 void emit_c(Plan *p, FILE *out) {
   Emit E = {0};
   E.p = p; E.m = p->m; E.out = out;
+  run_keys = (HashMap){0};
   E.transient = p->m->kind == TASK_TRANSIENT;
   Model *m = p->m;
   E.pre_index = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
