@@ -615,9 +615,6 @@ void plan_why(Model *m, const char *name, FILE *out) {
   m->nextra_goals = 0;
   Plan *p = plan_task(m);
   Orient *o = plan_orient(p);
-  int nsteps = 0;
-  for (int i = 0; i < p->steps.len; i++) nsteps += p->steps.data[i]->rel >= 0 || p->steps.data[i]->kind == ST_LOOP;
   fprintf(out, "'%s' can be computed: %d step%s from the inputs\n", name, p->steps.len, p->steps.len == 1 ? "" : "s");
   print_steps(p, o, out, p->steps.data, p->steps.len, "", 2);
-  (void)nsteps;
 }
