@@ -55,3 +55,6 @@ expect_near components.unbound "$(csv_get $TEST_OUT/warm.csv own.rho)" "$(awk -v
 run_task $D/components.nut cold
 expect_near components.class_choice "$(csv_get $TEST_OUT/cold.csv a.rho)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print rho(860, -20, 1e7) }')" 1e-13
 expect_near components.choice_not_leaking "$(csv_get $TEST_OUT/cold.csv own.rho)" "$(awk -v OFMT=%.17g "$E"' BEGIN { print rho(870, 40, 1e7) }')" 1e-13
+
+run_task $D/usec.nut lam
+expect_near method.use_c_file "$(csv_get $TEST_OUT/lam.csv Q)" 2e-3 1e-15
