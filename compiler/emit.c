@@ -383,6 +383,8 @@ static void emit_method(Emit *E, Buf *b, const char *indent, Step *s) {
 }
 
 /* Methods inside a loop write torn outputs to residuals instead of V. */
+/* A method inside a loop: torn outputs give residuals, or for Wegstein the
+ * next iterate of their tear (gx). */
 static void emit_loop_method(Emit *E, Buf *b, Loop *L, Step *s, int *nres) {
   Model *m = E->m;
   FRel *rel = &m->rels.data[s->rel];
@@ -398,7 +400,8 @@ static void emit_loop_method(Emit *E, Buf *b, Loop *L, Step *s, int *nres) {
     int res = -1;
     for (int k = 0; k < L->nresid; k++)
       if (L->resid[k] == s->rel && L->resid_var[k] == v) res = k;
-    if (res >= 0) { buf_printf(b, "    r[%d] = V[%d] - o[%d];\n", res, v, i); (*nres)++; }
+    if (res >= 0 && L->wtear) { buf_printf(b, "    r[%d] = o[%d];  /* next %s */\n", L->wtear[res], i, m->vars.data[v].name); (*nres)++; }
+    else if (res >= 0) { buf_printf(b, "    r[%d] = V[%d] - o[%d];\n", res, v, i); (*nres)++; }
     else buf_printf(b, "    V[%d] = o[%d];\n", v, i);
   }
   buf_puts(b, "  }\n");
@@ -436,6 +439,15 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   }
   for (int i = 0; i < L->nresid; i++) {
     if (L->resid_var[i] >= 0) continue;
+    if (L->wtear) {   /* Wegstein: the relation solved for its tear is the next iterate */
+      int j = L->wtear[i];
+      buf_printf(&body, "  /* next %s from %s: ", m->vars.data[L->tears[j]].name, where(m, L->resid[i]));
+      c_comment_text(&body, m->rels.data[L->resid[i]].text);
+      buf_printf(&body, " */\n  r[%d] = ", j);
+      expr(E, &body, L->wexpr[i]);
+      buf_puts(&body, ";\n");
+      continue;
+    }
     buf_printf(&body, "  /* residual %d: %s: ", i, where(m, L->resid[i]));
     c_comment_text(&body, m->rels.data[L->resid[i]].text);
     buf_printf(&body, " */\n  r[%d] = ", i);
@@ -447,17 +459,23 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   Buf *f = &E->funcs;
   buf_puts(f, "/* ");
   c_comment_text(f, title.data);
-  buf_printf(f, ": residuals of the torn relations */\nstatic int loop%d(void *ctx, const double *x, double *r) {\n"
+  buf_printf(f, L->wtear ? ": the tears' next iterate, x = G(x) */\n" : ": residuals of the torn relations */\n");
+  buf_printf(f, "static int loop%d(void *ctx, const double *x, double *r) {\n"
                 "  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n%s  return 0;\n}\n\n", k, body.data);
   free(body.data);
   int n = L->ntears;
-  const char *solver = strcmp(L->solver, "kinsol") == 0 ? "nrt_kinsol" : "nrt_newton";
+  const char *solver = L->wtear ? "nrt_wegstein" : strcmp(L->solver, "kinsol") == 0 ? "nrt_kinsol" : "nrt_newton";
   buf_printf(b, "%s/* ", indent);
   c_comment_text(b, title.data);
   buf_printf(b, ", solved by %s */\n", solver + 4);
   buf_printf(b, "%s{ double x[%d], r[%d];\n", indent, n, n);
   for (int i = 0; i < n; i++) buf_printf(b, "%s  x[%d] = V[%d];\n", indent, i, L->tears[i]);
-  buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, solver, k, n);
+  if (L->wtear) {
+    buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
+    buf_printf(b, "%s  int s = nrt_wegstein(loop%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, k, n);
+  } else {
+    buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, solver, k, n);
+  }
   buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
   c_string(b, title.data);
   buf_printf(b, ");\n%s  loop%d(in, x, r);  /* leave the block's variables at the solution */\n%s}\n", indent, k, indent);

@@ -74,7 +74,10 @@ typedef struct Flat {
   VEC(int) param_state;    /* 0 unresolved, 1 resolving, 2 done */
   int fun_depth;
   AggHook agg; void *agg_ctx;   /* aggregates of task expressions (optimize.c) */
+  HashMap class_members;   /* class name → its members with inheritance (MemberList), once per class */
 } Flat;
+
+typedef struct MemberList { Member **data; int len; } MemberList;
 
 static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use);
 static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env);
@@ -448,9 +451,19 @@ static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, Mo
   for (Inst *up = parent; up; up = up->parent)
     if (up->cls == cls) error_at(cls->pos, "component cycle: class '%s' contains itself (at '%s')", cls->name, path);
   vec_push(&F->insts, in);
-  ClassStack stack = {0};
-  HashMap seen = {0};
-  collect_members(F, in, cls, &stack, &seen);
+  MemberList *ml = hashmap_get(&F->class_members, cls->name);
+  if (ml) {   /* every instance of a class has the same members: shared */
+    in->members.data = ml->data;
+    in->members.len = in->members.cap = ml->len;
+  } else {
+    ClassStack stack = {0};
+    HashMap seen = {0};
+    collect_members(F, in, cls, &stack, &seen);
+    ml = xalloc(sizeof *ml);
+    ml->data = in->members.data;
+    ml->len = in->members.len;
+    hashmap_put(&F->class_members, cls->name, ml);
+  }
   declare_members(in);
   check_mod_targets(in, mods);
   apply_value_mods(F, in, mods);
@@ -719,19 +732,40 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
 /* ---- aliases and connections --------------------------------------------------------------- */
 typedef VEC(FExpr *) ExprList;
 
-static void expand_alias(Flat *F, Sym *s, Inst *owner, ExprList *out, int depth) {
+typedef VEC(int) IdList;
+
+/* The variables of an alias, by id (no expression nodes: connections of
+ * ports are merged by id, and big models have many). */
+static void alias_ids(Flat *F, Sym *s, Inst *owner, IdList *out, int depth) {
   if (depth > 64) error_at(s->decl->pos, "alias '%s' refers to itself", s->decl->name);
   Member *mb = s->decl;
   for (int i = 0; i < mb->nrefs; i++) {
     Target t = resolve_ref(F, &mb->refs[i], owner, NULL);
-    if (t.kind == T_ALIAS) { expand_alias(F, t.sym, t.inst, out, depth + 1); continue; }
+    if (t.kind == T_ALIAS) { alias_ids(F, t.sym, t.inst, out, depth + 1); continue; }
     if (t.kind == T_ARRAY) {
-      for (int k = 0; k < t.sym->size; k++) vec_push(out, fx_var(t.sym->id + k, mb->refs[i].pos));
+      for (int k = 0; k < t.sym->size; k++) vec_push(out, t.sym->id + k);
       continue;
     }
     if (t.kind != T_VAR) error_at(mb->refs[i].pos, "an alias holds variables; '%s' is not one", mb->refs[i].segs[mb->refs[i].nsegs - 1].name);
-    vec_push(out, fx_var(t.id, mb->refs[i].pos));
+    vec_push(out, t.id);
   }
+}
+
+static void expand_alias(Flat *F, Sym *s, Inst *owner, ExprList *out, int depth) {
+  IdList ids = {0};
+  alias_ids(F, s, owner, &ids, depth);
+  for (int i = 0; i < ids.len; i++) vec_push(out, fx_var(ids.data[i], s->decl->pos));
+}
+
+/* A reference to an alias or a whole variable array: its variables into
+ * ids; false when e is something else. */
+static bool ref_ids(Flat *F, Expr *e, Inst *scope, Env *env, IdList *ids) {
+  if (e->kind != EX_REF) return false;
+  Target t = resolve_ref(F, &e->ref, scope, env);
+  if (t.kind == T_ALIAS) alias_ids(F, t.sym, t.inst, ids, 0);
+  else if (t.kind == T_ARRAY) for (int k = 0; k < t.sym->size; k++) vec_push(ids, t.sym->id + k);
+  else return false;
+  return true;
 }
 
 /* An alias, or a whole variable array, as a list of variables; NULL when e is neither. */
@@ -782,6 +816,12 @@ static const char *port_text(Expr *e) {
 }
 
 static void flatten_eq(Flat *F, Member *mb, Inst *in, Env *env) {
+  IdList li = {0}, ri = {0};
+  if (mb->lhs->kind == EX_REF && mb->rhs->kind == EX_REF && ref_ids(F, mb->lhs, in, env, &li) &&
+      ref_ids(F, mb->rhs, in, env, &ri) && li.len == ri.len) {   /* port = port: merged by id */
+    for (int i = 0; i < li.len; i++) unite(F->m, li.data[i], ri.data[i]);
+    return;
+  }
   ExprList *l = as_tuple(F, mb->lhs, in, env), *r = as_tuple(F, mb->rhs, in, env);
   if (l || r) {
     if (!l || !r)
@@ -892,12 +932,12 @@ static void record_ports(Flat *F, Inst *in) {
     Member *mb = in->members.data[i];
     if (mb->kind != M_ALIAS || mb->nrefs != 2) continue;
     Sym *s = hashmap_get(&in->syms, mb->name);
-    ExprList l = {0};
-    expand_alias(F, s, in, &l, 0);
+    IdList l = {0};
+    alias_ids(F, s, in, &l, 0);
     if (l.len != 2) continue;
     el.port_names[el.nports] = mb->name;
-    el.port_vars[el.nports][0] = l.data[0]->id;
-    el.port_vars[el.nports][1] = l.data[1]->id;
+    el.port_vars[el.nports][0] = l.data[0];
+    el.port_vars[el.nports][1] = l.data[1];
     el.nports++;
   }
   if (el.nports) vec_push(&F->m->elems, el);
@@ -1028,6 +1068,10 @@ static void apply_settings(Flat *F, Inst *root) {
   Task *task = m->task;
   m->kind = task->kind;
   m->method = "rk4"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
+  for (int i = 0; task->kind != TASK_TRANSIENT && i < task->nsettings; i++)
+    if (strcmp(task->settings[i].name, "loops") != 0)
+      error_at(task->settings[i].pos, "'%s' is a setting of transient tasks; a %s task takes only 'loops'",
+               task->settings[i].name, task->kind == TASK_STATIC ? "static" : "steady");
   for (int i = 0; i < task->nsettings; i++) {
     Setting *s = &task->settings[i];
     if (strcmp(s->name, "method") == 0) {
@@ -1058,8 +1102,6 @@ static void apply_settings(Flat *F, Inst *root) {
   if (task->kind == TASK_TRANSIENT && m->t1 <= m->t0)
     error_at(task->kind_pos, "t1 (%g) must be greater than t0 (%g)", m->t1, m->t0);
   if (m->dt == 0) m->dt = (m->t1 - m->t0) / 100;
-  if (task->kind != TASK_TRANSIENT && task->nsettings)
-    error_at(task->settings[0].pos, "settings belong to transient tasks");
   m->output = task->output;
 }
 

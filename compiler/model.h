@@ -170,6 +170,10 @@ typedef struct Loop {
                                   output of a method (tear - method's value) */
   int *vars; int nvars;        /* all block vars */
   const char *solver;          /* "newton" | "kinsol" | "wegstein" */
+  /* wegstein: residual i becomes the fixed-point map tears[wtear[i]] = wexpr[i]
+   * (the relation solved for that tear; NULL: a method's torn output) */
+  int *wtear;
+  FExpr **wexpr;
 } Loop;
 
 struct Step {

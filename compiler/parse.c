@@ -776,14 +776,17 @@ static void given_item(Parser *P, Task *t) {
   } while (consume(P, ","));
 }
 
-static void transient_item(Parser *P, Task *t, Token *kw) {
-  set_kind(t, kw, TASK_TRANSIENT);
+/* static | steady | transient, each with optional settings in parentheses
+ * (static and steady take only `loops = ...`; flatten.c checks). */
+static void kind_item(Parser *P, Task *t, Token *kw, TaskKind kind) {
+  set_kind(t, kw, kind);
   if (!consume(P, "(")) return;
   if (!at(P, ")")) {
     do PUSH(t->settings, t->nsettings, setting(P));
     while (consume(P, ","));
   }
-  expect(P, ")", "after the settings of 'transient'");
+  expect(P, ")", kind == TASK_TRANSIENT ? "after the settings of 'transient'" :
+                 kind == TASK_STATIC ? "after the settings of 'static'" : "after the settings of 'steady'");
 }
 
 /* vary ref in [lo, hi] [= start] {, ...} */
@@ -812,9 +815,9 @@ static void task_item(Parser *P, Task *t) {
   Token *kw = P->tok;
   if (consume(P, "given")) given_item(P, t);
   else if (consume(P, "find")) t->finds = append_ref_list(P, "name of a variable to find", t->finds, &t->nfinds);
-  else if (consume(P, "static")) set_kind(t, kw, TASK_STATIC);
-  else if (consume(P, "steady")) set_kind(t, kw, TASK_STEADY);
-  else if (consume(P, "transient")) transient_item(P, t, kw);
+  else if (consume(P, "static")) kind_item(P, t, kw, TASK_STATIC);
+  else if (consume(P, "steady")) kind_item(P, t, kw, TASK_STEADY);
+  else if (consume(P, "transient")) kind_item(P, t, kw, TASK_TRANSIENT);
   else if (consume(P, "output")) {
     once(t->output, kw);
     t->output = expect_string(P, "a file name string after 'output'")->str;

@@ -373,6 +373,30 @@ static void tear_known(Planner *P, Tearing *T, int v) {
   }
 }
 
+/* Wegstein iterates x = G(x): each residual relation must be solvable
+ * (symbolically) for a tear of its own, or be a method's torn output. */
+static bool pair_for_wegstein(Model *m, Loop *L) {
+  bool *taken = xalloc((size_t)L->ntears + 1);
+  L->wtear = xalloc(sizeof(int) * (size_t)(L->nresid + 1));
+  L->wexpr = xalloc(sizeof(FExpr *) * (size_t)(L->nresid + 1));
+  for (int i = 0; i < L->nresid; i++) {
+    L->wtear[i] = -1;
+    FRel *rel = &m->rels.data[L->resid[i]];
+    for (int j = 0; j < L->ntears && L->wtear[i] < 0; j++) {
+      if (taken[j]) continue;
+      if (L->resid_var[i] >= 0) {
+        if (L->tears[j] == L->resid_var[i]) L->wtear[i] = j;
+        continue;
+      }
+      FExpr *x = fx_solve_for(m, rel->lhs, rel->rhs, L->tears[j]);
+      if (x) { L->wtear[i] = j; L->wexpr[i] = x; }
+    }
+    if (L->wtear[i] < 0) { L->wtear = NULL; L->wexpr = NULL; return false; }
+    taken[L->wtear[i]] = true;
+  }
+  return true;
+}
+
 static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   Model *m = P->m;
   Loop *L = xalloc(sizeof *L);
@@ -452,6 +476,8 @@ static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   L->resid = resid.data; L->resid_var = resid_var.data; L->nresid = resid.len;
   const char *want = m->loop_solver;
   L->solver = want ? want : L->ntears > 40 ? "kinsol" : "newton";
+  if (want && strcmp(want, "wegstein") == 0 && !pair_for_wegstein(m, L))
+    L->solver = "newton";   /* no fixed-point form: explain.c says so */
   Step *s = new_step(ST_LOOP, -1, -1);
   s->loop = L;
   s->how = L->solver;

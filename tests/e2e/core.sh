@@ -58,3 +58,12 @@ expect_near components.choice_not_leaking "$(csv_get $TEST_OUT/cold.csv own.rho)
 
 run_task $D/usec.nut lam
 expect_near method.use_c_file "$(csv_get $TEST_OUT/lam.csv Q)" 2e-3 1e-15
+
+# loops = wegstein: the loop iterated as x = G(x); the same answer as Newton's
+run_task $D/wegstein_loop.nut fixed
+run_task $D/wegstein_loop.nut newton
+expect_near wegstein.loop_x "$(csv_get $TEST_OUT/fixed.csv x -1)" "$(csv_get $TEST_OUT/newton.csv x -1)" 1e-9
+"$NUTC" plan $D/wegstein_loop.nut -t tri >$TEST_OUT/wtri.plan
+expect_grep wegstein.plan_says_so "wegstein on 1 tear variable: alpha" $TEST_OUT/wtri.plan
+run_task $D/wegstein_loop.nut tri
+expect_near wegstein.static_loop "$(csv_get $TEST_OUT/tri.csv alpha)" "$alpha" 1e-9
