@@ -26,8 +26,5 @@ typedef struct Graph {
 
 Graph *graph_build(Model *m, bool pre_is_var);
 
-/* For graph output: which relation computes each var (-1: input or none),
- * which relations are in loops (loop number), which are used at all. */
-void plan_orientation(Plan *p, int *computed_by, int *loop_of_rel, bool *rel_used);
 
 #endif

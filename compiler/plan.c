@@ -803,30 +803,3 @@ Plan *plan_task(Model *m) {
   return p;
 }
 
-/* ---- for graph output ------------------------------------------------------------------------------ */
-static void orient_steps(Plan *p, Step **steps, int n, int *computed_by, int *loop_of_rel, bool *rel_used, int loop) {
-  Model *m = p->m;
-  for (int i = 0; i < n; i++) {
-    Step *s = steps[i];
-    if (s->kind == ST_LOOP) {
-      orient_steps(p, s->loop->inner, s->loop->ninner, computed_by, loop_of_rel, rel_used, s->loop->id);
-      for (int k = 0; k < s->loop->nresid; k++) {
-        rel_used[s->loop->resid[k]] = true;
-        loop_of_rel[s->loop->resid[k]] = s->loop->id;
-      }
-      continue;
-    }
-    if (s->rel < 0) continue;
-    rel_used[s->rel] = true;
-    loop_of_rel[s->rel] = loop;
-    if (s->var >= 0) computed_by[s->var] = s->rel;
-    if (s->kind == ST_METHOD) {
-      FRel *rel = &m->rels.data[s->rel];
-      for (int k = 0; k < rel->nouts; k++) computed_by[var_rep(m, rel->outs[k])] = s->rel;
-    }
-  }
-}
-
-void plan_orientation(Plan *p, int *computed_by, int *loop_of_rel, bool *rel_used) {
-  orient_steps(p, p->steps.data, p->steps.len, computed_by, loop_of_rel, rel_used, 0);
-}
