@@ -77,21 +77,23 @@ static Program *load(Args *a) {
 
 static SrcFile *main_file(Program *prog) { return prog->files.data[0]; }
 
-/* NUTC_TIMES=1 prints how long each pass took (for bench/). */
-static double now(void) {
+/* NUTC_TIMES=1 prints how long each pass took, wall clock and processor
+ * time (for bench/; the second does not count other programs' load). */
+static double now(clockid_t clock) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(clock, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static double phase_start;
+static double phase_start, phase_cpu;
 
 static void phase(const char *name) {
   const char *env = getenv("NUTC_TIMES");
   bool on = env && *env && *env != '0';
-  double t = now();
-  if (on && name) fprintf(stderr, "nutc: %-8s %.3f s\n", name, t - phase_start);
+  double t = now(CLOCK_MONOTONIC), c = now(CLOCK_PROCESS_CPUTIME_ID);
+  if (on && name) fprintf(stderr, "nutc: %-8s %.3f s  (cpu %.3f s)\n", name, t - phase_start, c - phase_cpu);
   phase_start = t;
+  phase_cpu = c;
 }
 
 static Plan *plan_for(Args *a, Program *prog) {
