@@ -788,10 +788,19 @@ static ExprList *as_tuple(Flat *F, Expr *e, Inst *scope, Env *env) {
   return l;
 }
 
+static int name_depth(const char *name) {
+  int n = 0;
+  for (; *name; name++) n += *name == '.';
+  return n;
+}
+
+/* Merges a and b.  The one declared nearest the task's class names the
+ * merged variable (`pm` rather than `a.p2`), then the first declared. */
 static void unite(Model *m, int a, int b) {
   a = var_rep(m, a); b = var_rep(m, b);
   if (a == b) return;
-  if (b < a) { int t = a; a = b; b = t; }
+  int da = name_depth(m->vars.data[a].name), db = name_depth(m->vars.data[b].name);
+  if (db < da || (db == da && b < a)) { int t = a; a = b; b = t; }
   m->vars.data[b].rep = a;
   if (!m->vars.data[a].start) m->vars.data[a].start = m->vars.data[b].start;
 }
