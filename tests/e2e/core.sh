@@ -67,3 +67,6 @@ expect_near wegstein.loop_x "$(csv_get $TEST_OUT/fixed.csv x -1)" "$(csv_get $TE
 expect_grep wegstein.plan_says_so "wegstein on 1 tear variable: alpha" $TEST_OUT/wtri.plan
 run_task $D/wegstein_loop.nut tri
 expect_near wegstein.static_loop "$(csv_get $TEST_OUT/tri.csv alpha)" "$alpha" 1e-9
+
+run_task $D/method.nut area
+expect_near method.c_subtask "$(csv_get $TEST_OUT/area.csv I)" 21 1e-13

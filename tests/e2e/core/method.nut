@@ -20,3 +20,12 @@ task dottie on Fixpoint {
   find xs;
   static;
 }
+
+// A C method with a subtask: integrate(f, a, b) by Simpson's rule, f being
+// the plan nutc made for [x -> y] from the relation y = x^2.
+class Area {
+  var x, y, a, b, I;
+  rel y = x^2;
+  rel [x -> y], a, b -> I { simpson };
+}
+task area on Area { given a = 1, b = 4; find I; static; }
