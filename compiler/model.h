@@ -29,13 +29,14 @@ typedef enum {
 } BuiltinFn;
 
 typedef struct FExpr FExpr;
-struct FExpr {
+struct FExpr {         /* (fields ordered so that the node takes 80 bytes: models have millions) */
   FxKind kind;
   OpKind op;           /* UNARY, BINARY */
   int id;              /* VAR var id, PARAM param id, PRE var id, CALL BuiltinFn, TABLE */
+  int nargs;           /* CALL */
   double num;
   FExpr *a, *b, *c;    /* operands; IF: c ? a : b */
-  FExpr **args; int nargs;   /* CALL */
+  FExpr **args;        /* CALL */
   Pos pos;
   signed char konst;   /* emit.c: 0 not yet known, 1 numbers and parameters only, -1 not */
 };

@@ -38,7 +38,7 @@ static void *big_alloc(size_t size) {
 }
 
 void *xalloc(size_t size) {
-  size = (size + 15) & ~(size_t)15;
+  size = (size + 7) & ~(size_t)7;   /* 8-byte alignment: nothing in nutc needs more */
   if (size >= BIG) return big_alloc(size);
   if (!arena || arena->used + size > arena->cap) {
     Block *b = calloc(1, sizeof(Block) + arena_block);
