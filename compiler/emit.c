@@ -80,6 +80,16 @@ static const char *where(Model *m, int rel) {
 /* ---- expressions ----------------------------------------------------------------------- */
 static void expr(Emit *E, Buf *b, const FExpr *e);
 
+/* "V[12]" without printf (the commonest text of big models) */
+static void buf_index(Buf *b, char array, int i) {
+  char s[16], *p = s + sizeof s;
+  *--p = 0; *--p = ']';
+  unsigned u = (unsigned)i;
+  do *--p = (char)('0' + u % 10); while (u /= 10);
+  *--p = '['; *--p = array;
+  buf_puts(b, p);
+}
+
 /* Numbers and parameters only (no variable, no time), memoised in the node. */
 static bool param_only(FExpr *e) {
   if (!e) return true;
@@ -194,8 +204,8 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
   }
   switch (e->kind) {
   case FX_NUM: c_number(b, e->num); return;
-  case FX_VAR: buf_printf(b, "V[%d]", var_rep(m, e->id)); return;
-  case FX_PARAM: buf_printf(b, "P[%d]", e->id); return;
+  case FX_VAR: buf_index(b, 'V', var_rep(m, e->id)); return;
+  case FX_PARAM: buf_index(b, 'P', e->id); return;
   case FX_TIME: buf_puts(b, "t"); return;
   case FX_PRE: {
     int v = var_rep(m, e->id);
@@ -265,13 +275,27 @@ static void step_comment(Emit *E, Buf *b, const char *indent, Step *s) {
 
 static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent);
 
+/* check_value's last relation string (reset by emit_c) */
+static Buf last;
+static const char *last_text, *last_how;
+static Pos last_pos;
+
 static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
   Model *m = E->m;
   buf_printf(b, "%sif (in->diagnose && !isfinite(V[%d])) return not_finite(in, t, %d, ", indent, v, v);
-  Buf w = {0};
-  buf_printf(&w, "%s (%s)", where(m, s->rel), s->rel >= 0 ? m->rels.data[s->rel].text : s->how);
-  c_string(b, w.data);
-  free(w.data);
+  /* the relation as a C string: the same for a run of steps from one source line */
+  const char *text = s->rel >= 0 ? m->rels.data[s->rel].text : NULL;
+  Pos pos = s->rel >= 0 ? m->rels.data[s->rel].pos : (Pos){0};
+  if (!last.len || text != last_text || s->how != last_how || pos.file != last_pos.file ||
+      pos.line != last_pos.line || pos.col != last_pos.col) {
+    Buf w = {0};
+    buf_printf(&w, "%s (%s)", where(m, s->rel), text ? text : s->how);
+    last.len = 0;
+    c_string(&last, w.data);
+    free(w.data);
+    last_text = text; last_how = s->how; last_pos = pos;
+  }
+  buf_puts(b, last.data);
   buf_puts(b, ");\n");
 }
 
@@ -1143,6 +1167,10 @@ void emit_c(Plan *p, FILE *out) {
   Emit E = {0};
   E.p = p; E.m = p->m; E.out = out;
   run_keys = (HashMap){0};
+  last_text = last_how = NULL;
+  last.len = 0;
+  if (last.data) last.data[0] = 0;
+  last_pos = (Pos){0};
   E.transient = p->m->kind == TASK_TRANSIENT;
   Model *m = p->m;
   E.pre_index = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
