@@ -122,7 +122,8 @@ class Elastance super HydFourPort {
 
 /// Volume elastance with a moving wall (spool end, piston): volume
 /// V = V0 + sgn*Aw*xw, wall velocity vw, compliant walls (modulus Ewall):
-///   der(p) = Ee(p)/V*(Q1 - Q2 - sgn*Aw*vw),  1/Ee = 1/E(p) + 1/Ewall.
+///   der(p) = Ee(p)/V*(Q1 - Q2 - sgn*Aw*vw),  1/Ee = 1/E(p) + 1/Ewall
+/// (written with the compressibility beta(p) = 1/E(p): one division).
 /// sgn = +1 when xw > 0 enlarges the chamber.  The paper's velZ/verZ.
 class Chamber super HydFourPort {
   param V0 = 1e-4 "volume at xw = 0 [m3]";
@@ -138,7 +139,7 @@ class Chamber super HydFourPort {
   rel p2 = p;
   rel V = max(V0 + sgn*Aw*xw, Vmin);
   rel Qw = sgn*Aw*vw;
-  rel der(p) = 1/(1/oil.E(p) + 1/Ewall)/max(V0 + sgn*Aw*xw, Vmin)*(Q1 - Q2 - Qw);
+  rel der(p) = (Q1 - Q2 - Qw)/((oil.beta(p) + 1/Ewall)*max(V0 + sgn*Aw*xw, Vmin));
 }
 
 // ---------------------------------------------------- servo valve slits ----
@@ -340,6 +341,12 @@ class SealFriction super Element {
 ///   mpi*der(vpi) = A1*p1ch - A2*p2ch - Ffpi - Ffr - Fpir
 /// Fpir: force from the piston to the rod; Fb: reaction on the cylinder body;
 /// Q1pf, Q2pf: flows displaced by the piston (relative velocity vrel).
+/// The three seals are SealFriction laws (Coulomb level growing with the
+/// sealed pressures, Stribeck law of vrel): the piston seal between the
+/// chambers, a rod seal at each chamber against the atmosphere.  They slide
+/// at the same vrel with the same breakaway velocity, so they share one
+/// StribeckLaw and its two shapes of vrel (sSt, sC): the same forces as
+/// three SealFriction elements, with one exp and one tanh instead of three.
 class Piston super Element {
   param A1 = 5.71e-3 "active area, chamber 1 [m2]; PHYSICS.md";
   param A2 = 5.71e-3 "active area, chamber 2 [m2]; PHYSICS.md";
@@ -349,27 +356,24 @@ class Piston super Element {
   param kpp = 2e-5 "piston seal pressure coefficient [m2]";
   param Fcr = 150 "rod seal Coulomb friction at zero pressure [N]";
   param kpr = 1e-5 "rod seal pressure coefficient [m2]";
+  param fbr = 1.3 "breakaway / Coulomb ratio of the seals [-]";
   param vbrk = 5e-3 "breakaway velocity [m/s]";
-  var spi: SealFriction(Fc0 = Fcp, kp = kpp, vbrk = vbrk) "piston seal";
-  var sr1: SealFriction(Fc0 = Fcr, kp = kpr, vbrk = vbrk) "rod seal, chamber 1";
-  var sr2: SealFriction(Fc0 = Fcr, kp = kpr, vbrk = vbrk) "rod seal, chamber 2";
+  var law: StribeckLaw(vbrk = vbrk) "friction law of the three seals";
   var p1ch "pressure, chamber 1 [Pa]", p2ch "pressure, chamber 2 [Pa]";
   var vpi = 0 "piston velocity [m/s]", vcy "cylinder body velocity [m/s]", vrel "piston velocity relative to the body [m/s]";
   var Fpir "force from the piston to the rod [N]", Fb "force on the cylinder body [N]";
   var Ffpi "piston seal friction [N]", Ffr "rod seal friction [N]";
+  var Fcpi "Coulomb level of the piston seal [N]", Fcr1 "of the rod seal at chamber 1 [N]", Fcr2 "of the rod seal at chamber 2 [N]";
+  var sSt "Stribeck shape of vrel [-]", sC "Coulomb shape of vrel [-]";
   var Q1pf "flow absorbed by chamber 1's growth [m3/s]", Q2pf "flow expelled by chamber 2's shrinking [m3/s]";
   rel vrel = vpi - vcy;
-  rel spi.v = vrel;
-  rel spi.pa = p1ch;
-  rel spi.pb = p2ch;
-  rel sr1.v = vrel;
-  rel sr1.pa = p1ch;
-  rel sr1.pb = 0;
-  rel sr2.v = vrel;
-  rel sr2.pa = p2ch;
-  rel sr2.pb = 0;
-  rel Ffpi = spi.F + cv*vrel;
-  rel Ffr = sr1.F + sr2.F;
+  rel Fcpi = Fcp + kpp*(max(p1ch, 0) + max(p2ch, 0));
+  rel Fcr1 = Fcr + kpr*max(p1ch, 0);
+  rel Fcr2 = Fcr + kpr*max(p2ch, 0);
+  rel sSt = law.sSt(vrel);
+  rel sC = law.sC(vrel);
+  rel Ffpi = law.Fs(sSt, sC, vrel, Fcpi, fbr*Fcpi) + cv*vrel;
+  rel Ffr = law.Fs(sSt, sC, vrel, Fcr1 + Fcr2, fbr*(Fcr1 + Fcr2));
   rel mpi*der(vpi) = A1*p1ch - A2*p2ch - Ffpi - Ffr - Fpir;
   rel Fb = -A1*p1ch + A2*p2ch + Ffpi + Ffr;
   rel Q1pf = A1*vrel;

@@ -6,8 +6,10 @@
 //   liquid compressibility  beta_f = 1/(Af*p + Bf)
 //   air compressibility     beta_a = (air/kappa)/(p + 1e5) * 1e5/(p + 1e5),
 //                           p clamped at -0.9e5 (near vacuum)
-//   E = 1/(beta_f + beta_a)                       (effective bulk modulus)
-//   rho = rho15/(1 + alfa*(T - 15)) * (1 + p/E)   (beta_m*p = p/E)
+//   beta = beta_f + beta_a, E = 1/beta            (compressibility, effective bulk modulus)
+//   rho = rho15/(1 + alfa*(T - 15)) * (1 + beta*p)
+// (written with beta, not 1/E, and beta_a with one division: the same
+// numbers, fewer divisions in the generated simulator)
 //   nu = nuT*(1 + 1.5*air)*(1 + 3e-8*p), capped at 2.5*nuT,
 //   nuT from Walther / ASTM D341, log10 log10(nu[cSt] + 0.7) = WA - WB*log10(T[K]),
 //   fitted through the two points (nu_a at Ta, nu_b at Tb).
@@ -17,7 +19,7 @@ use "ports.nut";
 
 /// Liquid base class: a mineral hydraulic oil of ISO VG 22 quality (the
 /// defaults are those of HLP22).  Functions of pressure p [Pa, gauge]:
-/// E(p) [Pa], rho(p) [kg/m3], nu(p) [m2/s], mu(p) [Pa*s].
+/// beta(p) [1/Pa], E(p) = 1/beta(p) [Pa], rho(p) [kg/m3], nu(p) [m2/s], mu(p) [Pa*s].
 class Liquid {
   param T = 40 "temperature [degC]";
   param air = 0.005 "undissolved air, volume fraction at atmospheric pressure [-]; PHYSICS.md: 0 ... 0.05";
@@ -36,9 +38,10 @@ class Liquid {
   param nucap = 2.5*nuT "upper limit of nu(p) [m2/s]; PHYSICS.md";
   fun pc(p) = max(p, -0.9e5);
   fun betaf(p) = 1/(Af*pc(p) + Bf);
-  fun betaa(p) = air/kappa/(pc(p) + 1e5)*1e5/(pc(p) + 1e5);
-  fun E(p) = 1/(betaf(p) + betaa(p));
-  fun rho(p) = rho15/(1 + alfa*(T - 15))*(1 + p/E(p));
+  fun betaa(p) = air/kappa*1e5/(pc(p) + 1e5)^2;
+  fun beta(p) = betaf(p) + betaa(p);
+  fun E(p) = 1/beta(p);
+  fun rho(p) = rho15/(1 + alfa*(T - 15))*(1 + p*beta(p));
   fun nu(p) = min(nuT*(1 + 1.5*air)*(1 + 3e-8*pc(p)), nucap);
   fun mu(p) = rho(p)*nu(p);
 }

@@ -22,6 +22,11 @@ class StribeckLaw {
   param vSt = vbrk*sqrt(2) "Stribeck velocity [m/s]";
   param vCoul = vbrk/10 "Coulomb velocity threshold [m/s]";
   fun F(v, Fc, Fbrk) = sqrt(2*exp(1))*(Fbrk - Fc)*exp(-(v/vSt)^2)*v/vSt + Fc*tanh(v/vCoul) + f*v;
+  // The same law from its two shapes of v, for elements whose several
+  // frictions share one v and one law (Piston): the exp and the tanh once.
+  fun sSt(v) = sqrt(2*exp(1))*exp(-(v/vSt)^2)*v/vSt;
+  fun sC(v) = tanh(v/vCoul);
+  fun Fs(s1, s2, v, Fc, Fbrk) = (Fbrk - Fc)*s1 + Fc*s2 + f*v;
 }
 
 /// Backlash with elastic contact (PHYSICS.md): total play b (gap b/2 on each
