@@ -85,6 +85,18 @@ int nrt_newton(nrt_resfn f, void *ctx, int n, double *x,
 int nrt_kinsol(nrt_resfn f, void *ctx, int n, double *x,
                const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
 
+/* Large sparse systems (sparse.c): the Jacobian's structure, compressed
+ * columns — column j holds rows rowind[colptr[j] .. colptr[j+1]), sorted. */
+typedef struct nrt_sparsity { int n, nnz; const int *colptr, *rowind; } nrt_sparsity;
+typedef struct nrt_sparse nrt_sparse;     /* one system's workspace, kept between calls */
+/* Same contract as nrt_newton, for big loops solved whole: the Jacobian by
+ * differences of column groups that share no row (a few residual
+ * evaluations, not n), factorised by SuiteSparse KLU and reused while Newton
+ * converges well — also across calls.  *ws: NULL at first, made here. */
+int nrt_sparse_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity *S, nrt_sparse **ws,
+                      const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+void nrt_sparse_free(nrt_sparse *ws);
+
 /* Wegstein fixed-point iteration x = G(x), per-component acceleration
  * factor q clamped to [qmin, qmax]. */
 int nrt_wegstein(nrt_fixfn g, void *ctx, int n, double *x,

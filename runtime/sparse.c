@@ -1,0 +1,242 @@
+/*
+ * sparse.c — damped Newton for large sparse algebraic systems (the big
+ * loops of a model solved whole, without tearing): the Jacobian by finite
+ * differences of column groups that share no row (Curtis–Powell–Reid: a few
+ * residual evaluations instead of n), factorised by SuiteSparse KLU, and
+ * kept between Newton steps and between calls while it still converges, so
+ * that a loop solved at every right-hand-side evaluation pays for it rarely.
+ *
+ * The structure comes from the compiler (which residual holds which
+ * unknown); it is fixed, so KLU's symbolic analysis is done once.
+ */
+#include "nutrt.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <suitesparse/klu.h>
+
+struct nrt_sparse {
+  int n, nnz;
+  const int *colptr, *rowind;
+  int ncolors;
+  int *gstart, *gcols;      /* columns of each color group */
+  double *Ax;               /* Jacobian values, in the pattern's order */
+  double *r, *rt, *xt, *dx, *D, *typ;
+  klu_common common;
+  klu_symbolic *sym;
+  klu_numeric *num;
+  int have_jac;             /* num holds a factorised Jacobian */
+};
+
+void nrt_sparse_free(nrt_sparse *w) {
+  if (!w) return;
+  if (w->num) klu_free_numeric(&w->num, &w->common);
+  if (w->sym) klu_free_symbolic(&w->sym, &w->common);
+  free(w->gstart); free(w->gcols); free(w->Ax);
+  free(w->r); free(w->rt); free(w->xt); free(w->dx); free(w->D); free(w->typ);
+  free(w);
+}
+
+/* Greedy coloring of the columns: two columns with a common row differ. */
+static int color_columns(nrt_sparse *w) {
+  int n = w->n, nnz = w->nnz;
+  int *rowptr = calloc((size_t)n + 1, sizeof *rowptr), *colind = malloc(sizeof *colind * (size_t)(nnz ? nnz : 1));
+  int *color = malloc(sizeof *color * (size_t)(n ? n : 1)), *mark = malloc(sizeof *mark * (size_t)(n + 1));
+  int *fill = calloc((size_t)n + 1, sizeof *fill);
+  if (!rowptr || !colind || !color || !mark || !fill) { free(rowptr); free(colind); free(color); free(mark); free(fill); return NRT_ENOMEM; }
+  for (int k = 0; k < nnz; k++) rowptr[w->rowind[k] + 1]++;
+  for (int i = 0; i < n; i++) rowptr[i + 1] += rowptr[i];
+  for (int j = 0; j < n; j++)
+    for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
+      int i = w->rowind[k];
+      colind[rowptr[i] + fill[i]++] = j;
+    }
+  for (int c = 0; c <= n; c++) mark[c] = -1;
+  int ncolors = 0;
+  for (int j = 0; j < n; j++) {
+    for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
+      int i = w->rowind[k];
+      for (int q = rowptr[i]; q < rowptr[i + 1]; q++) {
+        int c2 = colind[q];
+        if (c2 < j) mark[color[c2]] = j;
+      }
+    }
+    int c = 0;
+    while (mark[c] == j) c++;
+    color[j] = c;
+    if (c + 1 > ncolors) ncolors = c + 1;
+  }
+  w->ncolors = ncolors;
+  w->gstart = calloc((size_t)ncolors + 1, sizeof *w->gstart);
+  w->gcols = malloc(sizeof *w->gcols * (size_t)(n ? n : 1));
+  if (!w->gstart || !w->gcols) { free(rowptr); free(colind); free(color); free(mark); free(fill); return NRT_ENOMEM; }
+  for (int j = 0; j < n; j++) w->gstart[color[j] + 1]++;
+  for (int c = 0; c < ncolors; c++) w->gstart[c + 1] += w->gstart[c];
+  memset(fill, 0, sizeof *fill * (size_t)(n + 1));
+  for (int j = 0; j < n; j++) w->gcols[w->gstart[color[j]] + fill[color[j]]++] = j;
+  free(rowptr); free(colind); free(color); free(mark); free(fill);
+  return 0;
+}
+
+static nrt_sparse *sparse_new(int n, const nrt_sparsity *S, nrt_err *err) {
+  nrt_sparse *w = calloc(1, sizeof *w);
+  if (!w) { nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for a sparse system of %d unknowns", n); return NULL; }
+  w->n = n; w->nnz = S->nnz; w->colptr = S->colptr; w->rowind = S->rowind;
+  size_t nd = (size_t)(n ? n : 1);
+  w->Ax = calloc((size_t)(S->nnz ? S->nnz : 1), sizeof *w->Ax);
+  w->r = calloc(nd, sizeof(double)); w->rt = calloc(nd, sizeof(double)); w->xt = calloc(nd, sizeof(double));
+  w->dx = calloc(nd, sizeof(double)); w->D = calloc(nd, sizeof(double)); w->typ = calloc(nd, sizeof(double));
+  if (!w->Ax || !w->r || !w->rt || !w->xt || !w->dx || !w->D || !w->typ || color_columns(w)) {
+    nrt_sparse_free(w);
+    nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for a sparse system of %d unknowns", n);
+    return NULL;
+  }
+  klu_defaults(&w->common);
+  w->sym = klu_analyze(n, (int *)S->colptr, (int *)S->rowind, &w->common);
+  if (!w->sym) {
+    nrt_sparse_free(w);
+    nrt_fail(err, NRT_ESUNDIALS, NAN, "KLU could not analyse the structure of a sparse system of %d unknowns", n);
+    return NULL;
+  }
+  return w;
+}
+
+static int all_finite(const double *v, int n) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+/* Scaled residual norm: max_i |D_i r_i| (D from the last Jacobian). */
+static double rnorm(const nrt_sparse *w, const double *r) {
+  double s = 0;
+  for (int i = 0; i < w->n; i++) {
+    double a = fabs(w->D[i] * r[i]);
+    if (a > s) s = a;
+  }
+  return s;
+}
+
+static int eval(nrt_resfn f, void *ctx, const double *x, double *r, int n, nrt_solver_stats *stats, nrt_err *err) {
+  if (stats) stats->fevals++;
+  int s = f(ctx, x, r);
+  if (s) return s;
+  if (!all_finite(r, n)) return nrt_fail(err, NRT_ENAN, NAN, "a residual is not a number");
+  return 0;
+}
+
+/* J at x (r = f(x) given), factorised; row scaling D. */
+static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_solver_stats *stats, nrt_err *err) {
+  int n = w->n;
+  const double sq = sqrt(2.220446049250313e-16);
+  double big = 0;
+  for (int j = 0; j < n; j++) {
+    double a = fabs(x[j]);
+    if (a > w->typ[j]) w->typ[j] = a;
+    if (w->typ[j] > big) big = w->typ[j];
+  }
+  double floor = big > 0 ? 1e-6 * big : 1;
+  memcpy(w->xt, x, sizeof(double) * (size_t)n);
+  for (int c = 0; c < w->ncolors; c++) {
+    for (int q = w->gstart[c]; q < w->gstart[c + 1]; q++) {
+      int j = w->gcols[q];
+      double h = sq * fmax(fmax(fabs(x[j]), w->typ[j]), floor);
+      w->xt[j] = x[j] + h;
+      w->dx[j] = w->xt[j] - x[j];   /* the step as represented */
+    }
+    int s = eval(f, ctx, w->xt, w->rt, n, stats, err);
+    if (s) return s;
+    for (int q = w->gstart[c]; q < w->gstart[c + 1]; q++) {
+      int j = w->gcols[q];
+      for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
+        int i = w->rowind[k];
+        w->Ax[k] = (w->rt[i] - w->r[i]) / w->dx[j];
+      }
+      w->xt[j] = x[j];
+    }
+  }
+  if (stats) stats->jacobians++;
+  /* rows in comparable units: D_i = 1 / max_j |J_ij| typ_j */
+  for (int i = 0; i < n; i++) w->D[i] = 0;
+  for (int j = 0; j < n; j++) {
+    double t = fmax(w->typ[j], floor);
+    for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
+      double a = fabs(w->Ax[k]) * t;
+      if (a > w->D[w->rowind[k]]) w->D[w->rowind[k]] = a;
+    }
+  }
+  for (int i = 0; i < n; i++) w->D[i] = w->D[i] > 0 ? 1 / w->D[i] : 1;
+  int ok;
+  if (w->num) {
+    ok = klu_refactor((int *)w->colptr, (int *)w->rowind, w->Ax, w->sym, w->num, &w->common);
+    if (ok) {   /* a pivot order that has gone bad: factorise afresh */
+      klu_rcond(w->sym, w->num, &w->common);
+      if (!(w->common.rcond > 1e-14)) ok = 0;
+    }
+    if (!ok) klu_free_numeric(&w->num, &w->common);
+  }
+  if (!w->num) w->num = klu_factor((int *)w->colptr, (int *)w->rowind, w->Ax, w->sym, &w->common);
+  if (!w->num || w->common.status == KLU_SINGULAR) {
+    w->have_jac = 0;
+    if (w->num) klu_free_numeric(&w->num, &w->common);
+    return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian of a sparse system of %d unknowns", n);
+  }
+  w->have_jac = 1;
+  return 0;
+}
+
+int nrt_sparse_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity *S, nrt_sparse **ws,
+                      const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err) {
+  if (n <= 0) return 0;
+  if (!S || S->n != n) return nrt_fail(err, NRT_EARG, NAN, "sparse Newton: the structure is not of %d unknowns", n);
+  if (!*ws && !(*ws = sparse_new(n, S, err))) return err ? err->status : NRT_ENOMEM;
+  nrt_sparse *w = *ws;
+  int maxit = opts && opts->maxit > 0 ? opts->maxit : 50;
+  double rtol = opts && opts->rtol > 0 ? opts->rtol : 1e-10, atol = opts && opts->atol > 0 ? opts->atol : 1e-12;
+  if (stats) stats->calls++;
+  int s = eval(f, ctx, x, w->r, n, stats, err);
+  if (s) { if (stats) stats->failures++; return s; }
+  int fresh = 0;   /* the Jacobian was made during this call */
+again:
+  if (!w->have_jac) {
+    if ((s = jacobian(w, f, ctx, x, stats, err))) { if (stats) stats->failures++; return s; }
+    fresh = 1;
+  }
+  double norm = rnorm(w, w->r);
+  for (int it = 0; it < maxit; it++) {
+    if (norm == 0) return 0;
+    if (stats) stats->iterations++;
+    for (int i = 0; i < n; i++) w->dx[i] = -w->r[i];
+    klu_solve(w->sym, w->num, n, 1, w->dx, &w->common);
+    if (!all_finite(w->dx, n)) goto refresh;
+    double lambda = 1, tnorm = 0;
+    int accepted = 0;
+    for (int half = 0; half < 12; half++, lambda *= 0.5) {
+      for (int i = 0; i < n; i++) w->xt[i] = x[i] + lambda * w->dx[i];
+      s = eval(f, ctx, w->xt, w->rt, n, stats, err);
+      if (s && s != NRT_ENAN) { if (stats) stats->failures++; return s; }
+      if (s) continue;
+      tnorm = rnorm(w, w->rt);
+      if (tnorm <= (1 - 1e-4 * lambda) * norm || tnorm == 0) { accepted = 1; break; }
+    }
+    if (!accepted) goto refresh;
+    int converged = 1;
+    for (int i = 0; i < n && converged; i++)
+      converged = fabs(lambda * w->dx[i]) <= rtol * fabs(w->xt[i]) + atol;
+    memcpy(x, w->xt, sizeof(double) * (size_t)n);
+    memcpy(w->r, w->rt, sizeof(double) * (size_t)n);
+    double before = norm;
+    norm = tnorm;
+    if (converged) return 0;
+    if (norm > 0.5 * before && !fresh) goto refresh;   /* slow: the Jacobian is stale */
+    continue;
+  refresh:
+    if (fresh) break;   /* a fresh Jacobian that does not help: give up */
+    w->have_jac = 0;
+    goto again;
+  }
+  if (stats) stats->failures++;
+  return nrt_fail(err, NRT_ENOCONV, NAN, "sparse Newton did not converge in %d iterations (%d unknowns, scaled residual %.3g)",
+                  maxit, n, norm);
+}

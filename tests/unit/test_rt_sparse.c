@@ -1,0 +1,133 @@
+/* test_rt_sparse.c — nrt_sparse_newton (runtime/sparse.c) on systems whose
+ * solution is chosen first, so that the reference is independent of the
+ * solver: a nonlinear tridiagonal system of 20000 unknowns, the
+ * oscillator network's linear node balance (Jacobian reused across calls),
+ * a singular system and a structure that does not match. */
+#include <stdlib.h>
+
+#include "check.h"
+#include "nutrt.h"
+
+/* F_i(x) = 4 x_i - x_{i-1} - x_{i+1} + 0.1 x_i^3 + exp(x_i)/10 - b_i, b from x* */
+typedef struct Tri { int n; double *b; long calls; } Tri;
+
+static double tri_row(const double *x, int n, int i) {
+  double l = i > 0 ? x[i - 1] : 0, r = i + 1 < n ? x[i + 1] : 0;
+  return 4 * x[i] - l - r + 0.1 * x[i] * x[i] * x[i] + exp(x[i]) / 10;
+}
+
+static int tri_f(void *ctx, const double *x, double *r) {
+  Tri *t = ctx;
+  t->calls++;
+  for (int i = 0; i < t->n; i++) r[i] = tri_row(x, t->n, i) - t->b[i];
+  return 0;
+}
+
+/* tridiagonal structure, compressed columns, rows sorted */
+static nrt_sparsity tri_pattern(int n, int **colptr, int **rowind) {
+  int *cp = malloc(sizeof(int) * (size_t)(n + 1)), *ri = malloc(sizeof(int) * (size_t)(3 * n));
+  int k = 0;
+  for (int j = 0; j < n; j++) {
+    cp[j] = k;
+    for (int i = j - 1; i <= j + 1; i++)
+      if (i >= 0 && i < n) ri[k++] = i;
+  }
+  cp[n] = k;
+  *colptr = cp; *rowind = ri;
+  return (nrt_sparsity){n, k, cp, ri};
+}
+
+static void test_nonlinear(void) {
+  int n = 20000;
+  double *xs = malloc(sizeof(double) * (size_t)n), *x = calloc((size_t)n, sizeof(double));
+  Tri t = {n, malloc(sizeof(double) * (size_t)n), 0};
+  for (int i = 0; i < n; i++) xs[i] = sin(0.001 * i) + 0.5 * cos(0.37 * i);
+  for (int i = 0; i < n; i++) t.b[i] = tri_row(xs, n, i);
+  int *cp, *ri;
+  nrt_sparsity S = tri_pattern(n, &cp, &ri);
+  nrt_sparse *ws = NULL;
+  nrt_solver_stats st = {0};
+  nrt_err err = {0};
+  int s = nrt_sparse_newton(tri_f, &t, n, x, &S, &ws, NULL, &st, &err);
+  check_true("sparse.nonlinear_status", s == 0, err.msg);
+  double e = 0;
+  for (int i = 0; i < n; i++) e = fmax(e, fabs(x[i] - xs[i]));
+  check_near("sparse.nonlinear_solution", e, 0, 0, 1e-9);
+  /* three colors for a tridiagonal structure: a Jacobian costs 3 evaluations, not n */
+  check_true("sparse.nonlinear_few_evaluations", t.calls < 100, "more than 100 residual evaluations");
+  nrt_sparse_free(ws);
+  free(xs); free(x); free(t.b); free(cp); free(ri);
+}
+
+/* massless nodes: kc (y[i-1] - y[i]) + kc (y[i+1] - y[i]) + k (x[i] - y[i]) = 0 */
+typedef struct Net { int n; const double *xm; long calls; } Net;
+
+static int net_f(void *ctx, const double *y, double *r) {
+  Net *w = ctx;
+  w->calls++;
+  for (int i = 0; i < w->n; i++) {
+    double l = i > 0 ? y[i - 1] : 0, rr = i + 1 < w->n ? y[i + 1] : 0;
+    r[i] = (l - y[i]) + (rr - y[i]) + (w->xm[i] - y[i]);
+  }
+  return 0;
+}
+
+static void test_reuse(void) {
+  int n = 5000;
+  double *xm = malloc(sizeof(double) * (size_t)n), *y = calloc((size_t)n, sizeof(double));
+  double *ys = malloc(sizeof(double) * (size_t)n);
+  int *cp, *ri;
+  nrt_sparsity S = tri_pattern(n, &cp, &ri);
+  nrt_sparse *ws = NULL;
+  nrt_solver_stats st = {0};
+  nrt_err err = {0};
+  int bad = 0;
+  double worst = 0;
+  for (int call = 0; call < 5; call++) {
+    /* choose the node positions, make the masses' positions that balance them */
+    for (int i = 0; i < n; i++) ys[i] = cos(0.01 * i + call);
+    for (int i = 0; i < n; i++) {
+      double l = i > 0 ? ys[i - 1] : 0, rr = i + 1 < n ? ys[i + 1] : 0;
+      xm[i] = 3 * ys[i] - l - rr;
+    }
+    Net w = {n, xm, 0};
+    if (nrt_sparse_newton(net_f, &w, n, y, &S, &ws, NULL, &st, &err)) bad++;
+    for (int i = 0; i < n; i++) worst = fmax(worst, fabs(y[i] - ys[i]));
+  }
+  check_true("sparse.reuse_status", bad == 0, err.msg);
+  check_near("sparse.reuse_solution", worst, 0, 0, 1e-10);
+  check_true("sparse.reuse_one_jacobian", st.jacobians == 1, "the linear system's Jacobian was made more than once");
+  nrt_sparse_free(ws);
+  free(xm); free(y); free(ys); free(cp); free(ri);
+}
+
+/* r0 = x0 + x1 - 1, r1 = 2 x0 + 2 x1 - 2: singular */
+static int sing_f(void *ctx, const double *x, double *r) {
+  (void)ctx;
+  r[0] = x[0] + x[1] - 1;
+  r[1] = 2 * x[0] + 2 * x[1] - 3;
+  return 0;
+}
+
+static void test_failures(void) {
+  int cp[] = {0, 2, 4}, ri[] = {0, 1, 0, 1};
+  nrt_sparsity S = {2, 4, cp, ri};
+  double x[2] = {0, 0};
+  nrt_sparse *ws = NULL;
+  nrt_err err = {0};
+  int s = nrt_sparse_newton(sing_f, NULL, 2, x, &S, &ws, NULL, NULL, &err);
+  check_true("sparse.singular_status", s == NRT_ESINGULAR, err.msg);
+  check_true("sparse.singular_message", strstr(err.msg, "singular") != NULL, err.msg);
+  nrt_sparse_free(ws);
+  ws = NULL;
+  nrt_sparsity wrong = {3, 4, cp, ri};
+  s = nrt_sparse_newton(sing_f, NULL, 2, x, &wrong, &ws, NULL, NULL, &err);
+  check_true("sparse.wrong_structure", s == NRT_EARG, err.msg);
+}
+
+int main(void) {
+  test_nonlinear();
+  test_reuse();
+  test_failures();
+  CHECK_DONE();
+}
