@@ -19,11 +19,11 @@ class InputStage super ElecTwoPort {
 /// motion, plus an optional rate term Kdv*vr (the paper's fbetSt uses vr).
 class FlightControlComputer super Element {
   param Rin = 10e3 "input resistance [Ohm]; assumption";
-  param Ka = 10 "amplifier gain [V/V]";
-  param Usat = 8 "output voltage limit [V]";
-  param Kdp = 3e-7 "dynamic pressure feedback gain [V/Pa]";
-  param tdp = 0.2 "time constant of the pressure high-pass [s]";
-  param Kdv = 0 "rate feedback gain [V*s/m]";
+  param Ka = 10 "amplifier gain [V/V]; aileron model: Kf*Rc/Ks = 1 A/m * 1000 Ohm/(100 V/m) (docs/aileron.md)";
+  param Usat = 8 "output voltage limit [V]; aileron model: Rc * rated 8 mA (PHYSICS.md)";
+  param Kdp = 3e-7 "dynamic pressure feedback gain [V/Pa]; aileron model choice: 3 mm/MPa at Ks = 100 V/m (docs/aileron.md)";
+  param tdp = 0.2 "time constant of the pressure high-pass [s]; aileron model choice (docs/aileron.md)";
+  param Kdv = 0 "rate feedback gain [V*s/m]; off (the paper's fbetSt(vr) input kept)";
   var inp: InputStage(Rin = Rin);
   var Uin "control input voltage [V]", Iin "control input current [A]";
   var Uf "position feedback voltage [V]", Ud "damper voltage [V]", eU "error voltage [V]";
@@ -40,9 +40,9 @@ class FlightControlComputer super Element {
 /// Torque motor coil: Lc*der(Ie) = Ue - Rc*Ie - Kb*ome.  With Kb = 0 the
 /// back-emf is neglected (a current-feedback servo amplifier cancels it).
 class Coil super Element {
-  param Rc = 1000 "coil resistance [Ohm]; Moog 30 class, 8 mA rated";
+  param Rc = 1000 "coil resistance [Ohm]; aileron model choice: 8 V at the rated 8 mA (PHYSICS.md, Moog 30 class)";
   param Lc = 0.5 "coil inductance [H]; assumption (L/R = 0.5 ms)";
-  param Kb = 0 "back-emf constant [V*s/rad]";
+  param Kb = 0 "back-emf constant [V*s/rad]; 0: neglected (current-feedback amplifier)";
   var Ue "coil voltage [V]", Ie = 0 "coil current [A]", ome "armature angular velocity [rad/s]";
   rel Lc*der(Ie) = Ue - Rc*Ie - Kb*ome;
 }
@@ -55,20 +55,20 @@ class Coil super Element {
 ///   der(fie) = ome,  h = r*fie                     (flapper shift at the nozzles)
 /// Tstop: elastic stops at flapper travel +-hmax (BacklashLaw).
 class TorqueMotor super Element {
-  param Kt = 6.0 "torque constant [N*m/A]";
-  param Km = 8 "magnetic spring [N*m/rad]";
-  param Kat = 16 "armature pivot (flexure tube) stiffness [N*m/rad]";
-  param Ja = 2e-7 "armature and flapper inertia [kg*m2]";
-  param Ba = 1.2e-3 "armature damping [N*m*s/rad]";
-  param r = 8.5e-3 "pivot to nozzle axis [m]";
-  param b = 15e-3 "nozzle axis to feedback spring ball [m]";
-  param Kw = 3000 "feedback spring stiffness [N/m]";
+  param Kt = 6.0 "torque constant [N*m/A]; aileron model, derived: rated 8 mA -> spool 0.68 mm (docs/aileron.md)";
+  param Km = 8 "magnetic spring [N*m/rad]; aileron model choice: net armature stiffness Kat - Km = 8 (docs/aileron.md)";
+  param Kat = 16 "armature pivot (flexure tube) stiffness [N*m/rad]; aileron model choice (docs/aileron.md)";
+  param Ja = 2e-7 "armature and flapper inertia [kg*m2]; aileron model choice: armature ~1 kHz (docs/aileron.md)";
+  param Ba = 1.2e-3 "armature damping [N*m*s/rad]; aileron model choice: zeta ~0.4 (docs/aileron.md)";
+  param r = 8.5e-3 "pivot to nozzle axis [m]; aileron model choice (docs/aileron.md)";
+  param b = 15e-3 "nozzle axis to feedback spring ball [m]; aileron model choice (docs/aileron.md)";
+  param Kw = 3000 "feedback spring stiffness [N/m]; aileron model choice: spool loop ~85 Hz (docs/aileron.md)";
   param hmax = 30.5e-6 "flapper travel to the stops [m]; PHYSICS.md";
-  param kstop = 200 "stop stiffness [N*m/rad]";
-  param dstop = 2e-3 "stop damping [N*m*s/rad]";
-  param Rc = 1000 "coil resistance [Ohm]";
-  param Lc = 0.5 "coil inductance [H]";
-  param Kb = 0 "back-emf constant [V*s/rad]";
+  param kstop = 200 "stop stiffness [N*m/rad]; assumption (12x the pivot stiffness Kat)";
+  param dstop = 2e-3 "stop damping [N*m*s/rad]; assumption";
+  param Rc = 1000 "coil resistance [Ohm]; as Coil";
+  param Lc = 0.5 "coil inductance [H]; as Coil";
+  param Kb = 0 "back-emf constant [V*s/rad]; as Coil";
   var coil: Coil(Rc = Rc, Lc = Lc, Kb = Kb);
   var stop: BacklashLaw(b = 2*hmax/r, c = kstop, d = dstop, cgap = 0);
   var Ue "coil voltage [V]", Ie "coil current (the paper's Ie) [A]";
