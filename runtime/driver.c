@@ -484,9 +484,11 @@ static int open_csv(Run *r, const char *xname) {
 }
 
 /* ---- plot ---------------------------------------------------------------------------------------- */
-/* FILE.csv → FILE.svg; standard output → TASK.svg. */
+/* FILE.csv → FILE.svg; standard output → TASK.svg; /dev/null → /dev/null
+ * (not a /dev/null.svg beside it). */
 static char *plot_file_for(const Run *r) {
   const char *out = r->o.out_path;
+  if (out && strcmp(out, "/dev/null") == 0) return strdup(out);
   if (!out || strcmp(out, "-") == 0) out = r->m->task;
   size_t n = strlen(out);
   if (n > 4 && strcmp(out + n - 4, ".csv") == 0) n -= 4;
