@@ -442,28 +442,119 @@ static void loop_title(Emit *E, Buf *b, Loop *L) {
   buf_putc(b, ')');
 }
 
+typedef struct Stmt Stmt;
+struct Stmt {
+  const char *key;       /* code shape, interned in Emit.run_keys; NULL: a step emitted as it is */
+  int *slot; int nslot;
+  Step *step;            /* its comment comes from the step (or NULL) */
+  const char *note;      /* trailing comment of the first line (a name), or NULL */
+  const char *comment;   /* without a step: the comment line before it, or NULL */
+};
+typedef VEC(Stmt) StmtVec;
+typedef VEC(int) PatVec;
+static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n);
+static void push_line(StmtVec *v, const char *note, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static char *expr_text(Emit *E, const FExpr *e);
+
+/* The columns (unknowns) of a residual's row, into cols (deduplicated). */
+static void pattern_vars(Emit *E, const FExpr *e, const int *col_of, int *stamp, int row, PatVec *cols) {
+  if (!e) return;
+  Model *m = E->m;
+  if (e->kind == FX_VAR || (e->kind == FX_PRE && !(E->transient && E->pre_index[var_rep(m, e->id)] >= 0))) {
+    int c = col_of[var_rep(m, e->id)];
+    if (c >= 0 && stamp[c] != row + 1) { stamp[c] = row + 1; vec_push(cols, c); }
+    return;
+  }
+  pattern_vars(E, e->a, col_of, stamp, row, cols);
+  pattern_vars(E, e->b, col_of, stamp, row, cols);
+  pattern_vars(E, e->c, col_of, stamp, row, cols);
+  for (int i = 0; i < e->nargs; i++) pattern_vars(E, e->args[i], col_of, stamp, row, cols);
+}
+
+static int cmp_int(const void *a, const void *b) { return (*(const int *)a > *(const int *)b) - (*(const int *)a < *(const int *)b); }
+
+static void int_table(Buf *f, const char *name, const int *v, int n) {
+  buf_printf(f, "static const int %s[%d] = {", name, n ? n : 1);
+  for (int i = 0; i < n; i++) buf_printf(f, "%s%d", i % 16 ? ", " : i ? ",\n  " : "\n  ", v[i]);
+  buf_puts(f, n ? "\n};\n" : "0};\n");
+}
+
+/* A loop solved whole by sparse Newton (plan.c's whole_loop): which
+ * unknowns each residual holds, as compressed columns, rows sorted. */
+static void emit_sparsity(Emit *E, Loop *L, int k) {
+  Model *m = E->m;
+  int n = L->ntears;
+  int *col_of = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
+  for (int v = 0; v < m->vars.len; v++) col_of[v] = -1;
+  for (int j = 0; j < n; j++) col_of[L->tears[j]] = j;
+  int *stamp = xalloc(sizeof(int) * (size_t)(n + 1));
+  PatVec rows = {0}, cols = {0}, one = {0};   /* entries (row, col) by row */
+  for (int i = 0; i < L->nresid; i++) {
+    FRel *rel = &m->rels.data[L->resid[i]];
+    one.len = 0;
+    if (L->resid_var[i] < 0) {
+      pattern_vars(E, rel->lhs, col_of, stamp, i, &one);
+      pattern_vars(E, rel->rhs, col_of, stamp, i, &one);
+    } else {   /* V[out] - the method's value: the output and the inputs */
+      int c = col_of[L->resid_var[i]];
+      if (c >= 0 && stamp[c] != i + 1) { stamp[c] = i + 1; vec_push(&one, c); }
+      for (int a = 0; a < rel->nins; a++) pattern_vars(E, rel->ins[a], col_of, stamp, i, &one);
+    }
+    for (int q = 0; q < one.len; q++) { vec_push(&rows, i); vec_push(&cols, one.data[q]); }
+  }
+  int nnz = rows.len;
+  int *colptr = xalloc(sizeof(int) * (size_t)(n + 1)), *rowind = xalloc(sizeof(int) * (size_t)(nnz + 1));
+  int *fill = xalloc(sizeof(int) * (size_t)(n + 1));
+  for (int q = 0; q < nnz; q++) colptr[cols.data[q] + 1]++;
+  for (int j = 0; j < n; j++) colptr[j + 1] += colptr[j];
+  for (int q = 0; q < nnz; q++) rowind[colptr[cols.data[q]] + fill[cols.data[q]]++] = rows.data[q];   /* rows ascending */
+  for (int j = 0; j < n; j++) qsort(rowind + colptr[j], (size_t)(colptr[j + 1] - colptr[j]), sizeof(int), cmp_int);
+  Buf *f = &E->funcs;
+  buf_printf(f, "/* loop %d: the structure of its Jacobian (%d unknowns, %d entries) */\n", L->id, n, nnz);
+  int_table(f, xprintf("loop%d_colptr", k), colptr, n + 1);
+  int_table(f, xprintf("loop%d_rowind", k), rowind, nnz);
+  buf_printf(f, "static const nrt_sparsity loop%d_S = {%d, %d, loop%d_colptr, loop%d_rowind};\n"
+                "static nrt_sparse *loop%d_ws;\n\n", k, n, nnz, k, k, k);
+}
+
 static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   Model *m = E->m;
   Loop *L = s->loop;
   int k = ++E->nfn;
   Buf body = {0};
+  StmtVec st = {0};
   for (int i = 0; i < L->ntears; i++)
-    buf_printf(&body, "  V[%d] = x[%d];  /* tear: %s */\n", L->tears[i], i, m->vars.data[L->tears[i]].name);
+    push_line(&st, xprintf("tear: %s", m->vars.data[L->tears[i]].name), "V[%d] = x[%d];", L->tears[i], i);
   int nres = 0;
   for (int i = 0; i < L->ninner; i++) {
-    Step *st = L->inner[i];
-    if (st->kind == ST_METHOD) emit_loop_method(E, &body, L, st, &nres);
-    else {
-      step_comment(E, &body, "  ", st);
-      buf_printf(&body, "  V[%d] = ", st->var);
-      expr(E, &body, st->expr);
-      buf_printf(&body, ";  /* %s */\n", m->vars.data[st->var].name);
-      if (E->transient) collect_roots(E, st->expr);
+    Step *in = L->inner[i];
+    if (in->kind == ST_METHOD) {
+      emit_stmts(E, &body, "  ", st.data, st.len);
+      st.len = 0;
+      emit_loop_method(E, &body, L, in, &nres);
+    } else {
+      char *x = expr_text(E, in->expr);
+      push_line(&st, m->vars.data[in->var].name, "V[%d] = %s;", in->var, x);
+      free(x);
+      st.data[st.len - 1].step = in;
+      if (E->transient) collect_roots(E, in->expr);
     }
   }
   for (int i = 0; i < L->nresid; i++) {
-    if (L->resid_var[i] >= 0) continue;
-    if (L->wtear) {   /* Wegstein: the relation solved for its tear is the next iterate */
+    if (L->resid_var[i] >= 0 || L->wtear) continue;
+    Buf c = {0}, cm = {0};
+    buf_printf(&cm, "residual: %s: ", where(m, L->resid[i]));
+    c_comment_text(&cm, m->rels.data[L->resid[i]].text);
+    residual(E, &c, L->resid[i]);
+    push_line(&st, NULL, "r[%d] = %s;", i, c.data);
+    st.data[st.len - 1].comment = xstrdup(cm.data);
+    free(c.data); free(cm.data);
+  }
+  emit_stmts(E, &body, "  ", st.data, st.len);
+  st.len = 0;
+  for (int i = 0; i < L->nresid; i++) {
+    if (L->resid_var[i] >= 0 || !L->wtear) continue;
+    {   /* Wegstein: the relation solved for its tear is the next iterate */
       int j = L->wtear[i];
       buf_printf(&body, "  /* next %s from %s: ", m->vars.data[L->tears[j]].name, where(m, L->resid[i]));
       c_comment_text(&body, m->rels.data[L->resid[i]].text);
@@ -472,11 +563,6 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
       buf_puts(&body, ";\n");
       continue;
     }
-    buf_printf(&body, "  /* residual %d: %s: ", i, where(m, L->resid[i]));
-    c_comment_text(&body, m->rels.data[L->resid[i]].text);
-    buf_printf(&body, " */\n  r[%d] = ", i);
-    residual(E, &body, L->resid[i]);
-    buf_puts(&body, ";\n");
   }
   Buf title = {0};
   loop_title(E, &title, L);
@@ -488,22 +574,40 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
                 "  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n%s  return 0;\n}\n\n", k, body.data);
   free(body.data);
   int n = L->ntears;
-  const char *solver = L->wtear ? "nrt_wegstein" : strcmp(L->solver, "kinsol") == 0 ? "nrt_kinsol" : "nrt_newton";
+  bool sparse = !L->wtear && strcmp(L->solver, "sparse") == 0;
+  const char *solver = L->wtear ? "nrt_wegstein" : sparse ? "nrt_sparse_newton" :
+                       strcmp(L->solver, "kinsol") == 0 ? "nrt_kinsol" : "nrt_newton";
+  if (sparse) emit_sparsity(E, L, k);
   buf_printf(b, "%s/* ", indent);
   c_comment_text(b, title.data);
   buf_printf(b, ", solved by %s */\n", solver + 4);
-  buf_printf(b, "%s{ double x[%d], r[%d];\n", indent, n, n);
-  for (int i = 0; i < n; i++) buf_printf(b, "%s  x[%d] = V[%d];\n", indent, i, L->tears[i]);
+  if (n > 64) buf_printf(b, "%s{ static double x[%d], r[%d];  /* big: not on the stack */\n", indent, n, n);
+  else buf_printf(b, "%s{ double x[%d], r[%d];\n", indent, n, n);
+  char ind2[64];
+  snprintf(ind2, sizeof ind2, "%s  ", indent);
+  for (int i = 0; i < n; i++) push_line(&st, NULL, "x[%d] = V[%d];", i, L->tears[i]);
+  emit_stmts(E, b, ind2, st.data, st.len);
+  st.len = 0;
   if (L->wtear) {
     buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
     buf_printf(b, "%s  int s = nrt_wegstein(loop%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, k, n);
+  } else if (sparse) {
+    buf_printf(b, "%s  int s = nrt_sparse_newton(loop%d, in, %d, x, &loop%d_S, &loop%d_ws, &in->solver, &in->newton, &in->err);\n",
+               indent, k, n, k, k);
   } else {
     buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, solver, k, n);
   }
   buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
   c_string(b, title.data);
   buf_printf(b, ");\n%s  loop%d(in, x, r);  /* leave the block's variables at the solution */\n%s}\n", indent, k, indent);
-  for (int i = 0; i < L->nvars; i++) check_value(E, b, indent, L->vars[i], s);
+  for (int i = 0; i < L->nvars; i++) {
+    Buf c = {0};
+    check_value(E, &c, "", L->vars[i], s);
+    c.data[--c.len] = 0;   /* push_line adds the newline */
+    push_line(&st, NULL, "%s", c.data);
+    free(c.data);
+  }
+  emit_stmts(E, b, indent, st.data, st.len);
   free(title.data);
 }
 
@@ -520,13 +624,6 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
 #define RUN_PERIOD 8
 #define RUN_MIN 4          /* repetitions that make a loop */
 
-typedef struct Stmt {
-  const char *key;       /* code shape, interned in Emit.run_keys; NULL: a step emitted as it is */
-  int *slot; int nslot;
-  Step *step;            /* its comment comes from the step (or NULL) */
-  const char *note;      /* trailing comment of the first line (a name), or NULL */
-} Stmt;
-typedef VEC(Stmt) StmtVec;
 
 static HashMap run_keys;  /* shapes of the current emit_c (reset there) */
 
@@ -560,7 +657,7 @@ static Stmt stmt_of(const char *code, Step *s, const char *note) {
   const char *k = hashmap_get(&run_keys, key.data ? key.data : "");
   if (!k) { k = xstrdup(key.data ? key.data : ""); hashmap_put(&run_keys, k, (void *)k); }
   free(key.data);
-  Stmt st = {k, slots.data, slots.len, s, note};
+  Stmt st = {k, slots.data, slots.len, s, note, NULL};
   return st;
 }
 
@@ -628,6 +725,7 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       if (E->transient && st[j].step && st[j].step->expr) collect_roots(E, st[j].step->expr);
     if (!best) {
       if (st[i].step) step_comment(E, b, indent, st[i].step);
+      else if (st[i].comment) buf_printf(b, "%s/* %s */\n", indent, st[i].comment);
       stmt_code(b, indent, &st[i], NULL, st[i].note);
       i++;
       continue;
@@ -638,6 +736,7 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       long long *stride = xalloc(sizeof *stride * (size_t)(a->nslot + 1));
       for (int j = 0; j < a->nslot; j++) stride[j] = (long long)c->slot[j] - a->slot[j];
       if (a->step) step_comment(E, b, inner, a->step);
+      else if (a->comment) buf_printf(b, "%s/* %s */\n", inner, a->comment);
       const char *note = a->note && z->note ? xprintf("%s .. %s", a->note, z->note) : NULL;
       stmt_code(b, inner, a, stride, note);
     }
@@ -673,13 +772,12 @@ static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent)
   for (int i = 0; i < n; i++) {
     Step *s = steps[i];
     if (s->kind == ST_ASSIGN && s->expr) vec_push(&st, assign_stmt(E, s));
-    else vec_push(&st, ((Stmt){NULL, NULL, 0, s, NULL}));
+    else vec_push(&st, ((Stmt){NULL, NULL, 0, s, NULL, NULL}));
   }
   emit_stmts(E, b, indent, st.data, st.len);
 }
 
 /* One line of code (with a trailing note, or NULL) as a statement. */
-static void push_line(StmtVec *v, const char *note, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static void push_line(StmtVec *v, const char *note, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);

@@ -1092,8 +1092,8 @@ static void apply_settings(Flat *F, Inst *root) {
     }
     if (strcmp(s->name, "loops") == 0) {
       const char *v = setting_ident(s);
-      if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol"))
-        error_at(s->value->pos, "unknown loop solver '%s' (newton, wegstein, kinsol)", v);
+      if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol") && strcmp(v, "sparse"))
+        error_at(s->value->pos, "unknown loop solver '%s' (newton, wegstein, kinsol, sparse)", v);
       m->loop_solver = v;
       continue;
     }

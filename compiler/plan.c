@@ -29,6 +29,7 @@ typedef struct Planner {
   StepVec *steps;
   int *computed_by; /* var → rel, -1 input */
   int *rel_local;   /* make_loop: relation → its index in the block, else -1 */
+  int *var_mark;    /* whole_loop: var → the id of the loop it is in */
 } Planner;
 
 static Step *new_step(StepKind kind, int rel, int var) {
@@ -397,11 +398,58 @@ static bool pair_for_wegstein(Model *m, Loop *L) {
   return true;
 }
 
+/* A big block is solved whole, by sparse Newton on all its unknowns (with
+ * the structure of its Jacobian): tearing it greedily computes the block's
+ * variables one from another along chains, and rounding errors grow along a
+ * chain (a tridiagonal block of n unknowns torn to one amplifies them like
+ * 3^n).  NULL when the block does not have that form (a method with an output
+ * outside the block). */
+#define WHOLE_BLOCK 64
+
+static Step *whole_loop(Planner *P, Loop *L, int *rels, int nrels, int *vars, int nvars) {
+  Model *m = P->m;
+  if (!P->var_mark) P->var_mark = xalloc(sizeof(int) * (size_t)(P->g->nvars + 1));
+  for (int i = 0; i < nvars; i++) P->var_mark[vars[i]] = L->id;
+  VEC(Step *) inner = {0};
+  VEC(int) resid = {0}, resid_var = {0};
+  for (int i = 0; i < nrels; i++) {
+    FRel *rel = &m->rels.data[rels[i]];
+    if (rel->kind != REL_METHOD) { vec_push(&resid, rels[i]); vec_push(&resid_var, -1); continue; }
+    if (rel->nsubs) return NULL;
+    for (int k = 0; k < rel->nouts; k++) {
+      int v = var_rep(m, rel->outs[k]);
+      if (P->var_mark[v] != L->id) return NULL;
+      vec_push(&resid, rels[i]); vec_push(&resid_var, v);   /* residual: V[v] - the method's value */
+    }
+    Step *s = new_step(ST_METHOD, rels[i], -1);
+    s->how = "method";
+    vec_push(&inner, s);
+  }
+  if (resid.len != nvars) return NULL;
+  L->tears = xalloc(sizeof(int) * (size_t)nvars);
+  memcpy(L->tears, vars, sizeof(int) * (size_t)nvars);
+  L->ntears = nvars;
+  L->inner = inner.data; L->ninner = inner.len;
+  L->resid = resid.data; L->resid_var = resid_var.data; L->nresid = resid.len;
+  L->solver = "sparse";
+  for (int i = 0; i < nvars; i++) { P->known[vars[i]] = true; P->computed_by[vars[i]] = -2; }
+  Step *s = new_step(ST_LOOP, -1, -1);
+  s->loop = L;
+  s->how = L->solver;
+  return s;
+}
+
 static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   Model *m = P->m;
   Loop *L = xalloc(sizeof *L);
   L->id = ++P->p->nloops;
   L->vars = vars; L->nvars = nvars;
+  const char *want = m->loop_solver;
+  if (want && strcmp(want, "sparse") == 0) want = NULL;   /* sparse when the block allows it */
+  if (!want && (m->loop_solver || nvars >= WHOLE_BLOCK)) {
+    Step *whole = whole_loop(P, L, rels, nrels, vars, nvars);
+    if (whole) return whole;
+  }
   VEC(Step *) inner = {0};
   VEC(int) tears = {0}, resid = {0}, resid_var = {0};
   bool *used = xalloc((size_t)nrels);
@@ -474,7 +522,6 @@ static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   L->tears = tears.data; L->ntears = tears.len;
   L->inner = inner.data; L->ninner = inner.len;
   L->resid = resid.data; L->resid_var = resid_var.data; L->nresid = resid.len;
-  const char *want = m->loop_solver;
   L->solver = want ? want : L->ntears > 40 ? "kinsol" : "newton";
   if (want && strcmp(want, "wegstein") == 0 && !pair_for_wegstein(m, L))
     L->solver = "newton";   /* no fixed-point form: explain.c says so */

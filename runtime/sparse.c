@@ -16,6 +16,10 @@
 #include <string.h>
 #include <suitesparse/klu.h>
 
+/* A scaled residual this small is zero (rows scaled by their Jacobian
+ * entries times the unknowns' magnitudes: a relative error of rounding). */
+#define RES_ZERO 1e-14
+
 struct nrt_sparse {
   int n, nnz;
   const int *colptr, *rowind;
@@ -205,7 +209,7 @@ again:
   }
   double norm = rnorm(w, w->r);
   for (int it = 0; it < maxit; it++) {
-    if (norm == 0) return 0;
+    if (norm <= RES_ZERO) return 0;   /* the residual is at the level of rounding */
     if (stats) stats->iterations++;
     for (int i = 0; i < n; i++) w->dx[i] = -w->r[i];
     klu_solve(w->sym, w->num, n, 1, w->dx, &w->common);
@@ -218,7 +222,7 @@ again:
       if (s && s != NRT_ENAN) { if (stats) stats->failures++; return s; }
       if (s) continue;
       tnorm = rnorm(w, w->rt);
-      if (tnorm <= (1 - 1e-4 * lambda) * norm || tnorm == 0) { accepted = 1; break; }
+      if (tnorm <= (1 - 1e-4 * lambda) * norm || tnorm <= RES_ZERO) { accepted = 1; break; }
     }
     if (!accepted) goto refresh;
     int converged = 1;
