@@ -1,0 +1,56 @@
+# Big regular models: C loops for regular runs, big loops solved whole by
+# sparse Newton.  References are computed here, independently of nutc.
+. tests/lib.sh
+D=tests/e2e/scale
+
+# CascadedFirstOrder, N = 2000, tau = 1/N: x[N](1) = P(N, N), the Erlang CDF
+run_task $D/cascade.nut lags
+erlang=$(awk 'BEGIN { N = 2000; s = 0; lf = 0
+  for (k = 0; k < N; k++) { if (k > 0) lf += log(k); s += exp(-N + k*log(N) - lf) }
+  printf "%.15g", 1 - s }')
+expect_near scale.cascade_erlang "$(csv_get $TEST_OUT/lags.csv 'x[2000]' -1)" "$erlang" 1e-8
+expect_near scale.cascade_first "$(csv_get $TEST_OUT/lags.csv 'x[1]' -1)" 1 0 1e-12
+# the 2000 lags are one C loop, not 2000 statements
+"$NUTC" emit $D/cascade.nut -o $TEST_OUT/cascade.c
+steps=$(awk '/^static int steps/ { on = 1 } on { n++ } on && /^}/ { print n; exit }' $TEST_OUT/cascade.c)
+expect_true scale.cascade_steps_are_a_loop "$steps < 30"
+expect_grep scale.cascade_loop_text "for (int k = 0; k < 1999; k++)" $TEST_OUT/cascade.c
+
+# Oscillator network, N = 100: the node balance is one loop of 100 unknowns.
+"$NUTC" plan $D/oscnet.nut -t swing >$TEST_OUT/oscnet.plan
+expect_grep scale.oscnet_whole_loop "loop 1 over 100 unknowns .*sparse" $TEST_OUT/oscnet.plan
+# reference: RK4 of the same equations with the nodes by the Thomas algorithm
+ref=$(awk '
+function deriv(xx, vv, dx, dv,   i, cp, dp, den) {
+  cp[1] = -kc/(2*kc + k); dp[1] = k*xx[1]/(2*kc + k)
+  for (i = 2; i <= N; i++) { den = 2*kc + k + kc*cp[i-1]; cp[i] = -kc/den; dp[i] = (k*xx[i] + kc*dp[i-1])/den }
+  Y[N] = dp[N]
+  for (i = N - 1; i >= 1; i--) Y[i] = dp[i] - cp[i]*Y[i+1]
+  for (i = 1; i <= N; i++) { dx[i] = vv[i]; dv[i] = (k*(Y[i] - xx[i]) + (i == 1 ? F0 : 0))/m }
+}
+BEGIN {
+  N = 100; m = 1; k = 2; kc = 1; F0 = 1; h = 0.01
+  for (i = 1; i <= N; i++) { x[i] = 0; v[i] = 0 }
+  for (s = 0; s < 100; s++) {
+    deriv(x, v, ax, av)
+    for (i = 1; i <= N; i++) { tx[i] = x[i] + h/2*ax[i]; tv[i] = v[i] + h/2*av[i] }
+    deriv(tx, tv, bx, bv)
+    for (i = 1; i <= N; i++) { tx[i] = x[i] + h/2*bx[i]; tv[i] = v[i] + h/2*bv[i] }
+    deriv(tx, tv, cx, cv)
+    for (i = 1; i <= N; i++) { tx[i] = x[i] + h*cx[i]; tv[i] = v[i] + h*cv[i] }
+    deriv(tx, tv, ex, ev)
+    for (i = 1; i <= N; i++) { x[i] += h/6*(ax[i] + 2*bx[i] + 2*cx[i] + ex[i]); v[i] += h/6*(av[i] + 2*bv[i] + 2*cv[i] + ev[i]) }
+  }
+  deriv(x, v, ax, av)
+  printf "%.17g %.17g %.17g", x[1], Y[1], x[5] }')
+run_task $D/oscnet.nut swing
+set -- $ref
+expect_near scale.oscnet_x1 "$(csv_get $TEST_OUT/swing.csv 'x[1]' -1)" "$1" 1e-10
+expect_near scale.oscnet_y1 "$(csv_get $TEST_OUT/swing.csv 'y[1]' -1)" "$2" 1e-10
+expect_near scale.oscnet_x5 "$(csv_get $TEST_OUT/swing.csv 'x[5]' -1)" "$3" 1e-9
+# static equilibrium: N+1 springs kc between the walls, F0 at node 1:
+# y[1] = F0/(kc + kc/N), y[i] = y[1] (N+1-i)/N, x[1] = y[1] + F0/k
+run_task $D/oscnet.nut rest
+expect_near scale.oscnet_rest_y1 "$(csv_get $TEST_OUT/rest.csv 'y[1]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100)}')" 1e-12
+expect_near scale.oscnet_rest_y50 "$(csv_get $TEST_OUT/rest.csv 'y[50]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100)*51/100}')" 1e-12
+expect_near scale.oscnet_rest_x1 "$(csv_get $TEST_OUT/rest.csv 'x[1]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100) + 0.5}')" 1e-12
