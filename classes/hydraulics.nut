@@ -49,7 +49,7 @@ class VariableOrifice super OrificeLaw {
 
 /// Sharp-edged orifice of diameter d.
 class SharpOrifice super OrificeLaw {
-  param d = 1e-3 "orifice diameter [m]";
+  param d = 1e-3 "orifice diameter [m]; generic placeholder, set per instance";
   rel Q = q(p1, p2, pi*d^2/4, d);
   rel A = pi*d^2/4;
   rel dh = d;
@@ -58,8 +58,8 @@ class SharpOrifice super OrificeLaw {
 /// Laminar resistance (capillary, Hagen-Poiseuille): Q = (p1 - p2)/RL,
 /// RL = 128*mu*l/(pi*d^4) with mu at the mean pressure.
 class LaminarResistance super HydFourPort {
-  param l = 0.01 "length [m]";
-  param d = 0.5e-3 "diameter [m]";
+  param l = 0.01 "length [m]; generic placeholder (a 10 mm capillary), set per instance";
+  param d = 0.5e-3 "diameter [m]; generic placeholder, set per instance";
   var oil: Liquid;
   var Q "flow [m3/s]", RL "laminar resistance [Pa*s/m3]";
   fun rl(pa, pb) = 128*oil.mu(0.5*(pa + pb))*l/(pi*d^4);
@@ -77,11 +77,11 @@ class LaminarResistance super HydFourPort {
 ///   L = 4*rho*l/(pi*d^2).
 /// Incompressible: add an Elastance for the line's capacity.
 class Line super HydFourPort {
-  param l = 1 "length [m]";
-  param d = 8e-3 "inner diameter [m]";
-  param zeta = 1.5 "local loss coefficient (inlet + outlet) [-]";
+  param l = 1 "length [m]; generic placeholder, set per instance";
+  param d = 8e-3 "inner diameter [m]; generic placeholder (8 mm: a 10 x 1 tube), set per instance";
+  param zeta = 1.5 "local loss coefficient (inlet + outlet) [-]; sharp inlet 0.5 + outlet 1.0 (Idelchik)";
   param lambda = 0.04 "friction factor [-]; PHYSICS.md";
-  param Q0 = 0 "start flow [m3/s]";
+  param Q0 = 0 "start flow [m3/s]; start value, set per task";
   var oil: Liquid;
   var Q = Q0 "flow [m3/s]", rho "density [kg/m3]", RL "[Pa*s/m3]", RT "[Pa*s2/m6]", L "inertance [kg/m4]";
   fun rhom(pa, pb) = oil.rho(0.5*(pa + pb));
@@ -111,8 +111,8 @@ class Tee super HydFourPort {
 
 /// Volume elastance (fixed volume V): der(p) = E(p)/V*(Q1 - Q2).
 class Elastance super HydFourPort {
-  param V = 1e-4 "volume [m3]";
-  param p0 = 0 "start pressure [Pa]";
+  param V = 1e-4 "volume [m3]; generic placeholder, set per instance";
+  param p0 = 0 "start pressure [Pa]; start value, set per task";
   var oil: Liquid;
   var p = p0 "pressure [Pa]";
   rel p1 = p;
@@ -126,12 +126,12 @@ class Elastance super HydFourPort {
 /// (written with the compressibility beta(p) = 1/E(p): one division).
 /// sgn = +1 when xw > 0 enlarges the chamber.  The paper's velZ/verZ.
 class Chamber super HydFourPort {
-  param V0 = 1e-4 "volume at xw = 0 [m3]";
-  param Aw = 0 "area of the moving wall [m2]";
+  param V0 = 1e-4 "volume at xw = 0 [m3], dead volume included; generic placeholder, set per instance";
+  param Aw = 0 "area of the moving wall [m2]; 0: a fixed volume until set";
   param sgn = 1 "+1: xw > 0 enlarges the chamber; -1: shrinks it";
   param Ewall = 1e15 "wall modulus [Pa]: dV/V = dp/Ewall; thin tube ~ t*E_steel/D";
   param Vmin = 0.02*V0 "smallest volume [m3]; guards a piston at its end stop";
-  param p0 = 0 "start pressure [Pa]";
+  param p0 = 0 "start pressure [Pa]; start value, set per task";
   var oil: Liquid;
   var p = p0 "pressure [Pa]", V "volume [m3]", xw "wall position [m]", vw "wall velocity [m/s]";
   var Qw "flow displaced by the wall, leaving the liquid [m3/s]";
@@ -164,16 +164,16 @@ class Chamber super HydFourPort {
 class ServoSlit super HydFourPort {
   param d = 4.15e-3 "spool diameter [m]; PHYSICS.md (end area 1.35e-5 m2)";
   param k = 0.716 "slit length coefficient (fraction of the circumference) [-]; w = 9.33 mm, PHYSICS.md";
-  param w = k*pi*d "slit (port) width [m]";
+  param w = k*pi*d "slit (port) width [m]; derived";
   param z0 = -3e-6 "initial slit width [m]; overlap negative (the paper's z1...z4)";
   param dir = 1 "+1: the slit opens for z > 0; -1: it closes";
   param cr = 6e-6 "radial clearance [m]; PHYSICS.md";
   param re = 1e-6 "edge rounding radius [m]; PHYSICS.md";
-  param ecc = 0 "relative eccentricity of the spool [-]";
-  param Cd = 0.62 "discharge coefficient (the paper's mu) [-]";
-  param Cv = 0.98 "velocity coefficient [-]";
+  param ecc = 0 "relative eccentricity of the spool [-]; 0: concentric, the smallest leakage (fully eccentric: 1, 2.5x)";
+  param Cd = 0.62 "discharge coefficient (the paper's mu) [-]; sharp-edged metering edge, Merritt (1967)";
+  param Cv = 0.98 "velocity coefficient [-]; Merritt (1967)";
   param theta = 69*pi/180 "jet angle [rad]; von Mises 69 deg";
-  param Re_cr = 10 "critical Reynolds number of the metering edge [-]";
+  param Re_cr = 10 "critical Reynolds number of the metering edge [-]; as OrificeLaw (Merritt: turbulent above ~10)";
   var oil: Liquid;
   var z "spool shift [m]", x "signed slit width [m]", xo "slit opening [m]", L "overlap length [m]";
   var a "metering gap (FzQ) [m]", Q "flow from left to right [m3/s]", Fz "flow force on the spool, +z [N]";
@@ -204,15 +204,15 @@ class ServoSlit super HydFourPort {
 /// slit from the tee to the right port (return), the tee's branch goes to the
 /// cylinder chamber.  Fz = summed flow force of both slits (Fz13, Fz24).
 class SlitPair super HydFourPort {
-  param d = 4.15e-3 "spool diameter [m]";
-  param k = 0.716 "slit length coefficient [-]";
-  param cr = 6e-6 "radial clearance [m]";
-  param re = 1e-6 "edge rounding radius [m]";
-  param Cd = 0.62 "discharge coefficient [-]";
-  param zs0 = -3e-6 "initial width of the supply slit [m] (overlap negative)";
-  param dirs = 1 "+1: the supply slit opens for z > 0";
-  param zr0 = -3e-6 "initial width of the return slit [m] (overlap negative)";
-  param dirr = -1 "+1: the return slit opens for z > 0";
+  param d = 4.15e-3 "spool diameter [m]; as ServoSlit (PHYSICS.md)";
+  param k = 0.716 "slit length coefficient [-]; as ServoSlit (PHYSICS.md)";
+  param cr = 6e-6 "radial clearance [m]; as ServoSlit (PHYSICS.md)";
+  param re = 1e-6 "edge rounding radius [m]; as ServoSlit (PHYSICS.md)";
+  param Cd = 0.62 "discharge coefficient [-]; as ServoSlit";
+  param zs0 = -3e-6 "initial width of the supply slit [m] (overlap negative); as ServoSlit: 3 um overlap, aileron choice";
+  param dirs = 1 "+1: the supply slit opens for z > 0 [-]; convention";
+  param zr0 = -3e-6 "initial width of the return slit [m] (overlap negative); as ServoSlit: 3 um overlap, aileron choice";
+  param dirr = -1 "+1: the return slit opens for z > 0 [-]; convention: -1, it closes as the supply slit opens";
   var oil: Liquid;
   var ss: ServoSlit(oil = oil, d = d, k = k, cr = cr, re = re, Cd = Cd, z0 = zs0, dir = dirs) "supply slit";
   var sr: ServoSlit(oil = oil, d = d, k = k, cr = cr, re = re, Cd = Cd, z0 = zr0, dir = dirr) "return slit";
@@ -241,9 +241,9 @@ class SlitPair super HydFourPort {
 class NozzleFlapper super OrificeLaw {
   param DN = 0.4e-3 "nozzle diameter [m]; assumption (Moog 30 class)";
   param xf0 = 50.7e-6 "nozzle-flapper gap at null [m]; PHYSICS.md 'nozzle 50.7 um'";
-  param dir = 1 "+1: h > 0 closes this nozzle";
-  param eg = 0.2e-6 "smoothing of the gap near contact [m]";
-  param AN = pi*DN^2/4 "nozzle area [m2]";
+  param dir = 1 "+1: h > 0 closes this nozzle [-]; convention";
+  param eg = 0.2e-6 "smoothing of the gap near contact [m]; numerical, 0.4 % of the null gap";
+  param AN = pi*DN^2/4 "nozzle area [m2]; derived";
   var h "flapper shift from the centre [m]", xg "nozzle-flapper gap [m]", Fh "jet force on the flapper, +h [N]";
   fun xgf(hh) = 0.5*(xf0 - dir*hh + sqrt((xf0 - dir*hh)^2 + eg^2));
   rel Q = q(p1, p2, pi*DN*xgf(h), 2*xgf(h));
@@ -264,12 +264,12 @@ class NozzleFlapper super OrificeLaw {
 class NozzleFlapperValve super HydFourPort {
   param DN = 0.4e-3 "nozzle diameter [m]; assumption";
   param xf0 = 50.7e-6 "nozzle-flapper gap at null [m]; PHYSICS.md";
-  param Cdf = 0.6 "nozzle (curtain) discharge coefficient [-]";
-  param Cdo = 0.8 "inlet orifice discharge coefficient [-] (short tube)";
-  param d0 = sqrt(4*Cdf*DN*xf0/Cdo) "inlet orifice diameter [m]: null pressure = (supply + return)/2";
+  param Cdf = 0.6 "nozzle (curtain) discharge coefficient [-]; aileron choice (docs/aileron.md)";
+  param Cdo = 0.8 "inlet orifice discharge coefficient [-]; aileron choice: short tube (docs/aileron.md)";
+  param d0 = sqrt(4*Cdf*DN*xf0/Cdo) "inlet orifice diameter [m]; derived: null pressure = (supply + return)/2";
   param As = 1.35e-5 "spool end area [m2]; PHYSICS.md";
   param Vc = 1e-7 "spool end chamber volume at null [m3]; assumption";
-  param p0 = 10.65e6 "start pressure of the end chambers [Pa]";
+  param p0 = 10.65e6 "start pressure of the end chambers [Pa]; start value: (21 + 0.3)/2 MPa, PHYSICS.md supply and return";
   var oil: Liquid;
   var ora: SharpOrifice(oil = oil, d = d0, Cd = Cdo) "inlet orifice R_a";
   var orb: SharpOrifice(oil = oil, d = d0, Cd = Cdo) "inlet orifice R_b";
@@ -323,11 +323,11 @@ class Spool super Element {
 /// Seal friction (O-ring, smooth Stribeck), Coulomb level growing with the
 /// pressures it seals: Fc = Fc0 + kp*(pa+ + pb+), Fbrk = fbr*Fc.
 class SealFriction super Element {
-  param Fc0 = 100 "Coulomb friction at zero pressure [N]";
-  param kp = 1e-5 "pressure coefficient [N/Pa] (= m2)";
-  param fbr = 1.3 "breakaway / Coulomb ratio [-]";
-  param vbrk = 5e-3 "breakaway velocity [m/s]";
-  param f = 0 "viscous coefficient [N*s/m]";
+  param Fc0 = 100 "Coulomb friction at zero pressure [N]; generic placeholder (an O-ring of ~50 mm), set per instance";
+  param kp = 1e-5 "pressure coefficient [N/Pa] (= m2); generic placeholder, set per instance";
+  param fbr = 1.3 "breakaway / Coulomb ratio [-]; typical elastomer seal 1.2-1.5 (assumption)";
+  param vbrk = 5e-3 "breakaway velocity [m/s]; typical 1-10 mm/s (assumption)";
+  param f = 0 "viscous coefficient [N*s/m]; 0: none unless set";
   var law: StribeckLaw(vbrk = vbrk, f = f);
   var v "sliding velocity [m/s]", pa "sealed pressure a [Pa]", pb "sealed pressure b [Pa]";
   var Fc "Coulomb level [N]", F "friction force, opposing v [N]";
@@ -350,14 +350,14 @@ class SealFriction super Element {
 class Piston super Element {
   param A1 = 5.71e-3 "active area, chamber 1 [m2]; PHYSICS.md";
   param A2 = 5.71e-3 "active area, chamber 2 [m2]; PHYSICS.md";
-  param mpi = 8 "mass of piston with rod [kg]";
+  param mpi = 8 "mass of piston with rod [kg]; aileron choice: piston + 0.5 m steel rod (docs/aileron.md)";
   param cv = 1.7e4 "viscous friction [N*s/m]; PHYSICS.md";
-  param Fcp = 200 "piston seal Coulomb friction at zero pressure [N]";
-  param kpp = 2e-5 "piston seal pressure coefficient [m2]";
-  param Fcr = 150 "rod seal Coulomb friction at zero pressure [N]";
-  param kpr = 1e-5 "rod seal pressure coefficient [m2]";
-  param fbr = 1.3 "breakaway / Coulomb ratio of the seals [-]";
-  param vbrk = 5e-3 "breakaway velocity [m/s]";
+  param Fcp = 200 "piston seal Coulomb friction at zero pressure [N]; aileron choice (docs/aileron.md)";
+  param kpp = 2e-5 "piston seal pressure coefficient [m2]; aileron choice (docs/aileron.md)";
+  param Fcr = 150 "rod seal Coulomb friction at zero pressure [N]; aileron choice (docs/aileron.md)";
+  param kpr = 1e-5 "rod seal pressure coefficient [m2]; aileron choice (docs/aileron.md)";
+  param fbr = 1.3 "breakaway / Coulomb ratio of the seals [-]; as SealFriction";
+  param vbrk = 5e-3 "breakaway velocity [m/s]; as SealFriction (the aileron model sets 0.025)";
   var law: StribeckLaw(vbrk = vbrk) "friction law of the three seals";
   var p1ch "pressure, chamber 1 [Pa]", p2ch "pressure, chamber 2 [Pa]";
   var vpi = 0 "piston velocity [m/s]", vcy "cylinder body velocity [m/s]", vrel "piston velocity relative to the body [m/s]";
@@ -378,6 +378,13 @@ class Piston super Element {
   rel Fb = -A1*p1ch + A2*p2ch + Ffpi + Ffr;
   rel Q1pf = A1*vrel;
   rel Q2pf = A2*vrel;
+}
+
+/// Piston orifice Q5: a sharp orifice through the piston from chamber 1
+/// (left port) to chamber 2 (right port), a deliberate leak that damps the
+/// load resonance (the paper's piston with Q5).
+class PistonOrifice super SharpOrifice {
+  param d = 0.1e-3 "orifice diameter [m]; aileron choice: ~0.05 L/min at 10 MPa (docs/aileron.md)";
 }
 
 /// Piston rod elasticity er (with the linkage up to the crank pin), spring

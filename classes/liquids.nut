@@ -21,7 +21,7 @@ use "ports.nut";
 /// defaults are those of HLP22).  Functions of pressure p [Pa, gauge]:
 /// beta(p) [1/Pa], E(p) = 1/beta(p) [Pa], rho(p) [kg/m3], nu(p) [m2/s], mu(p) [Pa*s].
 class Liquid {
-  param T = 40 "temperature [degC]";
+  param T = 40 "temperature [degC]; PHYSICS.md: oil at 40 degC";
   param air = 0.005 "undissolved air, volume fraction at atmospheric pressure [-]; PHYSICS.md: 0 ... 0.05";
   param kappa = 1.0 "polytropic exponent of the air [-]; 1 isothermal (slow) ... 1.4 adiabatic (fast)";
   param rho15 = 870 "density at 15 degC, atmospheric [kg/m3]; PHYSICS.md: 863-881 for HLP";
@@ -29,12 +29,12 @@ class Liquid {
   param Af = 14 - 0.1*(T - 20) "pressure slope of the liquid bulk modulus [-]; PHYSICS.md (HLP22 and heavier)";
   param Bf = (18.4 - 0.10*(T - 20))*1e8 "liquid bulk modulus at p = 0 [Pa]; PHYSICS.md (HLP22 and heavier)";
   param nu_a = 22 "viscosity point a [cSt]; ISO VG 22: 22 cSt at 40 degC (ISO 3448)";
-  param Ta = 40 "temperature of point a [degC]";
+  param Ta = 40 "temperature of point a [degC]; ISO 3448 reference temperature";
   param nu_b = 4.3 "viscosity point b [cSt]; typical HLP22 (VI ~ 100) datasheet value at 100 degC";
-  param Tb = 100 "temperature of point b [degC]";
-  param WB = (log10(log10(nu_a + 0.7)) - log10(log10(nu_b + 0.7)))/(log10(Tb + 273.15) - log10(Ta + 273.15)) "Walther slope B [-]";
-  param WA = log10(log10(nu_a + 0.7)) + WB*log10(Ta + 273.15) "Walther constant A [-]";
-  param nuT = (pow(10, pow(10, WA - WB*log10(T + 273.15))) - 0.7)*1e-6 "kinematic viscosity at T, atmospheric, no air [m2/s]";
+  param Tb = 100 "temperature of point b [degC]; the datasheet (ASTM D445) second point";
+  param WB = (log10(log10(nu_a + 0.7)) - log10(log10(nu_b + 0.7)))/(log10(Tb + 273.15) - log10(Ta + 273.15)) "Walther slope B [-]; derived: the line through both points (ASTM D341)";
+  param WA = log10(log10(nu_a + 0.7)) + WB*log10(Ta + 273.15) "Walther constant A [-]; derived (ASTM D341)";
+  param nuT = (pow(10, pow(10, WA - WB*log10(T + 273.15))) - 0.7)*1e-6 "kinematic viscosity at T, atmospheric, no air [m2/s]; derived: Walther at T";
   param nucap = 2.5*nuT "upper limit of nu(p) [m2/s]; PHYSICS.md";
   fun pc(p) = max(p, -0.9e5);
   fun betaf(p) = 1/(Af*pc(p) + Bf);
@@ -84,9 +84,9 @@ class MIL5606 super Liquid {
 /// assumed (5 + 0.1*T)*1e-4 1/K.  Replace by datasheet values where they matter.
 class Skydrol super Liquid {
   param nu_a = 10.8 "[cSt] at 37.8 degC; typical SAE AS1241 type IV datasheet";
-  param Ta = 37.8 "[degC] (100 F)";
+  param Ta = 37.8 "[degC] (100 F); the datasheet point";
   param nu_b = 3.9 "[cSt] at 98.9 degC; typical SAE AS1241 type IV datasheet";
-  param Tb = 98.9 "[degC] (210 F)";
+  param Tb = 98.9 "[degC] (210 F); the datasheet point";
   param rho15 = 1010 "[kg/m3]; ~1.00 g/cm3 at 25 degC, extrapolated to 15 degC";
   param alfa = (5 + 0.1*T)*1e-4 "[1/K]; assumption";
 }

@@ -17,10 +17,10 @@ use "ports.nut";
 /// accept it; the peak |F| = Fbrk is reached near |v| = vbrk.  Also used for
 /// torques (F [N*m], v [rad/s], f [N*m*s/rad]).
 class StribeckLaw {
-  param vbrk = 0.01 "breakaway velocity [m/s] (or [rad/s])";
-  param f = 0 "viscous coefficient [N*s/m] (or [N*m*s/rad])";
-  param vSt = vbrk*sqrt(2) "Stribeck velocity [m/s]";
-  param vCoul = vbrk/10 "Coulomb velocity threshold [m/s]";
+  param vbrk = 0.01 "breakaway velocity [m/s] (or [rad/s]); generic placeholder, set per instance";
+  param f = 0 "viscous coefficient [N*s/m] (or [N*m*s/rad]); 0: none unless set";
+  param vSt = vbrk*sqrt(2) "Stribeck velocity [m/s]; PHYSICS.md: vbrk*sqrt(2)";
+  param vCoul = vbrk/10 "Coulomb velocity threshold [m/s]; PHYSICS.md: vbrk/10";
   fun F(v, Fc, Fbrk) = sqrt(2*exp(1))*(Fbrk - Fc)*exp(-(v/vSt)^2)*v/vSt + Fc*tanh(v/vCoul) + f*v;
   // The same law from its two shapes of v, for elements whose several
   // frictions share one v and one law (Piston): the exp and the tanh once.
@@ -39,11 +39,11 @@ class StribeckLaw {
 /// inside the play, so that a static force always has exactly one deflection
 /// (Newton never meets a zero slope).
 class BacklashLaw {
-  param b = 1e-4 "total play [m] (or [rad])";
-  param c = 1e7 "contact stiffness [N/m] (or [N*m/rad])";
-  param d = 0 "contact damping [N*s/m] (or [N*m*s/rad])";
+  param b = 1e-4 "total play [m] (or [rad]); generic placeholder, set per instance";
+  param c = 1e7 "contact stiffness [N/m] (or [N*m/rad]); generic placeholder, set per instance";
+  param d = 0 "contact damping [N*s/m] (or [N*m*s/rad]); 0: none unless set";
   param cgap = 1e-2*c "stiffness inside the play [N/m]; regularisation";
-  param eps = 0.1*b "smoothing of the contact corners [m]";
+  param eps = 0.1*b "smoothing of the contact corners [m]; regularisation, b/10";
   fun dz(x) = x + 0.5*(sqrt((x - 0.5*b)^2 + eps^2) - sqrt((x + 0.5*b)^2 + eps^2));
   fun w(x) = 1 + 0.5*((x - 0.5*b)/sqrt((x - 0.5*b)^2 + eps^2) - (x + 0.5*b)/sqrt((x + 0.5*b)^2 + eps^2));
   fun Fcon(x, v) = c*dz(x) + d*w(x)*v;
@@ -54,7 +54,7 @@ class BacklashLaw {
 
 /// Mass: m*der(v) = F1 - F2; both ports move with v.
 class Mass super TransFourPort {
-  param m = 1 "mass [kg]";
+  param m = 1 "mass [kg]; generic placeholder, set per instance";
   var v = 0 "velocity [m/s]";
   rel m*der(v) = F1 - F2;
   rel v1 = v;
@@ -63,7 +63,7 @@ class Mass super TransFourPort {
 
 /// Linear spring, deflection state dx (compression for v1 > v2).
 class Spring super TransFourPort {
-  param c = 1e6 "stiffness [N/m]";
+  param c = 1e6 "stiffness [N/m]; generic placeholder, set per instance";
   var dx = 0 "deflection [m]";
   rel der(dx) = v1 - v2;
   rel F1 = c*dx;
@@ -72,15 +72,15 @@ class Spring super TransFourPort {
 
 /// Linear damper.
 class Damper super TransFourPort {
-  param d = 1e3 "damping [N*s/m]";
+  param d = 1e3 "damping [N*s/m]; generic placeholder, set per instance";
   rel F1 = d*(v1 - v2);
   rel F2 = F1;
 }
 
 /// Spring and damper in parallel (Kelvin-Voigt), deflection state dx.
 class SpringDamper super TransFourPort {
-  param c = 1e6 "stiffness [N/m]";
-  param d = 0 "damping [N*s/m]";
+  param c = 1e6 "stiffness [N/m]; generic placeholder, set per instance";
+  param d = 0 "damping [N*s/m]; 0: none unless set";
   var dx = 0 "deflection [m]";
   rel der(dx) = v1 - v2;
   rel F1 = c*dx + d*(v1 - v2);
@@ -89,10 +89,10 @@ class SpringDamper super TransFourPort {
 
 /// Smooth Stribeck friction between the two ports (relative velocity v1 - v2).
 class Friction super TransFourPort {
-  param Fc = 100 "Coulomb force [N]";
-  param Fbrk = 1.3*Fc "breakaway force [N]";
-  param vbrk = 0.01 "breakaway velocity [m/s]";
-  param f = 0 "viscous coefficient [N*s/m]";
+  param Fc = 100 "Coulomb force [N]; generic placeholder, set per instance";
+  param Fbrk = 1.3*Fc "breakaway force [N]; typical 1.2-1.5 Fc (assumption)";
+  param vbrk = 0.01 "breakaway velocity [m/s]; generic placeholder, set per instance";
+  param f = 0 "viscous coefficient [N*s/m]; 0: none unless set";
   var law: StribeckLaw(vbrk = vbrk, f = f);
   rel F1 = law.F(v1 - v2, Fc, Fbrk);
   rel F2 = F1;
@@ -100,9 +100,9 @@ class Friction super TransFourPort {
 
 /// Backlash with elastic contact between the two ports, deflection state dx.
 class Backlash super TransFourPort {
-  param b = 1e-4 "total play [m]";
-  param c = 1e7 "contact stiffness [N/m]";
-  param d = 0 "contact damping [N*s/m]";
+  param b = 1e-4 "total play [m]; generic placeholder, set per instance";
+  param c = 1e7 "contact stiffness [N/m]; generic placeholder, set per instance";
+  param d = 0 "contact damping [N*s/m]; 0: none unless set";
   var law: BacklashLaw(b = b, c = c, d = d);
   var dx = 0 "relative displacement [m]";
   rel der(dx) = v1 - v2;
@@ -114,7 +114,7 @@ class Backlash super TransFourPort {
 
 /// Rotational inertia: J*der(om) = T1 - T2.
 class Inertia super RotFourPort {
-  param J = 1 "moment of inertia [kg*m2]";
+  param J = 1 "moment of inertia [kg*m2]; generic placeholder, set per instance";
   var om = 0 "angular velocity [rad/s]";
   rel J*der(om) = T1 - T2;
   rel om1 = om;
@@ -123,8 +123,8 @@ class Inertia super RotFourPort {
 
 /// Torsion spring and damper, twist state dfi.
 class TorsionSpring super RotFourPort {
-  param c = 1e5 "torsional stiffness [N*m/rad]";
-  param d = 0 "torsional damping [N*m*s/rad]";
+  param c = 1e5 "torsional stiffness [N*m/rad]; generic placeholder, set per instance";
+  param d = 0 "torsional damping [N*m*s/rad]; 0: none unless set";
   var dfi = 0 "twist [rad]";
   rel der(dfi) = om1 - om2;
   rel T1 = c*dfi + d*(om1 - om2);
@@ -133,17 +133,17 @@ class TorsionSpring super RotFourPort {
 
 /// Rotational damper.
 class RotDamper super RotFourPort {
-  param d = 1 "damping [N*m*s/rad]";
+  param d = 1 "damping [N*m*s/rad]; generic placeholder, set per instance";
   rel T1 = d*(om1 - om2);
   rel T2 = T1;
 }
 
 /// Smooth Stribeck friction torque (relative angular velocity om1 - om2).
 class RotFriction super RotFourPort {
-  param Tc = 10 "Coulomb torque [N*m]";
-  param Tbrk = 1.3*Tc "breakaway torque [N*m]";
-  param ombrk = 0.01 "breakaway angular velocity [rad/s]";
-  param f = 0 "viscous coefficient [N*m*s/rad]";
+  param Tc = 10 "Coulomb torque [N*m]; generic placeholder, set per instance";
+  param Tbrk = 1.3*Tc "breakaway torque [N*m]; typical 1.2-1.5 Tc (assumption)";
+  param ombrk = 0.01 "breakaway angular velocity [rad/s]; generic placeholder, set per instance";
+  param f = 0 "viscous coefficient [N*m*s/rad]; 0: none unless set";
   var law: StribeckLaw(vbrk = ombrk, f = f);
   rel T1 = law.F(om1 - om2, Tc, Tbrk);
   rel T2 = T1;
@@ -152,9 +152,9 @@ class RotFriction super RotFourPort {
 /// Torsion elasticity with backlash (elastic contact): the play b in series
 /// with the torsional stiffness c; twist state fibl.
 class RotBacklash super RotFourPort {
-  param b = 1e-4 "total angular play [rad]";
-  param c = 1e6 "torsional stiffness in contact [N*m/rad]";
-  param d = 0 "torsional damping in contact [N*m*s/rad]";
+  param b = 1e-4 "total angular play [rad]; generic placeholder, set per instance";
+  param c = 1e6 "torsional stiffness in contact [N*m/rad]; generic placeholder, set per instance";
+  param d = 0 "torsional damping in contact [N*m*s/rad]; 0: none unless set";
   var law: BacklashLaw(b = b, c = c, d = d);
   var fibl = 0 "twist including the play [rad]";
   rel der(fibl) = om1 - om2;
@@ -173,8 +173,8 @@ class RotBacklash super RotFourPort {
 ///   kFr(fic) = kvr(fic)  (virtual work; friction is a separate element).
 /// Left port (Fr, vr): translational, rod side; right port (TFr, omc): shaft.
 class Crank super Element {
-  param r = 0.155 "crank radius (lever arm) [m]";
-  param L0 = 0.45 "actuator eye-to-pin length at mid stroke [m]";
+  param r = 0.155 "crank radius (lever arm) [m]; PHYSICS.md lever arm";
+  param L0 = 0.45 "actuator eye-to-pin length at mid stroke [m]; aileron choice (docs/aileron.md)";
   var Fr "rod force on the crank pin, along the actuator [N]", vr "rod end velocity [m/s]";
   var TFr "crank torque from the rod force [N*m]", omc "crank angular velocity [rad/s]";
   var fic "crank angle [rad]", xr "rod end displacement [m]";
@@ -196,10 +196,10 @@ class HingeAero {
   param q = 10e3 "dynamic pressure [Pa]; ~128 m/s at sea level";
   param S = 2.5 "aileron area [m2]; assumption (large transport outboard aileron)";
   param c = 0.5 "aileron mean chord aft of the hinge [m]; assumption";
-  param Ch0 = 0 "hinge moment coefficient at zero (symmetric section) [-]";
+  param Ch0 = 0 "hinge moment coefficient at zero [-]; 0: symmetric section (assumption)";
   param Cha = -0.25 "dCh/dalpha [1/rad]; typical plain flap, aerodynamic balance";
   param Chd = -0.55 "dCh/ddelta [1/rad]; typical plain flap, aerodynamic balance";
-  param alpha = 0.05 "wing angle of attack at the aileron [rad]";
+  param alpha = 0.05 "wing angle of attack at the aileron [rad]; assumption (cruise, ~3 deg)";
   fun Tp(fi) = q*S*c*(Ch0 + Cha*alpha + Chd*fi);
 }
 
@@ -213,14 +213,14 @@ class HingeAero {
 class Aileron super Element {
   param I = 177 "moment of inertia of surface and crank about the hinge [kg*m2]; PHYSICS.md";
   param ca = 5e6 "torsional stiffness between crank and surface [N*m/rad]; assumption (torque tube)";
-  param da = 0 "torsional damping [N*m*s/rad]";
-  param bl = 1e-4 "crank mechanism backlash (total) [rad]";
+  param da = 0 "torsional damping [N*m*s/rad]; 0 unless set (the aileron model: 2 % of critical, PHYSICS.md)";
+  param bl = 1e-4 "crank mechanism backlash (total) [rad]; aileron choice (docs/aileron.md)";
   param ma = 60 "surface mass [kg]; assumption";
   param rcg = 0.05 "centre of gravity behind the hinge [m]; assumption (mass balanced)";
-  param fim = 0 "wing dihedral/attitude angle added in the dead weight [rad]";
+  param fim = 0 "wing dihedral/attitude angle added in the dead weight [rad]; 0: level wing";
   param Tfc = 20 "bearing Coulomb friction [N*m]; assumption";
   param Tfbrk = 30 "bearing breakaway friction [N*m]; assumption";
-  param ombrk = 0.01 "breakaway angular velocity [rad/s]";
+  param ombrk = 0.01 "breakaway angular velocity [rad/s]; assumption";
   param Tfv = 50 "bearing viscous friction [N*m*s/rad]; assumption";
   var aero: HingeAero;
   var tor: RotBacklash(b = bl, c = ca, d = da);

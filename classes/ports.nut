@@ -11,7 +11,7 @@
 
 /// Constants every element may use.
 class Element {
-  param pi = 3.141592653589793 "pi [-]";
+  param pi = 3.141592653589793 "pi [-]; the constant";
   param g = 9.80665 "standard gravity [m/s2]; ISO 80000-3";
 }
 

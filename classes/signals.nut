@@ -15,21 +15,21 @@
 // task's `given x = sine(...)`, which the planner differentiates.
 use "ports.nut";
 
-/// Signal base class: the output y of time; as a class of its own a
-/// constant (y = c), the null disturbance.
+/// Signal base class: the output y, no relation of its own.  A component
+/// declared as a Signal takes a subclass by class choice; left a Signal, y
+/// is a variable the task must give or the plan reports undetermined.
 class Signal super Element {
-  param c = 0 "value of the constant signal [unit of y]";
   var y "signal value [unit of the driven variable]";
 }
 
-/// The constant signal y = c (Signal itself is one too, but with no
-/// relation, so that a subclass can state its own).
+/// The constant signal y = c (the null disturbance by default).
 class Constant super Signal {
+  param c = 0 "value [unit of y]; 0: no disturbance";
   rel y = c;
 }
 
 /// Step from v0 to v1 at time `at` (the built-in step(v0, v1, at); `to`
-/// is a keyword, hence v0, v1 as in Ramp).
+/// is a keyword, hence v0, v1 as in Ramp).  Defaults: the unit step at 0.
 class Step super Signal {
   param v0 = 0 "value before the step [unit of y]";
   param v1 = 1 "value from the step on [unit of y]";
@@ -38,7 +38,8 @@ class Step super Signal {
 }
 
 /// Ramp from v0 at t0 to v1 at t1, constant before and after (the built-in
-/// ramp(t0, t1, v0, v1)); t1 <= t0 is a step at t0.
+/// ramp(t0, t1, v0, v1)); t1 <= t0 is a step at t0.  Defaults: 0 to 1
+/// over the first second.
 class Ramp super Signal {
   param t0 = 0 "start of the ramp [s]";
   param t1 = 1 "end of the ramp [s]";
@@ -48,7 +49,7 @@ class Ramp super Signal {
 }
 
 /// Sine y = offset + amp*sin(2*pi*f*time + phase) (the built-in
-/// sine(amp, f, phase, offset)).
+/// sine(amp, f, phase, offset)).  Defaults: the unit sine at 1 Hz.
 class Sine super Signal {
   param amp = 1 "amplitude [unit of y]";
   param f = 1 "frequency [Hz]";
@@ -59,9 +60,10 @@ class Sine super Signal {
 
 /// Pulse: `high` on [t_on + k*period, t_on + k*period + width), `low`
 /// otherwise; period <= 0 gives one pulse (the built-in pulse(low, high,
-/// t_on, width, period)).  The edges are compared as times, t_on +
-/// k*period + width, as the built-in does (a difference such as
-/// t - t_on - k*period would put an edge on the output grid an ulp off).
+/// t_on, width, period)).  Defaults: one unit pulse of 0.1 s at 0.  The
+/// edges are compared as times, t_on + k*period + width, as the built-in
+/// does (a difference such as t - t_on - k*period would put an edge on
+/// the output grid an ulp off).
 class Pulse super Signal {
   param low = 0 "value outside the pulses [unit of y]";
   param high = 1 "value during a pulse [unit of y]";

@@ -275,3 +275,45 @@ expect_near signals.pulse_located_rk4 "$(get pushed_rk4 body.v 2)" "$(calc 'BEGI
 expect_near signals.pulse_area_rk4 "$(get pushed_rk4 body.v -1)" 0.2 1e-12
 expect_near signals.pulse_area_cvode "$(get pushed_cvode body.v -1)" 0.2 1e-8
 rowcheck signals.ramp_force $TEST_OUT/ramped.csv body.v 'x < 0.3 ? 5*x^2 : 0.45 + 3*(x - 0.3)' 1e-12 1e-15
+
+# ---- crank (r = 0.155 m, L0 = 0.45 m): xr = l(fic) - L0, l = sqrt((L0 + r*sin f)^2 + (r*cos f - r)^2);
+#      vr = kvr*omc with kvr = dxr/dfic (central differences of the swept stroke), TFr*omc = Fr*vr
+#      (virtual work), kvr(0) = r (the lever arm at mid stroke)
+M=$D/mechanism.nut
+for t in crank pilot_null pilot_h q5; do run_task $M $t; done
+B='function xr(f) { return sqrt((0.45 + 0.155*sin(f))^2 + (0.155*cos(f) - 0.155)^2) - 0.45 }'
+rowcheck crank.stroke $TEST_OUT/crank.csv xr 'xr(x)' 1e-12 1e-15
+calc 'NR > 1 { f[NR] = $1; x[NR] = $2; v[NR] = $3; tq[NR] = $4; n = NR }
+      END { for (i = 3; i < n; i++) { d = (x[i + 1] - x[i - 1])/(f[i + 1] - f[i - 1]); e = (v[i] - d)/d; if (e < 0) e = -e; if (e > m) m = e
+                                       w = (tq[i] - 1000*v[i])/tq[i]; if (w < 0) w = -w; if (w > mw) mw = w }
+            if (m < 1e-4 && mw < 1e-14) print "PASS crank.kvr_is_dxr_dfic (largest difference " m ", the O(h^2) of the differences; power balance " mw + 0 ")"
+            else print "FAIL crank.kvr_is_dxr_dfic: largest relative difference " m ", power balance " mw + 0 }' $TEST_OUT/crank.csv
+expect_near crank.lever_at_mid "$(get crank vr 31)" 0.155 1e-12
+
+# ---- pilot stage: each end pressure where its inlet orifice (d0 = sqrt(4*Cdf*DN*xf0/Cdo), Cdo 0.8) passes
+#      what its nozzle (curtain pi*DN*xg, Cdf 0.6) does; at null both at (ps + pt)/2 up to the densities
+#      at the two orifices' mean pressures; Fhd = AN*(pa - pb)
+N='BEGIN { hlp22(40, 0.005); DN = 0.4e-3; xf0 = 50.7e-6; d0 = sqrt(4*0.6*DN*xf0/0.8); eg = 0.2e-6; Re = 10 }
+   function q(pa, pb, Cd, A, dh,   pm, dp, pcr) { pm = (pa + pb)/2; dp = pa - pb
+     pcr = rho(pm)/2*(Re*nu(pm)*PI*dh/(4*Cd*A))^2; return Cd*A*sqrt(2/rho(pm))*dp/(dp^2 + pcr^2)^0.25 }
+   function xg(g) { return 0.5*(g + sqrt(g^2 + eg^2)) }
+   function side(gap,   a, b, m, i) { a = 0.3e6; b = 21e6
+     for (i = 0; i < 200; i++) { m = (a + b)/2; if (q(21e6, m, 0.8, PI*d0^2/4, d0) > q(m, 0.3e6, 0.6, PI*DN*xg(gap), 2*xg(gap))) a = m; else b = m }
+     return m }'
+expect_near pilot.null_pa "$(get pilot_null pa)" "$(calc "$N"' BEGIN { print side(xf0) }')" 1e-12
+expect_near pilot.null_symmetric "$(get pilot_null pb)" "$(get pilot_null pa)" 0
+expect_near pilot.null_half_supply "$(get pilot_null pa)" 10.65e6 0.005
+expect_near pilot.null_no_jet_force "$(get pilot_null Fhd)" 0 0 1e-12
+expect_near pilot.null_flow "$(get pilot_null Q1)" "$(calc "$N"' BEGIN { p = side(xf0); print 2*q(21e6, p, 0.8, PI*d0^2/4, d0) }')" 1e-10
+expect_near pilot.null_continuity "$(get pilot_null Q2)" "$(get pilot_null Q1)" 1e-12
+# h = 5 um closes nozzle b (gap xf0 - h) and opens a (xf0 + h): pb up, pa down, the jet force restoring
+expect_near pilot.h_pa "$(get pilot_h pa)" "$(calc "$N"' BEGIN { print side(xf0 + 5e-6) }')" 1e-12
+expect_near pilot.h_pb "$(get pilot_h pb)" "$(calc "$N"' BEGIN { print side(xf0 - 5e-6) }')" 1e-12
+expect_near pilot.h_jet_force "$(get pilot_h Fhd)" "$(calc "$N"' BEGIN { print PI*DN^2/4*(side(xf0 + 5e-6) - side(xf0 - 5e-6)) }')" 1e-9
+# the piston orifice Q5 (0.1 mm): ~0.05 L/min at 10 MPa, as its source says
+expect_near piston_orifice.q5 "$(get q5 Q)" "$(calc 'BEGIN { hlp22(40, 0.005); print 0.62*PI*0.1e-3^2/4*sqrt(2*10e6/rho(10.3e6)) }')" 1e-6
+
+# ---- docs/classes.md is what scripts/classes-doc.sh makes of the class files
+sh scripts/classes-doc.sh - >"$TEST_OUT/classes.md"
+if cmp -s "$TEST_OUT/classes.md" docs/classes.md; then echo "PASS classes.doc_generated"
+else echo "FAIL classes.doc_generated: docs/classes.md differs from the class files: run sh scripts/classes-doc.sh"; diff docs/classes.md "$TEST_OUT/classes.md" | head -10; fi
