@@ -1096,7 +1096,10 @@ static void emit_model(Emit *E) {
   c_number(&b, m->atol);
   buf_puts(&b, ",\n");
   if (stops.len) buf_printf(&b, "  .tstops = tstops, .ntstops = %d,\n", stops.len);
-  buf_printf(&b, "  .nroots = %d,\n  .output_path = ", E->roots.len);
+  buf_printf(&b, "  .nroots = %d,\n", E->roots.len);
+  int ml, mu;
+  if (plan_band(p, &ml, &mu)) buf_printf(&b, "  .band = 1, .band_ml = %d, .band_mu = %d,\n", ml, mu);
+  buf_puts(&b, "  .output_path = ");
   if (m->output) c_string(&b, m->output); else buf_puts(&b, "NULL");
   buf_printf(&b, ",\n  .nplot = %d, .plot_out = %s,\n", m->nplots, m->nplots ? "plot_out" : "NULL");
   if (E->nsub)

@@ -207,6 +207,9 @@ typedef struct Plan {
  * Fatal error with a structural diagnosis when a goal cannot be computed. */
 Plan *plan_task(Model *m);
 void plan_print(Plan *p, FILE *out);
+/* Transient plans: true when the half bandwidths of d(ydot)/dy (states in
+ * y order) are known, into *ml (below the diagonal) and *mu (structure.c). */
+bool plan_band(Plan *p, int *ml, int *mu);
 void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);
 
 /* ---- emit ----------------------------------------------------------------------------- */

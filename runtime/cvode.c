@@ -15,7 +15,9 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "nutrt.h"
@@ -125,10 +127,13 @@ static int cv_setup(cv_run *r, int n, const double *y0) {
   if (SUNContext_Create(NULL, &r->sunctx)) return -1;
   r->y = N_VNew_Serial(n, r->sunctx);
   r->ytmp = N_VNew_Serial(n, r->sunctx);
-  r->A = SUNDenseMatrix(n, n, r->sunctx);
+  /* a banded Jacobian (a line, a rod, a ladder): band LU, and CVODE's
+   * difference quotients need ml + mu + 1 evaluations, not n */
+  bool band = o->band && o->band_ml >= 0 && o->band_mu >= 0 && 2 * (o->band_ml + o->band_mu + 1) < n;
+  r->A = band ? SUNBandMatrix(n, o->band_mu, o->band_ml, r->sunctx) : SUNDenseMatrix(n, n, r->sunctx);
   if (!r->y || !r->ytmp || !r->A) return -1;
   memcpy(N_VGetArrayPointer(r->y), y0, n * sizeof *y0);
-  r->ls = SUNLinSol_Dense(r->y, r->A, r->sunctx);
+  r->ls = band ? SUNLinSol_Band(r->y, r->A, r->sunctx) : SUNLinSol_Dense(r->y, r->A, r->sunctx);
   r->mem = CVodeCreate(CV_BDF, r->sunctx);
   if (!r->ls || !r->mem) return -1;
   if (CVodeInit(r->mem, cv_rhs, o->t0, r->y) || CVodeSetUserData(r->mem, &r->user) ||

@@ -630,6 +630,7 @@ static int run_transient(Run *r) {
     .nroots = m->roots ? m->nroots : 0, .roots = m->roots ? roots_adapter : NULL,
     .on_step = m->step_done ? step_adapter : NULL,
     .progress = isatty(2) && !r->sample,
+    .band = m->band, .band_ml = m->band_ml, .band_mu = m->band_mu,
   };
   int st = open_csv(r, "t");
   if (!st && o->method == NRT_TWOLEVEL)

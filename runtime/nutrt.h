@@ -137,6 +137,8 @@ typedef struct nrt_ivp_opts {
   int nroots; nrt_rootfn roots;        /* state events */
   nrt_stepfn on_step;
   int progress;       /* draw a progress bar on stderr */
+  int band, band_ml, band_mu;          /* band = 1: d(ydot)/dy is banded, half bandwidths
+                                          below and above the diagonal (CVODE: band solver) */
 } nrt_ivp_opts;
 
 /* nrt_integrate adds to these (accumulated over calls, like nrt_solver_stats) */
@@ -253,6 +255,7 @@ typedef struct nrt_model {
   double t0, t1, dt, rtol, atol;
   const double *tstops; int ntstops;
   int nroots;
+  int band, band_ml, band_mu;  /* band = 1: d(ydot)/dy is banded, by the plan's structure */
   /* output settings */
   const char *output_path;   /* NULL: stdout */
   int nplot; const int *plot_out;   /* indices into the outputs */

@@ -54,3 +54,15 @@ run_task $D/oscnet.nut rest
 expect_near scale.oscnet_rest_y1 "$(csv_get $TEST_OUT/rest.csv 'y[1]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100)}')" 1e-12
 expect_near scale.oscnet_rest_y50 "$(csv_get $TEST_OUT/rest.csv 'y[50]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100)*51/100}')" 1e-12
 expect_near scale.oscnet_rest_x1 "$(csv_get $TEST_OUT/rest.csv 'x[1]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100) + 0.5}')" 1e-12
+
+# 1-D heat conduction, 400 nodes, CVODE with a band Jacobian (half width 1
+# from the plan's structure) against the rod's series solution
+# T(x, t) = 1 - sum 4/((2n+1) pi) sin(q x) exp(-q^2 t), q = (2n+1) pi/2
+"$NUTC" emit $D/heat.nut -o $TEST_OUT/heat.c
+expect_grep scale.heat_band ".band = 1, .band_ml = 1, .band_mu = 1," $TEST_OUT/heat.c
+run_task $D/heat.nut warm
+series() { awk -v x="$1" 'BEGIN { pi = atan2(0, -1); t = 0.1; s = 0
+  for (n = 0; n < 200; n++) { q = (2*n + 1)*pi/2; s += 4/((2*n + 1)*pi)*sin(q*x)*exp(-q*q*t) }
+  printf "%.15g", 1 - s }'; }
+expect_near scale.heat_middle "$(csv_get $TEST_OUT/warm.csv 'T[200]' -1)" "$(series 0.5)" 1e-4
+expect_near scale.heat_end "$(csv_get $TEST_OUT/warm.csv 'T[400]' -1)" "$(series 1)" 2e-4
