@@ -10,6 +10,14 @@
 //   rho = rho15/(1 + alfa*(T - 15)) * (1 + beta*p)
 // (written with beta, not 1/E, and beta_a with one division: the same
 // numbers, fewer divisions in the generated simulator)
+// Known limit of this density law (PHYSICS.md's linearisation, kept as the
+// spec): with undissolved air, beta(p)*p is not the volume change, since
+// beta_a is the tangent compressibility.  HLP22 at 40 degC with 0.5 % air:
+// rho falls from 854.06 kg/m3 at 0.1 MPa to 853.77 at 0.7 MPa (d rho/dp < 0,
+// against E > 0), is 0.5 % low at 10-21 MPa (the air compressed away) and
+// 42 % low at the vacuum clamp.  The law consistent with E(p), d rho/dp =
+// rho/E, is rho15/(1 + alfa*(T - 15))*((Af*p + Bf)/Bf)^(1/Af)*
+// exp(air/kappa*p/(p + 1e5)); it would move the aileron's flows by ~0.2 %.
 //   nu = nuT*(1 + 1.5*air)*(1 + 3e-8*p), capped at 2.5*nuT,
 //   nuT from Walther / ASTM D341, log10 log10(nu[cSt] + 0.7) = WA - WB*log10(T[K]),
 //   fitted through the two points (nu_a at Ta, nu_b at Tb).
