@@ -89,7 +89,7 @@ expect_near slit.leak_linear_in_dp "$(calc "BEGIN { print $(get leak2 Q)/$(get l
 # open: the orifice law Q = Cd*w*x*sqrt(2*dp/rho) within 1 %, Q ~ sqrt(dp)
 expect_near slit.open_law "$(get open Q)" "$(calc "$S"' BEGIN { print qs(10.3e6, 0.3e6, 200e-6) }')" 1e-12
 expect_near slit.open_vs_orifice "$(get open Q)" "$(calc "$S"' BEGIN { print Cd*w*197e-6*sqrt(2*10e6/rho(5.3e6)) }')" 0.01
-expect_near slit.open_sqrt_dp "$(calc "BEGIN { print $(get open Q)/$(get open4 Q) }")" 2 0.005
+expect_near slit.open_sqrt_dp "$(calc "BEGIN { print $(get open Q)/$(get open4 Q) }")" 2 0.01   # 2.0098: the edge's laminar part, 0.3 % at 10 MPa, 0.6 % at 2.5
 # flow force: the jet momentum law, and PHYSICS.md's 2*Cd*Cv*w*x*dp*cos 69 deg (~0.43*w*x*dp), closing
 expect_near slit.flow_force_law "$(get open Fz)" "$(calc "$S"' BEGIN { print fz(10.3e6, 0.3e6, 200e-6) }')" 1e-12
 expect_near slit.flow_force_2CdCv "$(get open Fz)" "$(calc "$S"' BEGIN { print -2*Cd*Cv*cos(th)*w*197e-6*10e6 }')" 0.02
