@@ -66,6 +66,7 @@ TS=$(csv_get $S T)
 sim hold hold -p T="$TS"
 H=$B/hold.csv
 expect_near aileron.static_vs_transient.fi "$(csv_get $H fi -1)" 0.02 1e-6
+echo "aileron: static TS = $TS N*m at fi = 0.02; held transient after 12 s: fi = $(csv_get $H fi -1), p1ch = $(csv_get $H p1ch -1) (static $(csv_get $S p1ch))"
 for v in p1ch p2ch Qp xs zsp; do
   expect_near aileron.static_vs_transient.$v "$(csv_get $H $v -1)" "$(csv_get $S $v)" 1e-5
 done
@@ -82,6 +83,7 @@ expect_near aileron.static_balance.Q1ch_eq_Q5 "$(csv_get $S Q1ch)" "$(csv_get $S
 expect_near aileron.static_balance.Q2ch_eq_Q5 "$(csv_get $S Q2ch)" "$(csv_get $S pis.Q5)" 1e-12
 Q5=$(awk "$LIQ"' BEGIN { printf "%.17g", orifice('"$(csv_get $S p1ch)"', '"$(csv_get $S p2ch)"', 0.62, 3.141592653589793*0.1e-3^2/4, 0.1e-3) }')
 expect_near aileron.static_balance.Q5_orifice_law "$(csv_get $S pis.Q5)" "$Q5" 1e-9
+echo "aileron: static Qp = $(csv_get $S Qp), Qt = $(csv_get $S Qt), pilot $(csv_get $S nfsp.Q1nf), main stage $(csv_get $S rs.Qp), Q1ch = Q5 = $(csv_get $S pis.Q5) (orifice law $Q5) m3/s"
 expect_near aileron.static_balance.Qp_parts "$(csv_get $S Qp)" "$(awk -v a="$(csv_get $S nfsp.Q1nf)" -v b="$(csv_get $S rs.Qp)" 'BEGIN { printf "%.17g", a + b }')" 1e-12
 expect_near aileron.static_balance.pilot "$(csv_get $S nfsp.Q8nf)" "$(csv_get $S nfsp.Q1nf)" 1e-12
 # ... and at every point of the static characteristic
@@ -117,6 +119,7 @@ expect_near aileron.steady_balance.Qp_eq_Qt "$(csv_get $St Qt -1)" "$(csv_get $S
 expect_near aileron.steady_vs_transient.T "$(csv_get $R T -1)" "$(csv_get $St T -1)" 3e-4
 expect_near aileron.steady_vs_transient.p1ch "$(csv_get $R p1ch -1)" "$(csv_get $St p1ch -1)" 3e-4
 expect_near aileron.steady_vs_transient.Qp "$(csv_get $R Qp -1)" "$(csv_get $St Qp -1)" 5e-3
+echo "aileron: at fi = $FI1, Uin = $U1, om = 0.05: transient T = $(csv_get $R T -1), steady T = $(csv_get $St T -1) N*m; Q1ch - Q5 = $(awk -v q="$(csv_get $St Q1ch -1)" -v q5="$(csv_get $St pis.Q5 -1)" 'BEGIN { printf "%.10g", q - q5 }'), A1*vrel = $(awk -v v="$(csv_get $St pis.vrel -1)" 'BEGIN { printf "%.10g", 5.71e-3*v }') m3/s"
 
 # ---- the position step (Table 1, row 3): two-level, and halving dt --------
 # step_fi with RK4 at dt = 1e-5 (the task) and 5e-6, over the first 0.25 s
@@ -127,6 +130,7 @@ sim step_fi half --t1 0.25 --dt 5e-6
 for v in fi Qp Qt; do
   within aileron.halve_dt.$v "$(maxrel $B/mono.csv $B/half.csv $v)" -1 1e-7
 done
+echo "aileron: halving dt changes fi by $(maxrel $B/mono.csv $B/half.csv fi), Qp by $(maxrel $B/mono.csv $B/half.csv Qp) (relative to the largest value)"
 # The paper's two-level method: each subsystem with its own RK4, the
 # couplings by Wegstein iteration.  Agrees with the monolithic RK4 within
 # 1e-4 of the largest fi at every row (the coupling is first order in dt:
@@ -138,6 +142,7 @@ within aileron.twolevel_vs_monolithic.fi "$(maxrel $B/mono.csv $B/twolevel.csv f
 within aileron.twolevel_vs_monolithic.Qp "$(maxrel $B/mono.csv $B/twolevel.csv Qp)" -1 1e-3
 mean=$(sed -n 's/.*mean \([0-9.]*\) iterations.*/\1/p' $B/twolevel.err)
 within aileron.twolevel.at_most_two_iterations "$mean" 0.999 2.001
+echo "aileron: two-level vs monolithic: fi $(maxrel $B/mono.csv $B/twolevel.csv fi), Qp $(maxrel $B/mono.csv $B/twolevel.csv Qp); mean $mean iterations per step"
 for f in mono half twolevel; do expect_grep aileron.finite.$f '^ok' "$(finite $B/$f.csv >$B/$f.fin; echo $B/$f.fin)"; done
 
 # ---- the hydraulic resonance ------------------------------------------------

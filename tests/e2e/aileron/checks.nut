@@ -97,3 +97,10 @@ task valve_pressure on ValveBench {
   find p1ch, p2ch, Qp, Qt, Fz;
   static;
 }
+
+/// The flow characteristic near null (for docs/aileron.md's figure).
+task valve_flow_null on ValveBench {
+  given zsp = sweep(-20e-6, 20e-6, 81), pp = 21e6, pt = 0.3e6, p1ch = 10.65e6, p2ch = 10.65e6;
+  find Q1ch, Q2ch, Qp, Qt, Fz;
+  static;
+}
