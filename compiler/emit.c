@@ -35,6 +35,12 @@ typedef struct Emit {
   int *state_sub;     /* per state */
   VEC(int) coup;      /* coupling variables */
   VEC(int) coup_sub;  /* their producer */
+  /* a transient plan of assignments only: steps() reads the states from y
+   * and writes the derivatives to ydot, without copies (y_of, ydot_of:
+   * var → index, or -1) */
+  bool direct;        /* printing steps() so */
+  bool rhs_direct;    /* steps() was printed so */
+  int *y_of, *ydot_of;
   Buf *sub_bodies;
 } Emit;
 
@@ -204,7 +210,13 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
   }
   switch (e->kind) {
   case FX_NUM: c_number(b, e->num); return;
-  case FX_VAR: buf_index(b, 'V', var_rep(m, e->id)); return;
+  case FX_VAR: {
+    int v = var_rep(m, e->id);
+    if (E->direct && E->y_of[v] >= 0) buf_printf(b, "y[%d]", E->y_of[v]);
+    else if (E->direct && E->ydot_of[v] >= 0) buf_printf(b, "ydot[%d]", E->ydot_of[v]);
+    else buf_index(b, 'V', v);
+    return;
+  }
   case FX_PARAM: buf_index(b, 'P', e->id); return;
   case FX_TIME: buf_puts(b, "t"); return;
   case FX_PRE: {
@@ -255,9 +267,18 @@ void emit_fx_c(Model *m, Buf *b, const FExpr *e) {
 }
 
 /* Comparisons become event functions (a - b) so that a switch is located. */
+/* time compared with numbers and parameters: a known switching time, a
+ * stop of the integrator rather than an event to search for */
+static bool time_switch(const FExpr *e) {
+  if (e->kind != FX_BINARY || e->op < OP_LT || e->op > OP_NE) return false;
+  return (e->a->kind == FX_TIME && param_only(e->b)) || (e->b->kind == FX_TIME && param_only(e->a));
+}
+
 static void collect_roots(Emit *E, const FExpr *e) {
   if (!e || E->roots.len >= 64 || E->no_roots) return;
-  if (e->kind == FX_BINARY && e->op >= OP_LT && e->op <= OP_NE) vec_push(&E->roots, (FExpr *)e);
+  bool constant = param_only((FExpr *)e->a) && param_only((FExpr *)e->b);
+  if (e->kind == FX_BINARY && e->op >= OP_LT && e->op <= OP_NE && !constant && !time_switch(e))
+    vec_push(&E->roots, (FExpr *)e);
   collect_roots(E, e->a);
   collect_roots(E, e->b);
   collect_roots(E, e->c);
@@ -282,7 +303,11 @@ static Pos last_pos;
 
 static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
   Model *m = E->m;
-  buf_printf(b, "%sif (in->diagnose && !isfinite(V[%d])) return not_finite(in, t, %d, ", indent, v, v);
+  if (E->direct && E->ydot_of[v] >= 0)   /* the value into V too, for the message */
+    buf_printf(b, "%sif (in->diagnose && !isfinite(V[%d] = ydot[%d])) return not_finite(in, t, %d, ", indent, v,
+               E->ydot_of[v], v);
+  else
+    buf_printf(b, "%sif (in->diagnose && !isfinite(V[%d])) return not_finite(in, t, %d, ", indent, v, v);
   /* the relation as a C string: the same for a run of steps from one source line */
   const char *text = s->rel >= 0 ? m->rels.data[s->rel].text : NULL;
   Pos pos = s->rel >= 0 ? m->rels.data[s->rel].pos : (Pos){0};
@@ -711,6 +736,22 @@ static int run_count(Stmt *st, int i, int n, int p) {
 
 static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s);
 
+/* A run of "A[a + k] = B[b + k];" is a memcpy (the libc one is vectorised;
+ * -O2 leaves such a loop scalar). */
+static bool copy_run(Buf *b, const char *indent, Stmt *a, Stmt *c, int n) {
+  const char *k = a->key, *eq = strstr(k, "[\001] = ");
+  if (a->nslot != 2 || c->slot[0] - a->slot[0] != 1 || c->slot[1] - a->slot[1] != 1 || !eq) return false;
+  const char *src = eq + 6, *close = strstr(src, "[\001];\n");
+  if (!close || close[5] || src == close || eq == k) return false;
+  for (const char *p = k; p < eq; p++) if (!(ident_char(*p) || *p == '-' || *p == '>')) return false;
+  for (const char *p = src; p < close; p++) if (!ident_char(*p)) return false;
+  buf_printf(b, "%smemcpy(&%.*s[%d], &%.*s[%d], %d * sizeof(double));", indent, (int)(eq - k), k, a->slot[0],
+             (int)(close - src), src, a->slot[1], n);
+  if (a->note) { buf_puts(b, "  /* "); c_comment_text(b, a->note); buf_puts(b, " .. */"); }
+  buf_putc(b, '\n');
+  return true;
+}
+
 static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
   char inner[64];
   snprintf(inner, sizeof inner, "%s  ", indent);
@@ -730,6 +771,10 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       i++;
       continue;
     }
+    if (period == 1 && copy_run(b, indent, &st[i], &st[i + 1], best)) { i += best; continue; }
+    /* the first line of each statement in the loop; the others (the checks
+     * of diagnosis mode) in a second loop, so that the first has no branch */
+    Buf checks = {0};
     buf_printf(b, "%s/* %d times: */\n%sfor (int k = 0; k < %d; k++) {\n", indent, best, indent, best);
     for (int q = 0; q < period; q++) {
       Stmt *a = &st[i + q], *c = &st[i + period + q], *z = &st[i + (best - 1) * period + q];
@@ -738,9 +783,24 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       if (a->step) step_comment(E, b, inner, a->step);
       else if (a->comment) buf_printf(b, "%s/* %s */\n", inner, a->comment);
       const char *note = a->note && z->note ? xprintf("%s .. %s", a->note, z->note) : NULL;
-      stmt_code(b, inner, a, stride, note);
+      Buf code = {0};
+      stmt_code(&code, inner, a, stride, note);
+      char *nl = strchr(code.data, '\n');
+      if (nl && nl[1]) { buf_puts(&checks, nl + 1); nl[1] = 0; }
+      buf_puts(b, code.data);
+      free(code.data);
     }
     buf_printf(b, "%s}\n", indent);
+    if (checks.data) {
+      buf_printf(b, "%sif (in->diagnose)\n%s  for (int k = 0; k < %d; k++) {\n", indent, indent, best);
+      for (char *line = checks.data; *line;) {   /* one level deeper */
+        char *e = strchr(line, '\n');
+        buf_printf(b, "  %.*s\n", (int)(e - line), line);
+        line = e + 1;
+      }
+      buf_printf(b, "%s  }\n", indent);
+      free(checks.data);
+    }
     i += best * period;
   }
 }
@@ -749,9 +809,17 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
 static Stmt assign_stmt(Emit *E, Step *s) {
   Model *m = E->m;
   Buf code = {0};
-  buf_printf(&code, "V[%d] = ", s->var);
-  expr(E, &code, s->expr);
-  buf_puts(&code, ";\n");
+  if (E->direct && E->ydot_of[s->var] >= 0) {
+    /* a derivative, with its finiteness test in the same statement (free
+     * beside the arithmetic; a separate pass over ydot is not) */
+    buf_printf(&code, "bad_ |= !(fabs(ydot[%d] = ", E->ydot_of[s->var]);
+    expr(E, &code, s->expr);
+    buf_puts(&code, ") <= 1.79769313486231571e308);\n");
+  } else {
+    buf_printf(&code, "V[%d] = ", s->var);
+    expr(E, &code, s->expr);
+    buf_puts(&code, ";\n");
+  }
   check_value(E, &code, "", s->var, s);
   Stmt st = stmt_of(code.data, s, m->vars.data[s->var].name);
   free(code.data);
@@ -899,7 +967,7 @@ static void emit_header(Emit *E) {
              m->vars.len, m->params.len, m->rels.len, E->p->steps.len, E->p->nloops);
   buf_puts(&b, " * Each step names the relation it came from; `nutc plan` tells why. Do not edit:\n"
                " * change the class files and generate again. */\n"
-               "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n#include \"nutrt.h\"\n\n"
+               "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n#include <string.h>\n#include \"nutrt.h\"\n\n"
                "#define P (in->p)\n#define V (in->v)\n");
   if (m->tables.len) buf_puts(&b, "#define TABLES ((nrt_table **)in->user)\n");
   /* failures of a static or steady task have no time */
@@ -967,6 +1035,34 @@ static void emit_start(Emit *E) {
   free(b.data);
 }
 
+static void mark_vars(Model *m, const FExpr *e, bool *read) {
+  if (!e) return;
+  if (e->kind == FX_VAR || e->kind == FX_PRE) read[var_rep(m, e->id)] = true;
+  mark_vars(m, e->a, read);
+  mark_vars(m, e->b, read);
+  mark_vars(m, e->c, read);
+  for (int i = 0; i < e->nargs; i++) mark_vars(m, e->args[i], read);
+}
+
+/* steps() of a transient plan made of assignments only (no loop, numeric
+ * solve or method, which read V) reads y and writes ydot directly. */
+static bool direct_rhs(Emit *E) {
+  Plan *p = E->p;
+  Model *m = E->m;
+  /* (an optimisation's sample() reads V after each step: not direct) */
+  if (!E->transient || !p->nstates || strcmp(m->method, "twolevel") == 0 || m->optim) return false;
+  for (int i = 0; i < p->steps.len; i++)
+    if (p->steps.data[i]->kind != ST_ASSIGN || !p->steps.data[i]->expr) return false;
+  E->y_of = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
+  E->ydot_of = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
+  for (int v = 0; v < m->vars.len; v++) E->y_of[v] = E->ydot_of[v] = -1;
+  for (int i = 0; i < p->nstates; i++) {
+    E->y_of[p->states[i]] = i;
+    E->ydot_of[var_rep(m, m->vars.data[p->states[i]].der)] = i;
+  }
+  return true;
+}
+
 static void emit_transient_parts(Emit *E) {
   Model *m = E->m;
   Plan *p = E->p;
@@ -975,20 +1071,41 @@ static void emit_transient_parts(Emit *E) {
         "static int rhs(nrt_inst *in, double t, const double *y, double *ydot) {\n  in->t = t;\n", out);
   StmtVec st = {0};
   Buf b = {0};
-  for (int i = 0; i < p->nstates; i++) push_line(&st, NULL, "V[%d] = y[%d];", p->states[i], i);
-  emit_stmts(E, &b, "  ", st.data, st.len);
-  buf_puts(&b, "  int s = steps(in, t);\n  if (s) return s;\n");
-  st.len = 0;
-  for (int i = 0; i < p->nstates; i++)
-    push_line(&st, m->vars.data[var_rep(m, m->vars.data[p->states[i]].der)].name, "ydot[%d] = V[%d];", i,
-              var_rep(m, m->vars.data[p->states[i]].der));
-  emit_stmts(E, &b, "  ", st.data, st.len);
+  const char *call = E->rhs_direct ? "steps(in, t, y, ydot)" : "steps(in, t)";
+  if (E->rhs_direct) {
+    /* steps() read y and wrote ydot; V gets what is read after it: the
+     * outputs, the event functions, the pre() memory */
+    buf_printf(&b, "  int s = %s;\n  if (s > 0) return s;\n", call);
+    bool *read = xalloc((size_t)m->vars.len + 1);
+    for (int i = 0; i < m->nfinds; i++) read[var_rep(m, m->finds[i])] = true;
+    for (int i = 0; i < p->npre; i++) read[p->pre_vars[i]] = true;
+    for (int i = 0; i < E->roots.len; i++) mark_vars(m, E->roots.data[i], read);
+    for (int i = 0; i < p->nstates; i++) {
+      int v = p->states[i], d = var_rep(m, m->vars.data[v].der);
+      if (read[v]) push_line(&st, NULL, "V[%d] = y[%d];", v, i);
+      if (read[d]) push_line(&st, NULL, "V[%d] = ydot[%d];", d, i);
+    }
+    emit_stmts(E, &b, "  ", st.data, st.len);
+  } else {
+    for (int i = 0; i < p->nstates; i++) push_line(&st, NULL, "V[%d] = y[%d];", p->states[i], i);
+    emit_stmts(E, &b, "  ", st.data, st.len);
+    buf_puts(&b, "  int s = steps(in, t);\n  if (s) return s;\n");
+    st.len = 0;
+    for (int i = 0; i < p->nstates; i++)
+      push_line(&st, m->vars.data[var_rep(m, m->vars.data[p->states[i]].der)].name, "ydot[%d] = V[%d];", i,
+                var_rep(m, m->vars.data[p->states[i]].der));
+    emit_stmts(E, &b, "  ", st.data, st.len);
+  }
   fputs(b.data, out);
   free(b.data);
-  fprintf(out, "  for (int i = 0; i < %d; i++)\n    if (!isfinite(ydot[i])) {  /* find the relation that made it */\n"
-               "      in->diagnose = 1;\n      s = steps(in, t);\n      in->diagnose = 0;\n"
-               "      return s ? s : nrt_fail(&in->err, NRT_ENAN, t, \"a derivative is not a number\");\n    }\n"
-               "  return 0;\n}\n\n", p->nstates);
+  /* a test of every derivative (direct: steps() made it, s < 0) */
+  if (E->rhs_direct) fputs("  int bad = s < 0;\n", out);
+  else fprintf(out, "  int bad = 0;\n  for (int i = 0; i < %d; i++) bad |= !(fabs(ydot[i]) <= 1.79769313486231571e308);\n",
+               p->nstates);
+  fprintf(out, "  if (bad) {  /* find the relation that made it */\n"
+               "    in->diagnose = 1;\n    s = %s;\n    in->diagnose = 0;\n"
+               "    return s > 0 ? s : nrt_fail(&in->err, NRT_ENAN, t, \"a derivative is not a number\");\n  }\n"
+               "  return 0;\n}\n\n", call);
   if (p->npre) {
     fputs("/* after each accepted step: the memory read by pre() */\n"
           "static int step_done(nrt_inst *in, double t, const double *y) {\n"
@@ -1026,20 +1143,74 @@ static void emit_transient_parts(Emit *E) {
 typedef VEC(double) DoubleVec;
 
 /* Times where a given signal jumps: the integrator stops there. */
+/* The value of numbers and parameters at their defaults (a stop found from
+ * them is only a place to stop: a parameter changed with -p moves the
+ * switch, and event location still finds it). */
+static bool default_value(Model *m, const FExpr *e, double *out, int depth) {
+  double a, b;
+  if (depth > 50) return false;
+  switch (e->kind) {
+  case FX_NUM: *out = e->num; return true;
+  case FX_PARAM: {
+    FParam *p = &m->params.data[e->id];
+    if (p->is_num) { *out = p->num; return true; }
+    return p->value && default_value(m, p->value, out, depth + 1);
+  }
+  case FX_UNARY:
+    if (e->op != OP_NEG || !default_value(m, e->a, &a, depth + 1)) return false;
+    *out = -a;
+    return true;
+  case FX_BINARY:
+    if (e->op > OP_POW || !default_value(m, e->a, &a, depth + 1) || !default_value(m, e->b, &b, depth + 1)) return false;
+    *out = e->op == OP_ADD ? a + b : e->op == OP_SUB ? a - b : e->op == OP_MUL ? a * b : e->op == OP_DIV ? a / b : pow(a, b);
+    return isfinite(*out);
+  default: return false;
+  }
+}
+
+static void push_stop(Model *m, const FExpr *e, DoubleVec *stops) {
+  double v;
+  if (default_value(m, e, &v, 0)) vec_push(stops, v);
+}
+
+/* Times where a signal jumps or a relation switches on the time alone. */
 static void collect_stops(Model *m, const FExpr *e, DoubleVec *stops) {
   if (!e) return;
   if (e->kind == FX_CALL) {
     FExpr **a = e->args;
-    if (e->id == FN_STEP && a[2]->kind == FX_NUM) vec_push(stops, a[2]->num);
-    if (e->id == FN_RAMP && a[0]->kind == FX_NUM && a[1]->kind == FX_NUM) { vec_push(stops, a[0]->num); vec_push(stops, a[1]->num); }
-    if (e->id == FN_PULSE && e->nargs == 4 && a[2]->kind == FX_NUM && a[3]->kind == FX_NUM) {
-      vec_push(stops, a[2]->num); vec_push(stops, a[2]->num + a[3]->num);
+    if (e->id == FN_STEP) push_stop(m, a[2], stops);
+    if (e->id == FN_RAMP) { push_stop(m, a[0], stops); push_stop(m, a[1], stops); }
+    double on, width;
+    if (e->id == FN_PULSE && e->nargs == 4 && default_value(m, a[2], &on, 0) && default_value(m, a[3], &width, 0)) {
+      vec_push(stops, on); vec_push(stops, on + width);
     }
     for (int i = 0; i < e->nargs; i++) collect_stops(m, e->args[i], stops);
   }
+  if (time_switch(e)) push_stop(m, e->a->kind == FX_TIME ? e->b : e->a, stops);
   collect_stops(m, e->a, stops);
   collect_stops(m, e->b, stops);
   collect_stops(m, e->c, stops);
+}
+
+static void collect_rel_stops(Model *m, int rel, DoubleVec *stops) {
+  FRel *r = &m->rels.data[rel];
+  collect_stops(m, r->lhs, stops);
+  collect_stops(m, r->rhs, stops);
+}
+
+static void collect_plan_stops(Model *m, Step **steps, int n, DoubleVec *stops) {
+  for (int i = 0; i < n; i++) {
+    Step *s = steps[i];
+    if (s->kind == ST_LOOP) {
+      collect_plan_stops(m, s->loop->inner, s->loop->ninner, stops);
+      for (int k = 0; k < s->loop->nresid; k++)
+        if (s->loop->resid_var[k] < 0) collect_rel_stops(m, s->loop->resid[k], stops);
+    } else if (s->kind == ST_ASSIGN) {
+      collect_stops(m, s->expr, stops);
+    } else if (s->kind == ST_SOLVE1) {
+      collect_rel_stops(m, s->rel, stops);
+    }
+  }
 }
 
 static int cmp_double(const void *a, const void *b) {
@@ -1061,10 +1232,13 @@ static void emit_model(Emit *E) {
     buf_puts(&b, "};\n");
   }
   DoubleVec stops = {0};
-  for (int v = 0; v < m->vars.len; v++)
-    if (var_rep(m, v) == v && m->vars.data[v].given) collect_stops(m, m->vars.data[v].given, &stops);
+  if (E->transient) collect_plan_stops(m, p->steps.data, p->steps.len, &stops);
   if (stops.len) {
     qsort(stops.data, (size_t)stops.len, sizeof(double), cmp_double);
+    int u = 0;   /* each time once */
+    for (int i = 0; i < stops.len; i++)
+      if (!u || stops.data[i] != stops.data[u - 1]) stops.data[u++] = stops.data[i];
+    stops.len = u;
     buf_printf(&b, "static const double tstops[%d] = {", stops.len);
     for (int i = 0; i < stops.len; i++) { if (i) buf_puts(&b, ", "); c_number(&b, stops.data[i]); }
     buf_puts(&b, "};\n");
@@ -1287,12 +1461,20 @@ void emit_c(Plan *p, FILE *out) {
   if (!E.out) error_plain("out of memory");
   emit_start(&E);
   Buf body = {0};
+  E.rhs_direct = E.direct = direct_rhs(&E);
   emit_steps(&E, &body, p->steps.data, p->steps.len, "  ");
+  E.direct = false;
   bool twolevel = wants_twolevel(&E);
   if (twolevel) partition(&E);
   fputs(E.funcs.data ? E.funcs.data : "", E.out);
-  fprintf(E.out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t) {\n  in->t = t;\n%s  return 0;\n}\n\n",
-          p->steps.len, body.data ? body.data : "");
+  /* no step writes a parameter: P through a restrict pointer lets the
+   * compiler keep parameters in registers across stores to V (and vectorise) */
+  /* direct: -1 when a derivative is not finite (rhs then diagnoses) */
+  fprintf(E.out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t%s) {\n"
+                 "  const double *restrict const P_ = in->p;\n#undef P\n#define P P_\n  in->t = t;\n%s"
+                 "%s  return %s;\n}\n#undef P\n#define P (in->p)\n\n",
+          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "", E.rhs_direct ? "  int bad_ = 0;\n" : "",
+          body.data ? body.data : "", E.rhs_direct ? "bad_ ? -1 : 0" : "0");
   free(body.data);
   free(E.funcs.data);
   if (E.transient) emit_transient_parts(&E);
