@@ -24,7 +24,7 @@ $(BUILD)/nutc: $(COMPILER_OBJ)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 
 $(BUILD)/libnutrt.a: $(RUNTIME_OBJ)
-	rm -f $@ && ar rcs $@ $^
+	rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@   # whole, never half-written
 
 $(BUILD)/compiler/%.o: compiler/%.c compiler/*.h | deps
 	@mkdir -p $(dir $@)

@@ -55,6 +55,13 @@ expect_near signals.step_after "$(csv_get $TEST_OUT/stepped.csv y -1)" "$(awk -v
 run_task $D/signals.nut driven
 expect_near signals.der_of_given "$(csv_get $TEST_OUT/driven.csv v -1)" "$(awk -v OFMT=%.17g 'BEGIN{pi=atan2(0,-1); print 0.5*0.2*2*pi*2*cos(2*pi*2*1)}')" 1e-12
 
+run_task $D/kick.nut k
+expect_near kick.dopri5 "$(csv_get $TEST_OUT/k.csv v -1)" 0.2 1e-12
+run_task $D/kick.nut k3
+expect_near kick.dopri5_loose "$(csv_get $TEST_OUT/k3.csv v -1)" 0.2 1e-12
+run_task $D/kick.nut k --method cvode
+expect_near kick.cvode "$(csv_get $TEST_OUT/k.csv v -1)" 0.2 1e-8
+
 run_task $D/pre.nut lagged
 expect_near pre.first_step "$(csv_get $TEST_OUT/lagged.csv w 2)" 0 0 1e-15
 expect_near pre.one_step_behind "$(csv_get $TEST_OUT/lagged.csv w -1)" 0.49 1e-12
