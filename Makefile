@@ -21,7 +21,7 @@ RUNTIME_OBJ  = $(RUNTIME_SRC:%.c=$(BUILD)/%.o)
 all: $(BUILD)/nutc $(BUILD)/libnutrt.a
 
 $(BUILD)/nutc: $(COMPILER_OBJ)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@.tmp $^ -lm && mv $@.tmp $@   # whole, never half-linked
 
 $(BUILD)/libnutrt.a: $(RUNTIME_OBJ)
 	rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@   # whole, never half-written
