@@ -1405,11 +1405,15 @@ static void emit_twolevel_parts(Emit *E) {
                "  int s;\n  switch (sub) {\n");
   for (int sub = 0; sub < E->nsub; sub++) {
     buf_printf(&b, "  case %d:\n", sub);
+    StmtVec st = {0};   /* the copies as runs (loops, memcpy) */
     for (int i = 0; i < p->nstates; i++)
-      if (E->state_sub[i] == sub) buf_printf(&b, "    V[%d] = y[%d];\n", p->states[i], i);
+      if (E->state_sub[i] == sub) push_line(&st, NULL, "V[%d] = y[%d];", p->states[i], i);
+    emit_stmts(E, &b, "    ", st.data, st.len);
     buf_printf(&b, "    if ((s = steps_%d(in, t))) return s;\n", sub);
+    st.len = 0;
     for (int i = 0; i < p->nstates; i++)
-      if (E->state_sub[i] == sub) buf_printf(&b, "    ydot[%d] = V[%d];\n", i, var_rep(m, m->vars.data[p->states[i]].der));
+      if (E->state_sub[i] == sub) push_line(&st, NULL, "ydot[%d] = V[%d];", i, var_rep(m, m->vars.data[p->states[i]].der));
+    emit_stmts(E, &b, "    ", st.data, st.len);
     buf_puts(&b, "    return 0;\n");
   }
   buf_puts(&b, "  }\n  return NRT_EARG;\n}\n\n");
