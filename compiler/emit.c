@@ -165,7 +165,7 @@ static void call(Emit *E, Buf *b, const FExpr *e) {
   };
   switch (e->id) {
   case FN_MIN: case FN_MAX: {   /* fmin(fmin(a, b), c) */
-    const char *f = e->id == FN_MIN ? "fmin(" : "fmax(";
+    const char *f = e->id == FN_MIN ? "min_(" : "max_(";
     for (int i = 1; i < e->nargs; i++) buf_puts(b, f);
     expr(E, b, e->args[0]);
     for (int i = 1; i < e->nargs; i++) { buf_puts(b, ", "); expr(E, b, e->args[i]); buf_putc(b, ')'); }
@@ -974,6 +974,9 @@ static void emit_header(Emit *E) {
   buf_puts(&b, m->kind == TASK_TRANSIENT ? "#define WHEN(t) (t)\n" : "#define WHEN(t) ((void)(t), NAN)\n");
   buf_puts(&b, "\nstatic inline double sign_(double x) { return (x > 0) - (x < 0); }\n"
                "static inline double sq_(double x) { return x * x; }\n"
+               "/* fmin/fmax inline, with their rule for NaN (the other argument) */\n"
+               "static inline double min_(double a, double b) { return (a < b || b != b) ? a : b; }\n"
+               "static inline double max_(double a, double b) { return (a > b || b != b) ? a : b; }\n"
                "static inline double cube_(double x) { return x * x * x; }\n"
                "static inline double powi_(double x, int n) {  /* x^n by squaring */\n"
                "  double r = 1, b = n < 0 ? 1 / x : x;\n"
