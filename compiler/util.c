@@ -16,7 +16,7 @@
  * copy left behind at every doubling, and large pages are mapped lazily. */
 typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[]; } Block;
 static Block *arena;
-static size_t arena_block = 1u << 20;   /* grows to 64 MiB with the arena */
+static size_t arena_block = 1u << 16;   /* grows to 64 MiB with the arena */
 
 typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
 static Big *bigs;
@@ -78,7 +78,7 @@ static HashMap interned;
 void arena_free_all(void) {
   while (arena) { Block *n = arena->next; free(arena); arena = n; }
   while (bigs) { Big *n = bigs->next; free(bigs); bigs = n; }
-  arena_block = 1u << 20;
+  arena_block = 1u << 16;
   interned = (HashMap){0};
 }
 
