@@ -23,21 +23,35 @@ typedef struct TL {
   int n, nc, substeps;
   double t0, h;          /* the current step */
   double *y0, *c0, *c1;  /* states and couplings at the step's start; end guess */
+  double *cm, hp;        /* couplings at the previous step's start, and its length (0: none) */
+  double cap;            /* stages sample no later than this (just before an input's jump) */
   double *k1, *k2, *k3, *k4, *ys;   /* RK4 work */
   int **idx; int *nidx;  /* state indices of each subsystem */
   long rhs_evals;
 } TL;
 
-/* Couplings as the subsystems see them at fraction theta of the step. */
+/* Couplings as the subsystems see them at fraction theta of the step: the
+ * parabola through the previous step's start, this step's start and the
+ * guess for its end (a line on the first step).  A line alone made the
+ * method first order in dt; the parabola makes it second. */
 static void set_couplings(TL *T, double theta) {
-  for (int j = 0; j < T->nc; j++)
-    T->in->v[T->m->coup_vars[j]] = T->c0[j] + theta * (T->c1[j] - T->c0[j]);
+  double h = T->h, hp = T->hp, tau = theta * h;
+  for (int j = 0; j < T->nc; j++) {
+    double c0 = T->c0[j], s1 = (T->c1[j] - c0) / h, v;
+    if (hp > 0) {
+      double s0 = (c0 - T->cm[j]) / hp;
+      v = c0 + tau * (s1 * hp + s0 * h) / (h + hp) + tau * tau * (s1 - s0) / (h + hp);
+    } else {
+      v = c0 + tau * s1;
+    }
+    T->in->v[T->m->coup_vars[j]] = v;
+  }
 }
 
 static int stage(TL *T, int s, double t, const double *y, double *k) {
   set_couplings(T, T->h > 0 ? (t - T->t0) / T->h : 1);
   T->rhs_evals++;
-  return T->m->sub_rhs(T->in, s, t, y, k);
+  return T->m->sub_rhs(T->in, s, fmin(t, T->cap), y, k);
 }
 
 /* y_s += a*k_s over the indices of subsystem s, into out (other entries: y) */
@@ -187,30 +201,38 @@ int nrt_twolevel(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *opts, int
   long nsteps = (long)ceil((opts->t1 - opts->t0) / opts->dt - 1e-9);
   nrt_progress pb;
   nrt_progress_begin(&pb, opts->progress, opts->t0, opts->t1);
+  T.cm = cold;
+  bool first = true;
   for (long k = 1; k <= nsteps; k++) {
-    double t1 = k == nsteps ? opts->t1 : opts->t0 + (double)k * opts->dt;
-    T.t0 = t; T.h = t1 - t;
-    memcpy(T.y0, y, sizeof(double) * (size_t)T.n);
-    /* first guess: linear extrapolation of the last two steps */
-    for (int j = 0; j < m->ncoup; j++) c[j] = k > 1 ? 2 * T.c0[j] - cold[j] : T.c0[j];
-    long iters = 0;
-    st = couple_step(&T, opts, c, scale, y, work, &iters, err);
-    tl->steps++;
-    tl->iterations += iters;
-    if (iters > tl->max_iterations) tl->max_iterations = iters;
-    tl->hist[iters > 5 ? 5 : iters - 1 < 0 ? 0 : iters - 1]++;
-    if (st) { tl->failures++; goto done; }
-    for (int j = 0; j < m->ncoup; j++) {
-      cold[j] = T.c0[j];
-      T.c0[j] = c[j];
-      scale[j] = fmax(scale[j], fabs(c[j]));
+    double target = k == nsteps ? opts->t1 : opts->t0 + (double)k * opts->dt;
+    while (t < target) {   /* up to the grid point, stopping at every known jump of an input */
+      double stop = nrt_next_stop(opts, t), t1 = fmin(target, stop);
+      T.cap = stop <= target && stop < opts->t1 ? nextafter(t1, -INFINITY) : INFINITY;
+      T.hp = first ? 0 : T.h;
+      T.t0 = t; T.h = t1 - t;
+      memcpy(T.y0, y, sizeof(double) * (size_t)T.n);
+      /* first guess: extrapolation of the last two steps */
+      for (int j = 0; j < m->ncoup; j++) c[j] = T.hp > 0 ? T.c0[j] + (T.c0[j] - cold[j]) * T.h / T.hp : T.c0[j];
+      long iters = 0;
+      st = couple_step(&T, opts, c, scale, y, work, &iters, err);
+      tl->steps++;
+      tl->iterations += iters;
+      if (iters > tl->max_iterations) tl->max_iterations = iters;
+      tl->hist[iters > 5 ? 5 : iters - 1 < 0 ? 0 : iters - 1]++;
+      if (st) { tl->failures++; goto done; }
+      for (int j = 0; j < m->ncoup; j++) {
+        cold[j] = T.c0[j];
+        T.c0[j] = c[j];
+        scale[j] = fmax(scale[j], fabs(c[j]));
+      }
+      t = t1;
+      first = false;
+      stats->steps++;
+      /* outputs before on_step: at t_n, pre(x) is still x(t_{n-1}) */
+      if (t >= target && out && (st = out(out_ctx, t, y))) goto done;
+      if (opts->on_step && (st = opts->on_step(out_ctx, t, y))) goto done;
+      nrt_progress_update(&pb, t);
     }
-    t = t1;
-    stats->steps++;
-    /* outputs before on_step: at t_n, pre(x) is still x(t_{n-1}) */
-    if (out && (st = out(out_ctx, t, y))) goto done;
-    if (opts->on_step && (st = opts->on_step(out_ctx, t, y))) goto done;
-    nrt_progress_update(&pb, t);
   }
   nrt_progress_end(&pb);
 done:
