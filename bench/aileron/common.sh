@@ -7,7 +7,7 @@ mkdir -p "$OUT"
 [ -x "$NUTC" ] || { echo "bench: build nutc first (make)" >&2; exit 2; }
 
 # build TASK: the simulator $OUT/TASK (once per run of a script)
-build() { [ -x "$OUT/$1" ] && [ "$OUT/$1" -nt "$MODEL" ] || "$NUTC" build "$MODEL" -t "$1" -o "$OUT/$1"; }
+build() { "$NUTC" build "$MODEL" -t "$1" -o "$OUT/$1"; }   # (nutc caches the simulators)
 
 # maxrel A.csv B.csv COL: max |b - a| over the rows of B whose time is in A,
 # relative to max |a|
