@@ -24,32 +24,41 @@ typedef struct TL {
   double t0, h;          /* the current step */
   double *y0, *c0, *c1;  /* states and couplings at the step's start; end guess */
   double *cm, hp;        /* couplings at the previous step's start, and its length (0: none) */
+  double *a, *b;         /* c(t0 + tau) = c0 + a*tau + b*tau^2 across the step */
   double cap;            /* stages sample no later than this (just before an input's jump) */
   double *k1, *k2, *k3, *k4, *ys;   /* RK4 work */
   int **idx; int *nidx;  /* state indices of each subsystem */
   long rhs_evals;
 } TL;
 
-/* Couplings as the subsystems see them at fraction theta of the step: the
+/* Couplings as the subsystems see them at time tau into the step: the
  * parabola through the previous step's start, this step's start and the
  * guess for its end (a line on the first step).  A line alone made the
- * method first order in dt; the parabola makes it second. */
-static void set_couplings(TL *T, double theta) {
-  double h = T->h, hp = T->hp, tau = theta * h;
+ * method first order in dt; the parabola makes it second.  Its
+ * coefficients are set once per guess (fit_couplings), so that each of the
+ * many stages costs two multiply-adds per coupling, not three divisions. */
+static void fit_couplings(TL *T) {
+  double h = T->h, hp = T->hp;
   for (int j = 0; j < T->nc; j++) {
-    double c0 = T->c0[j], s1 = (T->c1[j] - c0) / h, v;
+    double c0 = T->c0[j], s1 = (T->c1[j] - c0) / h;
     if (hp > 0) {
       double s0 = (c0 - T->cm[j]) / hp;
-      v = c0 + tau * (s1 * hp + s0 * h) / (h + hp) + tau * tau * (s1 - s0) / (h + hp);
+      T->a[j] = (s1 * hp + s0 * h) / (h + hp);
+      T->b[j] = (s1 - s0) / (h + hp);
     } else {
-      v = c0 + tau * s1;
+      T->a[j] = s1; T->b[j] = 0;
     }
-    T->in->v[T->m->coup_vars[j]] = v;
   }
 }
 
+static void set_couplings(TL *T, double tau) {
+  const int *var = T->m->coup_vars;
+  double *v = T->in->v;
+  for (int j = 0; j < T->nc; j++) v[var[j]] = T->c0[j] + tau * (T->a[j] + tau * T->b[j]);
+}
+
 static int stage(TL *T, int s, double t, const double *y, double *k) {
-  set_couplings(T, T->h > 0 ? (t - T->t0) / T->h : 1);
+  set_couplings(T, t - T->t0);
   T->rhs_evals++;
   return T->m->sub_rhs(T->in, s, fmin(t, T->cap), y, k);
 }
@@ -93,6 +102,7 @@ static int advance(TL *T, int s, double *y) {
 static int evaluate(TL *T, const double *c, double *y, double *gc) {
   const nrt_model *m = T->m;
   memcpy(T->c1, c, sizeof(double) * (size_t)T->nc);
+  fit_couplings(T);
   memcpy(y, T->y0, sizeof(double) * (size_t)T->n);
   for (int s = 0; s < m->nsubsys; s++) {
     int st = advance(T, s, y);
@@ -115,9 +125,10 @@ static int alloc_tl(TL *T, const nrt_model *m, nrt_inst *in, int substeps) {
   T->k1 = calloc(n, sizeof(double)); T->k2 = calloc(n, sizeof(double));
   T->k3 = calloc(n, sizeof(double)); T->k4 = calloc(n, sizeof(double));
   T->c0 = calloc(nc, sizeof(double)); T->c1 = calloc(nc, sizeof(double));
+  T->a = calloc(nc, sizeof(double)); T->b = calloc(nc, sizeof(double));
   T->idx = calloc((size_t)m->nsubsys, sizeof(int *));
   T->nidx = calloc((size_t)m->nsubsys, sizeof(int));
-  if (!T->y0 || !T->ys || !T->k1 || !T->k2 || !T->k3 || !T->k4 || !T->c0 || !T->c1 || !T->idx || !T->nidx)
+  if (!T->y0 || !T->ys || !T->k1 || !T->k2 || !T->k3 || !T->k4 || !T->c0 || !T->c1 || !T->a || !T->b || !T->idx || !T->nidx)
     return NRT_ENOMEM;
   for (int s = 0; s < m->nsubsys; s++) {
     T->idx[s] = calloc(n, sizeof(int));
@@ -132,7 +143,7 @@ static int alloc_tl(TL *T, const nrt_model *m, nrt_inst *in, int substeps) {
 
 static void free_tl(TL *T) {
   free(T->y0); free(T->ys); free(T->k1); free(T->k2); free(T->k3); free(T->k4);
-  free(T->c0); free(T->c1);
+  free(T->c0); free(T->c1); free(T->a); free(T->b);
   for (int s = 0; T->idx && s < T->m->nsubsys; s++) free(T->idx[s]);
   free(T->idx); free(T->nidx);
 }
