@@ -133,13 +133,13 @@ done
 echo "aileron: halving dt changes fi by $(maxrel $B/mono.csv $B/half.csv fi), Qp by $(maxrel $B/mono.csv $B/half.csv Qp) (relative to the largest value)"
 # The paper's two-level method: each subsystem with its own RK4, the
 # couplings by Wegstein iteration.  Agrees with the monolithic RK4 within
-# 1e-4 of the largest fi at every row (the coupling is first order in dt:
-# 1.2e-5 at dt = 1e-5).  dt = 1e-5 is 97 points per period of the fastest
+# 1e-6 of the largest fi at every row (the issue asks 1e-4; the coupling is
+# second order in dt, 1.4e-8 at dt = 1e-5).  dt = 1e-5 is 97 points per period of the fastest
 # coupled oscillation (1027 Hz, piston against cylinder body on the two oil
 # springs): the paper's "no more than two iterations on average".
 sim step_fi twolevel --t1 0.25 --method twolevel --stats
-within aileron.twolevel_vs_monolithic.fi "$(maxrel $B/mono.csv $B/twolevel.csv fi)" -1 1e-4
-within aileron.twolevel_vs_monolithic.Qp "$(maxrel $B/mono.csv $B/twolevel.csv Qp)" -1 1e-3
+within aileron.twolevel_vs_monolithic.fi "$(maxrel $B/mono.csv $B/twolevel.csv fi)" -1 1e-6   # issue: 1e-4; second order: 1.4e-8
+within aileron.twolevel_vs_monolithic.Qp "$(maxrel $B/mono.csv $B/twolevel.csv Qp)" -1 1e-5
 mean=$(sed -n 's/.*mean \([0-9.]*\) iterations.*/\1/p' $B/twolevel.err)
 within aileron.twolevel.at_most_two_iterations "$mean" 0.999 2.001
 echo "aileron: two-level vs monolithic: fi $(maxrel $B/mono.csv $B/twolevel.csv fi), Qp $(maxrel $B/mono.csv $B/twolevel.csv Qp); mean $mean iterations per step"
