@@ -26,7 +26,7 @@ csv=$OUT/results.csv
 echo "model,n,relations,variables,parse_s,flatten_s,plan_s,emit_s,nutc_peak_kb,c_bytes,cc_s,sim_s" >"$csv"
 
 # cpu seconds of one pass from NUTC_TIMES output
-pass() { awk -v p="$1" '$2 == p { gsub(/[()]/, ""); print $(NF - 1) }' "$2"; }
+pass() { awk -v p="$1" '$2 == p { for (i = 3; i < NF; i++) if ($i == "(cpu") print $(i + 1) }' "$2"; }
 
 for m in $MODELS; do
   for n in $SIZES; do

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <dirent.h>
@@ -91,7 +92,12 @@ static void phase(const char *name) {
   const char *env = getenv("NUTC_TIMES");
   bool on = env && *env && *env != '0';
   double t = now(CLOCK_MONOTONIC), c = now(CLOCK_PROCESS_CPUTIME_ID);
-  if (on && name) fprintf(stderr, "nutc: %-8s %.3f s  (cpu %.3f s)\n", name, t - phase_start, c - phase_cpu);
+  if (on && name) {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    fprintf(stderr, "nutc: %-8s %.3f s  (cpu %.3f s)  arena %zu KB  peak %ld KB\n", name, t - phase_start,
+            c - phase_cpu, arena_held() >> 10, ru.ru_maxrss);
+  }
   phase_start = t;
   phase_cpu = c;
 }

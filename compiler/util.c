@@ -21,6 +21,9 @@ static size_t arena_block = 1u << 16;   /* grows to 64 MiB with the arena */
 typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
 static Big *bigs;
 #define BIG ((size_t)1 << 16)
+static size_t arena_bytes;   /* held from calloc/realloc: blocks and big chunks */
+
+size_t arena_held(void) { return arena_bytes; }
 
 static noreturn void out_of_memory(void) {
   fputs("nutc: error: out of memory\n", stderr);
@@ -31,6 +34,7 @@ static void *big_alloc(size_t size) {
   Big *b = calloc(1, sizeof(Big) + size);
   if (!b) out_of_memory();
   b->size = size;
+  arena_bytes += size;
   b->next = bigs;
   if (bigs) bigs->prev = b;
   bigs = b;
@@ -44,6 +48,7 @@ void *xalloc(size_t size) {
     Block *b = calloc(1, sizeof(Block) + arena_block);
     if (!b) out_of_memory();
     b->next = arena; b->used = 0; b->cap = arena_block;
+    arena_bytes += arena_block;
     arena = b;
     if (arena_block < (64u << 20)) arena_block *= 2;
   }
@@ -62,6 +67,7 @@ void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
     Big *nb = realloc(b, sizeof(Big) + size);
     if (!nb) out_of_memory();
     if (size > nb->size) memset((char *)nb->data + nb->size, 0, size - nb->size);
+    arena_bytes += size - nb->size;
     nb->size = size;
     if (nb->prev) nb->prev->next = nb; else bigs = nb;
     if (nb->next) nb->next->prev = nb;
@@ -79,6 +85,7 @@ void arena_free_all(void) {
   while (arena) { Block *n = arena->next; free(arena); arena = n; }
   while (bigs) { Big *n = bigs->next; free(bigs); bigs = n; }
   arena_block = 1u << 16;
+  arena_bytes = 0;
   interned = (HashMap){0};
 }
 

@@ -22,6 +22,7 @@ char *xstrdup(const char *s);
 char *xstrndup(const char *s, size_t n);
 char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void arena_free_all(void);
+size_t arena_held(void);                   /* bytes the arena holds (NUTC_TIMES) */
 
 /* Growable array of T: declare `VEC(T) v = {0};`, push with vec_push. */
 #define VEC(T) struct { T *data; int len, cap; }

@@ -1,0 +1,52 @@
+#!/bin/sh
+# bench/rhs.sh [SIZES] — the generated right-hand side against the hand-written
+# one (bench/hand/), same compiler and flags as nutc build uses for simulators
+# (-O2 -std=c11 -fno-math-errno): processor time of one rhs evaluation at the
+# start values, the minimum of ROUNDS runs, each REPS-scaled to ~0.2 s.
+#
+#   sh bench/rhs.sh                  # cascade and rcladder at 10^3 .. 10^5
+#   ROUNDS=9 sh bench/rhs.sh "1000"
+#
+# Writes bench/out/rhs.csv: model,n,generated_ns,hand_ns,ratio.
+set -eu
+cd "$(dirname "$0")/.."
+OUT=${OUT:-bench/out}
+SIZES=${1:-"1000 10000 100000"}
+ROUNDS=${ROUNDS:-5}
+CC=${CC:-cc}
+FLAGS="-O2 -std=c11 -fno-math-errno -D_POSIX_C_SOURCE=200809L -Iruntime"
+LIBS="build/libnutrt.a -lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -lm"
+mkdir -p "$OUT"
+csv=$OUT/rhs.csv
+echo "model,n,generated_ns,hand_ns,ratio" >"$csv"
+
+# min over ROUNDS of the "ns per rhs" figure a bench binary prints
+best() {
+  r=0 min=
+  while [ $r -lt "$ROUNDS" ]; do
+    ns=$("$@" | sed -n 's/.* \([0-9.]*\) ns per rhs.*/\1/p')
+    min=$(awk -v a="$ns" -v b="${min:-}" 'BEGIN { print (b == "" || a + 0 < b + 0) ? a : b }')
+    r=$((r + 1))
+  done
+  echo "$min"
+}
+
+for m in cascade rcladder; do
+  case $m in
+  cascade) setup='#define HAND_SETUP(m, n) (m = (Model){n, 0.1, 1})' ;;
+  rcladder) setup='#define HAND_SETUP(m, n) (m = (Model){n, 1.0 / n, 1.0 / n, 1, calloc((size_t)n, sizeof(double))})' ;;
+  esac
+  for n in $SIZES; do
+    base=$OUT/rhs-$m-$n
+    sh bench/gen.sh "$m" "$n" >"$base.nut"
+    build/nutc emit "$base.nut" -o "$base.sim.c"
+    $CC $FLAGS -DGENERATED="\"$PWD/$base.sim.c\"" bench/rhsbench.c $LIBS -o "$base.gen"
+    printf '%s\n#include "%s"\n' "$setup" "$PWD/bench/hand/rhsbench_hand.c" >"$base.hand.c"
+    $CC $FLAGS -DHAND="\"$PWD/bench/hand/$m.c\"" "$base.hand.c" $LIBS -o "$base.hand"
+    reps=$((200000000 / n))   # ~0.2 s at ~1 ns per state
+    g=$(best "$base.gen" "$reps")
+    h=$(best "$base.hand" "$reps" "$n")
+    echo "$m,$n,$g,$h,$(awk -v g="$g" -v h="$h" 'BEGIN { printf "%.3f", g / h }')" | tee -a "$csv"
+    rm -f "$base.gen" "$base.hand"
+  done
+done
