@@ -1,5 +1,6 @@
 /* csv.c — the result file: a header row of names, then one row of numbers
- * per output point, each printed with %.17g (round-trips a double exactly)
+ * per output point, each printed as %.17g prints it (nrt_fmt_g17; round-trips
+ * a double exactly)
  * and flushed within 20 ms, so that the rows computed before a failure
  * survive it. */
 #include "nutrt.h"
@@ -43,7 +44,13 @@ nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt
 
 /* NRT_EIO when the row could not be written (disk full, closed pipe). */
 int nrt_csv_row(nrt_csv *csv, const double *vals) {
-  for (int i = 0; i < csv->ncols; i++) fprintf(csv->f, "%s%.17g", i ? "," : "", vals[i]);
+  char num[NRT_FMT_MAX + 1];
+  for (int i = 0; i < csv->ncols; i++) {
+    char *p = num;
+    if (i) *p++ = ',';
+    p += nrt_fmt_g17(vals[i], p);
+    fwrite(num, 1, (size_t)(p - num), csv->f);
+  }
   fputc('\n', csv->f);
   /* flushed every 20 ms of wall time, not every row: a write per row was a
    * third of a fast simulation.  Failures close the file, which flushes. */

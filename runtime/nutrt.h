@@ -172,6 +172,12 @@ typedef struct nrt_csv nrt_csv;
 /* path NULL or "-" → stdout. Header row written at once. */
 nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt_err *err);
 int nrt_csv_row(nrt_csv *csv, const double *vals);   /* %.17g, flushed */
+
+/* x as printf's "%.17g" prints it (byte for byte), into buf of at least
+ * NRT_FMT_MAX bytes; returns the length.  Integer arithmetic for most
+ * numbers, snprintf for the rest. */
+#define NRT_FMT_MAX 32
+int nrt_fmt_g17(double x, char *buf);
 void nrt_csv_close(nrt_csv *csv);
 
 /* One SVG plot: x against several series.  Series are grouped into panels
