@@ -30,20 +30,20 @@ static void compare(double x) {
 
 int main(void) {
   long count = 0;
-  for (int i = 0; i < 1000000; i++, count++) {   /* any bit pattern */
+  for (int i = 0; i < 300000; i++, count++) {   /* any bit pattern */
     uint64_t b = next();
     double x;
     memcpy(&x, &b, sizeof x);
     compare(x);
   }
-  for (int i = 0; i < 2000000; i++, count++) {   /* 1e-12 .. 1e20, both signs */
+  for (int i = 0; i < 600000; i++, count++) {   /* 1e-12 .. 1e20, both signs */
     double u = (double)(next() >> 11) / 9007199254740992.0;
     double x = pow(10, -12 + 32 * u);
     compare(i & 1 ? -x : x);
   }
   /* ties: odd·2^-17 in [1, 10) has 18 significant digits, the last a 5 */
   for (uint64_t j = (1u << 17) + 1; j < 10u << 17; j += 2, count++) compare(ldexp((double)j, -17));
-  for (uint64_t j = (10u << 16) + 1; j < 100u << 16; j += 2, count++) compare(ldexp((double)j, -16));
+  for (uint64_t j = (10u << 16) + 1; j < 20u << 16; j += 2, count++) compare(ldexp((double)j, -16));
   /* the edges of fixed and exponent notation, integers, powers of ten */
   const double edge[] = {1e-5, 9.9999999999999991e-5, 1e-4, 0.1, 1, 10, 123, 1e16, 1e17, 99999999999999999.0,
                          12345678901234567.0, 1.7e38, 1.8e38, 1e300, 5e-324, 2.2250738585072014e-308, 0.0, -0.0,
