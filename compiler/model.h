@@ -29,17 +29,20 @@ typedef enum {
 } BuiltinFn;
 
 typedef struct FExpr FExpr;
-struct FExpr {         /* (fields ordered so that the node takes 80 bytes: models have millions) */
-  FxKind kind;
-  OpKind op;           /* UNARY, BINARY */
+struct FExpr {         /* 64 bytes: models have millions */
+  FxKind kind : 8;
+  OpKind op : 8;       /* UNARY, BINARY */
+  signed char konst;   /* emit.c: 0 not yet known, 1 numbers and parameters only, -1 not */
   int id;              /* VAR var id, PARAM param id, PRE var id, CALL BuiltinFn, TABLE */
   int nargs;           /* CALL */
-  double num;
+  union {
+    double num;        /* NUM */
+    FExpr **args;      /* CALL */
+  };
   FExpr *a, *b, *c;    /* operands; IF: c ? a : b */
-  FExpr **args;        /* CALL */
   Pos pos;
-  signed char konst;   /* emit.c: 0 not yet known, 1 numbers and parameters only, -1 not */
 };
+_Static_assert(sizeof(FExpr) <= 64, "FExpr grew");
 
 /* ---- flat model ---------------------------------------------------------------- */
 typedef struct FVar {

@@ -1,5 +1,6 @@
 /* util.c — arena, interned names, hash maps, buffers, source files,
  * diagnostics.  See util.h. */
+#define _GNU_SOURCE   /* mremap */
 #include "util.h"
 
 #include <errno.h>
@@ -7,13 +8,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 /* ---- arena ------------------------------------------------------------------
  * Big blocks chained together, from calloc, so that memory comes zeroed and
  * is never cleared twice (nothing is freed before arena_free_all).  Requests
  * of BIG bytes or more (the data of long vectors) are chunks of their own,
- * kept in a doubly linked list, that xrealloc_arr grows with realloc: no
- * copy left behind at every doubling, and large pages are mapped lazily. */
+ * mapped with mmap and kept in a doubly linked list, that xrealloc_arr grows
+ * with mremap: no copy left behind at every doubling, and the pages are zero
+ * and mapped lazily, so that a vector's unused capacity costs no memory. */
 typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[]; } Block;
 static Block *arena;
 static size_t arena_block = 1u << 16;   /* grows to 64 MiB with the arena */
@@ -21,7 +24,7 @@ static size_t arena_block = 1u << 16;   /* grows to 64 MiB with the arena */
 typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
 static Big *bigs;
 #define BIG ((size_t)1 << 16)
-static size_t arena_bytes;   /* held from calloc/realloc: blocks and big chunks */
+static size_t arena_bytes;   /* held from calloc and mmap: blocks and big chunks */
 
 size_t arena_held(void) { return arena_bytes; }
 
@@ -30,15 +33,28 @@ static noreturn void out_of_memory(void) {
   exit(1);
 }
 
+static size_t big_total(size_t size) {   /* header + size, in whole pages */
+  size_t page = 4096, t = sizeof(Big) + size;
+  if (t < size) out_of_memory();
+  return (t + page - 1) & ~(page - 1);
+}
+
 static void *big_alloc(size_t size) {
-  Big *b = calloc(1, sizeof(Big) + size);
-  if (!b) out_of_memory();
-  b->size = size;
-  arena_bytes += size;
+  size_t total = big_total(size);
+  Big *b = mmap(NULL, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (b == MAP_FAILED) out_of_memory();
+  b->size = total - sizeof(Big);   /* the whole mapping is usable */
+  arena_bytes += total;
+  b->prev = NULL;
   b->next = bigs;
   if (bigs) bigs->prev = b;
   bigs = b;
   return b->data;
+}
+
+static void big_unlink(Big *b) {
+  if (b->prev) b->prev->next = b->next; else bigs = b->next;
+  if (b->next) b->next->prev = b->prev;
 }
 
 void *xalloc(size_t size) {
@@ -64,13 +80,24 @@ void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
   size_t size = (newn * elem + 15) & ~(size_t)15;
   if (old && oldn * elem >= BIG && size >= BIG) {
     Big *b = (Big *)((char *)old - offsetof(Big, data));
-    Big *nb = realloc(b, sizeof(Big) + size);
-    if (!nb) out_of_memory();
-    if (size > nb->size) memset((char *)nb->data + nb->size, 0, size - nb->size);
-    arena_bytes += size - nb->size;
-    nb->size = size;
-    if (nb->prev) nb->prev->next = nb; else bigs = nb;
-    if (nb->next) nb->next->prev = nb;
+    if (size <= b->size) return old;
+    size_t oldtotal = b->size + sizeof(Big), total = big_total(size);
+    big_unlink(b);
+#ifdef MREMAP_MAYMOVE
+    Big *nb = mremap(b, oldtotal, total, MREMAP_MAYMOVE);   /* the new pages are zero */
+    if (nb == MAP_FAILED) out_of_memory();
+#else
+    Big *nb = mmap(NULL, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (nb == MAP_FAILED) out_of_memory();
+    memcpy(nb, b, oldtotal);
+    munmap(b, oldtotal);
+#endif
+    arena_bytes += total - oldtotal;
+    nb->size = total - sizeof(Big);
+    nb->prev = NULL;
+    nb->next = bigs;
+    if (bigs) bigs->prev = nb;
+    bigs = nb;
     return nb->data;
   }
   void *p = xalloc(newn * elem);
@@ -78,12 +105,20 @@ void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
   return p;
 }
 
+void xfree(void *p, size_t size) {
+  if (!p || size < BIG) return;   /* arena memory: goes with the arena */
+  Big *b = (Big *)((char *)p - offsetof(Big, data));
+  big_unlink(b);
+  arena_bytes -= b->size + sizeof(Big);
+  munmap(b, b->size + sizeof(Big));
+}
+
 static HashMap interned;
 
 /* Everything allocated goes, interned names included. */
 void arena_free_all(void) {
   while (arena) { Block *n = arena->next; free(arena); arena = n; }
-  while (bigs) { Big *n = bigs->next; free(bigs); bigs = n; }
+  while (bigs) { Big *n = bigs->next; munmap(bigs, bigs->size + sizeof(Big)); bigs = n; }
   arena_block = 1u << 16;
   arena_bytes = 0;
   interned = (HashMap){0};
