@@ -1462,9 +1462,11 @@ void emit_c(Plan *p, FILE *out) {
   fprintf(out, "#define NSTATES %d\n\n", p->nstates);
   /* everything that emits expressions goes to memory first: derive(), which
    * computes the cached parameter values they found, comes before it */
+  /* in a temporary file, not in memory: a big model's C is tens of MB */
   char *mid = NULL;
   size_t midlen = 0;
-  E.out = open_memstream(&mid, &midlen);
+  FILE *tmp = tmpfile();
+  E.out = tmp ? tmp : open_memstream(&mid, &midlen);
   if (!E.out) error_plain("out of memory");
   emit_start(&E);
   Buf body = {0};
@@ -1478,19 +1480,32 @@ void emit_c(Plan *p, FILE *out) {
    * compiler keep parameters in registers across stores to V (and vectorise) */
   /* direct: -1 when a derivative is not finite (rhs then diagnoses) */
   fprintf(E.out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t%s) {\n"
-                 "  const double *restrict const P_ = in->p;\n#undef P\n#define P P_\n  in->t = t;\n%s"
-                 "%s  return %s;\n}\n#undef P\n#define P (in->p)\n\n",
-          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "", E.rhs_direct ? "  int bad_ = 0;\n" : "",
-          body.data ? body.data : "", E.rhs_direct ? "bad_ ? -1 : 0" : "0");
+                 "  const double *restrict const P_ = in->p;\n#undef P\n#define P P_\n  in->t = t;\n%s",
+          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "", E.rhs_direct ? "  int bad_ = 0;\n" : "");
+  if (body.data) fwrite(body.data, 1, body.len, E.out);
+  fprintf(E.out, "  return %s;\n}\n#undef P\n#define P (in->p)\n\n", E.rhs_direct ? "bad_ ? -1 : 0" : "0");
   free(body.data);
   free(E.funcs.data);
   if (E.transient) emit_transient_parts(&E);
   if (twolevel) emit_twolevel_parts(&E);
   E.nsub = twolevel ? E.nsub : 0;
-  fclose(E.out);
+  if (tmp) {
+    fflush(tmp);
+    rewind(tmp);
+  } else {
+    fclose(E.out);
+  }
   E.out = out;
   emit_params(&E);
-  fwrite(mid, 1, midlen, out);
-  free(mid);
+  if (tmp) {
+    char chunk[1 << 16];
+    size_t n;
+    while ((n = fread(chunk, 1, sizeof chunk, tmp)) > 0) fwrite(chunk, 1, n, out);
+    if (ferror(tmp)) error_plain("cannot read back the generated C from a temporary file");
+    fclose(tmp);
+  } else {
+    fwrite(mid, 1, midlen, out);
+    free(mid);
+  }
   emit_model(&E);
 }

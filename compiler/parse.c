@@ -890,8 +890,10 @@ void parse_file_into(Program *prog, SrcFile *f) {
   vec_push(&prog->files, f);
   add_c_beside(prog, f);
   int errors_before = nutc_error_count;
-  Parser P = {.prog = prog, .file = f, .tok = lex_file(f)};
+  Token *toks = lex_file(f);
+  Parser P = {.prog = prog, .file = f, .tok = toks};
   while (P.tok->kind != TK_EOF) top_level(&P);
+  xfree(toks);   /* the tree keeps no token: a big file's tokens go now */
   /* Errors that came with notes (duplicates) did not unwind. */
   int errors = nutc_error_count - errors_before;
   if (errors) nutc_unwind();

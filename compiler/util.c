@@ -39,10 +39,20 @@ static size_t big_total(size_t size) {   /* header + size, in whole pages */
   return (t + page - 1) & ~(page - 1);
 }
 
+/* Zeroed pages; large mappings in huge pages where the system lends them
+ * (transparent huge pages on madvise): a page fault per 2 MiB, not per 4 KiB. */
+static void *map_zero(size_t total) {
+  void *p = mmap(NULL, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) out_of_memory();
+#ifdef MADV_HUGEPAGE
+  if (total >= ((size_t)4 << 20)) madvise(p, total, MADV_HUGEPAGE);
+#endif
+  return p;
+}
+
 static void *big_alloc(size_t size) {
   size_t total = big_total(size);
-  Big *b = mmap(NULL, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (b == MAP_FAILED) out_of_memory();
+  Big *b = map_zero(total);
   b->size = total - sizeof(Big);   /* the whole mapping is usable */
   arena_bytes += total;
   b->prev = NULL;
@@ -61,8 +71,7 @@ void *xalloc(size_t size) {
   size = (size + 7) & ~(size_t)7;   /* 8-byte alignment: nothing in nutc needs more */
   if (size >= BIG) return big_alloc(size);
   if (!arena || arena->used + size > arena->cap) {
-    Block *b = calloc(1, sizeof(Block) + arena_block);
-    if (!b) out_of_memory();
+    Block *b = map_zero(sizeof(Block) + arena_block);
     b->next = arena; b->used = 0; b->cap = arena_block;
     arena_bytes += arena_block;
     arena = b;
@@ -86,9 +95,11 @@ void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
 #ifdef MREMAP_MAYMOVE
     Big *nb = mremap(b, oldtotal, total, MREMAP_MAYMOVE);   /* the new pages are zero */
     if (nb == MAP_FAILED) out_of_memory();
+#ifdef MADV_HUGEPAGE
+    if (total >= ((size_t)4 << 20)) madvise(nb, total, MADV_HUGEPAGE);
+#endif
 #else
-    Big *nb = mmap(NULL, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (nb == MAP_FAILED) out_of_memory();
+    Big *nb = map_zero(total);
     memcpy(nb, b, oldtotal);
     munmap(b, oldtotal);
 #endif
@@ -105,19 +116,21 @@ void *xrealloc_arr(void *old, size_t oldn, size_t newn, size_t elem) {
   return p;
 }
 
-void xfree(void *p, size_t size) {
-  if (!p || size < BIG) return;   /* arena memory: goes with the arena */
-  Big *b = (Big *)((char *)p - offsetof(Big, data));
-  big_unlink(b);
-  arena_bytes -= b->size + sizeof(Big);
-  munmap(b, b->size + sizeof(Big));
+void xfree(void *p) {
+  for (Big *b = bigs; p && b; b = b->next)   /* few chunks: the long vectors */
+    if ((void *)b->data == p) {
+      big_unlink(b);
+      arena_bytes -= b->size + sizeof(Big);
+      munmap(b, b->size + sizeof(Big));
+      return;
+    }
 }
 
 static HashMap interned;
 
 /* Everything allocated goes, interned names included. */
 void arena_free_all(void) {
-  while (arena) { Block *n = arena->next; free(arena); arena = n; }
+  while (arena) { Block *n = arena->next; munmap(arena, sizeof(Block) + arena->cap); arena = n; }
   while (bigs) { Big *n = bigs->next; munmap(bigs, bigs->size + sizeof(Big)); bigs = n; }
   arena_block = 1u << 16;
   arena_bytes = 0;

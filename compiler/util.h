@@ -22,9 +22,9 @@ char *xstrdup(const char *s);
 char *xstrndup(const char *s, size_t n);
 char *xprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void arena_free_all(void);
-/* Give back a chunk of size bytes (as requested from xalloc/xrealloc_arr)
- * before the end: only big chunks are returned, the rest stays till the end. */
-void xfree(void *p, size_t size);
+/* Give back memory from xalloc/xrealloc_arr before the end: a big chunk (a
+ * long vector's data) is unmapped, anything else stays till the end. */
+void xfree(void *p);
 size_t arena_held(void);                   /* bytes the arena holds (NUTC_TIMES) */
 
 /* Growable array of T: declare `VEC(T) v = {0};`, push with vec_push. */
