@@ -32,28 +32,34 @@ typedef enum { SYM_PARAM, SYM_VAR, SYM_COMP, SYM_ALIAS, SYM_FUN } SymKind;
 typedef struct ModApp { Mod *mod; Inst *scope; int depth; } ModApp;
 typedef VEC(ModApp) ModList;
 
-typedef struct Sym {
-  SymKind kind;
-  Member *decl;
-  Inst *owner;
+typedef struct Sym {   /* (fields ordered to pack: a model has one per member per instance) */
+  SymKind kind : 8;
+  signed char state;   /* COMP: 0 pending, 1 being built, 2 done */
+  bool value_const;    /* value from the task: numbers only */
+  bool created;        /* PARAM: has its FParam */
   int size;            /* arrays: element count; 0 for scalars */
   int id;              /* PARAM: param id; VAR: first var id */
+  Member *decl;
+  Inst *owner;
   Inst **comps;        /* COMP: one per element (size or 1) */
-  int state;           /* COMP: 0 pending, 1 being built, 2 done */
   ModList mods;        /* COMP: modifications aimed at it */
   TypeRef *type;       /* COMP: class (after class choice) */
   Inst *bound;         /* COMP: bound to an existing instance */
   Expr *value; Inst *value_scope;   /* PARAM value / VAR start to resolve */
-  bool value_const;    /* value from the task: numbers only */
-  bool created;        /* PARAM: has its FParam */
 } Sym;
+
+/* The names a class declares (with its supers'), once per class: name →
+ * index + 1 into each instance's array of symbols, and the symbols as
+ * declared, which every instance starts from. */
+typedef struct ClassSyms { HashMap index; Sym *init; int n; } ClassSyms;
 
 struct Inst {
   const char *path;
   Class *cls;
   Inst *parent;
   int depth;
-  HashMap syms;
+  ClassSyms *cs;       /* its class's names */
+  Sym *syms;           /* by cs->index */
   VEC(Member *) members;
 };
 
@@ -75,9 +81,15 @@ typedef struct Flat {
   int fun_depth;
   AggHook agg; void *agg_ctx;   /* aggregates of task expressions (optimize.c) */
   HashMap class_members;   /* class name → its members with inheritance (MemberList), once per class */
+  HashMap class_syms;      /* class name → ClassSyms */
 } Flat;
 
 typedef struct MemberList { Member **data; int len; } MemberList;
+
+static Sym *inst_sym(Inst *in, const char *name) {
+  intptr_t k = (intptr_t)hashmap_get(&in->cs->index, name);
+  return k ? &in->syms[k - 1] : NULL;
+}
 
 static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use);
 static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env);
@@ -140,8 +152,12 @@ static bool declares_name(Member *mb) {
   return mb->kind == M_PARAM || mb->kind == M_VAR || mb->kind == M_ALIAS || mb->kind == M_FUN;
 }
 
-static Sym *add_sym(Inst *in, Member *mb, SymKind kind) {
-  Sym *old = hashmap_get(&in->syms, mb->name);
+/* While a class's names are collected (its first instance): the symbols by
+ * name in a map of their own, turned into ClassSyms at the end. */
+typedef struct SymBuild { HashMap by_name; VEC(Sym *) list; Inst *in; } SymBuild;
+
+static Sym *add_sym(SymBuild *sb, Member *mb, SymKind kind) {
+  Sym *old = hashmap_get(&sb->by_name, mb->name);
   if (old) {
     /* a subclass may give an inherited parameter a new default */
     if (old->kind == SYM_PARAM && kind == SYM_PARAM && old->decl != mb) {
@@ -149,12 +165,13 @@ static Sym *add_sym(Inst *in, Member *mb, SymKind kind) {
       old->value = mb->value;
       return NULL;
     }
-    report_at(mb->pos, "error", "duplicate declaration of '%s' in class '%s'", mb->name, class_of(in));
+    report_at(mb->pos, "error", "duplicate declaration of '%s' in class '%s'", mb->name, class_of(sb->in));
     error_at(old->decl->pos, "previous declaration of '%s' is here", mb->name);
   }
   Sym *s = xalloc(sizeof *s);
-  s->kind = kind; s->decl = mb; s->owner = in;
-  hashmap_put(&in->syms, mb->name, s);
+  s->kind = kind; s->decl = mb;
+  hashmap_put(&sb->by_name, mb->name, s);
+  vec_push(&sb->list, s);
   return s;
 }
 
@@ -314,7 +331,7 @@ static void check_mod_targets(Inst *in, ModList *mods) {
   for (int i = 0; i < mods->len; i++) {
     ModApp *ma = &mods->data[i];
     RefSeg *seg = &ma->mod->target.segs[ma->depth];
-    if (!hashmap_get(&in->syms, seg->name))
+    if (!inst_sym(in, seg->name))
       error_at(seg->pos, "class '%s' has no member '%s' to modify", class_of(in), seg->name);
     if (seg->index) error_at(seg->pos, "an array element cannot be modified on its own; modify the whole array");
   }
@@ -325,7 +342,7 @@ static void apply_value_mods(Flat *F, Inst *in, ModList *mods) {
   for (int i = 0; i < mods->len; i++) {
     ModApp *ma = &mods->data[i];
     if (ma->depth != ma->mod->target.nsegs - 1) continue;
-    Sym *s = hashmap_get(&in->syms, ma->mod->target.segs[ma->depth].name);
+    Sym *s = inst_sym(in, ma->mod->target.segs[ma->depth].name);
     Mod *mod = ma->mod;
     if (s->kind == SYM_PARAM || (s->kind == SYM_VAR)) {
       if (mod->type) error_at(mod->pos, "'%s' is not a component; only a component's class can be chosen", s->decl->name);
@@ -339,35 +356,57 @@ static void apply_value_mods(Flat *F, Inst *in, ModList *mods) {
 }
 
 /* ---- instantiation ---------------------------------------------------------------------- */
-static void declare_members(Inst *in) {
+static ClassSyms *class_syms(Inst *in) {
+  SymBuild sb = {.in = in};
   for (int i = 0; i < in->members.len; i++) {
     Member *mb = in->members.data[i];
     if (!declares_name(mb)) continue;
     switch (mb->kind) {
     case M_PARAM: {
-      Sym *s = add_sym(in, mb, SYM_PARAM);
+      Sym *s = add_sym(&sb, mb, SYM_PARAM);
       if (s) s->value = mb->value;
       break;
     }
     case M_VAR: {
-      Sym *s = add_sym(in, mb, mb->type ? SYM_COMP : SYM_VAR);
+      Sym *s = add_sym(&sb, mb, mb->type ? SYM_COMP : SYM_VAR);
       s->value = mb->value;
       if (mb->type && mb->value) error_at(mb->value->pos, "a component has no start value; modify its variables instead");
       if (mb->type) s->type = mb->type;
       break;
     }
-    case M_ALIAS: add_sym(in, mb, SYM_ALIAS); break;
-    case M_FUN: add_sym(in, mb, SYM_FUN); break;
+    case M_ALIAS: add_sym(&sb, mb, SYM_ALIAS); break;
+    case M_FUN: add_sym(&sb, mb, SYM_FUN); break;
     default: break;
     }
   }
+  ClassSyms *cs = xalloc(sizeof *cs);
+  cs->n = sb.list.len;
+  cs->init = xalloc(sizeof(Sym) * (size_t)(cs->n + 1));
+  for (int i = 0; i < cs->n; i++) {
+    cs->init[i] = *sb.list.data[i];
+    hashmap_put(&cs->index, cs->init[i].decl->name, (void *)(intptr_t)(i + 1));
+  }
+  return cs;
+}
+
+/* The instance's symbols: its class's, as declared. */
+static void declare_members(Flat *F, Inst *in) {
+  ClassSyms *cs = hashmap_get(&F->class_syms, in->cls->name);
+  if (!cs) {
+    cs = class_syms(in);
+    hashmap_put(&F->class_syms, in->cls->name, cs);
+  }
+  in->cs = cs;
+  in->syms = xalloc(sizeof(Sym) * (size_t)(cs->n + 1));
+  memcpy(in->syms, cs->init, sizeof(Sym) * (size_t)cs->n);
+  for (int i = 0; i < cs->n; i++) in->syms[i].owner = in;
 }
 
 static void create_params(Flat *F, Inst *in) {
   for (int i = 0; i < in->members.len; i++) {
     Member *mb = in->members.data[i];
     if (mb->kind != M_PARAM) continue;
-    Sym *s = hashmap_get(&in->syms, mb->name);
+    Sym *s = inst_sym(in, mb->name);
     if (s->decl == mb && !s->created) { s->id = new_param(F, in, s); s->created = true; }
   }
 }
@@ -385,7 +424,7 @@ static void create_vars(Flat *F, Inst *in) {
   for (int i = 0; i < in->members.len; i++) {
     Member *mb = in->members.data[i];
     if (mb->kind != M_VAR || mb->type) continue;
-    Sym *s = hashmap_get(&in->syms, mb->name);
+    Sym *s = inst_sym(in, mb->name);
     s->size = array_size(F, mb, in);
     int n = s->size ? s->size : 1;
     for (int k = 0; k < n; k++) {
@@ -401,7 +440,7 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
   for (int i = 0; i < in->members.len; i++) {
     Member *mb = in->members.data[i];
     if (mb->kind != M_VAR || !mb->type) continue;
-    Sym *s = hashmap_get(&in->syms, mb->name);
+    Sym *s = inst_sym(in, mb->name);
     if (s->decl != mb) continue;
     for (int k = 0; k < mb->type->nmods; k++) {
       ModApp ma = {&mb->type->mods[k], in, 0};
@@ -411,7 +450,7 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
   for (int i = 0; i < mods->len; i++) {
     ModApp *ma = &mods->data[i];
     Ref *t = &ma->mod->target;
-    Sym *s = hashmap_get(&in->syms, t->segs[ma->depth].name);
+    Sym *s = inst_sym(in, t->segs[ma->depth].name);
     if (s->kind != SYM_COMP) {
       if (ma->depth < t->nsegs - 1)
         error_at(t->segs[ma->depth + 1].pos, "'%s' is not a component", s->decl->name);
@@ -464,7 +503,7 @@ static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, Mo
     ml->len = in->members.len;
     hashmap_put(&F->class_members, cls->name, ml);
   }
-  declare_members(in);
+  declare_members(F, in);
   check_mod_targets(in, mods);
   apply_value_mods(F, in, mods);
   create_params(F, in);
@@ -487,7 +526,7 @@ static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use) {
     /* resolve a dotted component reference */
     for (int i = 0; i < e->ref.nsegs; i++) {
       RefSeg *seg = &e->ref.segs[i];
-      target = hashmap_get(&scope->syms, seg->name);
+      target = inst_sym(scope, seg->name);
       if (!target || target->kind != SYM_COMP)
         error_at(seg->pos, "'%s' is not a component of class '%s'", seg->name, class_of(scope));
       int k = 0;
@@ -520,7 +559,7 @@ static void force_all(Flat *F) {
     for (int k = 0; k < in->members.len; k++) {
       Member *mb = in->members.data[k];
       if (mb->kind != M_VAR || !mb->type) continue;
-      Sym *s = hashmap_get(&in->syms, mb->name);
+      Sym *s = inst_sym(in, mb->name);
       if (s->decl == mb) force_comp(F, s, 0, mb->pos);
     }
   }
@@ -566,7 +605,7 @@ static Target resolve_ref(Flat *F, Ref *ref, Inst *scope, Env *env) {
   Inst *in = scope;
   for (int i = 0; i < ref->nsegs; i++) {
     RefSeg *seg = &ref->segs[i];
-    Sym *s = hashmap_get(&in->syms, seg->name);
+    Sym *s = inst_sym(in, seg->name);
     if (!s) {
       if (i == 0 && ref->nsegs == 1 && strcmp(seg->name, "time") == 0) { t.kind = T_TIME; return t; }
       if (i == 0) error_at(seg->pos, "unknown name '%s' in class '%s'", seg->name, class_of(in));
@@ -679,7 +718,7 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
   const char *name = e->ref.segs[e->ref.nsegs - 1].name;
   bool local = false;
   if (scope && !env_find(env, e->ref.segs[0].name)) {
-    if (e->ref.nsegs > 1 || hashmap_get(&scope->syms, name)) local = true;
+    if (e->ref.nsegs > 1 || inst_sym(scope, name)) local = true;
   }
   if (local) {
     Target t = resolve_ref(F, &e->ref, scope, env);
@@ -940,7 +979,7 @@ static void record_ports(Flat *F, Inst *in) {
   for (int i = 0; i < in->members.len && el.nports < 8; i++) {
     Member *mb = in->members.data[i];
     if (mb->kind != M_ALIAS || mb->nrefs != 2) continue;
-    Sym *s = hashmap_get(&in->syms, mb->name);
+    Sym *s = inst_sym(in, mb->name);
     IdList l = {0};
     alias_ids(F, s, in, &l, 0);
     if (l.len != 2) continue;
