@@ -255,7 +255,7 @@ static int finish_touched(ivp *v, double *tnew, double *ynew) {
       tau = fmin(tau, -v->glo[i] / rate);
   }
   if (!isfinite(tau)) tau = *tnew - t;
-  double over = 1e-9 * tau + 1e-15 * fmax(1, fabs(t));
+  double over = 1e-12 * tau + 1e-15 * fmax(1, fabs(t));
   for (int k = 0; k < 12; k++, over *= 4) {
     double te = tau + over;
     for (int i = 0; i < n; i++) v->ym[i] = v->y_lo[i] + te * v->f_lo[i];
@@ -558,6 +558,74 @@ static int dp_accept(dopri *d, double t, double *tnew, double *y, int at_stop, i
   return NRT_OK;
 }
 
+/* A rejected trial that crossed an event surface was rejected because of
+ * the switch: its later stages sampled the other branch.  Shrinking the
+ * step by the error estimate alone takes many trials to get past it (a jump
+ * in the right-hand side costs O(h·jump) in every straddling step).  So the
+ * next trial aims just short of the surface: *theta, the fraction of the
+ * trial where g first reaches zero (1: nothing crossed).  The trial's own
+ * end is no guide (its mixed stages put it far off); g along the Euler line
+ * y + tau·f(t, y) is, to first order. */
+static int dp_trial_crossing(dopri *d, double t, const double *y, double h, double *theta) {
+  ivp *v = d->v;
+  int m = v->o.nroots;
+  *theta = 1;
+  int st = v->o.roots(v->ctx, t + h, d->ynew, v->gb);
+  if (st || !any_crossed(m, v->ga, v->gb)) return st;
+  for (int i = 0; i < v->n; i++) d->tmp[i] = y[i] + h * d->k[1][i];
+  if ((st = v->o.roots(v->ctx, t + h, d->tmp, v->gm))) return st;
+  const double *g = any_crossed(m, v->ga, v->gm) ? v->gm : v->gb;
+  for (int i = 0; i < m; i++)
+    if (crossed(v->ga[i], g[i])) *theta = fmin(*theta, v->ga[i] / (v->ga[i] - g[i]));
+  return NRT_OK;
+}
+
+/* Is an Euler step over the gap to the surface within a tenth of the
+ * tolerance?  Its error, gap^2/2·y'', estimated with y'' from f halfway
+ * (on the old branch when the gap is right). */
+static int dp_euler_ok(dopri *d, double t, const double *y, double gap, int *ok) {
+  ivp *v = d->v;
+  for (int i = 0; i < v->n; i++) d->tmp[i] = y[i] + 0.5 * gap * d->k[1][i];
+  int st = rhs(v, t + 0.5 * gap, d->tmp, d->yerr);
+  if (st) return st == NRT_ENAN ? (*ok = 0, NRT_OK) : st;
+  for (int i = 0; i < v->n; i++) d->yerr[i] = gap * (d->yerr[i] - d->k[1][i]);
+  *ok = rms_scaled(v, d->yerr, y, NULL) <= 0.1;
+  return NRT_OK;
+}
+
+/* The surface is near enough for an Euler step on the old branch to carry
+ * the state just past it, as for RK4's touched steps (finish_touched); the
+ * run then restarts on the new branch.  gap: the estimated time to the
+ * surface. */
+static int dp_cross(dopri *d, double t, double *y, double gap, double *tnew) {
+  ivp *v = d->v;
+  int m = v->o.nroots, n = v->n;
+  v->t_lo = t;
+  memcpy(v->y_lo, y, n * sizeof *y);
+  memcpy(v->glo, v->ga, m * sizeof *v->ga);
+  for (int i = 0; i < m; i++) v->touch_end[i] = crossed(v->ga[i], v->gb[i]);
+  *tnew = t + 2 * gap;   /* the probe for the rates */
+  int st = finish_touched(v, tnew, d->ynew);
+  if (st) return st;
+  v->st.events++;
+  for (int i = 0; i < m; i++)
+    v->ga[i] = crossed(v->ga[i], v->gb[i]) || v->touch_end[i] ? 0 : v->gb[i];
+  for (int i = 0; i < n; i++) {   /* outputs inside the hair: the line */
+    d->rc[0][i] = y[i];
+    d->rc[1][i] = d->ynew[i] - y[i];
+    d->rc[2][i] = d->rc[3][i] = d->rc[4][i] = 0;
+  }
+  d->told = t;
+  d->h = *tnew - t;
+  if ((st = check_state(v, *tnew, d->ynew)) || (st = write_outputs(v, *tnew, d->ynew, dp_at, d)))
+    return st;
+  memcpy(y, d->ynew, n * sizeof *y);
+  v->st.steps++;
+  if (v->o.on_step && (st = v->o.on_step(v->ctx, *tnew, y))) return st;
+  nrt_progress_update(&v->pb, *tnew);
+  return NRT_OK;
+}
+
 static int dp_run(ivp *v, double *y, double *work) {
   int n = v->n;
   dopri d = {.v = v};
@@ -590,7 +658,21 @@ static int dp_run(ivp *v, double *y, double *work) {
     double err = rms_scaled(v, d.yerr, y, d.ynew);
     if (!(err <= 1)) {   /* rejected, also when NaN */
       v->st.rejected++;
-      double hnew = dp_next_h(&d, h, err, DP_REJECT);
+      double hnew = dp_next_h(&d, h, err, DP_REJECT), theta = 1;
+      if (v->o.nroots > 0 && (st = dp_trial_crossing(&d, t, y, h, &theta))) break;
+      if (theta < 1) {
+        int euler = 0;
+        if ((st = dp_euler_ok(&d, t, y, theta * h, &euler))) break;
+        if (euler) {   /* onto the surface, and switch */
+          double tnew;
+          if ((st = dp_cross(&d, t, y, theta * h, &tnew))) break;
+          t = tnew;
+          if (t < v->o.t1) st = dp_restart(&d, t, y, &h);
+          rejected_last = 0;
+          continue;
+        }
+        hnew = fmin(hnew, 0.98 * theta * h);   /* just short of it */
+      }
       if (hnew < 1e-14 * fmax(fabs(t), fabs(v->o.t1 - v->o.t0)))
         return dp_collapse(v, t, hnew, !isfinite(err));
       h = hnew;

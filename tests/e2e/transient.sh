@@ -48,6 +48,17 @@ for m in rk4 dopri cvode; do
   run_task $D/events.nut $m
   expect_near events.$m "$(csv_get $TEST_OUT/$m.csv x -1)" "$(awk -v OFMT=%.17g 'BEGIN{print 1 + 0.2*(2 - 0.877)}')" 1e-8
 done
+run_task $D/events.nut dopri_loose --stats
+expect_near events.dopri_loose "$(csv_get $TEST_OUT/dopri_loose.csv x -1)" "$(awk -v OFMT=%.17g 'BEGIN{print 1 + 0.2*(2 - 0.877)}')" 1e-9
+expect_true events.dopri_loose_few_rejections "$(sed -n 's/.*rejected steps *//p' $TEST_OUT/dopri_loose.err) <= 3"
+# the relay: Dormand-Prince against CVODE, each error within 10x its tolerance
+run_task $D/events.nut relay_ref
+ref=$(csv_get $TEST_OUT/relay_ref.csv x -1)
+run_task $D/events.nut relay_tight
+expect_near events.relay_dopri_rtol8 "$(csv_get $TEST_OUT/relay_tight.csv x -1)" "$ref" 0 1e-7
+run_task $D/events.nut relay_loose
+expect_near events.relay_dopri_rtol5 "$(csv_get $TEST_OUT/relay_loose.csv x -1)" "$ref" 0 1e-4
+expect_true events.relay_five_switches "$(awk -F, 'NR > 2 && ($2 > 0) != (p > 0) { n++ } NR > 1 { p = $2 } END { print n + 0 }' $TEST_OUT/relay_ref.csv) == 5"
 
 run_task $D/signals.nut stepped
 expect_near signals.step_before "$(csv_get $TEST_OUT/stepped.csv y 30)" 0 0 1e-15

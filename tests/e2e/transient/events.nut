@@ -7,3 +7,21 @@ class Switch {
 task rk4 on Switch { find x; transient(t1 = 2, dt = 0.01, method = rk4); }
 task dopri on Switch { find x; transient(t1 = 2, dt = 0.01, method = dopri5, rtol = 1e-10, atol = 1e-12); }
 task cvode on Switch { find x; transient(t1 = 2, dt = 0.01, method = cvode, rtol = 1e-10, atol = 1e-12); }
+// At an everyday tolerance Dormand–Prince must still switch where it should,
+// and cheaply: the trial that straddles the switch aims its successor at the
+// surface instead of shrinking blindly (19 rejected trials before, 1 now).
+task dopri_loose on Switch { find x; transient(t1 = 2, dt = 0.01, method = dopri5, rtol = 1e-6, atol = 1e-9); }
+
+// A relay on a nonlinear oscillator: u = -sign(x), five switches in 10 s at
+// times no formula gives; the reference is CVODE's root finding at rtol 1e-10.
+class Relay {
+  var x = 1;
+  var v = 0;
+  var u;
+  rel u = if x > 0 then -1 else 1;
+  rel der(x) = v;
+  rel der(v) = u - 0.1*v - 0.5*sin(x);
+}
+task relay_ref on Relay { find x, v; transient(t1 = 10, dt = 0.01, method = cvode, rtol = 1e-10, atol = 1e-12); }
+task relay_tight on Relay { find x, v; transient(t1 = 10, dt = 0.01, method = dopri5, rtol = 1e-8, atol = 1e-10); }
+task relay_loose on Relay { find x, v; transient(t1 = 10, dt = 0.01, method = dopri5, rtol = 1e-5, atol = 1e-7); }
