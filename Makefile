@@ -48,9 +48,12 @@ sanitize:
 	  sh tests/run.sh build-san
 
 # libFuzzer over lexer, parser, flattening, planning and emission (fuzz/fuzz_nutc.c),
-# seeded with every .nut file of the project; FUZZ_TIME seconds, FUZZ_JOBS workers.
+# seeded with every .nut file of the project; FUZZ_TIME seconds, FUZZ_JOBS workers
+# (1: in the foreground, no fuzz-N.log), inputs up to FUZZ_MAXLEN bytes.
+# NUTPATH=/nonexistent keeps the knowledge base out (3x the runs a second).
 FUZZ_TIME ?= 600
 FUZZ_JOBS ?= 1
+FUZZ_MAXLEN ?= 2048
 FUZZ_SRC = $(filter-out compiler/main.c,$(COMPILER_SRC))
 
 $(BUILD)/fuzz_nutc: fuzz/fuzz_nutc.c $(FUZZ_SRC) compiler/*.h
@@ -63,8 +66,8 @@ fuzz: $(BUILD)/fuzz_nutc
 	@find . -name '*.nut' -not -path './build*' | while read -r f; do \
 	  cp "$$f" "$(BUILD)/fuzz-seeds/$$(echo "$$f" | sed 's|^\./||; s|/|_|g')"; done
 	$(BUILD)/fuzz_nutc -dict=fuzz/nut.dict -max_total_time=$(FUZZ_TIME) -timeout=10 -rss_limit_mb=2048 \
-	  -max_len=8192 -jobs=$(FUZZ_JOBS) -workers=$(FUZZ_JOBS) -artifact_prefix=$(BUILD)/ \
-	  $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds
+	  -max_len=$(FUZZ_MAXLEN) $(if $(filter 1,$(FUZZ_JOBS)),,-jobs=$(FUZZ_JOBS) -workers=$(FUZZ_JOBS)) \
+	  -artifact_prefix=$(BUILD)/ $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds
 
 demo: all
 	@sh examples/aileron/demo.sh

@@ -45,6 +45,7 @@ static bool is_ident_start(int c) { return isalpha(c) || c == '_'; }
 static bool is_ident_char(int c) { return isalnum(c) || c == '_'; }
 
 static bool starts_with(Lexer *L, const char *s) {
+  if (L->p >= L->end || *L->p != s[0]) return false;   /* most tries end here */
   size_t n = strlen(s);
   return (size_t)(L->end - L->p) >= n && memcmp(L->p, s, n) == 0;
 }
@@ -173,7 +174,7 @@ static Token *new_token(Lexer *L, TokenKind kind, const char *start, const char 
 
 static bool is_keyword(const char *s, size_t n) {
   for (size_t i = 0; i < sizeof keywords / sizeof *keywords; i++)
-    if (strlen(keywords[i]) == n && memcmp(keywords[i], s, n) == 0) return true;
+    if (keywords[i][0] == s[0] && strlen(keywords[i]) == n && memcmp(keywords[i], s, n) == 0) return true;
   return false;
 }
 
@@ -275,6 +276,12 @@ static void end_of_file(Lexer *L) {
 
 Token *lex_file(SrcFile *f) {
   Lexer L = {.file = f, .p = f->text, .end = f->text + f->len, .line_start = f->text, .line = 1};
+  /* room for a token every 4 bytes (model files have about one in 5-6): few regrowths */
+  size_t guess = f->len / 4 + 8;
+  if (guess < (size_t)1 << 30) {
+    L.toks.data = xrealloc_arr(NULL, 0, guess, sizeof(Token));
+    L.toks.cap = (int)guess;
+  }
   if (starts_with(&L, "\xef\xbb\xbf")) { L.p += 3; L.line_start = L.p; }  /* UTF-8 BOM */
   for (;;) {
     skip_space(&L);

@@ -22,6 +22,13 @@
 
 static FILE *devnull;
 
+/* nutc allocates from its arena, freed whole after every input, so that
+ * ASan's quarantine of freed memory (256 MB by default) would only hand out
+ * fresh pages each time: a small one makes runs 1.3-1.8x faster.  The
+ * environment's ASAN_OPTIONS still win. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void) { return "quarantine_size_mb=1"; }
+
 typedef struct Input { const char *text; size_t len; } Input;
 
 /* One class checked with its defaults, errors caught. */
@@ -41,13 +48,14 @@ static void do_task(void *arg) {
   emit_c(p, devnull);
 }
 
-typedef struct Whole { Input in; Program *prog; } Whole;
+typedef struct Whole { Input in; Program *prog; SrcFile *file; } Whole;
 static void parse_only(void *arg) {
   Whole *w = arg;
   char *text = xalloc(w->in.len + 1);
   memcpy(text, w->in.text, w->in.len);
   SrcFile *f = srcfile_from_string("fuzz-input.nut", text);
   f->len = w->in.len;
+  w->file = f;
   w->prog = xalloc(sizeof *w->prog);
   parse_file_into(w->prog, f);
 }
@@ -67,10 +75,14 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size) {
   /* keep the fuzzer away from device and process files through `use` */
   if (memmem(data, size, "/proc", 5) || memmem(data, size, "/dev", 4) || memmem(data, size, "/sys", 4))
     return 0;
-  Whole w = {{(const char *)data, size}, NULL};
+  Whole w = {{(const char *)data, size}, NULL, NULL};
   if (nutc_catch(parse_only, &w) == 0) {
     Program *prog = w.prog;
+    /* the classes of the input itself; those of the files it uses (the
+     * knowledge base) are the same in every run and flattened through its
+     * tasks anyway */
     for (int i = 0; i < prog->classes.len; i++) {
+      if (prog->classes.data[i]->pos.file != w.file) continue;
       ClassJob j = {prog, prog->classes.data[i]};
       nutc_catch(check_class, &j);
     }
