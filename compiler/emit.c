@@ -23,6 +23,7 @@ typedef struct Emit {
   int nfn;            /* helper functions made so far */
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
   VEC(FExpr *) roots; /* comparisons located as events */
+  int nroots;         /* event functions emitted: roots without repeats */
   bool no_roots;      /* emitting a second copy of steps: events already known */
   /* values made of numbers and parameters only are computed once, in derive() */
   bool in_derive;     /* emitting derive() itself, or a cached value's text */
@@ -1126,17 +1127,25 @@ static void emit_transient_parts(Emit *E) {
     buf_puts(&b, "/* event functions: the model switches where one of these changes sign */\n"
                  "static int roots(nrt_inst *in, double t, const double *y, double *g) {\n"
                  "  double ydot[NSTATES > 0 ? NSTATES : 1];\n  int s = rhs(in, t, y, ydot);\n  if (s) return s;\n");
+    /* the same comparison in several relations (x < 1 in two equations) is
+     * one event function: each costs a root search when it changes sign */
+    char *text[64];
+    int n = 0;
     for (int i = 0; i < E->roots.len; i++) {
       FExpr *c = E->roots.data[i];
-      buf_printf(&b, "  g[%d] = ", i);
-      expr(E, &b, c->a);
-      buf_puts(&b, " - ");
-      buf_putc(&b, '(');
-      expr(E, &b, c->b);
-      buf_puts(&b, ");  /* ");
-      buf_puts(&b, pos_str(c->pos));
-      buf_puts(&b, " */\n");
+      Buf g = {0};
+      expr(E, &g, c->a);
+      buf_puts(&g, " - (");
+      expr(E, &g, c->b);
+      buf_putc(&g, ')');
+      int j = 0;
+      while (j < n && strcmp(text[j], g.data) != 0) j++;
+      if (j < n) { free(g.data); continue; }
+      text[n] = g.data;
+      buf_printf(&b, "  g[%d] = %s;  /* %s */\n", n++, g.data, pos_str(c->pos));
     }
+    for (int j = 0; j < n; j++) free(text[j]);
+    E->nroots = n;
     buf_puts(&b, "  return 0;\n}\n\n");
     fputs(b.data, out);
     free(b.data);
@@ -1273,7 +1282,7 @@ static void emit_model(Emit *E) {
   c_number(&b, m->atol);
   buf_puts(&b, ",\n");
   if (stops.len) buf_printf(&b, "  .tstops = tstops, .ntstops = %d,\n", stops.len);
-  buf_printf(&b, "  .nroots = %d,\n", E->roots.len);
+  buf_printf(&b, "  .nroots = %d,\n", E->nroots);
   int ml, mu;
   if (plan_band(p, &ml, &mu)) buf_printf(&b, "  .band = 1, .band_ml = %d, .band_mu = %d,\n", ml, mu);
   buf_puts(&b, "  .output_path = ");
