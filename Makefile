@@ -50,7 +50,8 @@ sanitize:
 # libFuzzer over lexer, parser, flattening, planning and emission (fuzz/fuzz_nutc.c),
 # seeded with every .nut file of the project; FUZZ_TIME seconds, FUZZ_JOBS workers
 # (1: in the foreground, no fuzz-N.log), inputs up to FUZZ_MAXLEN bytes.
-# NUTPATH=/nonexistent keeps the knowledge base out (3x the runs a second).
+# NUTPATH=/nonexistent keeps the knowledge base out (3x the runs a second);
+# FUZZ_FLAGS more libFuzzer flags (-fork=1 -ignore_crashes=1: go on after a find).
 FUZZ_TIME ?= 600
 FUZZ_JOBS ?= 1
 FUZZ_MAXLEN ?= 2048
@@ -67,7 +68,7 @@ fuzz: $(BUILD)/fuzz_nutc
 	  cp "$$f" "$(BUILD)/fuzz-seeds/$$(echo "$$f" | sed 's|^\./||; s|/|_|g')"; done
 	$(BUILD)/fuzz_nutc -dict=fuzz/nut.dict -max_total_time=$(FUZZ_TIME) -timeout=10 -rss_limit_mb=2048 \
 	  -max_len=$(FUZZ_MAXLEN) $(if $(filter 1,$(FUZZ_JOBS)),,-jobs=$(FUZZ_JOBS) -workers=$(FUZZ_JOBS)) \
-	  -artifact_prefix=$(BUILD)/ $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds
+	  -artifact_prefix=$(BUILD)/ $(FUZZ_FLAGS) $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds
 
 demo: all
 	@sh examples/aileron/demo.sh

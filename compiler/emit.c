@@ -264,6 +264,7 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
 void emit_fx_c(Model *m, Buf *b, const FExpr *e) {
   Emit E = {0};
   E.m = m;
+  E.in_derive = true;   /* parameter-only parts inline: this E's cache of P[] slots is never emitted */
   expr(&E, b, e);
 }
 
