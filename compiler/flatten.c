@@ -1081,6 +1081,7 @@ static void apply_sweep(Flat *F, Given *g, Inst *root, int var, int param) {
 static void apply_givens(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
+  int *given_as = NULL;   /* per representative: the variable its given named */
   for (int i = 0; i < task->ngivens; i++) {
     Given *g = &task->givens[i];
     Target t = resolve_ref(F, &g->target, root, NULL);
@@ -1099,8 +1100,13 @@ static void apply_givens(Flat *F, Inst *root) {
       continue;
     }
     int r = var_rep(m, var);
-    if (m->vars.data[r].given)
-      error_at(g->pos, "'%s' is given twice (it is connected to an already given variable)", ref_name(F, &g->target, root));
+    if (!given_as) given_as = xalloc(sizeof *given_as * (size_t)m->vars.len);
+    if (m->vars.data[r].given) {
+      if (given_as[r] == var) error_at(g->pos, "'%s' is given twice", ref_name(F, &g->target, root));
+      error_at(g->pos, "'%s' is given, but it is connected to '%s', given already", ref_name(F, &g->target, root),
+               m->vars.data[given_as[r]].name);
+    }
+    given_as[r] = var;
     if (v->kind == FX_NUM) v = param_ref(add_given_param(F, m->vars.data[var].name, g->pos, v->num), g->pos);
     m->vars.data[r].given = v;
   }
@@ -1120,6 +1126,8 @@ static void apply_settings(Flat *F, Inst *root) {
     if (strcmp(task->settings[i].name, "loops") != 0)
       error_at(task->settings[i].pos, "'%s' is a setting of transient tasks; a %s task takes only 'loops'",
                task->settings[i].name, task->kind == TASK_STATIC ? "static" : "steady");
+  Pos span_pos = task->kind_pos;   /* where t1 <= t0 is reported: t1's value, else t0's */
+  bool have_t1 = false;
   for (int i = 0; i < task->nsettings; i++) {
     Setting *s = &task->settings[i];
     if (strcmp(s->name, "method") == 0) {
@@ -1137,8 +1145,8 @@ static void apply_settings(Flat *F, Inst *root) {
       continue;
     }
     double v = const_eval(F, resolve_expr(F, s->value, root, NULL), s->value->pos);
-    if (strcmp(s->name, "t0") == 0) m->t0 = v;
-    else if (strcmp(s->name, "t1") == 0) m->t1 = v;
+    if (strcmp(s->name, "t0") == 0) { m->t0 = v; if (!have_t1) span_pos = s->value->pos; }
+    else if (strcmp(s->name, "t1") == 0) { m->t1 = v; have_t1 = true; span_pos = s->value->pos; }
     else if (strcmp(s->name, "dt") == 0) m->dt = v;
     else if (strcmp(s->name, "rtol") == 0) m->rtol = v;
     else if (strcmp(s->name, "atol") == 0) m->atol = v;
@@ -1148,7 +1156,7 @@ static void apply_settings(Flat *F, Inst *root) {
       error_at(s->value->pos, "'%s' must be positive, not %g", s->name, v);
   }
   if (task->kind == TASK_TRANSIENT && m->t1 <= m->t0)
-    error_at(task->kind_pos, "t1 (%g) must be greater than t0 (%g)", m->t1, m->t0);
+    error_at(span_pos, "t1 (%g) must be greater than t0 (%g)", m->t1, m->t0);
   if (m->dt == 0) m->dt = (m->t1 - m->t0) / 100;
   m->output = task->output;
 }
