@@ -93,9 +93,10 @@ static FExpr *call1(BuiltinFn fn, FExpr *a, Pos pos) {
 
 /* ---- queries ------------------------------------------------------------------------ */
 int var_rep(Model *m, int v) {
-  while (m->vars.data[v].rep != v) {
-    int up = m->vars.data[v].rep;
-    m->vars.data[v].rep = m->vars.data[up].rep;   /* path halving */
+  int *rep = m->rep.data;
+  while (rep[v] != v) {
+    int up = rep[v];
+    rep[v] = rep[up];   /* path halving */
     v = up;
   }
   return v;

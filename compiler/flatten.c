@@ -198,7 +198,7 @@ static int new_var(Flat *F, const char *name, Pos pos, const char *descr, Sym *s
   FVar v = {0};
   v.name = name; v.pos = pos; v.descr = descr;
   v.der_of = -1; v.der = -1;
-  v.rep = F->m->vars.len;
+  vec_push(&F->m->rep, F->m->vars.len);
   vec_push(&F->m->vars, v);
   vec_push(&F->var_syms, s);
   return F->m->vars.len - 1;
@@ -840,7 +840,7 @@ static void unite(Model *m, int a, int b) {
   if (a == b) return;
   int da = name_depth(m->vars.data[a].name), db = name_depth(m->vars.data[b].name);
   if (db < da || (db == da && b < a)) { int t = a; a = b; b = t; }
-  m->vars.data[b].rep = a;
+  m->rep.data[b] = a;
   if (!m->vars.data[a].start) m->vars.data[a].start = m->vars.data[b].start;
 }
 

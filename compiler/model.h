@@ -52,7 +52,6 @@ typedef struct FVar {
   FExpr *start;        /* start value (initial state / iteration guess), or NULL */
   int der_of;          /* >= 0: this is der(var der_of) */
   int der;             /* >= 0: the var holding der(this): this is a state */
-  int rep;             /* union-find parent (alias elimination) */
   FExpr *given;        /* task `given` value, or NULL */
   bool uses_pre;       /* pre(this) occurs somewhere */
 } FVar;
@@ -102,6 +101,8 @@ typedef struct Model {
   Task *task;
   Class *root;
   VEC(FVar) vars;
+  VEC(int) rep;                /* per var: union-find parent (alias elimination); apart
+                                  from vars, so that var_rep's walks stay in cache */
   VEC(FParam) params;
   VEC(FRel) rels;
   VEC(const char *) tables;   /* table("f.csv") paths, by id */
