@@ -407,7 +407,7 @@ static void int_table(Buf *b, const char *name, const int *v, int n) {
 void optim_emit(Model *m, Buf *b) {
   Optim *o = m->optim;
   int nv = o->vary.len, na = o->aggs.len, nc = o->cons.len;
-  buf_printf(b, "/* optimisation (%s): %d varied, %d aggregates, %d constraints */\n", pos_str(m->task->pos), nv, na, nc);
+  buf_printf(b, "/* optimisation (%s): %d varied, %d aggregates, %d constraints */\n", emit_comment_safe(pos_str(m->task->pos)), nv, na, nc);
   buf_printf(b, "static const int vary_param[%d] = {", nv);
   for (int i = 0; i < nv; i++) buf_printf(b, "%s%d", i ? ", " : "", o->vary.data[i].param);
   buf_puts(b, "};  /* ");
@@ -435,7 +435,7 @@ void optim_emit(Model *m, Buf *b) {
     emit_fx_c(m, b, a->arg);
     buf_puts(b, ";  /* ");
     comment(b, m->vars.data[a->var].name);
-    buf_printf(b, " (%s) */\n", pos_str(a->pos));
+    buf_printf(b, " (%s) */\n", emit_comment_safe(pos_str(a->pos)));
   }
   buf_puts(b, "}\n\n/* the objective f[0] and the constraints f[1..] (<= 0, or == 0), the aggregates in V[] */\n"
               "static void opt_finish(nrt_inst *in, double *f) {\n  double t = in->t;\n  (void)t;\n");

@@ -79,5 +79,6 @@ void optim_flatten(Model *m, TaskScope *s);
 void optim_emit(Model *m, Buf *b);
 /* An expression as C over V[], P[] and t (emit.c). */
 void emit_fx_c(Model *m, Buf *b, const FExpr *e);
+const char *emit_comment_safe(const char *s);   /* s safe inside a C comment */
 
 #endif

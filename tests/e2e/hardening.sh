@@ -18,3 +18,34 @@ expect_error() {
 # ---- fuzzer finds --------------------------------------------------------------------------
 run_task $D/objective_param_part.nut fi
 expect_near fuzz.objective_param_part "$(csv_get "$TEST_OUT/fi.csv" tau)" "$(awk 'BEGIN { printf "%.17g", 2/log(10) }')" 1e-6
+
+# ---- generated C safe from its input (inject.nut) -----------------------------------------
+case $NUTC in /*) N=$NUTC ;; *) N=$(pwd)/$NUTC ;; esac
+J=$O/inject
+rm -rf "$J"; mkdir -p "$J"
+DIRNAME='x%s"\??*'
+mkdir -p "$J/$DIRNAME/tab*/\"q\"\\??"
+cp $D/inject.nut $D/inject.c "$J/$DIRNAME/"
+printf 't,u\n0,3\n1,3\n' >"$J/$DIRNAME/tab*/\"q\"\\??/n.csv"
+(cd "$J" && "$N" emit "$DIRNAME/inject.nut" -o gen.c) 2>"$J/emit.err"
+expect_true inject.emits "$? == 0"
+expect_grep inject.comment_end_escaped 'from x%s"\\??\* /inject.nut' "$J/gen.c"
+expect_grep inject.string_escaped 'nrt_table_load("x%s\\"\\\\\\?\\?\*/tab\*/\\"q\\"\\\\\\?\\?/n.csv"' "$J/gen.c"
+(cd "$J" && "$N" run "$DIRNAME/inject.nut" --t1 0.5) >"$J/run.out" 2>"$J/run.err"
+expect_true inject.compiles_and_runs "$? == 0"
+R="$J/o\"\\??=*x.csv"
+expect_true inject.output_file "$([ -f "$R" ] && echo 1 || echo 0) == 1"
+if [ -f "$R" ]; then
+  # y' = -2y, rk4 at dt = 0.25 (its step cut where y crosses 0.5): y(0.5) = exp(-1) within 1e-3
+  expect_near inject.y "$(csv_get "$R" y -1)" "$(awk 'BEGIN { printf "%.17g", exp(-1) }')" 1e-3
+  expect_near inject.P "$(csv_get "$R" P -1)" "$(csv_get "$R" y -1 | awk '{ printf "%.17g", 2*$1 }')" 1e-15
+  expect_near inject.m "$(csv_get "$R" m -1)" "$(csv_get "$R" P -1)" 1e-15
+  expect_near inject.table "$(csv_get "$R" z -1)" 6 0
+  expect_near inject.V_first "$(csv_get "$R" V 1)" 3 0
+  expect_near inject.goto "$(csv_get "$R" goto -1)" 2 0
+  expect_near inject.s "$(csv_get "$R" s -1)" 3 0
+fi
+# the C method fails below y = 0.3: its message names the file, not a format
+(cd "$J" && "$N" run "$DIRNAME/inject.nut") >"$J/fail.out" 2>"$J/fail.err"
+expect_true inject.method_fails "$? != 0"
+expect_grep inject.method_message 'method twice (x%s"\\??\*/inject.nut:2[0-9]) returned status 7' "$J/fail.err"
