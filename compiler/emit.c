@@ -156,7 +156,7 @@ static bool power(Emit *E, Buf *b, const FExpr *e) {
                    n == -0.5 ? "(1.0 / sqrt(" : n == -0.25 ? "(1.0 / sqrt(sqrt(" : NULL;
   const char *close = n == 0.25 || n == -0.5 ? "))" : n == -0.25 ? ")))" : ")";
   if (fn) { buf_puts(b, fn); expr(E, b, e->a); buf_puts(b, close); return true; }
-  if (n == (int)n && fabs(n) <= 16) {
+  if (fabs(n) <= 16 && n == (int)n) {   /* the bound first: (int)n of a huge n is undefined */
     buf_puts(b, "powi_(");
     expr(E, b, e->a);
     buf_printf(b, ", %d)", (int)n);

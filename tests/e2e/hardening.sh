@@ -16,6 +16,19 @@ expect_error() {
 }
 
 # ---- fuzzer finds --------------------------------------------------------------------------
+# each input of tests/fuzz/ through check and, task by task, emit: an answer or
+# an error message (status 0 or 1), no signal, no sanitizer report
+for f in tests/fuzz/*.nut; do
+  n=$(basename "$f" .nut)
+  "$NUTC" check "$f" >"$O/$n.check.out" 2>"$O/$n.check.err"; s=$?
+  if [ $s -le 1 ] && ! grep -q 'runtime error\|Sanitizer' "$O/$n.check.err"; then echo "PASS fuzz.$n.check"
+  else echo "FAIL fuzz.$n.check: status $s"; head -5 "$O/$n.check.err"; fi
+  for t in $(sed -n 's/^task  *\([A-Za-z_][A-Za-z0-9_]*\).*/\1/p' "$f"); do
+    "$NUTC" emit "$f" -t "$t" >"$O/$n.$t.c" 2>"$O/$n.$t.err"; s=$?
+    if [ $s -le 1 ] && ! grep -q 'runtime error\|Sanitizer' "$O/$n.$t.err"; then echo "PASS fuzz.$n.$t.emit"
+    else echo "FAIL fuzz.$n.$t.emit: status $s"; head -5 "$O/$n.$t.err"; fi
+  done
+done
 run_task $D/objective_param_part.nut fi
 expect_near fuzz.objective_param_part "$(csv_get "$TEST_OUT/fi.csv" tau)" "$(awk 'BEGIN { printf "%.17g", 2/log(10) }')" 1e-6
 
