@@ -1150,6 +1150,7 @@ static void emit_transient_parts(Emit *E) {
      * one event function: each costs a root search when it changes sign */
     char *text[64];
     int n = 0;
+    Buf names = {0};
     for (int i = 0; i < E->roots.len; i++) {
       FExpr *c = E->roots.data[i];
       Buf g = {0};
@@ -1162,10 +1163,20 @@ static void emit_transient_parts(Emit *E) {
       if (j < n) { free(g.data); continue; }
       text[n] = g.data;
       buf_printf(&b, "  g[%d] = %s;  /* %s */\n", n++, g.data, emit_comment_safe(pos_str(c->pos)));
+      Buf name = {0};   /* for messages: "file:line: a < b" in the model's terms */
+      buf_printf(&name, "%s: ", pos_str(c->pos));
+      fx_print(E->m, &name, c);
+      buf_puts(&names, n > 1 ? ",\n  " : "  ");
+      c_string(&names, name.data);
+      free(name.data);
     }
     for (int j = 0; j < n; j++) free(text[j]);
     E->nroots = n;
     buf_puts(&b, "  return 0;\n}\n\n");
+    buf_puts(&b, "/* the event functions as the messages name them */\nstatic const char *const root_names[] = {\n");
+    buf_puts(&b, names.data);
+    buf_puts(&b, "\n};\n\n");
+    free(names.data);
     fputs(b.data, out);
     free(b.data);
   }
@@ -1301,7 +1312,7 @@ static void emit_model(Emit *E) {
   c_number(&b, m->atol);
   buf_puts(&b, ",\n");
   if (stops.len) buf_printf(&b, "  .tstops = tstops, .ntstops = %d,\n", stops.len);
-  buf_printf(&b, "  .nroots = %d,\n", E->nroots);
+  buf_printf(&b, "  .nroots = %d,%s\n", E->nroots, E->nroots ? " .root_names = root_names," : "");
   int ml, mu;
   if (plan_band(p, &ml, &mu)) buf_printf(&b, "  .band = 1, .band_ml = %d, .band_mu = %d,\n", ml, mu);
   buf_puts(&b, "  .output_path = ");

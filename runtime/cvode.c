@@ -48,6 +48,7 @@ typedef struct cv_run {
   nrt_ivp_stats st;
   long kout, nintervals;
   nrt_progress pb;
+  nrt_chatter chatter;
 } cv_run;
 
 static int cv_rhs(realtype t, N_Vector y, N_Vector ydot, void *data) {
@@ -252,6 +253,9 @@ static int cv_loop(cv_run *r) {
     if (flag == CV_ROOT_RETURN) {
       r->st.events++;
       CVodeGetRootInfo(r->mem, r->user.held);
+      int root = 0;
+      while (root < r->user.nroots - 1 && !r->user.held[root]) root++;
+      if ((st = nrt_event_seen(&r->chatter, o, t, root, r->err))) return st;
     } else if (r->user.nroots > 0)
       memset(r->user.held, 0, r->user.nroots * sizeof *r->user.held);
     if (o->on_step && (st = o->on_step(r->user.ctx, t, N_VGetArrayPointer(r->y)))) return st;

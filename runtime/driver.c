@@ -628,6 +628,7 @@ static int run_transient(Run *r) {
     .method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol,
     .tstops = m->tstops, .ntstops = m->ntstops,
     .nroots = m->roots ? m->nroots : 0, .roots = m->roots ? roots_adapter : NULL,
+    .root_names = m->root_names,
     .on_step = m->step_done ? step_adapter : NULL,
     .progress = isatty(2) && !r->sample,
     .band = m->band, .band_ml = m->band_ml, .band_mu = m->band_mu,

@@ -135,6 +135,7 @@ typedef struct nrt_ivp_opts {
   const double *tstops; int ntstops;   /* times of known discontinuities:
                                           the integrator stops and restarts there */
   int nroots; nrt_rootfn roots;        /* state events */
+  const char *const *root_names;       /* per event function, for messages (may be NULL) */
   nrt_stepfn on_step;
   int progress;       /* draw a progress bar on stderr */
   int band, band_ml, band_mu;          /* band = 1: d(ydot)/dy is banded, half bandwidths
@@ -261,6 +262,7 @@ typedef struct nrt_model {
   double t0, t1, dt, rtol, atol;
   const double *tstops; int ntstops;
   int nroots;
+  const char *const *root_names;   /* per event function: "file:line: a < b" */
   int band, band_ml, band_mu;  /* band = 1: d(ydot)/dy is banded, by the plan's structure */
   /* output settings */
   const char *output_path;   /* NULL: stdout */
@@ -377,6 +379,16 @@ long nrt_grid_count(const nrt_ivp_opts *opts);          /* number of points */
 double nrt_grid_time(const nrt_ivp_opts *opts, long k); /* k-th point */
 /* The first opts->tstops time strictly after t and before opts->t1, else t1. */
 double nrt_next_stop(const nrt_ivp_opts *opts, double t);
+
+/* Chattering: a model that slides along a switching surface (a relay
+ * without hysteresis holding its sign's boundary) switches ever faster and
+ * would spend the step budget there.  Every integrator reports its events
+ * here; NRT_ESTEP, naming the switch, when NRT_CHATTER of them fall within
+ * 1e-4 of the simulated span (a 1 s run would need a 10 MHz switching
+ * signal to get there honestly). */
+#define NRT_CHATTER 1000
+typedef struct nrt_chatter { double t0; int n; } nrt_chatter;
+int nrt_event_seen(nrt_chatter *c, const nrt_ivp_opts *opts, double t, int root, nrt_err *err);
 
 /* Progress bar on stderr, at most ~10 redraws a second. */
 typedef struct nrt_progress {

@@ -32,6 +32,18 @@ double nrt_grid_time(const nrt_ivp_opts *opts, long k) {
   return opts->t0 + (double)k * opts->dt;   /* not accumulated: no drift */
 }
 
+int nrt_event_seen(nrt_chatter *c, const nrt_ivp_opts *o, double t, int root, nrt_err *err) {
+  double window = 1e-4 * fmax(o->t1 - o->t0, 1e-300);
+  if (c->n == 0 || t - c->t0 > window) { c->t0 = t; c->n = 0; }
+  if (++c->n < NRT_CHATTER) return NRT_OK;
+  char name[32];
+  snprintf(name, sizeof name, "event function %d", root);
+  return nrt_fail(err, NRT_ESTEP, t,
+                  "chattering: the switch %s changed %d times within %.3g s up to t = %.17g; the model "
+                  "slides along it.  Smooth it (docs/simulation.md, \"Smoothing instead\") or give it "
+                  "hysteresis", o->root_names && root >= 0 ? o->root_names[root] : name, c->n, t - c->t0, t);
+}
+
 double nrt_next_stop(const nrt_ivp_opts *opts, double t) {
   double next = opts->t1;
   for (int i = 0; i < opts->ntstops; i++) {
@@ -104,6 +116,7 @@ typedef struct ivp {
   double *f_lo;             /* scratch: the derivative there */
   nrt_progress pb;
   double stage_cap;         /* latest time a stage may sample; see set_stage_cap */
+  nrt_chatter chatter;
 } ivp;
 
 /* A step that ends at a tstop must see the input as it was before the jump,
@@ -270,6 +283,13 @@ static int finish_touched(ivp *v, double *tnew, double *ynew) {
   return NRT_OK;
 }
 
+/* The event function that switched at the bracket's far end (gb). */
+static int switched(const ivp *v) {
+  for (int i = 0; i < v->o.nroots; i++)
+    if (crossed(v->ga[i], v->gb[i]) || v->touch_end[i]) return i;
+  return -1;
+}
+
 /* After a step from (t, ·) to (*tnew, ynew): look for a crossing (or a
  * touch, v->touch_end from the step itself); if there is one, move *tnew
  * and ynew back to it.  g at the step end is left in ga for the next step.
@@ -290,6 +310,7 @@ static int step_events(ivp *v, double t, const double *y, double *tnew, double *
   if (!st && any_set(m, v->touch_end)) st = finish_touched(v, tnew, ynew);
   if (st) return st;
   *hit = 1;
+  if ((st = nrt_event_seen(&v->chatter, &v->o, *tnew, switched(v), v->err))) return st;
   /* A component that has just crossed sits a hair past zero (or, touched,
    * a hair before it); if the event turns it back (a relay) it would cross
    * again at once.  It starts the next step at exactly zero, and leaving
@@ -608,6 +629,7 @@ static int dp_cross(dopri *d, double t, double *y, double gap, double *tnew) {
   int st = finish_touched(v, tnew, d->ynew);
   if (st) return st;
   v->st.events++;
+  if ((st = nrt_event_seen(&v->chatter, &v->o, *tnew, switched(v), v->err))) return st;
   for (int i = 0; i < m; i++)
     v->ga[i] = crossed(v->ga[i], v->gb[i]) || v->touch_end[i] ? 0 : v->gb[i];
   for (int i = 0; i < n; i++) {   /* outputs inside the hair: the line */

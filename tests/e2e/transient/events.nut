@@ -25,3 +25,17 @@ class Relay {
 task relay_ref on Relay { find x, v; transient(t1 = 10, dt = 0.01, method = cvode, rtol = 1e-10, atol = 1e-12); }
 task relay_tight on Relay { find x, v; transient(t1 = 10, dt = 0.01, method = dopri5, rtol = 1e-8, atol = 1e-10); }
 task relay_loose on Relay { find x, v; transient(t1 = 10, dt = 0.01, method = dopri5, rtol = 1e-5, atol = 1e-7); }
+
+// A relay on x + 0.3 v without hysteresis: the state reaches the line
+// x + 0.3 v = 0 and slides along it, switching ever faster (chattering).
+// The run must stop, name the switch, and keep the CSV up to there.
+class Sliding {
+  var x = 1;
+  var v = 0;
+  var u;
+  rel u = if x + 0.3*v > 0 then -1 else 1;
+  rel der(x) = v;
+  rel der(v) = u - 0.2*v - sin(x);
+}
+task slide_dopri on Sliding { find x, v; transient(t1 = 10, dt = 0.01, method = dopri5); }
+task slide_cvode on Sliding { find x, v; transient(t1 = 10, dt = 0.01, method = cvode); }
