@@ -109,12 +109,33 @@ static Class *lookup_class(Flat *F, TypeRef *t) {
   return c;
 }
 
-static bool is_subclass(Flat *F, Class *c, Class *base, int depth) {
-  if (c == base) return true;
-  if (depth > MAX_INST_DEPTH) return false;
+/* c and all its bases, each once (a lattice of diamonds has exponentially
+ * many paths), into *seen; true as soon as `stop` is among them. */
+static bool ancestors(Flat *F, Class *c, HashMap *seen, Class *stop, int depth) {
+  if (c == stop) return true;
+  if (depth > MAX_INST_DEPTH || hashmap_get(seen, c->name)) return false;
+  hashmap_put(seen, c->name, c);
   for (int i = 0; i < c->nsupers; i++) {
     Class *s = hashmap_get(&F->m->prog->class_by_name, c->supers[i].name);
-    if (s && is_subclass(F, s, base, depth + 1)) return true;
+    if (s && ancestors(F, s, seen, stop, depth + 1)) return true;
+  }
+  return false;
+}
+
+static bool is_subclass(Flat *F, Class *c, Class *base) {
+  HashMap seen = {0};
+  return ancestors(F, c, &seen, base, 0);
+}
+
+/* got's bases and want's (inheritance is acyclic: cycles are reported
+ * when members are collected) meet somewhere. */
+static bool share_base(Flat *F, Class *got, HashMap *want_bases, HashMap *seen, int depth) {
+  if (hashmap_get(want_bases, got->name)) return true;
+  if (depth > MAX_INST_DEPTH || hashmap_get(seen, got->name)) return false;
+  hashmap_put(seen, got->name, got);
+  for (int i = 0; i < got->nsupers; i++) {
+    Class *s = hashmap_get(&F->m->prog->class_by_name, got->supers[i].name);
+    if (s && share_base(F, s, want_bases, seen, depth + 1)) return true;
   }
   return false;
 }
@@ -122,20 +143,18 @@ static bool is_subclass(Flat *F, Class *c, Class *base, int depth) {
 /* A class choice may put a subclass of the declared class, or of one of its
  * bases, in its place: `var oil: HLP22` may become MIL5606 when both are
  * Liquids (DESIGN.md's `task cold on Drive(oil: MIL5606(T = -20))`). */
-static bool may_replace(Flat *F, Class *got, Class *want, int depth) {
-  if (is_subclass(F, got, want, 0)) return true;
-  if (depth > MAX_INST_DEPTH) return false;
-  for (int i = 0; i < want->nsupers; i++) {
-    Class *s = hashmap_get(&F->m->prog->class_by_name, want->supers[i].name);
-    if (s && may_replace(F, got, s, depth + 1)) return true;
-  }
-  return false;
+static bool may_replace(Flat *F, Class *got, Class *want) {
+  HashMap want_bases = {0}, seen = {0};
+  ancestors(F, want, &want_bases, NULL, 0);
+  return share_base(F, got, &want_bases, &seen, 0);
 }
 
 /* ---- members with inheritance ---------------------------------------------------- */
 typedef VEC(Class *) ClassStack;
 
 static void collect_members(Flat *F, Inst *in, Class *c, ClassStack *stack, HashMap *seen) {
+  if (stack->len > MAX_INST_DEPTH)   /* before the scan below, linear in the depth */
+    error_at(c->pos, "inheritance nested deeper than %d (does class '%s' inherit from itself?)", MAX_INST_DEPTH, c->name);
   for (int i = 0; i < stack->len; i++)
     if (stack->data[i] == c) error_at(c->pos, "inheritance cycle: class '%s' is its own super", c->name);
   if (hashmap_get(seen, c->name)) return;   /* diamond: each base once */
@@ -461,7 +480,7 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
       vec_push(&s->mods, down);
     } else if (ma->mod->type) {
       Class *want = lookup_class(F, s->decl->type), *got = lookup_class(F, ma->mod->type);
-      if (!may_replace(F, got, want, 0))
+      if (!may_replace(F, got, want))
         error_at(ma->mod->type->pos, "class '%s' cannot replace '%s', the class of '%s': it is not a subclass "
                  "of '%s' or of one of its bases", got->name, want->name, s->decl->name, want->name);
       s->type = ma->mod->type;
@@ -535,7 +554,7 @@ static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use) {
       scope = bound;
     }
     Class *want = lookup_class(F, s->type);
-    if (!is_subclass(F, bound->cls, want, 0))
+    if (!is_subclass(F, bound->cls, want))
       error_at(e->pos, "'%s' is of class '%s', not of '%s' as '%s' needs", bound->path,
                bound->cls->name, want->name, s->decl->name);
     s->comps = xalloc(sizeof(Inst *));

@@ -301,11 +301,16 @@ static void print_source_line(Pos p) {
     if (*s == '\n') line++;
   const char *e = s;
   while (e < end && *e != '\n') e++;
+  /* at most 200 bytes, from 100 before the caret on a long line; control
+   * bytes (binary junk) as blanks, so that the terminal sees none */
+  int col = p.col, skip = col > 160 ? col - 100 : 0;
+  if (skip > e - s) skip = (int)(e - s);
+  s += skip; col -= skip;
   if (e - s > 200) e = s + 200;
-  fputs("  ", stderr);
-  for (const char *c = s; c < e; c++) fputc(*c == '\t' ? ' ' : (*c && *c != '\r' ? *c : ' '), stderr);
-  fputs("\n  ", stderr);
-  for (int i = 1; i < p.col && i < 200; i++) fputc(' ', stderr);
+  fputs(skip ? "  ..." : "  ", stderr);
+  for (const char *c = s; c < e; c++) fputc((unsigned char)*c < 32 || *c == 0x7f ? ' ' : *c, stderr);
+  fputs(skip ? "\n     " : "\n  ", stderr);
+  for (int i = 1; i < col && i < 201; i++) fputc(' ', stderr);
   fputs("^\n", stderr);
 }
 

@@ -62,3 +62,70 @@ fi
 (cd "$J" && "$N" run "$DIRNAME/inject.nut") >"$J/fail.out" 2>"$J/fail.err"
 expect_true inject.method_fails "$? != 0"
 expect_grep inject.method_message 'method twice (x%s"\\??\*/inject.nut:2[0-9]) returned status 7' "$J/fail.err"
+
+# ---- limits: 10^5-deep nesting, generated -------------------------------------------------
+# every kind of nesting stops at the limit with a message at the 1001st level,
+# not with a stack overflow
+awk 'BEGIN { n = 100000
+  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "("; printf "1"; for (i = 0; i < n; i++) printf ")"; print "; }" }' >"$O/deep_paren.nut"
+expect_error nesting.parens_1e5 "$O/deep_paren.nut:1:1026: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_paren.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { var x; "; for (i = 0; i < n; i++) printf "for i in 1 .. 1 { "; printf "rel x = 1;"; for (i = 0; i < n; i++) printf "}"; print " }" }' >"$O/deep_for.nut"
+expect_error nesting.for_1e5 "$O/deep_for.nut:1:18036: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_for.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "if 1 > 0 then "; printf "1"; for (i = 0; i < n; i++) printf " else 2"; print "; }" }' >"$O/deep_if.nut"
+expect_error nesting.if_1e5 "$O/deep_if.nut:1:14026: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_if.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { param N = 1; var v[N]; rel "; for (i = 0; i < n; i++) printf "v["; printf "1"; for (i = 0; i < n; i++) printf "]"; print " = 1; }" }' >"$O/deep_index.nut"
+expect_error nesting.index_1e5 "$O/deep_index.nut:1:2039: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_index.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "sin("; printf "1"; for (i = 0; i < n; i++) printf ")"; print "; }" }' >"$O/deep_call.nut"
+expect_error nesting.calls_1e5 "$O/deep_call.nut:1:4029: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_call.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "-"; print "1; }" }' >"$O/deep_minus.nut"
+expect_error nesting.minus_1e5 "$O/deep_minus.nut:1:1026: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_minus.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "2^"; print "1; }" }' >"$O/deep_power.nut"
+expect_error nesting.power_1e5 "$O/deep_power.nut:1:2028: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_power.nut"
+awk 'BEGIN { n = 100000
+  printf "class A { var x; rel x = if "; for (i = 0; i < n; i++) printf "not "; print "1 > 0 then 1 else 2; }" }' >"$O/deep_not.nut"
+expect_error nesting.not_1e5 "$O/deep_not.nut:1:4025: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_not.nut"
+# 10^5 classes, each the super of the next (was quadratic: 10 GB), and 10^5
+# nested components: limits too
+awk 'BEGIN { n = 100000; for (i = 0; i < n; i++) printf "class S%d super S%d { var v%d; }\n", i, i + 1, i
+  printf "class S%d { var x; rel x = 1; }\ntask t on S0 { find x; static; }\n", n }' >"$O/deep_super.nut"
+expect_error nesting.supers_1e5 "$O/deep_super.nut:202:7: error: inheritance nested deeper than 200 (does class 'S201' inherit from itself?)" "$NUTC" check "$O/deep_super.nut"
+awk 'BEGIN { n = 100000; for (i = 0; i < n; i++) printf "class C%d { var c: C%d; }\n", i, i + 1
+  printf "class C%d { var x; rel x = 1; }\n", n }' >"$O/deep_comp.nut"
+expect_error nesting.components_1e5 "$O/deep_comp.nut:202:7: error: component cycle: instances nested deeper than 200 (does class 'C201' contain itself?)" "$NUTC" check "$O/deep_comp.nut"
+
+# ---- errors that only emission finds ----------------------------------------------------
+printf 'class A { param a = b + 1, b = a * 2; var x; rel x = a; }\ntask t on A { find x; static; }\n' >"$O/param_cycle.nut"
+expect_error emit.param_cycle "$O/param_cycle.nut:1:17: error: parameter 'a' depends on itself" "$NUTC" emit "$O/param_cycle.nut"
+
+# ---- empty files: nothing to check is fine, nothing to run is an error --------------------
+: >"$O/empty.nut"
+printf '\n  \n\t\n' >"$O/blank.nut"
+printf '// nothing but a comment\n/* and another */\n' >"$O/comment.nut"
+for e in empty blank comment; do
+  expect_status empty.$e.check 0 "$NUTC" check "$O/$e.nut"
+  expect_error empty.$e.run "nutc: error: $O/$e.nut has no task" "$NUTC" run "$O/$e.nut"
+done
+
+# ---- binary junk: a whole executable; its control bytes are not echoed ------------------
+cp "$NUTC" "$O/binary.nut"
+expect_error junk.executable "$O/binary.nut:1:1: error: invalid character '\\x7f'" "$NUTC" check "$O/binary.nut"
+expect_true junk.no_control_bytes_echoed "$(tr -d '\n\t' <"$O/junk.executable.err" | LC_ALL=C tr -d '\040-\176\200-\377' | wc -c) == 0"
+# a megabyte-long line: the excerpt shows the caret's neighbourhood
+awk 'BEGIN { printf "class A { var x; rel x = "; for (i = 0; i < 500000; i++) printf "1+"; print "; }" }' >"$O/long_line.nut"
+expect_error junk.long_line "$O/long_line.nut:1:1000026: error: expected expression before ';'" "$NUTC" check "$O/long_line.nut"
+expect_true junk.long_line_excerpt "$(sed -n 2p "$O/junk.long_line.err" | wc -c) < 220 && $(sed -n 2p "$O/junk.long_line.err" | grep -c '1+; }$') == 1"
+
+# a lattice of 40 diamonds (2^40 paths to the top): a class choice is checked
+# along each base once (it took exponential time)
+awk 'BEGIN { n = 40; for (i = 0; i < n; i++) printf "class L%da super L%da, L%db { }\nclass L%db super L%da, L%db { }\n", i, i+1, i+1, i, i+1, i+1
+  printf "class L%da { var x; rel x = 1; }\nclass L%db { var y; rel y = 2; }\n", n, n
+  print "class Other { var x; rel x = 3; }\nclass Host { var c: L0a; }\ntask t on Host(c: Other) { find c.x; static; }" }' >"$O/diamonds.nut"
+expect_error limits.diamonds "$O/diamonds.nut:85:19: error: class 'Other' cannot replace 'L0a', the class of 'c': it is not a subclass of 'L0a' or of one of its bases" timeout 20 "$NUTC" check "$O/diamonds.nut"
+sed 's/^task t on Host(c: Other)/task t on Host(c: L20b)/; s/^class Other.*//' "$O/diamonds.nut" >"$O/diamonds_ok.nut"
+expect_status limits.diamonds_subclass 0 timeout 20 "$NUTC" check "$O/diamonds_ok.nut"
