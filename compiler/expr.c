@@ -143,7 +143,30 @@ bool fx_has_time(const FExpr *e) {
 }
 
 /* ---- printing as nut source ------------------------------------------------------- */
-void fx_print(Model *m, Buf *b, const FExpr *e) {
+/* Binding strength of an operator, as the parser reads them: or < and <
+ * not < comparisons (not chained) < + - < * / < unary minus < ^ (right-
+ * associative; -a^2 is -(a^2)). */
+static int prec_of(int op) {
+  switch (op) {
+  case OP_OR: return 1;
+  case OP_AND: return 2;
+  case OP_NOT: return 3;
+  case OP_LT: case OP_LE: case OP_GT: case OP_GE: case OP_EQ: case OP_NE: return 4;
+  case OP_ADD: case OP_SUB: return 5;
+  case OP_MUL: case OP_DIV: return 6;
+  case OP_NEG: return 7;
+  default: return 8;   /* OP_POW */
+  }
+}
+
+/* e where an operand of binding strength `ctx` stands: parentheses only
+ * where the reading would otherwise change (a - (b - c), (a + b)*c, (-a)^2,
+ * a^(b^c) needs none, (a^b)^c does). */
+static void print_in(Model *m, Buf *b, const FExpr *e, int ctx) {
+  int own = e->kind == FX_BINARY ? prec_of(e->op) : e->kind == FX_UNARY ? prec_of(e->op)
+          : e->kind == FX_IF ? 0 : 9;
+  bool paren = own < ctx;
+  if (paren) buf_putc(b, '(');
   switch (e->kind) {
   case FX_NUM: buf_number(b, e->num); break;
   case FX_VAR: buf_puts(b, m->vars.data[var_rep(m, e->id)].name); break;
@@ -155,33 +178,34 @@ void fx_print(Model *m, Buf *b, const FExpr *e) {
     buf_printf(b, "%s(", builtin_name(e->id));
     for (int i = 0; i < e->nargs; i++) {
       if (i) buf_puts(b, ", ");
-      fx_print(m, b, e->args[i]);
+      print_in(m, b, e->args[i], 0);
     }
     buf_putc(b, ')');
     break;
   case FX_UNARY:
-    buf_puts(b, e->op == OP_NEG ? "(-" : "(not ");
-    fx_print(m, b, e->a);
-    buf_putc(b, ')');
+    buf_puts(b, e->op == OP_NEG ? "-" : "not ");
+    print_in(m, b, e->a, e->op == OP_NEG ? own + 1 : own);   /* -(-a), -(a*b); not not a */
     break;
-  case FX_BINARY:
-    buf_putc(b, '(');
-    fx_print(m, b, e->a);
-    buf_printf(b, " %s ", op_text(e->op));
-    fx_print(m, b, e->b);
-    buf_putc(b, ')');
-    break;
-  case FX_IF:
-    buf_puts(b, "(if ");
-    fx_print(m, b, e->c);
-    buf_puts(b, " then ");
-    fx_print(m, b, e->a);
-    buf_puts(b, " else ");
-    fx_print(m, b, e->b);
-    buf_putc(b, ')');
+  case FX_BINARY: {
+    bool pow = e->op == OP_POW, cmp = own == 4;   /* ^ right-associative, comparisons not chained */
+    print_in(m, b, e->a, pow || cmp ? own + 1 : own);
+    buf_printf(b, pow ? "%s" : " %s ", op_text(e->op));
+    print_in(m, b, e->b, pow ? own : own + 1);
     break;
   }
+  case FX_IF:
+    buf_puts(b, "if ");
+    print_in(m, b, e->c, 0);
+    buf_puts(b, " then ");
+    print_in(m, b, e->a, 0);
+    buf_puts(b, " else ");
+    print_in(m, b, e->b, 0);
+    break;
+  }
+  if (paren) buf_putc(b, ')');
 }
+
+void fx_print(Model *m, Buf *b, const FExpr *e) { print_in(m, b, e, 0); }
 
 /* ---- symbolic inversion ------------------------------------------------------------
  * Peels the side that holds var, one operation at a time, applying the

@@ -61,7 +61,7 @@ expect_near events.relay_dopri_rtol5 "$(csv_get $TEST_OUT/relay_loose.csv x -1)"
 expect_true events.relay_five_switches "$(awk -F, 'NR > 2 && ($2 > 0) != (p > 0) { n++ } NR > 1 { p = $2 } END { print n + 0 }' $TEST_OUT/relay_ref.csv) == 5"
 for m in dopri cvode; do
   expect_status events.chattering_$m 1 "$NUTC" run $D/events.nut -t slide_$m -o $TEST_OUT/slide_$m.csv
-  expect_grep events.chattering_${m}_names_switch "chattering: the switch .*events.nut:[0-9]*: .*x + (0.3 \* v).* > 0" $TEST_OUT/last.err
+  expect_grep events.chattering_${m}_names_switch "chattering: the switch .*events.nut:[0-9]*: x + 0.3 \* v > 0 changed" $TEST_OUT/last.err
   expect_true events.chattering_${m}_csv_kept "$(wc -l <$TEST_OUT/slide_$m.csv) > 300"
 done
 
