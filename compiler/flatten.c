@@ -1176,6 +1176,13 @@ static void apply_settings(Flat *F, Inst *root) {
   }
   if (task->kind == TASK_TRANSIENT && m->t1 <= m->t0)
     error_at(span_pos, "t1 (%g) must be greater than t0 (%g)", m->t1, m->t0);
+  if (task->kind == TASK_TRANSIENT && !isfinite(m->t1 - m->t0))
+    error_at(span_pos, "the time span t1 - t0 = %g - (%g) is not a finite number", m->t1, m->t0);
+  Pos dt_pos = task->kind_pos;
+  for (int i = 0; i < task->nsettings; i++)
+    if (strcmp(task->settings[i].name, "dt") == 0) dt_pos = task->settings[i].value->pos;
+  if (m->dt > 0 && (m->t1 - m->t0) / m->dt > 1e15)   /* the runtime's limit (ode.c) */
+    error_at(dt_pos, "dt = %g gives %g output rows; the limit is 1e15", m->dt, (m->t1 - m->t0) / m->dt);
   if (m->dt == 0) m->dt = (m->t1 - m->t0) / 100;
   m->output = task->output;
 }
