@@ -1214,6 +1214,16 @@ static void apply_finds(Flat *F, Inst *root) {
 
 struct TaskScope { Flat *F; Inst *root; };
 
+/* In a static or steady task pre(x) is x itself (language.md): the
+ * relations say so, so that x = pre(x) + 1 is no assignment. */
+static void pre_as_var(FExpr *e) {
+  if (!e) return;
+  if (e->kind == FX_PRE) e->kind = FX_VAR;
+  pre_as_var(e->a); pre_as_var(e->b); pre_as_var(e->c);
+  if (e->kind == FX_CALL)
+    for (int i = 0; i < e->nargs; i++) pre_as_var(e->args[i]);
+}
+
 Model *flatten_task(Program *prog, Task *task) {
   Flat *F = new_flat(prog, task);
   Class *cls = hashmap_get(&prog->class_by_name, task->on.name);
@@ -1224,6 +1234,12 @@ Model *flatten_task(Program *prog, Task *task) {
   Inst *root = instantiate(F, cls, "", NULL, &mods);
   flatten_tree(F);
   apply_settings(F, root);
+  if (F->m->kind != TASK_TRANSIENT)
+    for (int i = 0; i < F->m->rels.len; i++) {
+      FRel *r = &F->m->rels.data[i];
+      pre_as_var(r->lhs); pre_as_var(r->rhs);
+      for (int j = 0; j < r->nins; j++) pre_as_var(r->ins[j]);
+    }
   apply_givens(F, root);
   apply_finds(F, root);
   TaskScope scope = {F, root};

@@ -129,3 +129,11 @@ awk 'BEGIN { n = 40; for (i = 0; i < n; i++) printf "class L%da super L%da, L%db
 expect_error limits.diamonds "$O/diamonds.nut:85:19: error: class 'Other' cannot replace 'L0a', the class of 'c': it is not a subclass of 'L0a' or of one of its bases" timeout 20 "$NUTC" check "$O/diamonds.nut"
 sed 's/^task t on Host(c: Other)/task t on Host(c: L20b)/; s/^class Other.*//' "$O/diamonds.nut" >"$O/diamonds_ok.nut"
 expect_status limits.diamonds_subclass 0 timeout 20 "$NUTC" check "$O/diamonds_ok.nut"
+
+# ---- pre(x) is x in a static task: x = pre(x) + 1 has no solution (it gave x = 1) ----------
+printf 'class A { var x, y; rel x = pre(x) + 1; rel y = pre(y) + 0*y + 2*x; }\ntask t on A { find x; static; }\n' >"$O/pre_static.nut"
+"$NUTC" run "$O/pre_static.nut" >"$O/pre_static.csv" 2>"$O/pre_static.err"; s=$?
+expect_true pre.static_self_reference_fails "$s == 1"
+printf 'class A { var x, y; rel x = 2; rel y = pre(x) + 1; }\ntask t on A { find y; static; }\n' >"$O/pre_static_ok.nut"
+"$NUTC" run "$O/pre_static_ok.nut" >"$O/pre_static_ok.csv" 2>"$O/pre_static_ok.err"
+expect_near pre.static_is_x "$(csv_get "$O/pre_static_ok.csv" y)" 3 0
