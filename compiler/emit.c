@@ -80,8 +80,24 @@ static void c_number(Buf *b, double v) {
   free(s.data);
 }
 
+/* "file:line" of a relation, in one of a few reused buffers (pos_str would
+ * leave a string in the arena per call, and emit asks per statement) */
 static const char *where(Model *m, int rel) {
-  return rel >= 0 ? pos_str(m->rels.data[rel].pos) : "task input";
+  static char *ring[8];
+  static size_t cap[8];
+  static int next;
+  if (rel < 0) return "task input";
+  Pos p = m->rels.data[rel].pos;
+  if (!p.file) return "<builtin>";
+  int i = next++ & 7;
+  size_t n = strlen(p.file->path) + 16;
+  if (cap[i] < n) {
+    free(ring[i]);
+    if (!(ring[i] = malloc(n))) error_plain("out of memory");
+    cap[i] = n;
+  }
+  snprintf(ring[i], n, "%s:%d", p.file->path, p.line);
+  return ring[i];
 }
 
 /* s made safe inside a C comment (a file name may hold a star and a slash);
@@ -493,11 +509,23 @@ struct Stmt {
   int *slot; int nslot;
   Step *step;            /* its comment comes from the step (or NULL) */
   const char *note;      /* trailing comment of the first line (a name), or NULL */
-  const char *comment;   /* without a step: the comment line before it, or NULL */
+  char *comment;         /* without a step: the comment line before it (malloc'ed), or NULL */
 };
 typedef VEC(Stmt) StmtVec;
 typedef VEC(int) PatVec;
 static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n);
+/* Statements are scratch: their vectors and slots are malloc'ed, emit_stmts
+ * frees the slots and comments of what it emitted, stmts_free the vector. */
+static void stmt_push(StmtVec *v, Stmt st) {
+  if (v->len == v->cap) {
+    int nc = v->cap ? 2 * v->cap : 16;
+    Stmt *d = realloc(v->data, sizeof *d * (size_t)nc);
+    if (!d) error_plain("out of memory");
+    v->data = d; v->cap = nc;
+  }
+  v->data[v->len++] = st;
+}
+static void stmts_free(StmtVec *v) { free(v->data); *v = (StmtVec){0}; }
 static void push_line(StmtVec *v, const char *note, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static char *expr_text(Emit *E, const FExpr *e);
 
@@ -592,8 +620,8 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
     c_comment_text(&cm, m->rels.data[L->resid[i]].text);
     residual(E, &c, L->resid[i]);
     push_line(&st, NULL, "r[%d] = %s;", i, c.data);
-    st.data[st.len - 1].comment = xstrdup(cm.data);
-    free(c.data); free(cm.data);
+    st.data[st.len - 1].comment = cm.data;
+    free(c.data);
   }
   emit_stmts(E, &body, "  ", st.data, st.len);
   st.len = 0;
@@ -653,6 +681,7 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
     free(c.data);
   }
   emit_stmts(E, b, indent, st.data, st.len);
+  stmts_free(&st);
   free(title.data);
 }
 
@@ -676,7 +705,7 @@ static bool ident_char(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c
 
 static Stmt stmt_of(const char *code, Step *s, const char *note) {
   Buf key = {0};
-  VEC(int) slots = {0};
+  struct { int *data; int len, cap; } slots = {0};
   for (const char *c = code; *c;) {
     if (*c == '"') {   /* a string literal: as it is */
       buf_putc(&key, *c++);
@@ -688,7 +717,11 @@ static Stmt stmt_of(const char *code, Step *s, const char *note) {
       const char *e = c;
       while (*e >= '0' && *e <= '9') e++;
       if (!ident_char(*e) && *e != '.' && e - c <= 9) {   /* an int */
-        vec_push(&slots, atoi(c));
+        if (slots.len == slots.cap) {
+          slots.cap = slots.cap ? 2 * slots.cap : 4;
+          if (!(slots.data = realloc(slots.data, sizeof(int) * (size_t)slots.cap))) error_plain("out of memory");
+        }
+        slots.data[slots.len++] = atoi(c);
         buf_putc(&key, RUN_HOLE);
         c = e;
         continue;
@@ -798,7 +831,8 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
     buf_printf(b, "%s/* %d times: */\n%sfor (int k = 0; k < %d; k++) {\n", indent, best, indent, best);
     for (int q = 0; q < period; q++) {
       Stmt *a = &st[i + q], *c = &st[i + period + q], *z = &st[i + (best - 1) * period + q];
-      long long *stride = xalloc(sizeof *stride * (size_t)(a->nslot + 1));
+      long long *stride = malloc(sizeof *stride * (size_t)(a->nslot + 1));
+      if (!stride) error_plain("out of memory");
       for (int j = 0; j < a->nslot; j++) stride[j] = (long long)c->slot[j] - a->slot[j];
       if (a->step) step_comment(E, b, inner, a->step);
       else if (a->comment) buf_printf(b, "%s/* %s */\n", inner, a->comment);
@@ -809,6 +843,7 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       if (nl && nl[1]) { buf_puts(&checks, nl + 1); nl[1] = 0; }
       buf_puts(b, code.data);
       free(code.data);
+      free(stride);
     }
     buf_printf(b, "%s}\n", indent);
     if (checks.data) {
@@ -822,6 +857,10 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       free(checks.data);
     }
     i += best * period;
+  }
+  for (int i = 0; i < n; i++) {
+    free(st[i].slot); free(st[i].comment);
+    st[i].slot = NULL; st[i].comment = NULL;
   }
 }
 
@@ -859,10 +898,11 @@ static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent)
   StmtVec st = {0};
   for (int i = 0; i < n; i++) {
     Step *s = steps[i];
-    if (s->kind == ST_ASSIGN && s->expr) vec_push(&st, assign_stmt(E, s));
-    else vec_push(&st, ((Stmt){NULL, NULL, 0, s, NULL, NULL}));
+    if (s->kind == ST_ASSIGN && s->expr) stmt_push(&st, assign_stmt(E, s));
+    else stmt_push(&st, ((Stmt){NULL, NULL, 0, s, NULL, NULL}));
   }
   emit_stmts(E, b, indent, st.data, st.len);
+  stmts_free(&st);
 }
 
 /* One line of code (with a trailing note, or NULL) as a statement. */
@@ -877,7 +917,7 @@ static void push_line(StmtVec *v, const char *note, const char *fmt, ...) {
   vsnprintf(code, (size_t)n + 1, fmt, ap);
   va_end(ap);
   strcat(code, "\n");
-  vec_push(v, stmt_of(code, NULL, note));
+  stmt_push(v, stmt_of(code, NULL, note));
   free(code);
 }
 
@@ -952,6 +992,7 @@ static void emit_params(Emit *E) {
     }
     emit_stmts(E, &b, "  ", st.data, st.len);
   }
+  stmts_free(&st);
   buf_puts(&b, "  (void)in;\n  return 0;\n}\n\n");
   fputs(b.data, out);
   free(b.data);
@@ -1053,6 +1094,7 @@ static void emit_start(Emit *E) {
   for (int i = 0; i < E->p->nstates; i++) push_line(&st, NULL, "y[%d] = V[%d];", i, E->p->states[i]);
   for (int i = 0; i < E->p->npre; i++) push_line(&st, NULL, "in->pre[%d] = V[%d];", i, E->p->pre_vars[i]);
   emit_stmts(E, &b, "  ", st.data, st.len);
+  stmts_free(&st);
   buf_puts(&b, "  return 0;\n}\n\n");
   fputs(b.data, E->out);
   free(b.data);
@@ -1119,6 +1161,7 @@ static void emit_transient_parts(Emit *E) {
                 var_rep(m, m->vars.data[p->states[i]].der));
     emit_stmts(E, &b, "  ", st.data, st.len);
   }
+  stmts_free(&st);
   fputs(b.data, out);
   free(b.data);
   /* a test of every derivative (direct: steps() made it, s < 0) */
@@ -1137,6 +1180,7 @@ static void emit_transient_parts(Emit *E) {
     Buf pb = {0};
     for (int i = 0; i < p->npre; i++) push_line(&pre, NULL, "in->pre[%d] = V[%d];", i, p->pre_vars[i]);
     emit_stmts(E, &pb, "  ", pre.data, pre.len);
+    stmts_free(&pre);
     fputs(pb.data ? pb.data : "", out);
     free(pb.data);
     fputs("  return 0;\n}\n\n", out);
@@ -1412,6 +1456,7 @@ static void partition(Emit *E) {
       mark_reads(g, s->rel, step_sub[i], var_sub, is_coup, E);
     }
   }
+  graph_free(g);
   E->sub_names = names.data;
   /* each subsystem's steps, givens included, in plan order */
   E->sub_bodies = xalloc(sizeof(Buf) * (size_t)(E->nsub + 1));
@@ -1456,6 +1501,7 @@ static void emit_twolevel_parts(Emit *E) {
     for (int i = 0; i < p->nstates; i++)
       if (E->state_sub[i] == sub) push_line(&st, NULL, "ydot[%d] = V[%d];", i, var_rep(m, m->vars.data[p->states[i]].der));
     emit_stmts(E, &b, "    ", st.data, st.len);
+    stmts_free(&st);
     buf_puts(&b, "    return 0;\n");
   }
   buf_puts(&b, "  }\n  return NRT_EARG;\n}\n\n");

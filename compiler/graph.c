@@ -17,22 +17,28 @@
  * relation + 1 when it is already listed, at occ_at[var] (graph_build's
  * scratch), so that a relation of many variables is not searched. */
 static int *occ_rel, *occ_at, occ_cur;
+/* Every relation's occurrences, one after the other in one vector (the
+ * relation being collected at its end), so that the graph is a few big
+ * chunks that graph_free gives back, not a small array per relation. */
+static struct { Occ *data; long len, cap; } occ_pool;
 
 static void add_occ(Graph *g, RelVars *rv, int var, bool solvable, bool is_out) {
+  long base = occ_pool.len - rv->n;
   if (occ_rel[var] == occ_cur + 1) {
-    Occ *o = &rv->occ[occ_at[var]];
+    Occ *o = &occ_pool.data[base + occ_at[var]];
     o->solvable |= solvable;
     o->is_out |= is_out;
     return;
   }
   occ_rel[var] = occ_cur + 1;
   occ_at[var] = rv->n;
-  if (rv->n == rv->cap) {
-    int nc = rv->cap ? 2 * rv->cap : 4;
-    rv->occ = xrealloc_arr(rv->occ, (size_t)rv->cap, (size_t)nc, sizeof *rv->occ);
-    rv->cap = nc;
+  if (occ_pool.len == occ_pool.cap) {
+    long nc = occ_pool.cap ? 2 * occ_pool.cap : 256;
+    occ_pool.data = xrealloc_arr(occ_pool.data, (size_t)occ_pool.cap, (size_t)nc, sizeof *occ_pool.data);
+    occ_pool.cap = nc;
   }
-  rv->occ[rv->n++] = (Occ){var, solvable, is_out};
+  occ_pool.data[occ_pool.len++] = (Occ){var, solvable, is_out};
+  rv->n++;
   g->nocc++;
 }
 
@@ -74,6 +80,7 @@ Graph *graph_build(Model *m, bool pre_is_var) {
   g->rv = xalloc(sizeof(RelVars) * (size_t)(g->nrels ? g->nrels : 1));
   occ_rel = xalloc(sizeof(int) * (size_t)(g->nvars + 1));
   occ_at = xalloc(sizeof(int) * (size_t)(g->nvars + 1));
+  occ_pool.data = NULL; occ_pool.len = occ_pool.cap = 0;
   for (int r = 0; r < g->nrels; r++) {
     FRel *rel = &m->rels.data[r];
     RelVars *rv = &g->rv[r];
@@ -89,6 +96,14 @@ Graph *graph_build(Model *m, bool pre_is_var) {
       /* a subtask's own inputs and outputs are computed inside it */
     }
   }
+  g->occ = occ_pool.data ? occ_pool.data : xalloc(sizeof(Occ));
+  for (long r = 0, at = 0; r < g->nrels; at += g->rv[r].n, r++) {
+    g->rv[r].occ = g->occ + at;
+    g->rv[r].cap = g->rv[r].n;
+  }
+  occ_pool.data = NULL; occ_pool.len = occ_pool.cap = 0;
+  xfree(occ_rel); xfree(occ_at);
+  occ_rel = occ_at = NULL;
   /* var → relations, in compressed rows */
   g->vr_start = xalloc(sizeof(int) * (size_t)(g->nvars + 1));
   for (int r = 0; r < g->nrels; r++)
@@ -101,7 +116,14 @@ Graph *graph_build(Model *m, bool pre_is_var) {
       int v = g->rv[r].occ[i].var;
       g->vr[g->vr_start[v] + fill[v]++] = r;
     }
+  xfree(fill);
   return g;
+}
+
+void graph_free(Graph *g) {
+  if (!g) return;
+  xfree(g->occ); xfree(g->rv); xfree(g->vr_start); xfree(g->vr);
+  g->occ = NULL; g->rv = NULL; g->vr_start = g->vr = NULL;
 }
 
 /* ---- Graphviz ------------------------------------------------------------------------

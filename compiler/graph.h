@@ -19,12 +19,15 @@ typedef struct Graph {
   Model *m;
   bool pre_is_var;
   int nrels, nvars;
-  RelVars *rv;        /* per relation */
+  RelVars *rv;        /* per relation (their occ in one array, occ) */
+  Occ *occ;
   int *vr_start, *vr; /* per variable: the relations holding it (CSR) */
   long nocc;
 } Graph;
 
 Graph *graph_build(Model *m, bool pre_is_var);
+/* Gives back the big arrays of g (planning is done with it). */
+void graph_free(Graph *g);
 
 
 #endif

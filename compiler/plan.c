@@ -254,7 +254,15 @@ static Match *match_rest(Planner *P) {
   while (hk_bfs(P, M, q))
     for (int s = 0; s < n; s++)
       if (M->slot_var[s] < 0) hk_dfs(P, M, s, ss, si);
+  xfree(q); xfree(ss); xfree(si);
   return M;
+}
+
+/* Scratch of planning, given back when a plan is made (xfree: the big
+ * arrays of a big model; the small ones stay in the arena). */
+static void match_free(Match *M) {
+  if (!M) return;
+  xfree(M->slots.data); xfree(M->slot_var); xfree(M->var_slot); xfree(M->dist);
 }
 
 /* ---- blocks (Tarjan, iterative) ---------------------------------------------------------- */
@@ -328,6 +336,7 @@ static Blocks *tarjan(Planner *P, Match *M) {
     }
   }
   B->start[B->nblocks] = out;
+  xfree(index); xfree(low); xfree(on); xfree(stack); xfree(cs); xfree(ck); xfree(method_next);
   return B;
 }
 
@@ -538,10 +547,11 @@ static void solve_blocks(Planner *P, Match *M, Blocks *B) {
   int *block_of = xalloc(sizeof(int) * (size_t)(M->slots.len + 1));
   for (int b = 0; b < B->nblocks; b++)
     for (int k = B->start[b]; k < B->start[b + 1]; k++) block_of[B->order[k]] = b;
+  VEC(int) rels = {0};   /* of one block; make_loop gets copies */
+  VEC(int) vars = {0};
   for (int b = 0; b < B->nblocks; b++) {
     int lo = B->start[b], hi = B->start[b + 1];
-    VEC(int) rels = {0};
-    VEC(int) vars = {0};
+    rels.len = vars.len = 0;
     bool ready = true;
     for (int k = lo; k < hi; k++) {
       int s = B->order[k];
@@ -567,13 +577,17 @@ static void solve_blocks(Planner *P, Match *M, Blocks *B) {
     } else if (rels.len == 1 && vars.len == 1) {
       fire_eq(P, r0, vars.data[0], false);
     } else {
-      Step *s = make_loop(P, rels.data, rels.len, vars.data, vars.len);
+      int *lr = xalloc(sizeof(int) * (size_t)rels.len), *lv = xalloc(sizeof(int) * (size_t)vars.len);
+      memcpy(lr, rels.data, sizeof(int) * (size_t)rels.len);
+      memcpy(lv, vars.data, sizeof(int) * (size_t)vars.len);
+      Step *s = make_loop(P, lr, rels.len, lv, vars.len);
       for (int i = 0; i < rels.len; i++) P->fired[rels.data[i]] = true;
       vec_push(P->steps, s);
       /* make_loop marked the vars known without waking relations */
       for (int i = 0; i < vars.len; i++) { P->known[vars.data[i]] = false; set_known(P, vars.data[i], false); }
     }
   }
+  xfree(block_of); xfree(rels.data); xfree(vars.data);
 }
 
 /* ---- pruning -------------------------------------------------------------------------------- */
@@ -697,6 +711,12 @@ static Planner *new_planner(Model *m, Graph *g, Plan *p, const bool *known, int 
   return P;
 }
 
+/* P's arrays but known (the plan keeps it) */
+static void planner_free(Planner *P) {
+  xfree(P->fired); xfree(P->excluded); xfree(P->queued); xfree(P->count); xfree(P->queue);
+  xfree(P->computed_by); xfree(P->rel_local); xfree(P->var_mark); xfree(P->pending_subs.data);
+}
+
 static bool all_known(Planner *P, const int *goals, int ngoals) {
   for (int i = 0; i < ngoals; i++)
     if (!P->known[goals[i]]) return false;
@@ -715,16 +735,18 @@ static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, c
     propagate(P);
     while (try_subtasks(P)) propagate(P);
     if (all_known(P, goals, ngoals)) break;
+    match_free(M);
     M = match_rest(P);
     Blocks *B = tarjan(P, M);
     int before = p->steps.len;
     solve_blocks(P, M, B);
+    xfree(B->order); xfree(B->start);
     propagate(P);
     while (try_subtasks(P)) propagate(P);
     if (p->steps.len == before) break;
   }
   if (!all_known(P, goals, ngoals)) {
-    if (!report) return NULL;
+    if (!report) { match_free(M); planner_free(P); xfree(P->known); return NULL; }
     if (!M) M = match_rest(P);
     diagnose(P, M, goals, ngoals);
   }
@@ -733,6 +755,8 @@ static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, c
   prune(P, goals, ngoals);
   p->nrels_used = before - p->nrels_pruned;
   p->known = P->known;
+  match_free(M);
+  planner_free(P);
   return p;
 }
 
@@ -757,6 +781,7 @@ static bool *steady_moving(Model *m, Graph *g, const bool *given) {
       int d = var_rep(m, m->vars.data[v].der);
       if (P->known[d]) { moving[v] = true; known[v] = true; changed = true; }
     }
+    planner_free(P); xfree(P->known); xfree(scratch.steps.data);
   }
   return moving;
 }
@@ -836,6 +861,8 @@ Plan *plan_task(Model *m) {
   VEC(Step *) all = {0};
   for (int i = 0; i < pre_steps.len; i++) vec_push(&all, pre_steps.data[i]);
   for (int i = 0; i < p->steps.len; i++) vec_push(&all, p->steps.data[i]);
+  xfree(p->steps.data);
+  xfree(pre_steps.data); xfree(goals.data);
   p->steps.data = all.data; p->steps.len = all.len; p->steps.cap = all.cap;
   p->states = states.data; p->nstates = states.len;
   VEC(int) pre = {0};
@@ -847,6 +874,7 @@ Plan *plan_task(Model *m) {
       if (!dup) vec_push(&pre, r);
     }
   p->pre_vars = pre.data; p->npre = pre.len;
+  graph_free(g);
   return p;
 }
 
