@@ -137,3 +137,19 @@ expect_true pre.static_self_reference_fails "$s == 1"
 printf 'class A { var x, y; rel x = 2; rel y = pre(x) + 1; }\ntask t on A { find y; static; }\n' >"$O/pre_static_ok.nut"
 "$NUTC" run "$O/pre_static_ok.nut" >"$O/pre_static_ok.csv" 2>"$O/pre_static_ok.err"
 expect_near pre.static_is_x "$(csv_get "$O/pre_static_ok.csv" y)" 3 0
+
+# ---- valgrind on generated simulators (not under make sanitize: ASan and valgrind exclude
+# each other); the aileron model with each integrator, a static sweep with loops, an optimum
+case "${NUTC_SIM_CFLAGS:-}" in *sanitize*) VG= ;; *) VG=$(command -v valgrind) ;; esac
+if [ -n "$VG" ]; then
+  "$NUTC" build examples/aileron/aileron.nut -t step_fi -o "$O/vg_step" 2>"$O/vg_build.err" &&
+  "$NUTC" build examples/aileron/aileron.nut -t static_sweep -o "$O/vg_sweep" 2>>"$O/vg_build.err" &&
+  "$NUTC" build $D/objective_param_part.nut -t fi -o "$O/vg_opt" 2>>"$O/vg_build.err"
+  expect_true valgrind.builds "$? == 0"
+  for m in rk4 dopri5 cvode; do
+    expect_status valgrind.aileron_$m 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q \
+      "$O/vg_step" --t1 0.002 --method $m -o "$O/vg_$m.csv" --plot "$O/vg_$m.svg"
+  done
+  expect_status valgrind.static_sweep 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q "$O/vg_sweep" -o "$O/vg_sweep.csv"
+  expect_status valgrind.optimum 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q "$O/vg_opt" -o "$O/vg_opt.csv"
+fi
