@@ -156,7 +156,12 @@ static void collect_members(Flat *F, Inst *in, Class *c, ClassStack *stack, Hash
   if (stack->len > MAX_INST_DEPTH)   /* before the scan below, linear in the depth */
     error_at(c->pos, "inheritance nested deeper than %d (does class '%s' inherit from itself?)", MAX_INST_DEPTH, c->name);
   for (int i = 0; i < stack->len; i++)
-    if (stack->data[i] == c) error_at(c->pos, "inheritance cycle: class '%s' is its own super", c->name);
+    if (stack->data[i] == c) {
+      if (i == stack->len - 1) error_at(c->pos, "inheritance cycle: class '%s' is its own super", c->name);
+      Buf chain = {0};
+      for (int j = i; j < stack->len; j++) buf_printf(&chain, "%s -> ", stack->data[j]->name);
+      error_at(c->pos, "inheritance cycle: %s%s", chain.data, c->name);
+    }
   if (hashmap_get(seen, c->name)) return;   /* diamond: each base once */
   hashmap_put(seen, c->name, c);
   vec_push(stack, c);
