@@ -82,7 +82,19 @@ typedef struct Flat {
   AggHook agg; void *agg_ctx;   /* aggregates of task expressions (optimize.c) */
   HashMap class_members;   /* class name → its members with inheritance (MemberList), once per class */
   HashMap class_syms;      /* class name → ClassSyms */
+  /* Leaves that do not depend on the instance's variables (numbers,
+   * parameters, time) by the syntax node they come from: a `for` or a
+   * component array resolves the same node many times, and one FExpr serves
+   * them all (nothing changes a leaf once made) */
+  struct { const Expr *key; FExpr *val; } leaves[1 << 14];
+  VEC(int) conn_l, conn_r; bool conn_busy;   /* flatten_eq's scratch */
 } Flat;
+
+static FExpr **leaf_slot(Flat *F, const Expr *e) {
+  size_t h = (size_t)(((uintptr_t)e * 0x9E3779B97F4A7C15ull) >> 50) & ((1u << 14) - 1);
+  if (F->leaves[h].key != e) { F->leaves[h].key = e; F->leaves[h].val = NULL; }
+  return &F->leaves[h].val;
+}
 
 typedef struct MemberList { Member **data; int len; } MemberList;
 
@@ -680,8 +692,18 @@ static FExpr *ref_value(Flat *F, Expr *e, Inst *scope, Env *env) {
   Target t = resolve_ref(F, &e->ref, scope, env);
   switch (t.kind) {
   case T_VAR: return fx_var(t.id, e->pos);
-  case T_PARAM: { FExpr *p = fx_num(0, e->pos); p->kind = FX_PARAM; p->id = t.id; return p; }
-  case T_TIME: { FExpr *p = fx_num(0, e->pos); p->kind = FX_TIME; return p; }
+  case T_PARAM: {
+    FExpr **slot = leaf_slot(F, e);
+    if (*slot && (*slot)->kind == FX_PARAM && (*slot)->id == t.id) return *slot;
+    FExpr *p = fx_num(0, e->pos); p->kind = FX_PARAM; p->id = t.id;
+    return *slot = p;
+  }
+  case T_TIME: {
+    FExpr **slot = leaf_slot(F, e);
+    if (*slot && (*slot)->kind == FX_TIME) return *slot;
+    FExpr *p = fx_num(0, e->pos); p->kind = FX_TIME;
+    return *slot = p;
+  }
   case T_LOOP: return fx_num((double)t.ival, e->pos);
   case T_ARG: return t.arg;
   case T_COMP: error_at(e->pos, "'%s' is a component, not a number", e->ref.segs[e->ref.nsegs - 1].name);
@@ -694,7 +716,11 @@ static FExpr *ref_value(Flat *F, Expr *e, Inst *scope, Env *env) {
 
 static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env) {
   switch (e->kind) {
-  case EX_NUM: return fx_num(e->num, e->pos);
+  case EX_NUM: {
+    FExpr **slot = leaf_slot(F, e);
+    if (!*slot || (*slot)->kind != FX_NUM) *slot = fx_num(e->num, e->pos);
+    return *slot;
+  }
   case EX_STR: error_at(e->pos, "a string is not a number");
   case EX_REF: return ref_value(F, e, scope, env);
   case EX_CALL: return resolve_call(F, e, scope, env);
@@ -889,11 +915,22 @@ static const char *port_text(Expr *e) {
 
 static void flatten_eq(Flat *F, Member *mb, Inst *in, Env *env) {
   IdList li = {0}, ri = {0};
-  if (mb->lhs->kind == EX_REF && mb->rhs->kind == EX_REF && ref_ids(F, mb->lhs, in, env, &li) &&
-      ref_ids(F, mb->rhs, in, env, &ri) && li.len == ri.len) {   /* port = port: merged by id */
-    for (int i = 0; i < li.len; i++) unite(F->m, li.data[i], ri.data[i]);
-    return;
+  bool scratch = !F->conn_busy;   /* F's lists, reused (not when this nests) */
+  if (scratch) {
+    F->conn_busy = true;
+    li.data = F->conn_l.data; li.cap = F->conn_l.cap;
+    ri.data = F->conn_r.data; ri.cap = F->conn_r.cap;
   }
+  bool ports = mb->lhs->kind == EX_REF && mb->rhs->kind == EX_REF && ref_ids(F, mb->lhs, in, env, &li) &&
+               ref_ids(F, mb->rhs, in, env, &ri) && li.len == ri.len;
+  if (ports)   /* port = port: merged by id */
+    for (int i = 0; i < li.len; i++) unite(F->m, li.data[i], ri.data[i]);
+  if (scratch) {
+    F->conn_l.data = li.data; F->conn_l.cap = li.cap;
+    F->conn_r.data = ri.data; F->conn_r.cap = ri.cap;
+    F->conn_busy = false;
+  }
+  if (ports) return;
   ExprList *l = as_tuple(F, mb->lhs, in, env), *r = as_tuple(F, mb->rhs, in, env);
   if (l || r) {
     if (!l || !r)
