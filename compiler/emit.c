@@ -141,7 +141,7 @@ static bool param_only(FExpr *e) {
     k = e->id < FN_STEP;   /* signals read the time */
     for (int i = 0; i < e->nargs && k; i++) k = param_only(e->args[i]);
     break;
-  default: k = param_only(e->a) && param_only(e->b) && param_only(e->c); break;
+  default: k = param_only(e->a) && param_only(e->b) && param_only(fx_cond(e)); break;
   }
   e->konst = k ? 1 : -1;
   return k;
@@ -283,7 +283,7 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
     return;
   case FX_IF:
     buf_putc(b, '(');
-    expr(E, b, e->c);
+    expr(E, b, fx_cond(e));
     buf_puts(b, " ? ");
     expr(E, b, e->a);
     buf_puts(b, " : ");
@@ -315,7 +315,7 @@ static void collect_roots(Emit *E, const FExpr *e) {
     vec_push(&E->roots, (FExpr *)e);
   collect_roots(E, e->a);
   collect_roots(E, e->b);
-  collect_roots(E, e->c);
+  collect_roots(E, fx_cond(e));
   for (int i = 0; i < e->nargs; i++) collect_roots(E, e->args[i]);
 }
 
@@ -540,7 +540,7 @@ static void pattern_vars(Emit *E, const FExpr *e, const int *col_of, int *stamp,
   }
   pattern_vars(E, e->a, col_of, stamp, row, cols);
   pattern_vars(E, e->b, col_of, stamp, row, cols);
-  pattern_vars(E, e->c, col_of, stamp, row, cols);
+  pattern_vars(E, fx_cond(e), col_of, stamp, row, cols);
   for (int i = 0; i < e->nargs; i++) pattern_vars(E, e->args[i], col_of, stamp, row, cols);
 }
 
@@ -947,7 +947,7 @@ static void param_deps(Model *m, const FExpr *e, int *order, int *state, int *n,
   if (e->kind == FX_PARAM) visit_param(m, e->id, order, state, n);
   param_deps(m, e->a, order, state, n, id);
   param_deps(m, e->b, order, state, n, id);
-  param_deps(m, e->c, order, state, n, id);
+  param_deps(m, fx_cond(e), order, state, n, id);
   for (int i = 0; i < e->nargs; i++) param_deps(m, e->args[i], order, state, n, id);
 }
 
@@ -1105,7 +1105,7 @@ static void mark_vars(Model *m, const FExpr *e, bool *read) {
   if (e->kind == FX_VAR || e->kind == FX_PRE) read[var_rep(m, e->id)] = true;
   mark_vars(m, e->a, read);
   mark_vars(m, e->b, read);
-  mark_vars(m, e->c, read);
+  mark_vars(m, fx_cond(e), read);
   for (int i = 0; i < e->nargs; i++) mark_vars(m, e->args[i], read);
 }
 
@@ -1275,7 +1275,7 @@ static void collect_stops(Model *m, const FExpr *e, DoubleVec *stops) {
   if (time_switch(e)) push_stop(m, e->a->kind == FX_TIME ? e->b : e->a, stops);
   collect_stops(m, e->a, stops);
   collect_stops(m, e->b, stops);
-  collect_stops(m, e->c, stops);
+  collect_stops(m, fx_cond(e), stops);
 }
 
 static void collect_rel_stops(Model *m, int rel, DoubleVec *stops) {

@@ -100,7 +100,7 @@ static void pp(Model *m, Buf *b, const FExpr *e, int need) {
   }
   case FX_IF:
     buf_puts(b, "if ");
-    pp(m, b, e->c, 2);
+    pp(m, b, fx_cond(e), 2);
     buf_puts(b, " then ");
     pp(m, b, e->a, 2);
     buf_puts(b, " else ");

@@ -80,6 +80,7 @@ FExpr *fx_un(OpKind op, FExpr *a, Pos pos) {
 }
 
 FExpr *fx_call(BuiltinFn fn, FExpr **args, int nargs, Pos pos) {
+  if (nargs < 0 || nargs > 255) error_at(pos, "%s() with %d arguments: at most 255", builtin_name(fn), nargs);
   FExpr *e = fx_new(FX_CALL, pos);
   e->id = fn; e->args = args; e->nargs = nargs;
   return e;
@@ -110,7 +111,7 @@ static int count(Model *m, const FExpr *e, int var, bool cond, bool *in_cond) {
     if (cond && in_cond) *in_cond = true;
     return cond ? 0 : 1;
   case FX_IF:
-    return count(m, e->c, var, true, in_cond) + count(m, e->a, var, cond, in_cond) +
+    return count(m, fx_cond(e), var, true, in_cond) + count(m, e->a, var, cond, in_cond) +
            count(m, e->b, var, cond, in_cond);
   case FX_BINARY: {
     bool cmp = e->op >= OP_LT && e->op <= OP_OR;
@@ -136,7 +137,7 @@ bool fx_has_time(const FExpr *e) {
   if (!e) return false;
   if (e->kind == FX_TIME || e->kind == FX_TABLE) return true;
   if (e->kind == FX_CALL && e->id >= FN_STEP) return true;
-  if (fx_has_time(e->a) || fx_has_time(e->b) || fx_has_time(e->c)) return true;
+  if (fx_has_time(e->a) || fx_has_time(e->b) || fx_has_time(fx_cond(e))) return true;
   for (int i = 0; i < e->nargs; i++)
     if (fx_has_time(e->args[i])) return true;
   return false;
@@ -195,7 +196,7 @@ static void print_in(Model *m, Buf *b, const FExpr *e, int ctx) {
   }
   case FX_IF:
     buf_puts(b, "if ");
-    print_in(m, b, e->c, 0);
+    print_in(m, b, fx_cond(e), 0);
     buf_puts(b, " then ");
     print_in(m, b, e->a, 0);
     buf_puts(b, " else ");
@@ -315,7 +316,7 @@ static FExpr *dt_signal(const FExpr *e) {
   FExpr *inside = fx_bin(OP_AND, fx_bin(OP_GE, time_expr(p), a[0], p),
                          fx_bin(OP_LT, time_expr(p), a[1], p), p);
   FExpr *r = fx_new(FX_IF, p);
-  r->c = inside; r->a = slope; r->b = fx_num(0, p);
+  r->cond_ = inside; r->a = slope; r->b = fx_num(0, p);
   return r;
 }
 

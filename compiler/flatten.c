@@ -312,7 +312,7 @@ static double const_eval(Flat *F, FExpr *e, Pos pos) {
     default: return NAN;
     }
   }
-  case FX_IF: return const_eval(F, e->c, pos) ? const_eval(F, e->a, pos) : const_eval(F, e->b, pos);
+  case FX_IF: return const_eval(F, fx_cond(e), pos) ? const_eval(F, e->a, pos) : const_eval(F, e->b, pos);
   case FX_CALL:
     if (e->id < FN_STEP && e->nargs <= 8) {
       double a[8];
@@ -733,7 +733,7 @@ static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env) {
   case EX_IF: {
     FExpr *r = fx_num(0, e->pos);
     r->kind = FX_IF;
-    r->c = resolve_expr(F, e->cond, scope, env);
+    r->cond_ = resolve_expr(F, e->cond, scope, env);
     r->a = resolve_expr(F, e->lhs, scope, env);
     r->b = resolve_expr(F, e->rhs, scope, env);
     return r;
@@ -1261,7 +1261,7 @@ struct TaskScope { Flat *F; Inst *root; };
 static void pre_as_var(FExpr *e) {
   if (!e) return;
   if (e->kind == FX_PRE) e->kind = FX_VAR;
-  pre_as_var(e->a); pre_as_var(e->b); pre_as_var(e->c);
+  pre_as_var(e->a); pre_as_var(e->b); pre_as_var(fx_cond(e));
   if (e->kind == FX_CALL)
     for (int i = 0; i < e->nargs; i++) pre_as_var(e->args[i]);
 }

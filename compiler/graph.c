@@ -51,7 +51,7 @@ static void collect(Graph *g, RelVars *rv, const FExpr *e, bool cond) {
     if (g->pre_is_var) add_occ(g, rv, var_rep(m, e->id), !cond, false);
     return;
   case FX_IF:
-    collect(g, rv, e->c, true);
+    collect(g, rv, fx_cond(e), true);
     collect(g, rv, e->a, cond);
     collect(g, rv, e->b, cond);
     return;

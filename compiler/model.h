@@ -29,20 +29,22 @@ typedef enum {
 } BuiltinFn;
 
 typedef struct FExpr FExpr;
-struct FExpr {         /* 64 bytes: models have millions */
+struct FExpr {         /* 48 bytes: models have millions */
   FxKind kind : 8;
   OpKind op : 8;       /* UNARY, BINARY */
   signed char konst;   /* emit.c: 0 not yet known, 1 numbers and parameters only, -1 not */
+  unsigned char nargs; /* CALL (builtins take at most 64) */
   int id;              /* VAR var id, PARAM param id, PRE var id, CALL BuiltinFn, TABLE */
-  int nargs;           /* CALL */
   union {
     double num;        /* NUM */
     FExpr **args;      /* CALL */
+    FExpr *cond_;      /* IF: the condition; read it with fx_cond (NULL for other kinds) */
   };
-  FExpr *a, *b, *c;    /* operands; IF: c ? a : b */
+  FExpr *a, *b;        /* operands; IF: cond ? a : b */
   Pos pos;
 };
-_Static_assert(sizeof(FExpr) <= 64, "FExpr grew");
+_Static_assert(sizeof(FExpr) <= 48, "FExpr grew");
+static inline FExpr *fx_cond(const FExpr *e) { return e && e->kind == FX_IF ? e->cond_ : NULL; }
 
 /* ---- flat model ---------------------------------------------------------------- */
 typedef struct FVar {

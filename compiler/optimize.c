@@ -73,7 +73,7 @@ static int agg_kind(const char *name) {
 static bool has_time_leaf(const FExpr *e) {
   if (!e) return false;
   if (e->kind == FX_VAR || e->kind == FX_TIME || e->kind == FX_TABLE || e->kind == FX_PRE) return true;
-  if (has_time_leaf(e->a) || has_time_leaf(e->b) || has_time_leaf(e->c)) return true;
+  if (has_time_leaf(e->a) || has_time_leaf(e->b) || has_time_leaf(fx_cond(e))) return true;
   for (int i = 0; i < e->nargs; i++)
     if (has_time_leaf(e->args[i])) return true;
   return false;
@@ -150,7 +150,7 @@ static FExpr *finalize(Model *m, Optim *o, FExpr *e, int first_hidden) {
   if (!has_time_leaf(e)) return e;
   e->a = finalize(m, o, e->a, first_hidden);
   e->b = finalize(m, o, e->b, first_hidden);
-  e->c = finalize(m, o, e->c, first_hidden);
+  if (e->kind == FX_IF) e->cond_ = finalize(m, o, e->cond_, first_hidden);
   for (int i = 0; i < e->nargs; i++) e->args[i] = finalize(m, o, e->args[i], first_hidden);
   return e;
 }
@@ -294,7 +294,7 @@ static void collect_goals(Model *m, const FExpr *e, IntVec *goals) {
   if (e->kind == FX_VAR || e->kind == FX_PRE) add_goal(m, goals, e->id);
   collect_goals(m, e->a, goals);
   collect_goals(m, e->b, goals);
-  collect_goals(m, e->c, goals);
+  collect_goals(m, fx_cond(e), goals);
   for (int i = 0; i < e->nargs; i++) collect_goals(m, e->args[i], goals);
 }
 

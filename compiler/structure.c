@@ -29,7 +29,7 @@ static void expr_range(Range *R, const FExpr *e, int *lo, int *hi) {
   if (e->kind == FX_VAR) { hull(R, var_rep(R->m, e->id), lo, hi); return; }
   expr_range(R, e->a, lo, hi);
   expr_range(R, e->b, lo, hi);
-  expr_range(R, e->c, lo, hi);
+  expr_range(R, fx_cond(e), lo, hi);
   for (int i = 0; i < e->nargs; i++) expr_range(R, e->args[i], lo, hi);
 }
 
