@@ -743,6 +743,43 @@ static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env) {
   return NULL;
 }
 
+/* The tree a call stands for once inlined (an argument counts as often as
+ * the body names it, so f(u) = u + u nested 60 deep is 2^60 terms) stays
+ * within what the recursive passes after flattening can take: at most
+ * MAX_FX_HEIGHT levels and MAX_FX_TERMS nodes.  Walked with a stack of its
+ * own, and given up on at the limit, so linear in the smaller of the two. */
+#define MAX_FX_HEIGHT 10000
+#define MAX_FX_TERMS 1000000
+static void check_inlined(const FExpr *e, Expr *call, const char *fn) {
+  typedef struct { const FExpr *e; int h; } Item;
+  static Item *st;   /* kept from call to call (reachable: no leak) */
+  static size_t cap;
+  size_t n = 0;
+  long terms = 0;
+  if (!e) return;
+  if (!cap) { cap = 256; st = malloc(cap * sizeof *st); if (!st) error_at(call->pos, "out of memory"); }
+  st[n++] = (Item){e, 1};
+  while (n) {
+    Item it = st[--n];
+    if (++terms > MAX_FX_TERMS)
+      error_at(call->pos, "calling '%s' here makes an expression of more than %d terms (the limit): "
+               "functions are inlined, and an argument counts as often as it is used", fn, MAX_FX_TERMS);
+    if (it.h > MAX_FX_HEIGHT)
+      error_at(call->pos, "calling '%s' here makes an expression more than %d levels deep (the limit): "
+               "functions are inlined", fn, MAX_FX_HEIGHT);
+    const FExpr *kids[3] = {it.e->a, it.e->b, fx_cond(it.e)};
+    int nk = it.e->kind == FX_CALL ? it.e->nargs : 0;
+    if (n + 3 + (size_t)nk > cap) {
+      size_t nc = 2 * (n + 3 + (size_t)nk);
+      Item *ns = realloc(st, nc * sizeof *st);
+      if (!ns) error_at(call->pos, "out of memory");
+      st = ns; cap = nc;
+    }
+    for (int i = 0; i < 3; i++) if (kids[i]) st[n++] = (Item){kids[i], it.h + 1};
+    for (int i = 0; i < nk; i++) if (it.e->args[i]) st[n++] = (Item){it.e->args[i], it.h + 1};
+  }
+}
+
 static FExpr *inline_fun(Flat *F, Expr *call, Target t, Inst *scope, Env *env) {
   Member *fn = t.sym->decl;
   if (call->nargs != fn->nfparams)
@@ -758,6 +795,7 @@ static FExpr *inline_fun(Flat *F, Expr *call, Target t, Inst *scope, Env *env) {
     args = a;
   }
   FExpr *r = resolve_expr(F, fn->value, t.inst, args);
+  check_inlined(r, call, fn->name);
   F->fun_depth--;
   return r;
 }

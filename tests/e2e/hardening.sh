@@ -153,3 +153,9 @@ if [ -n "$VG" ]; then
   expect_status valgrind.static_sweep 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q "$O/vg_sweep" -o "$O/vg_sweep.csv"
   expect_status valgrind.optimum 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q "$O/vg_opt" -o "$O/vg_opt.csv"
 fi
+
+# ---- inlining: f(u) = u + u nested 60 deep is 2^60 terms (it hung); deep bodies nested -----
+awk 'BEGIN { printf "class A { fun f(u) = u + u; var x, y; rel y = 2; rel x = "; for (i = 0; i < 60; i++) printf "f("; printf "y"; for (i = 0; i < 60; i++) printf ")"; print "; }\ntask t on A { find x; static; }" }' >"$O/inline_dag.nut"
+expect_error inline.exponential "$O/inline_dag.nut:1:140: error: calling 'f' here makes an expression of more than 1000000 terms (the limit): functions are inlined, and an argument counts as often as it is used" timeout 20 "$NUTC" check "$O/inline_dag.nut"
+awk 'BEGIN { printf "class A { fun f(u) = u"; for (i = 0; i < 200; i++) printf "+y"; printf "; var x, y; rel y = 2; rel x = "; for (i = 0; i < 90; i++) printf "f("; printf "y"; for (i = 0; i < 90; i++) printf ")"; print "; }\ntask t on A { find x; static; }" }' >"$O/inline_deep.nut"
+expect_error inline.deep "$O/inline_deep.nut:1:534: error: calling 'f' here makes an expression more than 10000 levels deep (the limit): functions are inlined" "$NUTC" check "$O/inline_deep.nut"
