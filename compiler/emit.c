@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,6 +25,11 @@ typedef struct Emit {
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
   VEC(FExpr *) roots; /* comparisons located as events */
   int nroots;         /* event functions emitted: roots without repeats */
+  /* the relations as diagnosis messages name them, each text once: a step
+   * refers to its message by number (rel_where(17)), so that the steps of
+   * scalar relations written out one per line are as regular as a for's */
+  HashMap msg_index;  /* text -> number + 1 */
+  VEC(char *) msgs;
   bool no_roots;      /* emitting a second copy of steps: events already known */
   /* values made of numbers and parameters only are computed once, in derive() */
   bool in_derive;     /* emitting derive() itself, or a cached value's text */
@@ -330,8 +336,8 @@ static void step_comment(Emit *E, Buf *b, const char *indent, Step *s) {
 
 static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent);
 
-/* check_value's last relation string (reset by emit_c) */
-static Buf last;
+/* check_value's last relation message (reset by emit_c) */
+static int last_msg = -1;
 static const char *last_text, *last_how;
 static Pos last_pos;
 
@@ -342,20 +348,41 @@ static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
                E->ydot_of[v], v);
   else
     buf_printf(b, "%sif (in->diagnose && !isfinite(V[%d])) return not_finite(in, t, %d, ", indent, v, v);
-  /* the relation as a C string: the same for a run of steps from one source line */
+  /* the relation's message: the same for a run of steps from one source line */
   const char *text = s->rel >= 0 ? m->rels.data[s->rel].text : NULL;
   Pos pos = s->rel >= 0 ? m->rels.data[s->rel].pos : (Pos){0};
-  if (!last.len || text != last_text || s->how != last_how || pos.file != last_pos.file ||
+  if (last_msg < 0 || text != last_text || s->how != last_how || pos.file != last_pos.file ||
       pos.line != last_pos.line || pos.col != last_pos.col) {
-    Buf w = {0};
-    buf_printf(&w, "%s (%s)", where(m, s->rel), text ? text : s->how);
-    last.len = 0;
-    c_string(&last, w.data);
-    free(w.data);
+    char *w = xprintf("%s (%s)", where(m, s->rel), text ? text : s->how);
+    intptr_t k = (intptr_t)hashmap_get(&E->msg_index, w);
+    if (!k) {
+      vec_push(&E->msgs, w);
+      k = E->msgs.len;
+      hashmap_put(&E->msg_index, w, (void *)k);
+    }
+    last_msg = (int)k - 1;
     last_text = text; last_how = s->how; last_pos = pos;
   }
-  buf_puts(b, last.data);
-  buf_puts(b, ");\n");
+  buf_printf(b, "rel_where(%d));\n", last_msg);
+}
+
+/* The messages' table, at the end of the file (rel_where is declared in the
+ * header, before any step uses it). */
+static void emit_messages(Emit *E) {
+  fprintf(E->out, "/* the relations as the messages name them */\nstatic const char *rel_where(int i) {\n"
+                  "  static const char *const text[%d] = {\n", E->msgs.len ? E->msgs.len : 1);
+  for (int i = 0; i < E->msgs.len; i++) {
+    Buf b = {0};
+    buf_puts(&b, "    ");
+    c_string(&b, E->msgs.data[i]);
+    buf_puts(&b, ",\n");
+    fputs(b.data, E->out);
+    free(b.data);
+  }
+  if (!E->msgs.len) fputs("    \"\",\n", E->out);
+  fputs("  };\n  return text[i];\n}\n\n", E->out);
+  xfree(E->msgs.data);   /* the texts stay in the arena */
+  E->msgs.data = NULL; E->msgs.len = E->msgs.cap = 0;
 }
 
 static void emit_assign(Emit *E, Buf *b, const char *indent, Step *s) {
@@ -1059,6 +1086,7 @@ static void emit_header(Emit *E) {
     fputs(" */\n", E->out);
   }
   fputs("\n/* A value that is not finite: name the relation that made it. */\n"
+        "static const char *rel_where(int i);\n"
         "static int not_finite(nrt_inst *in, double t, int v, const char *rel) {\n"
         "  return nrt_fail(&in->err, NRT_ENAN, WHEN(t), \"%s gave a value that is not a number (%g)\", rel, in->v[v]);\n}\n\n"
         "/* A solver failed: say which loop or relation, then why. */\n"
@@ -1535,8 +1563,7 @@ void emit_c(Plan *p, FILE *out) {
   E.p = p; E.m = p->m; E.out = out;
   run_keys = (HashMap){0};
   last_text = last_how = NULL;
-  last.len = 0;
-  if (last.data) last.data[0] = 0;
+  last_msg = -1;
   last_pos = (Pos){0};
   E.transient = p->m->kind == TASK_TRANSIENT;
   Model *m = p->m;
@@ -1592,5 +1619,6 @@ void emit_c(Plan *p, FILE *out) {
     fwrite(mid, 1, midlen, out);
     free(mid);
   }
+  emit_messages(&E);
   emit_model(&E);
 }
