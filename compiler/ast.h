@@ -72,6 +72,7 @@ struct Expr {
   Expr *lhs, *rhs, *cond;
   Expr **args;          /* EX_CALL, EX_TUPLE */
   int nargs;
+  int height;           /* levels of the tree below and with it (parse.c limits it) */
 };
 
 /* ---- classes ----------------------------------------------------------------- */

@@ -154,7 +154,20 @@ static Expr *new_expr(ExprKind kind, Pos pos) {
   Expr *e = xalloc(sizeof *e);
   e->kind = kind;
   e->pos = pos;
+  e->height = 1;
   return e;
+}
+
+/* The passes after parsing walk expressions recursively: a chain of
+ * operators (a sum of 10^5 terms) is as deep as it is long, and nesting
+ * (limited by enter) adds to it. */
+#define MAX_HEIGHT 10000
+static int height(const Expr *e) { return e ? e->height : 0; }
+static void grow(Expr *e, const Expr *kid) {
+  if (height(kid) + 1 > e->height) e->height = height(kid) + 1;
+  if (e->height > MAX_HEIGHT)
+    error_at(e->pos, "expression more than %d levels deep (the limit; each operator of a chain is a level): "
+             "split it", MAX_HEIGHT);
 }
 
 static Expr *new_binary(OpKind op, Token *optok, Expr *lhs, Expr *rhs) {
@@ -162,6 +175,7 @@ static Expr *new_binary(OpKind op, Token *optok, Expr *lhs, Expr *rhs) {
   e->op = op;
   e->lhs = lhs;
   e->rhs = rhs;
+  grow(e, lhs); grow(e, rhs);
   return e;
 }
 
@@ -169,7 +183,12 @@ static Expr *new_unary(OpKind op, Token *optok, Expr *operand) {
   Expr *e = new_expr(EX_UNARY, optok->pos);
   e->op = op;
   e->lhs = operand;
+  grow(e, operand);
   return e;
+}
+
+static void grow_ref(Expr *e, const Ref *r) {
+  for (int i = 0; i < r->nsegs; i++) grow(e, r->segs[i].index);
 }
 
 /* ( expr ) or the tuple ( expr, expr, ... ) */
@@ -184,6 +203,7 @@ static Expr *paren(Parser *P) {
     e = new_expr(EX_TUPLE, lparen->pos);
     e->args = elems.data;
     e->nargs = elems.len;
+    for (int i = 0; i < e->nargs; i++) grow(e, e->args[i]);
   }
   expect(P, ")", "to close '('");
   leave(P);
@@ -205,6 +225,8 @@ static Expr *call(Parser *P, Ref callee) {
   leave(P);
   e->args = args.data;
   e->nargs = args.len;
+  grow_ref(e, &callee);
+  for (int i = 0; i < e->nargs; i++) grow(e, e->args[i]);
   return e;
 }
 
@@ -226,6 +248,7 @@ static Expr *primary(Parser *P) {
     if (at(P, "(")) return call(P, r);
     Expr *e = new_expr(EX_REF, r.pos);
     e->ref = r;
+    grow_ref(e, &r);
     return e;
   }
   if (equal(t, "(")) return paren(P);
@@ -358,6 +381,7 @@ static Expr *expr(Parser *P) {
   expect(P, "else", "in 'if' expression");
   e->rhs = expr(P);
   leave(P);
+  grow(e, e->cond); grow(e, e->lhs); grow(e, e->rhs);
   return e;
 }
 

@@ -90,6 +90,12 @@ expect_error nesting.power_1e5 "$O/deep_power.nut:1:2028: error: nesting too dee
 awk 'BEGIN { n = 100000
   printf "class A { var x; rel x = if "; for (i = 0; i < n; i++) printf "not "; print "1 > 0 then 1 else 2; }" }' >"$O/deep_not.nut"
 expect_error nesting.not_1e5 "$O/deep_not.nut:1:4025: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_not.nut"
+# a flat sum of 10^5 terms is as deep as long for the passes after parsing (it overflowed the stack)
+awk 'BEGIN { printf "class A { var x, y; rel y = 2; rel x = "; for (i = 0; i < 100000; i++) printf "y+"; print "y; }\ntask t on A { find x; static; }" }' >"$O/long_sum.nut"
+expect_error limits.sum_1e5 "$O/long_sum.nut:1:20039: error: expression more than 10000 levels deep (the limit; each operator of a chain is a level): split it" "$NUTC" check "$O/long_sum.nut"
+awk 'BEGIN { printf "class A { var x, y; rel y = 2; rel x = "; for (i = 0; i < 9999; i++) printf "y+"; print "y; }\ntask t on A { find x; static; }" }' >"$O/sum_1e4.nut"
+"$NUTC" run "$O/sum_1e4.nut" >"$O/sum_1e4.csv" 2>"$O/sum_1e4.err"
+expect_near limits.sum_1e4_runs "$(csv_get "$O/sum_1e4.csv" x)" 20000 0
 # 10^5 classes, each the super of the next (was quadratic: 10 GB), and 10^5
 # nested components: limits too
 awk 'BEGIN { n = 100000; for (i = 0; i < n; i++) printf "class S%d super S%d { var v%d; }\n", i, i + 1, i
@@ -117,9 +123,9 @@ cp "$NUTC" "$O/binary.nut"
 expect_error junk.executable "$O/binary.nut:1:1: error: invalid character '\\x7f'" "$NUTC" check "$O/binary.nut"
 expect_true junk.no_control_bytes_echoed "$(tr -d '\n\t' <"$O/junk.executable.err" | LC_ALL=C tr -d '\040-\176\200-\377' | wc -c) == 0"
 # a megabyte-long line: the excerpt shows the caret's neighbourhood
-awk 'BEGIN { printf "class A { var x; rel x = "; for (i = 0; i < 500000; i++) printf "1+"; print "; }" }' >"$O/long_line.nut"
-expect_error junk.long_line "$O/long_line.nut:1:1000026: error: expected expression before ';'" "$NUTC" check "$O/long_line.nut"
-expect_true junk.long_line_excerpt "$(sed -n 2p "$O/junk.long_line.err" | wc -c) < 220 && $(sed -n 2p "$O/junk.long_line.err" | grep -c '1+; }$') == 1"
+awk 'BEGIN { printf "class A { var x; /* "; for (i = 0; i < 500000; i++) printf "ab"; print " */ rel x = ; }" }' >"$O/long_line.nut"
+expect_error junk.long_line "$O/long_line.nut:1:1000033: error: expected expression before ';'" "$NUTC" check "$O/long_line.nut"
+expect_true junk.long_line_excerpt "$(sed -n 2p "$O/junk.long_line.err" | wc -c) < 220 && $(sed -n 2p "$O/junk.long_line.err" | grep -c 'abab \*/ rel x = ; }$') == 1"
 
 # a lattice of 40 diamonds (2^40 paths to the top): a class choice is checked
 # along each base once (it took exponential time)

@@ -658,10 +658,19 @@ static void test_depth(void) {
 
   Buf wide = {0};
   buf_puts(&wide, "class A { param x = 0");
-  for (int i = 0; i < 100000; i++) buf_puts(&wide, " + 1");
+  for (int i = 0; i < 9999; i++) buf_puts(&wide, " + 1");
   buf_puts(&wide, "; }");
   check_true("long flat sums are fine", parse(wide.data) != NULL, "parse error");
   free(wide.data);
+
+  /* the passes after parsing recurse along the chain: 10^5 terms overflowed them */
+  Buf wider = {0};
+  buf_puts(&wider, "class A { param x = 0");
+  for (int i = 0; i < 100000; i++) buf_puts(&wider, " + 1");
+  buf_puts(&wider, "; }");
+  check_true("10^5-term sums stop at the limit",
+             strstr(first_error(wider.data), "expression more than 10000 levels deep") != NULL, "height error");
+  free(wider.data);
 }
 
 int main(void) {
