@@ -205,6 +205,53 @@ static void test_diagnosis(void) {
   check_true("diagnose.unrelated_free_part_ok", failed == 0, "a free unrelated part blocked the goal");
 }
 
+/* fx_print, the form messages and `nutc plan` show: parentheses only
+ * where the parser needs them.  Each case prints as written (the minimal
+ * form, by the grammar's precedence), and reading the print back gives the
+ * same value and the same print. */
+static void check_print(const char *name, const char *expr, const char *want) {
+  char src[512], label[128];
+  double value[2];
+  char printed[2][256];
+  for (int round = 0; round < 2; round++) {
+    snprintf(src, sizeof src, "class C { var x, a, b; rel x = %s; }\n"
+             "task t on C { given a = 1.3, b = 0.7; find x; static; }\n", round ? printed[0] : expr);
+    snprintf(label, sizeof label, "print.%s.plans", name);
+    if (plan_src(src, "t") != 0) { check_true(label, 0, round ? printed[0] : expr); return; }
+    vals[var_id("a")] = 1.3; vals[var_id("b")] = 0.7;
+    int k = step_of("x");
+    if (k < 0 || plan->steps.data[k]->rel < 0) { check_true(label, 0, "no relation computes x"); return; }
+    FRel *r = &model->rels.data[plan->steps.data[k]->rel];
+    Buf b = {0};
+    fx_print(model, &b, r->rhs);
+    snprintf(printed[round], sizeof printed[round], "%s", b.data);
+    free(b.data);
+    value[round] = eval(r->rhs);
+  }
+  snprintf(label, sizeof label, "print.%s", name);
+  check_str(label, printed[0], want);
+  snprintf(label, sizeof label, "print.%s.reads_back", name);
+  check_near(label, value[1], value[0], 1e-15, 0);
+  snprintf(label, sizeof label, "print.%s.fixed_point", name);
+  check_str(label, printed[1], printed[0]);
+}
+
+static void test_print(void) {
+  check_print("redundant", "((a + b))", "a + b");
+  check_print("left_assoc", "(a - b) - a", "a - b - a");
+  check_print("right_operand", "a - (b - a)", "a - (b - a)");
+  check_print("sum_times", "(a + b)*a", "(a + b) * a");
+  check_print("quotient", "a/(b*a)", "a / (b * a)");
+  check_print("product_over", "(a*b)/a", "a * b / a");
+  check_print("neg_power", "-a^2", "-a^2");
+  check_print("power_of_neg", "(-a)^2", "(-a)^2");
+  check_print("power_right", "a^(b^2)", "a^b^2");
+  check_print("power_left", "(a^b)^2", "(a^b)^2");
+  check_print("neg_operand", "b * -a", "b * -a");
+  check_print("neg_sum", "-(a + b)", "-(a + b)");
+  check_print("call", "sqrt((a + b))*exp(-a)", "sqrt(a + b) * exp(-a)");
+}
+
 int main(void) {
   test_inversions();
   test_numeric_fallback();
@@ -213,5 +260,6 @@ int main(void) {
   test_loop_tearing();
   test_subtask();
   test_diagnosis();
+  test_print();
   CHECK_DONE();
 }
