@@ -108,6 +108,10 @@ expect_error nesting.components_1e5 "$O/deep_comp.nut:202:7: error: component cy
 # ---- errors that only emission finds ----------------------------------------------------
 printf 'class A { param a = b + 1, b = a * 2; var x; rel x = a; }\ntask t on A { find x; static; }\n' >"$O/param_cycle.nut"
 expect_error emit.param_cycle "$O/param_cycle.nut:1:17: error: parameter 'a' depends on itself" "$NUTC" emit "$O/param_cycle.nut"
+printf 'class A { var x = 1, y; param a = x + 1; rel y = a; }\ntask t on A { find y; static; }\n' >"$O/param_of_var.nut"
+expect_error emit.param_of_variable "$O/param_of_var.nut:1:35: error: parameter 'a' must be computed from numbers and parameters only" "$NUTC" emit "$O/param_of_var.nut"
+printf 'class A { var y; param a = time + 1; rel y = a; }\ntask t on A { find y; transient(t1 = 1); }\n' >"$O/param_of_time.nut"
+expect_error emit.param_of_time "$O/param_of_time.nut:1:28: error: parameter 'a' must be computed from numbers and parameters only" "$NUTC" emit "$O/param_of_time.nut"
 
 # ---- empty files: nothing to check is fine, nothing to run is an error --------------------
 : >"$O/empty.nut"
