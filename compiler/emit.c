@@ -978,6 +978,14 @@ static void param_deps(Model *m, const FExpr *e, int *order, int *state, int *n,
   for (int i = 0; i < e->nargs; i++) param_deps(m, e->args[i], order, state, n, id);
 }
 
+/* What emit_params would find wrong with the parameters (a cycle, a value
+ * of variables or time), for nutc check. */
+void emit_check_params(Model *m) {
+  int np = m->params.len, n = 0;
+  int *order = xalloc(sizeof(int) * (size_t)(np + 1)), *state = xalloc(sizeof(int) * (size_t)(np + 1));
+  for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
+}
+
 static void emit_params(Emit *E) {
   Model *m = E->m;
   FILE *out = E->out;

@@ -115,7 +115,11 @@ static Plan *plan_for(Args *a, Program *prog) {
 static int cmd_check(Args *a) {
   Program *prog = load(a);
   for (int i = 0; i < prog->classes.len; i++) flatten_check_class(prog, prog->classes.data[i]);
-  for (int i = 0; i < prog->tasks.len; i++) plan_task(flatten_task(prog, prog->tasks.data[i]));
+  for (int i = 0; i < prog->tasks.len; i++) {
+    Model *m = flatten_task(prog, prog->tasks.data[i]);
+    plan_task(m);
+    emit_check_params(m);
+  }
   printf("%s: %d classes, %d tasks: ok\n", a->files[0], prog->classes.len, prog->tasks.len);
   return 0;
 }

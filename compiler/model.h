@@ -220,5 +220,6 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);
 
 /* ---- emit ----------------------------------------------------------------------------- */
 void emit_c(Plan *p, FILE *out);
+void emit_check_params(Model *m);   /* the parameters can be computed in some order */
 
 #endif

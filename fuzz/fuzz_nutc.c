@@ -44,6 +44,7 @@ static void do_task(void *arg) {
   TaskJob *j = arg;
   Model *m = flatten_task(j->prog, j->task);
   Plan *p = plan_task(m);
+  emit_check_params(m);
   plan_print(p, devnull);
   emit_c(p, devnull);
 }
