@@ -354,12 +354,17 @@ static bool quick_int(Expr *e, Env *env, double *v) {
   }
 }
 
-static long int_value(Flat *F, Expr *e, Inst *scope, Env *env, const char *what) {
+/* A whole number of magnitude at most limit (what names it in the errors). */
+static long int_value_max(Flat *F, Expr *e, Inst *scope, Env *env, const char *what, long limit) {
   double v;
   if (!quick_int(e, env, &v)) v = const_eval(F, resolve_expr(F, e, scope, env), e->pos);
-  if (!isfinite(v) || v != floor(v) || fabs(v) > MAX_ARRAY)
-    error_at(e->pos, "%s must be a whole number of at most %d, not %.17g", what, MAX_ARRAY, v);
+  if (!isfinite(v) || v != floor(v)) error_at(e->pos, "%s must be a whole number, not %.17g", what, v);
+  if (fabs(v) > (double)limit) error_at(e->pos, "%s is %.17g; the limit is %ld", what, v, limit);
   return (long)v;
+}
+
+static long int_value(Flat *F, Expr *e, Inst *scope, Env *env, const char *what) {
+  return int_value_max(F, e, scope, env, what, MAX_ARRAY);
 }
 
 /* ---- modifications ------------------------------------------------------------------- */
@@ -449,7 +454,7 @@ static void create_params(Flat *F, Inst *in) {
 
 static int array_size(Flat *F, Member *mb, Inst *in) {
   if (!mb->dim) return 0;
-  long n = int_value(F, mb->dim, in, NULL, "an array size");
+  long n = int_value_max(F, mb->dim, in, NULL, "an array size", nutc_limits.array);
   if (n < 1) error_at(mb->dim->pos, "array size of '%s' must be at least 1, not %ld", mb->name, n);
   if (n > nutc_limits.array)
     error_at(mb->dim->pos, "array size of '%s' is %ld; the limit is %ld", mb->name, n, nutc_limits.array);
