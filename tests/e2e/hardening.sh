@@ -66,30 +66,22 @@ expect_grep inject.method_message 'method twice (x%s"\\??\*/inject.nut:2[0-9]) r
 # ---- limits: 10^5-deep nesting, generated -------------------------------------------------
 # every kind of nesting stops at the limit with a message at the 1001st level,
 # not with a stack overflow
-awk 'BEGIN { n = 100000
-  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "("; printf "1"; for (i = 0; i < n; i++) printf ")"; print "; }" }' >"$O/deep_paren.nut"
-expect_error nesting.parens_1e5 "$O/deep_paren.nut:1:1026: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_paren.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { var x; "; for (i = 0; i < n; i++) printf "for i in 1 .. 1 { "; printf "rel x = 1;"; for (i = 0; i < n; i++) printf "}"; print " }" }' >"$O/deep_for.nut"
-expect_error nesting.for_1e5 "$O/deep_for.nut:1:18036: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_for.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "if 1 > 0 then "; printf "1"; for (i = 0; i < n; i++) printf " else 2"; print "; }" }' >"$O/deep_if.nut"
-expect_error nesting.if_1e5 "$O/deep_if.nut:1:14026: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_if.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { param N = 1; var v[N]; rel "; for (i = 0; i < n; i++) printf "v["; printf "1"; for (i = 0; i < n; i++) printf "]"; print " = 1; }" }' >"$O/deep_index.nut"
-expect_error nesting.index_1e5 "$O/deep_index.nut:1:2039: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_index.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "sin("; printf "1"; for (i = 0; i < n; i++) printf ")"; print "; }" }' >"$O/deep_call.nut"
-expect_error nesting.calls_1e5 "$O/deep_call.nut:1:4029: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_call.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "-"; print "1; }" }' >"$O/deep_minus.nut"
-expect_error nesting.minus_1e5 "$O/deep_minus.nut:1:1026: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_minus.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { var x; rel x = "; for (i = 0; i < n; i++) printf "2^"; print "1; }" }' >"$O/deep_power.nut"
-expect_error nesting.power_1e5 "$O/deep_power.nut:1:2028: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_power.nut"
-awk 'BEGIN { n = 100000
-  printf "class A { var x; rel x = if "; for (i = 0; i < n; i++) printf "not "; print "1 > 0 then 1 else 2; }" }' >"$O/deep_not.nut"
-expect_error nesting.not_1e5 "$O/deep_not.nut:1:4025: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_not.nut"
+# deep NAME COL HEAD OPEN LEAF CLOSE TAIL: HEAD, 10^5 times OPEN, LEAF, 10^5
+# times CLOSE, TAIL; the error must be at line 1, column COL
+deep() {
+  awk -v head="$3" -v op="$4" -v leaf="$5" -v cl="$6" -v tl="$7" 'BEGIN { n = 100000
+    printf "%s", head; for (i = 0; i < n; i++) printf "%s", op; printf "%s", leaf
+    for (i = 0; i < n; i++) printf "%s", cl; print tl }' >"$O/deep_$1.nut"
+  expect_error "nesting.$1_1e5" "$O/deep_$1.nut:1:$2: error: nesting too deep (limit 1000)" "$NUTC" check "$O/deep_$1.nut"
+}
+deep parens 1026 "class A { var x; rel x = " "(" 1 ")" "; }"
+deep for 18036 "class A { var x; " "for i in 1 .. 1 { " "rel x = 1;" "}" " }"
+deep if 14026 "class A { var x; rel x = " "if 1 > 0 then " 1 " else 2" "; }"
+deep index 2039 "class A { param N = 1; var v[N]; rel " "v[" 1 "]" " = 1; }"
+deep calls 4029 "class A { var x; rel x = " "sin(" 1 ")" "; }"
+deep minus 1026 "class A { var x; rel x = " "-" "1; }" "" ""
+deep power 2028 "class A { var x; rel x = " "2^" "1; }" "" ""
+deep not 4025 "class A { var x; rel x = if " "not " "1 > 0 then 1 else 2; }" "" ""
 # a flat sum of 10^5 terms is as deep as long for the passes after parsing (it overflowed the stack)
 awk 'BEGIN { printf "class A { var x, y; rel y = 2; rel x = "; for (i = 0; i < 100000; i++) printf "y+"; print "y; }\ntask t on A { find x; static; }" }' >"$O/long_sum.nut"
 expect_error limits.sum_1e5 "$O/long_sum.nut:1:20039: error: expression more than 10000 levels deep (the limit; each operator of a chain is a level): split it" "$NUTC" check "$O/long_sum.nut"
