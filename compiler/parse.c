@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #define MAX_DEPTH 1000
 
@@ -672,6 +673,22 @@ static const char *canonical(const char *path) {
   return s;
 }
 
+/* The knowledge base's files as messages and comments show them: the
+ * installation's classes/ is found from the binary (build/../classes), so
+ * the path is made canonical, and relative when it lies below the current
+ * directory ("classes/hydraulics.nut"). */
+static const char *shown_path(const char *path) {
+  char *real = realpath(path, NULL), *cwd = getcwd(NULL, 0);
+  const char *s = path;
+  if (real) {
+    size_t n = cwd ? strlen(cwd) : 0;
+    s = intern_str(cwd && strncmp(real, cwd, n) == 0 && real[n] == '/' ? real + n + 1 : real);
+  }
+  free(real);
+  free(cwd);
+  return s;
+}
+
 /* A `use`d file: beside the using file, then along NUTPATH (colon
  * separated), then in the installation's classes/ (NUTC_CLASSES). */
 static const char *find_file(const char *dir, const char *name) {
@@ -685,7 +702,7 @@ static const char *find_file(const char *dir, const char *name) {
     s = colon ? colon + 1 : s + n;
   }
   const char *classes = getenv("NUTC_CLASSES");
-  if (classes && *classes && is_file(path = xprintf("%s/%s", classes, name))) return path;
+  if (classes && *classes && is_file(path = xprintf("%s/%s", classes, name))) return shown_path(path);
   return NULL;
 }
 
