@@ -290,6 +290,19 @@ static int switched(const ivp *v) {
   return -1;
 }
 
+/* A step ends at an event at t (gb: g there): counted against chattering,
+ * and g set up for the next step.  A component that has just crossed sits
+ * a hair past zero (or, touched, a hair before it); if the event turns it
+ * back (a relay) it would cross again at once.  It starts the next step at
+ * exactly zero, and leaving zero is no crossing. */
+static int event_done(ivp *v, double t) {
+  int st = nrt_event_seen(&v->chatter, &v->o, t, switched(v), v->err);
+  if (st) return st;
+  for (int i = 0; i < v->o.nroots; i++)
+    v->ga[i] = crossed(v->ga[i], v->gb[i]) || v->touch_end[i] ? 0 : v->gb[i];
+  return NRT_OK;
+}
+
 /* After a step from (t, ·) to (*tnew, ynew): look for a crossing (or a
  * touch, v->touch_end from the step itself); if there is one, move *tnew
  * and ynew back to it.  g at the step end is left in ga for the next step.
@@ -310,14 +323,7 @@ static int step_events(ivp *v, double t, const double *y, double *tnew, double *
   if (!st && any_set(m, v->touch_end)) st = finish_touched(v, tnew, ynew);
   if (st) return st;
   *hit = 1;
-  if ((st = nrt_event_seen(&v->chatter, &v->o, *tnew, switched(v), v->err))) return st;
-  /* A component that has just crossed sits a hair past zero (or, touched,
-   * a hair before it); if the event turns it back (a relay) it would cross
-   * again at once.  It starts the next step at exactly zero, and leaving
-   * zero is no crossing. */
-  for (int i = 0; i < m; i++)
-    v->ga[i] = crossed(v->ga[i], v->gb[i]) || v->touch_end[i] ? 0 : v->gb[i];
-  return NRT_OK;
+  return event_done(v, *tnew);
 }
 
 /* ---- RK4 ------------------------------------------------------------------
@@ -565,18 +571,25 @@ static int dp_collapse(ivp *v, double t, double h, int nan) {
 
 /* One accepted step's bookkeeping: events, checks, outputs, on_step.
  * *restart: the step ended at a stop or an event. */
-static int dp_accept(dopri *d, double t, double *tnew, double *y, int at_stop, int *restart) {
+/* The step to (tnew, d->ynew) taken: checks, outputs (dense, from d->rc),
+ * y updated, on_step. */
+static int dp_commit(dopri *d, double tnew, double *y) {
   ivp *v = d->v;
-  int hit, st = step_events(v, t, y, tnew, d->ynew, dp_at, d, 0, &hit);
-  if (!st) st = check_state(v, *tnew, d->ynew);
-  if (!st) st = write_outputs(v, *tnew, d->ynew, dp_at, d);
+  int st = check_state(v, tnew, d->ynew);
+  if (!st) st = write_outputs(v, tnew, d->ynew, dp_at, d);
   if (st) return st;
   memcpy(y, d->ynew, v->n * sizeof *y);
   v->st.steps++;
-  if (v->o.on_step && (st = v->o.on_step(v->ctx, *tnew, y))) return st;
-  nrt_progress_update(&v->pb, *tnew);
-  *restart = hit || at_stop;
+  if (v->o.on_step && (st = v->o.on_step(v->ctx, tnew, y))) return st;
+  nrt_progress_update(&v->pb, tnew);
   return NRT_OK;
+}
+
+static int dp_accept(dopri *d, double t, double *tnew, double *y, int at_stop, int *restart) {
+  int hit, st = step_events(d->v, t, y, tnew, d->ynew, dp_at, d, 0, &hit);
+  if (!st) st = dp_commit(d, *tnew, y);
+  *restart = hit || at_stop;
+  return st;
 }
 
 /* A rejected trial that crossed an event surface was rejected because of
@@ -629,9 +642,7 @@ static int dp_cross(dopri *d, double t, double *y, double gap, double *tnew) {
   int st = finish_touched(v, tnew, d->ynew);
   if (st) return st;
   v->st.events++;
-  if ((st = nrt_event_seen(&v->chatter, &v->o, *tnew, switched(v), v->err))) return st;
-  for (int i = 0; i < m; i++)
-    v->ga[i] = crossed(v->ga[i], v->gb[i]) || v->touch_end[i] ? 0 : v->gb[i];
+  if ((st = event_done(v, *tnew))) return st;
   for (int i = 0; i < n; i++) {   /* outputs inside the hair: the line */
     d->rc[0][i] = y[i];
     d->rc[1][i] = d->ynew[i] - y[i];
@@ -639,13 +650,7 @@ static int dp_cross(dopri *d, double t, double *y, double gap, double *tnew) {
   }
   d->told = t;
   d->h = *tnew - t;
-  if ((st = check_state(v, *tnew, d->ynew)) || (st = write_outputs(v, *tnew, d->ynew, dp_at, d)))
-    return st;
-  memcpy(y, d->ynew, n * sizeof *y);
-  v->st.steps++;
-  if (v->o.on_step && (st = v->o.on_step(v->ctx, *tnew, y))) return st;
-  nrt_progress_update(&v->pb, *tnew);
-  return NRT_OK;
+  return dp_commit(d, *tnew, y);
 }
 
 static int dp_run(ivp *v, double *y, double *work) {
