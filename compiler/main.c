@@ -88,6 +88,16 @@ static double now(clockid_t clock) {
 
 static double phase_start, phase_cpu;
 
+/* Resident memory now (peak is getrusage's): what a pass gave back shows here. */
+static long resident_kb(void) {
+  long pages = 0, resident = 0;
+  FILE *f = fopen("/proc/self/statm", "r");
+  if (!f) return -1;
+  if (fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = -1;
+  fclose(f);
+  return resident < 0 ? -1 : resident * (sysconf(_SC_PAGESIZE) >> 10);
+}
+
 static void phase(const char *name) {
   const char *env = getenv("NUTC_TIMES");
   bool on = env && *env && *env != '0';
@@ -95,8 +105,8 @@ static void phase(const char *name) {
   if (on && name) {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    fprintf(stderr, "nutc: %-8s %.3f s  (cpu %.3f s)  arena %zu KB  peak %ld KB\n", name, t - phase_start,
-            c - phase_cpu, arena_held() >> 10, ru.ru_maxrss);
+    fprintf(stderr, "nutc: %-8s %.3f s  (cpu %.3f s)  arena %zu KB  resident %ld KB  peak %ld KB\n", name,
+            t - phase_start, c - phase_cpu, arena_held() >> 10, resident_kb(), ru.ru_maxrss);
   }
   phase_start = t;
   phase_cpu = c;

@@ -18,8 +18,11 @@
  * with mremap: no copy left behind at every doubling, and the pages are zero
  * and mapped lazily, so that a vector's unused capacity costs no memory. */
 typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[]; } Block;
-static Block *arena;
-static size_t arena_block = 1u << 16;   /* grows to 64 MiB with the arena */
+/* A chain of blocks: the arena's, and the scratch pool, which a pass gives
+ * back whole (scratch_release) when what it built there is dead. */
+typedef struct Pool { Block *blocks; size_t block; } Pool;
+#define FIRST_BLOCK ((size_t)1 << 16)   /* blocks grow to 64 MiB with the pool */
+static Pool heap = {NULL, FIRST_BLOCK}, scratch = {NULL, FIRST_BLOCK};
 
 typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
 static Big *bigs;
@@ -67,20 +70,41 @@ static void big_unlink(Big *b) {
   if (b->next) b->next->prev = b->prev;
 }
 
-void *xalloc(size_t size) {
-  size = (size + 7) & ~(size_t)7;   /* 8-byte alignment: nothing in nutc needs more */
-  if (size >= BIG) return big_alloc(size);
-  if (!arena || arena->used + size > arena->cap) {
-    Block *b = map_zero(sizeof(Block) + arena_block);
-    b->next = arena; b->used = 0; b->cap = arena_block;
-    arena_bytes += arena_block;
-    arena = b;
-    if (arena_block < (64u << 20)) arena_block *= 2;
+static void *pool_alloc(Pool *pl, size_t size) {
+  Block *top = pl->blocks;
+  if (!top || top->used + size > top->cap) {
+    size_t cap = size > pl->block ? size : pl->block;
+    Block *b = map_zero(sizeof(Block) + cap);
+    b->next = top; b->used = 0; b->cap = cap;
+    arena_bytes += cap;
+    pl->blocks = top = b;
+    if (pl->block < (64u << 20)) pl->block *= 2;
   }
-  void *p = (char *)arena->data + arena->used;
-  arena->used += size;
+  void *p = (char *)top->data + top->used;
+  top->used += size;
   return p;
 }
+
+static void pool_free(Pool *pl) {
+  while (pl->blocks) {
+    Block *n = pl->blocks->next;
+    arena_bytes -= pl->blocks->cap;
+    munmap(pl->blocks, sizeof(Block) + pl->blocks->cap);
+    pl->blocks = n;
+  }
+  pl->block = FIRST_BLOCK;
+}
+
+static size_t align8(size_t size) { return (size + 7) & ~(size_t)7; }   /* nothing in nutc needs more */
+
+void *xalloc(size_t size) {
+  size = align8(size);
+  if (size >= BIG) return big_alloc(size);
+  return pool_alloc(&heap, size);
+}
+
+void *scratch_alloc(size_t size) { return pool_alloc(&scratch, align8(size)); }
+void scratch_release(void) { pool_free(&scratch); }
 
 /* old held at least oldn elements; when oldn*elem >= BIG it is a Big chunk
  * (every request that large is one) and is grown in place. */
@@ -130,9 +154,9 @@ static HashMap interned;
 
 /* Everything allocated goes, interned names included. */
 void arena_free_all(void) {
-  while (arena) { Block *n = arena->next; munmap(arena, sizeof(Block) + arena->cap); arena = n; }
+  pool_free(&heap);
+  pool_free(&scratch);
   while (bigs) { Big *n = bigs->next; munmap(bigs, bigs->size + sizeof(Big)); bigs = n; }
-  arena_block = 1u << 16;
   arena_bytes = 0;
   interned = (HashMap){0};
 }
@@ -169,6 +193,7 @@ static void hashmap_grow(HashMap *m) {
   HashMap nm = {xalloc(sizeof(HashEntry) * (size_t)cap), cap, 0};
   for (int i = 0; i < m->cap; i++)
     if (m->buckets[i].key) hashmap_put(&nm, m->buckets[i].key, m->buckets[i].val);
+  xfree(m->buckets);   /* a big table's pages go back; small ones stay in the arena */
   *m = nm;
 }
 

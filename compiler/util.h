@@ -26,6 +26,11 @@ void arena_free_all(void);
  * long vector's data) is unmapped, anything else stays till the end. */
 void xfree(void *p);
 size_t arena_held(void);                   /* bytes the arena holds (NUTC_TIMES) */
+/* Zeroed memory from a second pool, for what a pass needs only while it
+ * runs (flatten.c's instances and symbols); scratch_release gives it all
+ * back at once, arena_free_all too. */
+void *scratch_alloc(size_t size);
+void scratch_release(void);
 
 /* Growable array of T: declare `VEC(T) v = {0};`, push with vec_push. */
 #define VEC(T) struct { T *data; int len, cap; }
