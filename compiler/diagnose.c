@@ -270,11 +270,11 @@ static void report_missing(D *d) {
       if (show) {
         fprintf(stderr, "%s'%s' would come from %s", lead, vname(m, v), rel_line(m, r));
         if (n) { fputs(", which needs ", stderr); print_vars(m, buf, n); }
-        else if (rel->kind == REL_METHOD && rel->nsubs) fputs(", but its subtask cannot be planned", stderr);
+        else if (rel->kind == REL_METHOD && rel->meth->nsubs) fputs(", but its subtask cannot be planned", stderr);
         fputc('\n', stderr);
         lines++;
       }
-      if (!n && rel->kind == REL_METHOD && rel->nsubs) vec_push(&subtask_rels, r);
+      if (!n && rel->kind == REL_METHOD && rel->meth->nsubs) vec_push(&subtask_rels, r);
       for (int k = 0; k < n; k++)
         if (!seen[buf[k]]) { seen[buf[k]] = true; q[tail++] = buf[k]; }
     } else if (show) {
@@ -371,11 +371,11 @@ static void report_missing(D *d) {
   }
   for (int k = 0; k < subtask_rels.len; k++) {
     FRel *rel = &m->rels.data[subtask_rels.data[k]];
-    for (int j = 0; j < rel->nsubs; j++) {
+    for (int j = 0; j < rel->meth->nsubs; j++) {
       fprintf(stderr, "  the subtask [");
-      print_vars(m, rel->subs[j].ins, rel->subs[j].nins);
+      print_vars(m, rel->meth->subs[j].ins, rel->meth->subs[j].nins);
       fputs(" -> ", stderr);
-      print_vars(m, rel->subs[j].outs, rel->subs[j].nouts);
+      print_vars(m, rel->meth->subs[j].outs, rel->meth->subs[j].nouts);
       fprintf(stderr, "] of %s cannot be planned: its outputs must follow from its inputs and what is known\n",
               rel_line(m, subtask_rels.data[k]));
     }

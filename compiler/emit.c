@@ -454,38 +454,38 @@ static void emit_method(Emit *E, Buf *b, const char *indent, Step *s) {
   int first = E->nfn + 1;
   for (int k = 0; k < s->nsubplans; k++) emit_subplan(E, E->p->subplans.data[s->subplans[k]], ++E->nfn);
   Buf w = {0};
-  buf_printf(&w, "method %s (%s)", rel->fn, where(m, s->rel));
-  if (strcmp(rel->fn, "wegstein") == 0) {
-    int n = rel->nouts;
+  buf_printf(&w, "method %s (%s)", rel->meth->fn, where(m, s->rel));
+  if (strcmp(rel->meth->fn, "wegstein") == 0) {
+    int n = rel->meth->nouts;
     buf_printf(b, "%s{ double x[%d];\n", indent, n);
-    for (int i = 0; i < n; i++) { buf_printf(b, "%s  x[%d] = ", indent, i); expr(E, b, rel->ins[i]); buf_puts(b, ";\n"); }
+    for (int i = 0; i < n; i++) { buf_printf(b, "%s  x[%d] = ", indent, i); expr(E, b, rel->meth->ins[i]); buf_puts(b, ";\n"); }
     /* q up to 0.9: Wegstein may damp an oscillating iteration, not only speed up a creeping one */
     buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
     buf_printf(b, "%s  int s = nrt_wegstein(sub%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, first, n);
     buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
     c_string(b, w.data);
     buf_puts(b, ");\n");
-    for (int i = 0; i < n; i++) buf_printf(b, "%s  V[%d] = x[%d];\n", indent, var_rep(m, rel->outs[i]), i);
+    for (int i = 0; i < n; i++) buf_printf(b, "%s  V[%d] = x[%d];\n", indent, var_rep(m, rel->meth->outs[i]), i);
     buf_printf(b, "%s}\n", indent);
     free(w.data);
     return;
   }
-  buf_printf(b, "%s{ double o[%d];\n", indent, rel->nouts);
+  buf_printf(b, "%s{ double o[%d];\n", indent, rel->meth->nouts);
   for (int k = 0; k < s->nsubplans; k++) {
     Plan *sp = E->p->subplans.data[s->subplans[k]];
     buf_printf(b, "%s  nrt_subtask st%d = {sub%d, in, %d, %d};\n", indent, k, first + k, sp->sub_nins, sp->sub_nouts);
   }
-  buf_printf(b, "%s  int s = %s(", indent, rel->fn);
+  buf_printf(b, "%s  int s = %s(", indent, rel->meth->fn);
   int narg = 0;
   for (int k = 0; k < s->nsubplans; k++) buf_printf(b, "%s&st%d", narg++ ? ", " : "", k);
-  for (int i = 0; i < rel->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->ins[i]); }
-  for (int i = 0; i < rel->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
+  for (int i = 0; i < rel->meth->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->meth->ins[i]); }
+  for (int i = 0; i < rel->meth->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
   buf_puts(b, ");\n");
   buf_printf(b, "%s  if (s) return nrt_fail(&in->err, NRT_EUSER, WHEN(t), \"%%s returned status %%d\", ", indent);
   c_string(b, w.data);
   buf_puts(b, ", s);\n");
-  for (int i = 0; i < rel->nouts; i++) {
-    int v = var_rep(m, rel->outs[i]);
+  for (int i = 0; i < rel->meth->nouts; i++) {
+    int v = var_rep(m, rel->meth->outs[i]);
     buf_printf(b, "%s  V[%d] = o[%d];  /* %s */\n", indent, v, i, m->vars.data[v].name);
   }
   buf_printf(b, "%s}\n", indent);
@@ -499,16 +499,16 @@ static void emit_loop_method(Emit *E, Buf *b, Loop *L, Step *s, int *nres) {
   Model *m = E->m;
   FRel *rel = &m->rels.data[s->rel];
   step_comment(E, b, "  ", s);
-  buf_printf(b, "  { double o[%d];\n    int s = %s(", rel->nouts, rel->fn);
+  buf_printf(b, "  { double o[%d];\n    int s = %s(", rel->meth->nouts, rel->meth->fn);
   int narg = 0;
-  for (int i = 0; i < rel->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->ins[i]); }
-  for (int i = 0; i < rel->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
+  for (int i = 0; i < rel->meth->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->meth->ins[i]); }
+  for (int i = 0; i < rel->meth->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
   /* the place as an argument, escaped: a file name is no format, nor C */
-  buf_printf(b, ");\n    if (s) return nrt_fail(&in->err, NRT_EUSER, WHEN(t), \"method %s (%%s) returned status %%d\", ", rel->fn);
+  buf_printf(b, ");\n    if (s) return nrt_fail(&in->err, NRT_EUSER, WHEN(t), \"method %s (%%s) returned status %%d\", ", rel->meth->fn);
   c_string(b, where(m, s->rel));
   buf_puts(b, ", s);\n");
-  for (int i = 0; i < rel->nouts; i++) {
-    int v = var_rep(m, rel->outs[i]);
+  for (int i = 0; i < rel->meth->nouts; i++) {
+    int v = var_rep(m, rel->meth->outs[i]);
     int res = -1;
     for (int k = 0; k < L->nresid; k++)
       if (L->resid[k] == s->rel && L->resid_var[k] == v) res = k;
@@ -598,7 +598,7 @@ static void emit_sparsity(Emit *E, Loop *L, int k) {
     } else {   /* V[out] - the method's value: the output and the inputs */
       int c = col_of[L->resid_var[i]];
       if (c >= 0 && stamp[c] != i + 1) { stamp[c] = i + 1; vec_push(&one, c); }
-      for (int a = 0; a < rel->nins; a++) pattern_vars(E, rel->ins[a], col_of, stamp, i, &one);
+      for (int a = 0; a < rel->meth->nins; a++) pattern_vars(E, rel->meth->ins[a], col_of, stamp, i, &one);
     }
     for (int q = 0; q < one.len; q++) { vec_push(&rows, i); vec_push(&cols, one.data[q]); }
   }
@@ -1040,13 +1040,13 @@ static void emit_prototypes(Emit *E) {
   HashMap seen = {0};
   for (int r = 0; r < m->rels.len; r++) {
     FRel *rel = &m->rels.data[r];
-    if (rel->kind != REL_METHOD || strcmp(rel->fn, "wegstein") == 0 || hashmap_get(&seen, rel->fn)) continue;
-    hashmap_put(&seen, rel->fn, rel);
-    fprintf(E->out, "int %s(", rel->fn);
+    if (rel->kind != REL_METHOD || strcmp(rel->meth->fn, "wegstein") == 0 || hashmap_get(&seen, rel->meth->fn)) continue;
+    hashmap_put(&seen, rel->meth->fn, rel);
+    fprintf(E->out, "int %s(", rel->meth->fn);
     int n = 0;
-    for (int i = 0; i < rel->nsubs; i++) fprintf(E->out, "%sconst nrt_subtask *", n++ ? ", " : "");
-    for (int i = 0; i < rel->nins; i++) fprintf(E->out, "%sdouble", n++ ? ", " : "");
-    for (int i = 0; i < rel->nouts; i++) fprintf(E->out, "%sdouble *", n++ ? ", " : "");
+    for (int i = 0; i < rel->meth->nsubs; i++) fprintf(E->out, "%sconst nrt_subtask *", n++ ? ", " : "");
+    for (int i = 0; i < rel->meth->nins; i++) fprintf(E->out, "%sdouble", n++ ? ", " : "");
+    for (int i = 0; i < rel->meth->nouts; i++) fprintf(E->out, "%sdouble *", n++ ? ", " : "");
     fprintf(E->out, ");  /* %s */\n", emit_comment_safe(pos_str(rel->pos)));
   }
 }
@@ -1441,7 +1441,7 @@ static int step_outputs(Model *m, Step *s, int *out, int max) {
   else if (s->kind == ST_LOOP) for (int i = 0; i < s->loop->nvars && n < max; i++) out[n++] = s->loop->vars[i];
   else {
     FRel *r = &m->rels.data[s->rel];
-    for (int i = 0; i < r->nouts && n < max; i++) out[n++] = var_rep(m, r->outs[i]);
+    for (int i = 0; i < r->meth->nouts && n < max; i++) out[n++] = var_rep(m, r->meth->outs[i]);
   }
   return n;
 }

@@ -205,7 +205,7 @@ static void orient_steps(Orient *o, LoopScratch *S, Plan *p, Step **steps, int n
     case ST_METHOD: {
       FRel *rel = &m->rels.data[s->rel];
       use_rel(o, s->rel, loop, sub);
-      for (int k = 0; k < rel->nouts; k++) set_by(o, var_rep(m, rel->outs[k]), s->rel);
+      for (int k = 0; k < rel->meth->nouts; k++) set_by(o, var_rep(m, rel->meth->outs[k]), s->rel);
       for (int k = 0; k < s->nsubplans; k++) {
         Plan *sp = p->subplans.data[s->subplans[k]];
         orient_steps(o, S, sp, sp->steps.data, sp->steps.len, loop, true);
@@ -283,17 +283,17 @@ static void port_kinds(Orient *o, Elem *el, PortInfo *pi) {
   Model *m = o->p->m;
   int implicit = 0;
   for (int k = 0; k < el->nports; k++) {
-    int a = var_rep(m, el->port_vars[k][0]), b = var_rep(m, el->port_vars[k][1]);
+    int a = var_rep(m, el->ports[k].vars[0]), b = var_rep(m, el->ports[k].vars[1]);
     bool sa = false, sb = false;
     for (int j = 0; j < el->nports; j++) {
       if (j == k) continue;
       for (int t = 0; t < 2; t++) {
-        int w = var_rep(m, el->port_vars[j][t]);
+        int w = var_rep(m, el->ports[j].vars[t]);
         sa |= w == a; sb |= w == b;
       }
     }
     int da = direction(o, el, a), db = direction(o, el, b);
-    pi[k].side = port_side(el->port_names[k], &implicit);
+    pi[k].side = port_side(el->ports[k].name, &implicit);
     pi[k].dirA = da; pi[k].dirB = db;
     int kind = '-';
     if (da == D_NONE || db == D_NONE) kind = '-';
@@ -389,11 +389,11 @@ static void print_forms(Orient *o, FILE *out) {
     port_kinds(o, el, pi);
     fprintf(out, "  %s: %-6s %s;", *el->path ? el->path : "(root)", form, el->cls);
     for (int k = 0; k < el->nports; k++) {
-      int a = el->port_vars[k][0], b = el->port_vars[k][1];
+      int a = el->ports[k].vars[0], b = el->ports[k].vars[1];
       int da = pi[k].dirA, db = pi[k].dirB;
       if (pi[k].kind == 'a') { da = D_IN; db = D_OUT; }
       if (pi[k].kind == 'b') { da = D_OUT; db = D_IN; }
-      fprintf(out, "%s %s %s %s, %s %s", k ? ";" : "", el->port_names[k], var_name(m, a), dir_word(da),
+      fprintf(out, "%s %s %s %s, %s %s", k ? ";" : "", el->ports[k].name, var_name(m, a), dir_word(da),
               var_name(m, b), dir_word(db));
     }
     fputc('\n', out);
@@ -475,9 +475,9 @@ static void print_step(Plan *p, Orient *o, FILE *out, Step *s, const char *num, 
   case ST_METHOD: {
     FRel *rel = &m->rels.data[s->rel];
     fprintf(out, "%*s%s ", ind, "", num);
-    for (int i = 0; i < rel->nouts; i++) fprintf(out, "%s%s", i ? ", " : "", var_name(m, rel->outs[i]));
-    fprintf(out, " := %s(", rel->fn);
-    for (int i = 0; i < rel->nins; i++) { if (i) fputs(", ", out); print_expr(m, out, rel->ins[i]); }
+    for (int i = 0; i < rel->meth->nouts; i++) fprintf(out, "%s%s", i ? ", " : "", var_name(m, rel->meth->outs[i]));
+    fprintf(out, " := %s(", rel->meth->fn);
+    for (int i = 0; i < rel->meth->nins; i++) { if (i) fputs(", ", out); print_expr(m, out, rel->meth->ins[i]); }
     fputs(")\n", out);
     print_origin(m, out, s->rel, "method", sub);
     for (int k = 0; k < s->nsubplans; k++) {
@@ -505,7 +505,7 @@ static void print_step(Plan *p, Orient *o, FILE *out, Step *s, const char *num, 
       FRel *r = &m->rels.data[L->resid[i]];
       if (L->resid_var[i] >= 0)
         fprintf(out, "%*s%s residual: %s - %s(...), the torn output of the method\n", sub, "", rn,
-                var_name(m, L->resid_var[i]), r->fn);
+                var_name(m, L->resid_var[i]), r->meth->fn);
       else
         fprintf(out, "%*s%s residual, iterated to zero:\n", sub, "", rn);
       print_origin(m, out, L->resid[i], "", sub + (int)strlen(rn) + 1);

@@ -42,6 +42,8 @@ static FExpr *fx_new(FxKind kind, Pos pos) {
   return e;
 }
 
+FMethod fmethod_none;   /* read only: every equation points here */
+
 FExpr *fx_num(double v, Pos pos) { FExpr *e = fx_new(FX_NUM, pos); e->num = v; return e; }
 FExpr *fx_var(int id, Pos pos) { FExpr *e = fx_new(FX_VAR, pos); e->id = id; return e; }
 

@@ -32,7 +32,16 @@ typedef enum { SYM_PARAM, SYM_VAR, SYM_COMP, SYM_ALIAS, SYM_FUN } SymKind;
 typedef struct ModApp { Mod *mod; Inst *scope; int depth; } ModApp;
 typedef VEC(ModApp) ModList;
 
-typedef struct Sym {   /* (fields ordered to pack: a model has one per member per instance) */
+/* What only some symbols need, per instance: components, and values that
+ * a modification gives (allocated when needed, in the scratch pool). */
+typedef struct SymMore {
+  Inst **comps;        /* COMP: one per element (size or 1) */
+  ModList mods;        /* COMP: modifications aimed at it */
+  TypeRef *type;       /* COMP: class (after class choice) */
+  Expr *value; Inst *value_scope;   /* PARAM, VAR: the modification's value; COMP: a binding */
+} SymMore;
+
+typedef struct Sym {   /* 40 bytes: a model has one per member per instance */
   SymKind kind : 8;
   signed char state;   /* COMP: 0 pending, 1 being built, 2 done */
   bool value_const;    /* value from the task: numbers only */
@@ -41,12 +50,25 @@ typedef struct Sym {   /* (fields ordered to pack: a model has one per member pe
   int id;              /* PARAM: param id; VAR: first var id */
   Member *decl;
   Inst *owner;
-  Inst **comps;        /* COMP: one per element (size or 1) */
-  ModList mods;        /* COMP: modifications aimed at it */
-  TypeRef *type;       /* COMP: class (after class choice) */
-  Inst *bound;         /* COMP: bound to an existing instance */
-  Expr *value; Inst *value_scope;   /* PARAM value / VAR start to resolve */
+  SymMore *more;       /* NULL: an unmodified param or var, an alias, a function */
 } Sym;
+_Static_assert(sizeof(Sym) <= 40, "Sym grew");
+
+static SymMore *sym_more(Sym *s) {
+  if (!s->more) s->more = scratch_alloc(sizeof *s->more);
+  return s->more;
+}
+
+/* The value to resolve: a modification's, else the declaration's (a
+ * param's default, a var's start value); and the instance it is in. */
+static Expr *sym_value(const Sym *s) {
+  if (s->more) return s->more->value;
+  return s->kind == SYM_PARAM || s->kind == SYM_VAR ? s->decl->value : NULL;
+}
+static Inst *sym_scope(const Sym *s) {
+  if (s->value_const) return NULL;
+  return s->more && s->more->value_scope ? s->more->value_scope : s->owner;
+}
 
 /* The names a class declares (with its supers'), once per class: name →
  * index + 1 into each instance's array of symbols, and the symbols as
@@ -71,6 +93,8 @@ typedef struct Env {
   FExpr *arg;
 } Env;
 
+typedef VEC(int) IdList;
+
 typedef struct Flat {
   Model *m;
   long elems, iterations;  /* against nutc_limits */
@@ -87,7 +111,11 @@ typedef struct Flat {
    * component array resolves the same node many times, and one FExpr serves
    * them all (nothing changes a leaf once made) */
   struct { const Expr *key; FExpr *val; } leaves[1 << 14];
+  /* Values of params and start values by syntax node and scope: the
+   * elements of a component array share their modifications' values */
+  struct { const Expr *key; const Inst *scope; FExpr *val; } values[1 << 12];
   VEC(int) conn_l, conn_r; bool conn_busy;   /* flatten_eq's scratch */
+  IdList port_ids;          /* record_ports' scratch */
 } Flat;
 
 static FExpr **leaf_slot(Flat *F, const Expr *e) {
@@ -106,6 +134,14 @@ static Sym *inst_sym(Inst *in, const char *name) {
 static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use);
 static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env);
 static double const_eval(Flat *F, FExpr *e, Pos pos);
+
+static FExpr *resolve_value(Flat *F, Expr *e, Inst *scope) {
+  size_t h = (size_t)((((uintptr_t)e ^ ((uintptr_t)scope << 7)) * 0x9E3779B97F4A7C15ull) >> 52) & ((1u << 12) - 1);
+  if (F->values[h].key == e && F->values[h].scope == scope) return F->values[h].val;
+  FExpr *v = resolve_expr(F, e, scope, NULL);
+  F->values[h].key = e; F->values[h].scope = scope; F->values[h].val = v;
+  return v;
+}
 
 /* ---- names ----------------------------------------------------------------------- */
 static const char *child_path(const char *base, const char *name, int index) {
@@ -197,8 +233,7 @@ static Sym *add_sym(SymBuild *sb, Member *mb, SymKind kind) {
   if (old) {
     /* a subclass may give an inherited parameter a new default */
     if (old->kind == SYM_PARAM && kind == SYM_PARAM && old->decl != mb) {
-      old->decl = mb;
-      old->value = mb->value;
+      old->decl = mb;   /* and so its value */
       return NULL;
     }
     report_at(mb->pos, "error", "duplicate declaration of '%s' in class '%s'", mb->name, class_of(sb->in));
@@ -247,9 +282,8 @@ static void resolve_param(Flat *F, int id) {
   FParam *p = &F->m->params.data[id];
   if (F->param_state.data[id] == 1) error_at(p->pos, "parameter '%s' is defined in terms of itself", p->name);
   F->param_state.data[id] = 1;
-  if (s->value) {
-    Inst *scope = s->value_const ? NULL : s->value_scope ? s->value_scope : s->owner;
-    FExpr *v = resolve_expr(F, s->value, scope, NULL);
+  if (sym_value(s)) {
+    FExpr *v = resolve_value(F, sym_value(s), sym_scope(s));
     p = &F->m->params.data[id];
     p->value = v;
     p->is_num = v->kind == FX_NUM;
@@ -387,8 +421,8 @@ static void apply_value_mods(Flat *F, Inst *in, ModList *mods) {
     Mod *mod = ma->mod;
     if (s->kind == SYM_PARAM || (s->kind == SYM_VAR)) {
       if (mod->type) error_at(mod->pos, "'%s' is not a component; only a component's class can be chosen", s->decl->name);
-      s->value = mod->value;
-      s->value_scope = ma->scope;
+      sym_more(s)->value = mod->value;
+      s->more->value_scope = ma->scope;
       s->value_const = ma->scope == NULL;
     } else if (s->kind == SYM_ALIAS || s->kind == SYM_FUN) {
       error_at(mod->pos, "'%s' cannot be modified", s->decl->name);
@@ -403,18 +437,11 @@ static ClassSyms *class_syms(Inst *in) {
     Member *mb = in->members.data[i];
     if (!declares_name(mb)) continue;
     switch (mb->kind) {
-    case M_PARAM: {
-      Sym *s = add_sym(&sb, mb, SYM_PARAM);
-      if (s) s->value = mb->value;
-      break;
-    }
-    case M_VAR: {
-      Sym *s = add_sym(&sb, mb, mb->type ? SYM_COMP : SYM_VAR);
-      s->value = mb->value;
+    case M_PARAM: add_sym(&sb, mb, SYM_PARAM); break;
+    case M_VAR:
+      add_sym(&sb, mb, mb->type ? SYM_COMP : SYM_VAR);
       if (mb->type && mb->value) error_at(mb->value->pos, "a component has no start value; modify its variables instead");
-      if (mb->type) s->type = mb->type;
       break;
-    }
     case M_ALIAS: add_sym(&sb, mb, SYM_ALIAS); break;
     case M_FUN: add_sym(&sb, mb, SYM_FUN); break;
     default: break;
@@ -438,9 +465,13 @@ static void declare_members(Flat *F, Inst *in) {
     hashmap_put(&F->class_syms, in->cls->name, cs);
   }
   in->cs = cs;
-  in->syms = xalloc(sizeof(Sym) * (size_t)(cs->n + 1));
+  in->syms = scratch_alloc(sizeof(Sym) * (size_t)(cs->n + 1));
   memcpy(in->syms, cs->init, sizeof(Sym) * (size_t)cs->n);
-  for (int i = 0; i < cs->n; i++) in->syms[i].owner = in;
+  for (int i = 0; i < cs->n; i++) {
+    Sym *s = &in->syms[i];
+    s->owner = in;
+    if (s->kind == SYM_COMP) sym_more(s)->type = s->decl->type;
+  }
 }
 
 static void create_params(Flat *F, Inst *in) {
@@ -485,7 +516,7 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
     if (s->decl != mb) continue;
     for (int k = 0; k < mb->type->nmods; k++) {
       ModApp ma = {&mb->type->mods[k], in, 0};
-      vec_push(&s->mods, ma);
+      vec_push(&s->more->mods, ma);
     }
   }
   for (int i = 0; i < mods->len; i++) {
@@ -499,22 +530,20 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
     }
     if (ma->depth < t->nsegs - 1) {
       ModApp down = {ma->mod, ma->scope, ma->depth + 1};
-      vec_push(&s->mods, down);
+      vec_push(&s->more->mods, down);
     } else if (ma->mod->type) {
       Class *want = lookup_class(F, s->decl->type), *got = lookup_class(F, ma->mod->type);
       if (!may_replace(F, got, want))
         error_at(ma->mod->type->pos, "class '%s' cannot replace '%s', the class of '%s': it is not a subclass "
                  "of '%s' or of one of its bases", got->name, want->name, s->decl->name, want->name);
-      s->type = ma->mod->type;
+      s->more->type = ma->mod->type;
       for (int k = 0; k < ma->mod->type->nmods; k++) {
         ModApp inner = {&ma->mod->type->mods[k], ma->scope, 0};
-        vec_push(&s->mods, inner);
+        vec_push(&s->more->mods, inner);
       }
-      s->bound = NULL;
     } else {
-      s->bound = NULL;
-      s->value = ma->mod->value;    /* binding: resolved when forced */
-      s->value_scope = ma->scope;
+      s->more->value = ma->mod->value;    /* binding: resolved when forced */
+      s->more->value_scope = ma->scope;
       if (!ma->scope) error_at(ma->mod->pos, "a component can only be bound inside a class");
     }
   }
@@ -522,7 +551,7 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
 
 static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, ModList *mods) {
   count_elem(F, cls->pos);
-  Inst *in = xalloc(sizeof *in);
+  Inst *in = scratch_alloc(sizeof *in);
   in->path = path; in->cls = cls; in->parent = parent;
   in->depth = parent ? parent->depth + 1 : 0;
   if (in->depth > MAX_INST_DEPTH)
@@ -555,15 +584,16 @@ static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, Mo
 
 /* Builds (or binds) component s; components are built on first use. */
 static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use) {
-  if (s->state == 2) return s->comps[elem];
+  SymMore *c = s->more;   /* every component has one */
+  if (s->state == 2) return c->comps[elem];
   if (s->state == 1) error_at(use, "component '%s' is used in its own modifications", s->decl->name);
   s->state = 1;
   Inst *in = s->owner;
-  if (s->value) {   /* bound to an existing instance */
-    Expr *e = s->value;
+  if (c->value) {   /* bound to an existing instance */
+    Expr *e = c->value;
     if (e->kind != EX_REF) error_at(e->pos, "a component must be bound to a component");
     Sym *target = NULL;
-    Inst *scope = s->value_scope, *bound = NULL;
+    Inst *scope = c->value_scope, *bound = NULL;
     /* resolve a dotted component reference */
     for (int i = 0; i < e->ref.nsegs; i++) {
       RefSeg *seg = &e->ref.segs[i];
@@ -575,23 +605,23 @@ static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use) {
       bound = force_comp(F, target, k < 0 ? 0 : k, seg->pos);
       scope = bound;
     }
-    Class *want = lookup_class(F, s->type);
+    Class *want = lookup_class(F, c->type);
     if (!is_subclass(F, bound->cls, want))
       error_at(e->pos, "'%s' is of class '%s', not of '%s' as '%s' needs", bound->path,
                bound->cls->name, want->name, s->decl->name);
-    s->comps = xalloc(sizeof(Inst *));
-    s->comps[0] = bound;
+    c->comps = xalloc(sizeof(Inst *));
+    c->comps[0] = bound;
     s->size = 0;
   } else {
-    Class *cls = lookup_class(F, s->type);
+    Class *cls = lookup_class(F, c->type);
     s->size = array_size(F, s->decl, in);
     int n = s->size ? s->size : 1;
-    s->comps = xalloc(sizeof(Inst *) * (size_t)n);
+    c->comps = scratch_alloc(sizeof(Inst *) * (size_t)n);
     for (int k = 0; k < n; k++)
-      s->comps[k] = instantiate(F, cls, child_path(in->path, s->decl->name, s->size ? k + 1 : 0), in, &s->mods);
+      c->comps[k] = instantiate(F, cls, child_path(in->path, s->decl->name, s->size ? k + 1 : 0), in, &c->mods);
   }
   s->state = 2;
-  return s->comps[elem];
+  return c->comps[elem];
 }
 
 static void force_all(Flat *F) {
@@ -657,7 +687,7 @@ static Target resolve_ref(Flat *F, Ref *ref, Inst *scope, Env *env) {
       if (s->state != 2) force_comp(F, s, 0, seg->pos);
       int k = elem_index(F, s, seg, scope, env);
       if (s->size && k < 0 && !last) error_at(seg->pos, "'%s' is an array: give an index", seg->name);
-      in = s->comps[k < 0 ? 0 : k];
+      in = s->more->comps[k < 0 ? 0 : k];
       if (last) { t.kind = T_COMP; t.inst = in; t.sym = s; return t; }
       continue;
     }
@@ -864,7 +894,6 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
 /* ---- aliases and connections --------------------------------------------------------------- */
 typedef VEC(FExpr *) ExprList;
 
-typedef VEC(int) IdList;
 
 /* The variables of an alias, by id (no expression nodes: connections of
  * ports are merged by id, and big models have many). */
@@ -946,7 +975,7 @@ static void add_equation(Flat *F, Member *mb, Inst *in, FExpr *lhs, FExpr *rhs) 
   }
   FRel r = {0};
   r.kind = REL_EQ; r.pos = mb->pos; r.text = mb->text; r.owner = in->path;
-  r.lhs = lhs; r.rhs = rhs;
+  r.lhs = lhs; r.rhs = rhs; r.meth = &fmethod_none;
   count_elem(F, mb->pos);
   vec_push(&F->m->rels, r);
 }
@@ -1008,29 +1037,30 @@ static bool is_c_identifier(const char *s) {
 static void flatten_method(Flat *F, Member *mb, Inst *in, Env *env) {
   FRel r = {0};
   r.kind = REL_METHOD; r.pos = mb->pos; r.text = mb->text; r.owner = in->path;
-  r.fn = mb->fn; r.fn_pos = mb->fn_pos;
+  r.meth = xalloc(sizeof *r.meth);
+  r.meth->fn = mb->fn; r.meth->fn_pos = mb->fn_pos;
   if (!is_c_identifier(mb->fn)) error_at(mb->fn_pos, "'%s' is not a C function name", mb->fn);
-  r.nins = mb->nins;
-  r.ins = xalloc(sizeof(FExpr *) * (size_t)(mb->nins ? mb->nins : 1));
+  r.meth->nins = mb->nins;
+  r.meth->ins = xalloc(sizeof(FExpr *) * (size_t)(mb->nins ? mb->nins : 1));
   for (int i = 0; i < mb->nins; i++) {
     Target t = resolve_ref(F, &mb->ins[i], in, env);
     if (t.kind != T_VAR && t.kind != T_PARAM) error_at(mb->ins[i].pos, "a method's input must be a variable or a parameter");
     Expr tmp = {.kind = EX_REF, .ref = mb->ins[i], .pos = mb->ins[i].pos};
-    r.ins[i] = resolve_expr(F, &tmp, in, env);
+    r.meth->ins[i] = resolve_expr(F, &tmp, in, env);
   }
-  r.nouts = mb->nouts;
-  r.outs = var_list(F, mb->outs, mb->nouts, in, env, "a method's output");
-  r.nsubs = mb->nsubs;
-  r.subs = xalloc(sizeof(FSub) * (size_t)(mb->nsubs ? mb->nsubs : 1));
+  r.meth->nouts = mb->nouts;
+  r.meth->outs = var_list(F, mb->outs, mb->nouts, in, env, "a method's output");
+  r.meth->nsubs = mb->nsubs;
+  r.meth->subs = xalloc(sizeof(FSub) * (size_t)(mb->nsubs ? mb->nsubs : 1));
   for (int i = 0; i < mb->nsubs; i++) {
     Subtask *st = &mb->subs[i];
-    r.subs[i].nins = st->nins;
-    r.subs[i].ins = var_list(F, st->ins, st->nins, in, env, "a subtask's input");
-    r.subs[i].nouts = st->nouts;
-    r.subs[i].outs = var_list(F, st->outs, st->nouts, in, env, "a subtask's output");
+    r.meth->subs[i].nins = st->nins;
+    r.meth->subs[i].ins = var_list(F, st->ins, st->nins, in, env, "a subtask's input");
+    r.meth->subs[i].nouts = st->nouts;
+    r.meth->subs[i].outs = var_list(F, st->outs, st->nouts, in, env, "a subtask's output");
   }
   if (strcmp(mb->fn, "wegstein") == 0) {
-    if (mb->nsubs != 1 || r.subs[0].nins != r.subs[0].nouts || mb->nins != r.subs[0].nins || mb->nouts != mb->nins)
+    if (mb->nsubs != 1 || r.meth->subs[0].nins != r.meth->subs[0].nouts || mb->nins != r.meth->subs[0].nins || mb->nouts != mb->nins)
       error_at(mb->fn_pos, "wegstein needs one subtask [x -> g] with as many outputs as inputs, "
                            "start values x0 of the same length, and as many results: rel [x -> g], x0 -> xs { wegstein };");
   }
@@ -1071,28 +1101,27 @@ static void resolve_values(Flat *F) {
   for (int i = 0; i < F->m->params.len; i++) resolve_param(F, i);
   for (int i = 0; i < F->m->vars.len; i++) {
     Sym *s = F->var_syms.data[i];
-    if (!s || !s->value) continue;
-    Inst *scope = s->value_const ? NULL : s->value_scope ? s->value_scope : s->owner;
-    F->m->vars.data[i].start = resolve_expr(F, s->value, scope, NULL);
+    if (!s || !sym_value(s)) continue;
+    F->m->vars.data[i].start = resolve_value(F, sym_value(s), sym_scope(s));
   }
 }
 
 static void record_ports(Flat *F, Inst *in) {
-  Elem el = {0};
-  el.path = in->path; el.cls = in->cls->name;
-  for (int i = 0; i < in->members.len && el.nports < 8; i++) {
+  ElemPort ports[8];
+  int n = 0;
+  for (int i = 0; i < in->members.len && n < 8; i++) {
     Member *mb = in->members.data[i];
     if (mb->kind != M_ALIAS || mb->nrefs != 2) continue;
-    Sym *s = inst_sym(in, mb->name);
-    IdList l = {0};
-    alias_ids(F, s, in, &l, 0);
-    if (l.len != 2) continue;
-    el.port_names[el.nports] = mb->name;
-    el.port_vars[el.nports][0] = l.data[0];
-    el.port_vars[el.nports][1] = l.data[1];
-    el.nports++;
+    IdList *l = &F->port_ids;   /* one buffer for all: a component array has 10^6 elements */
+    l->len = 0;
+    alias_ids(F, inst_sym(in, mb->name), in, l, 0);
+    if (l->len != 2) continue;
+    ports[n++] = (ElemPort){mb->name, {l->data[0], l->data[1]}};
   }
-  if (el.nports) vec_push(&F->m->elems, el);
+  if (!n) return;
+  Elem el = {in->path, in->cls->name, xalloc(sizeof ports[0] * (size_t)n), n};
+  memcpy(el.ports, ports, sizeof ports[0] * (size_t)n);
+  vec_push(&F->m->elems, el);
 }
 
 /* If x and y were merged and both are states, their derivatives are one too. */
@@ -1118,14 +1147,23 @@ static void flatten_tree(Flat *F) {
 }
 
 /* ---- task --------------------------------------------------------------------------------- */
+/* The instance tree and its symbols live in the scratch pool: the model
+ * keeps none of them (names are copied), and a component array of 10^6
+ * segments has 10^7 symbols. */
 static Flat *new_flat(Program *prog, Task *task) {
-  Flat *F = xalloc(sizeof *F);
+  Flat *F = scratch_alloc(sizeof *F);
   F->m = xalloc(sizeof *F->m);
   F->m->prog = prog;
   F->m->task = task;
   F->m->sweep_param = -1;
   for (int i = 0; i < prog->cfiles.len; i++) vec_push(&F->m->cfiles, prog->cfiles.data[i]);
   return F;
+}
+
+static void release_flat(Flat *F) {
+  xfree(F->insts.data); xfree(F->param_syms.data); xfree(F->var_syms.data);
+  xfree(F->param_state.data); xfree(F->conn_l.data); xfree(F->conn_r.data); xfree(F->port_ids.data);
+  scratch_release();
 }
 
 static ModList task_mods(TypeRef *on) {
@@ -1323,13 +1361,15 @@ Model *flatten_task(Program *prog, Task *task) {
     for (int i = 0; i < F->m->rels.len; i++) {
       FRel *r = &F->m->rels.data[i];
       pre_as_var(r->lhs); pre_as_var(r->rhs);
-      for (int j = 0; j < r->nins; j++) pre_as_var(r->ins[j]);
+      for (int j = 0; j < r->meth->nins; j++) pre_as_var(r->meth->ins[j]);
     }
   apply_givens(F, root);
   apply_finds(F, root);
   TaskScope scope = {F, root};
   optim_flatten(F->m, &scope);
-  return F->m;
+  Model *m = F->m;
+  release_flat(F);
+  return m;
 }
 
 /* ---- the task's scope, for optimize.c ------------------------------------------------------------ */
@@ -1367,6 +1407,7 @@ void flatten_check_class(Program *prog, Class *cls) {
   ModList mods = {0};
   instantiate(F, cls, "", NULL, &mods);
   flatten_tree(F);
+  release_flat(F);
 }
 
 Task *find_task(Program *prog, const char *name, SrcFile *main_file) {

@@ -90,9 +90,9 @@ Graph *graph_build(Model *m, bool pre_is_var) {
       collect(g, rv, rel->rhs, false);
       continue;
     }
-    for (int i = 0; i < rel->nins; i++) collect(g, rv, rel->ins[i], true);
-    for (int i = 0; i < rel->nouts; i++) add_occ(g, rv, var_rep(m, rel->outs[i]), false, true);
-    for (int s = 0; s < rel->nsubs; s++) {
+    for (int i = 0; i < rel->meth->nins; i++) collect(g, rv, rel->meth->ins[i], true);
+    for (int i = 0; i < rel->meth->nouts; i++) add_occ(g, rv, var_rep(m, rel->meth->outs[i]), false, true);
+    for (int s = 0; s < rel->meth->nsubs; s++) {
       /* a subtask's own inputs and outputs are computed inside it */
     }
   }
@@ -363,11 +363,11 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out) {
     }
     /* a method with subtasks hands their inputs over and takes their outputs back */
     FRel *rel = &m->rels.data[r];
-    for (int k = 0; c.o && k < rel->nsubs; k++) {
-      for (int j = 0; j < rel->subs[k].nins; j++)
-        fprintf(out, "  r%d -> v%d [style=dashed, label=\"subtask\", fontsize=8];\n", r, var_rep(m, rel->subs[k].ins[j]));
-      for (int j = 0; j < rel->subs[k].nouts; j++)
-        fprintf(out, "  v%d -> r%d [style=dashed];\n", var_rep(m, rel->subs[k].outs[j]), r);
+    for (int k = 0; c.o && k < rel->meth->nsubs; k++) {
+      for (int j = 0; j < rel->meth->subs[k].nins; j++)
+        fprintf(out, "  r%d -> v%d [style=dashed, label=\"subtask\", fontsize=8];\n", r, var_rep(m, rel->meth->subs[k].ins[j]));
+      for (int j = 0; j < rel->meth->subs[k].nouts; j++)
+        fprintf(out, "  v%d -> r%d [style=dashed];\n", var_rep(m, rel->meth->subs[k].outs[j]), r);
     }
   }
   for (int v = 0; v < nv; v++) {

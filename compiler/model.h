@@ -75,26 +75,35 @@ typedef struct FSub {   /* a subtask [ins -> outs] of a method */
   int *outs; int nouts;
 } FSub;
 
-typedef struct FRel {
-  RelKind kind;
-  Pos pos;
-  const char *text;    /* source text */
-  const char *owner;   /* instance path that declared it ("" for the root) */
-  FExpr *lhs, *rhs;    /* EQ */
-  /* METHOD: inputs are expressions (vars or params), outputs vars */
+/* A method's call: inputs are expressions (vars or params), outputs vars. */
+typedef struct FMethod {
   const char *fn; Pos fn_pos;
   FExpr **ins; int nins;
   int *outs; int nouts;
   FSub *subs; int nsubs;
+} FMethod;
+extern FMethod fmethod_none;   /* an equation's: no inputs, outputs or subtasks */
+
+typedef struct FRel {  /* 64 bytes: a model has millions of equations, few methods */
+  RelKind kind;
   bool implied;        /* der(x) = y with x given: y follows from the signal */
+  Pos pos;
+  const char *text;    /* source text */
+  const char *owner;   /* instance path that declared it ("" for the root) */
+  FExpr *lhs, *rhs;    /* EQ */
+  FMethod *meth;       /* METHOD; &fmethod_none for an equation */
 } FRel;
+_Static_assert(sizeof(FRel) <= 64, "FRel grew");
+
+typedef struct ElemPort {    /* a port: potential (A) and flow (B) var ids */
+  const char *name;
+  int vars[2];
+} ElemPort;
 
 typedef struct Elem {   /* an element instance with ports, for multi-port forms */
   const char *path;
   const char *cls;
-  /* ports: each a list of var ids; potential (A) first, then flow (B) */
-  const char *port_names[8];
-  int port_vars[8][2];
+  ElemPort *ports;      /* at most 8, in declaration order */
   int nports;
 } Elem;
 

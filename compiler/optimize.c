@@ -106,6 +106,7 @@ static int integral_state(Model *m, Optim *o, FExpr *e, const char *text, Pos po
   r.text = xprintf("der(%s) = %s  (the task's integral)", qname, text);
   r.lhs = fx_var(d, pos);
   r.rhs = e;
+  r.meth = &fmethod_none;
   vec_push(&m->rels, r);
   return q;
 }

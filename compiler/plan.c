@@ -85,8 +85,8 @@ static void fire_eq(Planner *P, int r, int v, bool wake) {
 
 static bool method_has_unknown_out(Planner *P, int r) {
   FRel *rel = &P->m->rels.data[r];
-  for (int i = 0; i < rel->nouts; i++)
-    if (!P->known[var_rep(P->m, rel->outs[i])]) return true;
+  for (int i = 0; i < rel->meth->nouts; i++)
+    if (!P->known[var_rep(P->m, rel->meth->outs[i])]) return true;
   return false;
 }
 
@@ -96,8 +96,8 @@ static void fire_method(Planner *P, int r, Step *s, bool wake) {
   s->how = "method";
   vec_push(P->steps, s);
   P->fired[r] = true;
-  for (int i = 0; i < rel->nouts; i++) {
-    int v = var_rep(P->m, rel->outs[i]);
+  for (int i = 0; i < rel->meth->nouts; i++) {
+    int v = var_rep(P->m, rel->meth->outs[i]);
     if (P->known[v]) continue;
     P->computed_by[v] = r;
     set_known(P, v, wake);
@@ -112,7 +112,7 @@ static void propagate(Planner *P) {
     FRel *rel = &P->m->rels.data[r];
     if (rel->kind == REL_METHOD) {
       if (P->count[r] != 0 || !method_has_unknown_out(P, r)) continue;
-      if (rel->nsubs) { vec_push(&P->pending_subs, r); continue; }
+      if (rel->meth->nsubs) { vec_push(&P->pending_subs, r); continue; }
       fire_method(P, r, NULL, true);
       continue;
     }
@@ -134,11 +134,11 @@ static bool try_subtasks(Planner *P) {
     if (P->fired[r] || !method_has_unknown_out(P, r)) continue;
     FRel *rel = &P->m->rels.data[r];
     Step *s = new_step(ST_METHOD, r, -1);
-    s->nsubplans = rel->nsubs;
-    s->subplans = xalloc(sizeof(int) * (size_t)rel->nsubs);
+    s->nsubplans = rel->meth->nsubs;
+    s->subplans = xalloc(sizeof(int) * (size_t)rel->meth->nsubs);
     bool ok = true;
-    for (int k = 0; k < rel->nsubs && ok; k++) {
-      FSub *sub = &rel->subs[k];
+    for (int k = 0; k < rel->meth->nsubs && ok; k++) {
+      FSub *sub = &rel->meth->subs[k];
       bool *known = xalloc((size_t)P->g->nvars);
       memcpy(known, P->known, (size_t)P->g->nvars);
       for (int j = 0; j < sub->nins; j++) known[var_rep(P->m, sub->ins[j])] = true;
@@ -235,8 +235,8 @@ static Match *match_rest(Planner *P) {
     if (P->fired[r] || P->excluded[r]) continue;
     FRel *rel = &m->rels.data[r];
     if (rel->kind == REL_METHOD) {
-      for (int i = 0; i < rel->nouts; i++) {
-        int v = var_rep(m, rel->outs[i]);
+      for (int i = 0; i < rel->meth->nouts; i++) {
+        int v = var_rep(m, rel->meth->outs[i]);
         if (!P->known[v]) vec_push(&M->slots, ((Slot){r, v}));
       }
     } else if (P->count[r] > 0) {
@@ -424,9 +424,9 @@ static Step *whole_loop(Planner *P, Loop *L, int *rels, int nrels, int *vars, in
   for (int i = 0; i < nrels; i++) {
     FRel *rel = &m->rels.data[rels[i]];
     if (rel->kind != REL_METHOD) { vec_push(&resid, rels[i]); vec_push(&resid_var, -1); continue; }
-    if (rel->nsubs) return NULL;
-    for (int k = 0; k < rel->nouts; k++) {
-      int v = var_rep(m, rel->outs[k]);
+    if (rel->meth->nsubs) return NULL;
+    for (int k = 0; k < rel->meth->nouts; k++) {
+      int v = var_rep(m, rel->meth->outs[k]);
       if (P->var_mark[v] != L->id) return NULL;
       vec_push(&resid, rels[i]); vec_push(&resid_var, v);   /* residual: V[v] - the method's value */
     }
@@ -495,8 +495,8 @@ static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
         s->how = "method";
         vec_push(&inner, s);
         used[i] = true;
-        for (int k = 0; k < rel->nouts; k++) {
-          int v = var_rep(m, rel->outs[k]);
+        for (int k = 0; k < rel->meth->nouts; k++) {
+          int v = var_rep(m, rel->meth->outs[k]);
           if (P->known[v]) { vec_push(&resid, r); vec_push(&resid_var, v); }
           else { P->known[v] = true; P->computed_by[v] = r; nknown++; tear_known(P, &T, v); }
         }
@@ -572,7 +572,7 @@ static void solve_blocks(Planner *P, Match *M, Blocks *B) {
     if (!ready) continue;
     int r0 = rels.data[0];
     if (rels.len == 1 && m->rels.data[r0].kind == REL_METHOD) {
-      if (m->rels.data[r0].nsubs) { vec_push(&P->pending_subs, r0); continue; }
+      if (m->rels.data[r0].meth->nsubs) { vec_push(&P->pending_subs, r0); continue; }
       fire_method(P, r0, NULL, false);
     } else if (rels.len == 1 && vars.len == 1) {
       fire_eq(P, r0, vars.data[0], false);
@@ -603,8 +603,8 @@ static bool step_needed(Planner *P, Step *s, bool *needed) {
   case ST_ASSIGN: case ST_SOLVE1: return needed[s->var];
   case ST_METHOD: {
     FRel *rel = &m->rels.data[s->rel];
-    for (int i = 0; i < rel->nouts; i++)
-      if (needed[var_rep(m, rel->outs[i])]) return true;
+    for (int i = 0; i < rel->meth->nouts; i++)
+      if (needed[var_rep(m, rel->meth->outs[i])]) return true;
     return false;
   }
   case ST_LOOP:

@@ -36,7 +36,7 @@ static void expr_range(Range *R, const FExpr *e, int *lo, int *hi) {
 static void rel_range(Range *R, int r, int *lo, int *hi) {
   FRel *rel = &R->m->rels.data[r];
   if (rel->kind == REL_EQ) { expr_range(R, rel->lhs, lo, hi); expr_range(R, rel->rhs, lo, hi); return; }
-  for (int i = 0; i < rel->nins; i++) expr_range(R, rel->ins[i], lo, hi);
+  for (int i = 0; i < rel->meth->nins; i++) expr_range(R, rel->meth->ins[i], lo, hi);
 }
 
 static void set(Range *R, int v, int lo, int hi) { R->lo[v] = lo; R->hi[v] = hi; }
@@ -59,7 +59,7 @@ static bool steps_range(Range *R, Step **steps, int n) {
       if (s->nsubplans) return false;   /* a subtask reads what it likes: dense */
       FRel *rel = &m->rels.data[s->rel];
       rel_range(R, s->rel, &lo, &hi);
-      for (int k = 0; k < rel->nouts; k++) set(R, var_rep(m, rel->outs[k]), lo, hi);
+      for (int k = 0; k < rel->meth->nouts; k++) set(R, var_rep(m, rel->meth->outs[k]), lo, hi);
       break;
     }
     case ST_LOOP: {

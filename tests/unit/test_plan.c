@@ -44,8 +44,8 @@ static int step_of(const char *name) {
     if ((s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) && s->var == v) return i;
     if (s->kind == ST_METHOD) {
       FRel *r = &model->rels.data[s->rel];
-      for (int k = 0; k < r->nouts; k++)
-        if (var_rep(model, r->outs[k]) == v) return i;
+      for (int k = 0; k < r->meth->nouts; k++)
+        if (var_rep(model, r->meth->outs[k]) == v) return i;
     }
   }
   return -1;
