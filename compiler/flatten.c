@@ -135,6 +135,9 @@ static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use);
 static FExpr *resolve_expr(Flat *F, Expr *e, Inst *scope, Env *env);
 static double const_eval(Flat *F, FExpr *e, Pos pos);
 
+/* A param's value or a var's start value, resolved once per syntax node and
+ * scope: `var seg[N]: RCSegment(R = Rtot/N)` gives every element the same
+ * FExpr (nothing changes an FExpr once made; see leaves above). */
 static FExpr *resolve_value(Flat *F, Expr *e, Inst *scope) {
   size_t h = (size_t)((((uintptr_t)e ^ ((uintptr_t)scope << 7)) * 0x9E3779B97F4A7C15ull) >> 52) & ((1u << 12) - 1);
   if (F->values[h].key == e && F->values[h].scope == scope) return F->values[h].val;
