@@ -126,12 +126,13 @@ static const char *cwhere(Model *m, int rel) { return emit_comment_safe(where(m,
 static void expr(Emit *E, Buf *b, const FExpr *e);
 
 /* "V[12]" without printf (the commonest text of big models) */
-static void buf_index(Buf *b, char array, int i) {
+static void buf_index(Buf *b, const char *array, int i) {   /* array[i], without printf */
   char s[16], *p = s + sizeof s;
   *--p = 0; *--p = ']';
   unsigned u = (unsigned)i;
   do *--p = (char)('0' + u % 10); while (u /= 10);
-  *--p = '['; *--p = array;
+  *--p = '[';
+  buf_puts(b, array);
   buf_puts(b, p);
 }
 
@@ -244,24 +245,24 @@ static const char *c_op(OpKind op) {
 static void expr(Emit *E, Buf *b, const FExpr *e) {
   Model *m = E->m;
   if (!E->in_derive && e->kind != FX_NUM && e->kind != FX_PARAM && param_only((FExpr *)e)) {
-    buf_printf(b, "P[%d]", cache_slot(E, e));
+    buf_index(b, "P", cache_slot(E, e));
     return;
   }
   switch (e->kind) {
   case FX_NUM: c_number(b, e->num); return;
   case FX_VAR: {
     int v = var_rep(m, e->id);
-    if (E->direct && E->y_of[v] >= 0) buf_printf(b, "y[%d]", E->y_of[v]);
-    else if (E->direct && E->ydot_of[v] >= 0) buf_printf(b, "ydot[%d]", E->ydot_of[v]);
-    else buf_index(b, 'V', v);
+    if (E->direct && E->y_of[v] >= 0) buf_index(b, "y", E->y_of[v]);
+    else if (E->direct && E->ydot_of[v] >= 0) buf_index(b, "ydot", E->ydot_of[v]);
+    else buf_index(b, "V", v);
     return;
   }
-  case FX_PARAM: buf_index(b, 'P', e->id); return;
+  case FX_PARAM: buf_index(b, "P", e->id); return;
   case FX_TIME: buf_puts(b, "t"); return;
   case FX_PRE: {
     int v = var_rep(m, e->id);
     if (E->transient && E->pre_index[v] >= 0) buf_printf(b, "in->pre[%d]", E->pre_index[v]);
-    else buf_printf(b, "V[%d]", v);
+    else buf_index(b, "V", v);
     return;
   }
   case FX_TABLE: buf_printf(b, "nrt_table_eval(TABLES[%d], t)", e->id); return;

@@ -234,7 +234,7 @@ const char *intern(const char *s, size_t len) {
 const char *intern_str(const char *s) { return intern(s, strlen(s)); }
 
 /* ---- buffers ------------------------------------------------------------------ */
-static void buf_reserve(Buf *b, size_t extra) {
+void buf_grow(Buf *b, size_t extra) {
   if (b->len + extra + 1 <= b->cap) return;
   size_t nc = b->cap ? b->cap : 256;
   while (nc < b->len + extra + 1) nc *= 2;
@@ -243,24 +243,29 @@ static void buf_reserve(Buf *b, size_t extra) {
   b->data = d; b->cap = nc;
 }
 
-void buf_putc(Buf *b, char c) { buf_reserve(b, 1); b->data[b->len++] = c; b->data[b->len] = 0; }
 
 void buf_puts(Buf *b, const char *s) {
   size_t n = strlen(s);
-  buf_reserve(b, n);
+  buf_grow(b, n);
   memcpy(b->data + b->len, s, n + 1);
   b->len += n;
 }
 
+/* One vsnprintf when the text fits in the room left (nearly always: emit.c
+ * prints millions of short pieces), a second after growing when not. */
 void buf_printf(Buf *b, const char *fmt, ...) {
+  buf_grow(b, 64);
   va_list ap;
   va_start(ap, fmt);
-  int n = vsnprintf(NULL, 0, fmt, ap);
+  int n = vsnprintf(b->data + b->len, b->cap - b->len, fmt, ap);
   va_end(ap);
-  buf_reserve(b, (size_t)n);
-  va_start(ap, fmt);
-  vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
-  va_end(ap);
+  if (n < 0) return;
+  if ((size_t)n >= b->cap - b->len) {
+    buf_grow(b, (size_t)n);
+    va_start(ap, fmt);
+    vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+  }
   b->len += (size_t)n;
 }
 
@@ -295,7 +300,7 @@ SrcFile *srcfile_read(const char *path) {
   char chunk[65536];
   size_t n;
   while ((n = fread(chunk, 1, sizeof chunk, fp)) > 0) {
-    buf_reserve(&b, n);
+    buf_grow(&b, n);
     memcpy(b.data + b.len, chunk, n);
     b.len += n;
   }

@@ -60,7 +60,12 @@ void hashmap_put(HashMap *m, const char *key, void *val);
 
 /* ---- growable string buffer ---------------------------------------------- */
 typedef struct Buf { char *data; size_t len, cap; } Buf;
-void buf_putc(Buf *b, char c);
+void buf_grow(Buf *b, size_t extra);      /* room for extra more bytes and the NUL */
+static inline void buf_putc(Buf *b, char c) {   /* inline: emit.c puts 10^8 characters */
+  if (b->len + 2 > b->cap) buf_grow(b, 1);
+  b->data[b->len++] = c;
+  b->data[b->len] = 0;
+}
 void buf_puts(Buf *b, const char *s);
 void buf_printf(Buf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 /* The shortest of %.15g, %.16g, %.17g that reads back as the same double. */
