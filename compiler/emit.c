@@ -78,12 +78,14 @@ static void c_comment_text(Buf *b, const char *s) {
 static void c_number(Buf *b, double v) {
   if (isnan(v)) { buf_puts(b, "NAN"); return; }
   if (isinf(v)) { buf_puts(b, v > 0 ? "INFINITY" : "(-INFINITY)"); return; }
-  Buf s = {0};
+  char digits[48];
+  Buf s = {digits, 0, sizeof digits};   /* buf_number's 25 bytes at most: no malloc */
   buf_number(&s, v);
   const char *dot = strpbrk(s.data, ".eE") ? "" : ".0";   /* a double literal, not an int */
-  if (v < 0) buf_printf(b, "(%s%s)", s.data, dot);
-  else buf_printf(b, "%s%s", s.data, dot);
-  free(s.data);
+  if (v < 0) buf_putc(b, '(');
+  buf_puts(b, s.data);
+  buf_puts(b, dot);
+  if (v < 0) buf_putc(b, ')');
 }
 
 /* "file:line" of a relation, in one of a few reused buffers (pos_str would
@@ -935,18 +937,22 @@ static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent)
 
 /* One line of code (with a trailing note, or NULL) as a statement. */
 static void push_line(StmtVec *v, const char *note, const char *fmt, ...) {
+  char tmp[512], *code = tmp;   /* a line nearly always fits: one vsnprintf, no malloc */
   va_list ap;
   va_start(ap, fmt);
-  int n = vsnprintf(NULL, 0, fmt, ap);
+  int n = vsnprintf(tmp, sizeof tmp - 1, fmt, ap);
   va_end(ap);
-  char *code = malloc((size_t)n + 2);
-  if (!code) error_plain("out of memory");
-  va_start(ap, fmt);
-  vsnprintf(code, (size_t)n + 1, fmt, ap);
-  va_end(ap);
-  strcat(code, "\n");
+  if (n < 0) n = 0;
+  if ((size_t)n >= sizeof tmp - 1) {
+    if (!(code = malloc((size_t)n + 2))) error_plain("out of memory");
+    va_start(ap, fmt);
+    vsnprintf(code, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+  }
+  code[n] = '\n';
+  code[n + 1] = 0;
   stmt_push(v, stmt_of(code, NULL, note));
-  free(code);
+  if (code != tmp) free(code);
 }
 
 /* The C text of an expression (malloc'ed; free it). */

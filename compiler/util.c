@@ -4,6 +4,7 @@
 #include "util.h"
 
 #include <errno.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -170,11 +171,14 @@ char *xstrndup(const char *s, size_t n) {
 char *xstrdup(const char *s) { return xstrndup(s, strlen(s)); }
 
 char *xprintf(const char *fmt, ...) {
+  char tmp[256];   /* names and messages nearly always fit: one vsnprintf */
   va_list ap;
   va_start(ap, fmt);
-  int n = vsnprintf(NULL, 0, fmt, ap);
+  int n = vsnprintf(tmp, sizeof tmp, fmt, ap);
   va_end(ap);
+  if (n < 0) n = 0;
   char *p = xalloc((size_t)n + 1);
+  if ((size_t)n < sizeof tmp) { memcpy(p, tmp, (size_t)n + 1); return p; }
   va_start(ap, fmt);
   vsnprintf(p, (size_t)n + 1, fmt, ap);
   va_end(ap);
@@ -271,9 +275,13 @@ void buf_printf(Buf *b, const char *fmt, ...) {
 
 void buf_number(Buf *b, double v) {
   char s[40];
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(s, sizeof s, "%.*g", prec, v);
-    if (strtod(s, NULL) == v) break;
+  if (v == (double)(long long)v && fabs(v) < 1e15 && !(v == 0 && signbit(v))) {
+    snprintf(s, sizeof s, "%lld", (long long)v);   /* what %.15g prints for it, sooner */
+  } else {
+    for (int prec = 15; prec <= 17; prec++) {
+      snprintf(s, sizeof s, "%.*g", prec, v);
+      if (strtod(s, NULL) == v) break;
+    }
   }
   buf_puts(b, s);
 }
