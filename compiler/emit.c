@@ -734,38 +734,43 @@ static HashMap run_keys;  /* shapes of the current emit_c (reset there) */
 static bool ident_char(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 
 static Stmt stmt_of(const char *code, Step *s, const char *note) {
-  Buf key = {0};
+  size_t len = strlen(code);
+  char small[512], *key = len < sizeof small ? small : malloc(len + 1);   /* no longer than code */
+  if (!key) error_plain("out of memory");
+  char *k = key;
   struct { int *data; int len, cap; } slots = {0};
   for (const char *c = code; *c;) {
     if (*c == '"') {   /* a string literal: as it is */
-      buf_putc(&key, *c++);
-      while (*c && *c != '"') { if (*c == '\\' && c[1]) buf_putc(&key, *c++); buf_putc(&key, *c++); }
-      if (*c) buf_putc(&key, *c++);
+      *k++ = *c++;
+      while (*c && *c != '"') { if (*c == '\\' && c[1]) *k++ = *c++; *k++ = *c++; }
+      if (*c) *k++ = *c++;
       continue;
     }
     if (*c >= '0' && *c <= '9' && (c == code || (!ident_char(c[-1]) && c[-1] != '.'))) {
       const char *e = c;
-      while (*e >= '0' && *e <= '9') e++;
+      int v = 0;
+      while (*e >= '0' && *e <= '9') { if (e - c < 9) v = 10 * v + (*e - '0'); e++; }
       if (!ident_char(*e) && *e != '.' && e - c <= 9) {   /* an int */
         if (slots.len == slots.cap) {
           slots.cap = slots.cap ? 2 * slots.cap : 4;
           if (!(slots.data = realloc(slots.data, sizeof(int) * (size_t)slots.cap))) error_plain("out of memory");
         }
-        slots.data[slots.len++] = atoi(c);
-        buf_putc(&key, RUN_HOLE);
+        slots.data[slots.len++] = v;
+        *k++ = RUN_HOLE;
         c = e;
         continue;
       }
       while (ident_char(*e) || *e == '.' || ((*e == '+' || *e == '-') && (e[-1] == 'e' || e[-1] == 'E'))) e++;
-      while (c < e) buf_putc(&key, *c++);   /* a double literal */
+      while (c < e) *k++ = *c++;   /* a double literal */
       continue;
     }
-    buf_putc(&key, *c++);
+    *k++ = *c++;
   }
-  const char *k = hashmap_get(&run_keys, key.data ? key.data : "");
-  if (!k) { k = xstrdup(key.data ? key.data : ""); hashmap_put(&run_keys, k, (void *)k); }
-  free(key.data);
-  Stmt st = {k, slots.data, slots.len, s, note, NULL};
+  *k = 0;
+  const char *shape = hashmap_get(&run_keys, key);
+  if (!shape) { shape = xstrdup(key); hashmap_put(&run_keys, shape, (void *)shape); }
+  if (key != small) free(key);
+  Stmt st = {shape, slots.data, slots.len, s, note, NULL};
   return st;
 }
 
