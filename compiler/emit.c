@@ -557,6 +557,7 @@ static void stmt_push(StmtVec *v, Stmt st) {
 }
 static void stmts_free(StmtVec *v) { free(v->data); *v = (StmtVec){0}; }
 static void push_line(StmtVec *v, const char *note, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void push_code(StmtVec *v, const char *note, Buf *code);
 static char *expr_text(Emit *E, const FExpr *e);
 
 /* The columns (unknowns) of a residual's row, into cols (deduplicated). */
@@ -636,9 +637,12 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
       st.len = 0;
       emit_loop_method(E, &body, L, in, &nres);
     } else {
-      char *x = expr_text(E, in->expr);
-      push_line(&st, m->vars.data[in->var].name, "V[%d] = %s;", in->var, x);
-      free(x);
+      Buf c = {0};
+      buf_index(&c, "V", in->var);
+      buf_puts(&c, " = ");
+      expr(E, &c, in->expr);
+      buf_putc(&c, ';');
+      push_code(&st, m->vars.data[in->var].name, &c);
       st.data[st.len - 1].step = in;
       if (E->transient) collect_roots(E, in->expr);
     }
@@ -648,10 +652,12 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
     Buf c = {0}, cm = {0};
     buf_printf(&cm, "residual: %s: ", cwhere(m, L->resid[i]));
     c_comment_text(&cm, m->rels.data[L->resid[i]].text);
+    buf_index(&c, "r", i);
+    buf_puts(&c, " = ");
     residual(E, &c, L->resid[i]);
-    push_line(&st, NULL, "r[%d] = %s;", i, c.data);
+    buf_putc(&c, ';');
+    push_code(&st, NULL, &c);
     st.data[st.len - 1].comment = cm.data;
-    free(c.data);
   }
   emit_stmts(E, &body, "  ", st.data, st.len);
   st.len = 0;
@@ -706,9 +712,7 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   for (int i = 0; i < L->nvars; i++) {
     Buf c = {0};
     check_value(E, &c, "", L->vars[i], s);
-    c.data[--c.len] = 0;   /* push_line adds the newline */
-    push_line(&st, NULL, "%s", c.data);
-    free(c.data);
+    push_code(&st, NULL, &c);
   }
   emit_stmts(E, b, indent, st.data, st.len);
   stmts_free(&st);
@@ -958,6 +962,14 @@ static void push_line(StmtVec *v, const char *note, const char *fmt, ...) {
   code[n + 1] = 0;
   stmt_push(v, stmt_of(code, NULL, note));
   if (code != tmp) free(code);
+}
+
+/* The code in c (its newline added if missing) as a statement; c is freed. */
+static void push_code(StmtVec *v, const char *note, Buf *c) {
+  if (!c->len || c->data[c->len - 1] != '\n') buf_putc(c, '\n');
+  stmt_push(v, stmt_of(c->data, NULL, note));
+  free(c->data);
+  *c = (Buf){0};
 }
 
 /* The C text of an expression (malloc'ed; free it). */
