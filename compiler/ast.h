@@ -13,22 +13,59 @@
 /* ---- tokens ------------------------------------------------------------------ */
 typedef enum { TK_IDENT, TK_KEYWORD, TK_NUM, TK_STR, TK_PUNCT, TK_EOF } TokenKind;
 
+/* The fixed spellings: keywords, then punctuators.  The lexer sets a
+ * keyword's or punctuator's Token.id, so that the parser tests a token with
+ * one integer comparison instead of a strcmp. */
+typedef enum {
+  TOK_NONE,       /* identifiers, numbers, strings, end of file */
+  TOK_USE, TOK_CLASS, TOK_SUPER, TOK_PARAM, TOK_VAR, TOK_ALIAS, TOK_REL, TOK_FOR, TOK_IN, TOK_FUN,
+  TOK_TASK, TOK_ON, TOK_GIVEN, TOK_FIND, TOK_STATIC, TOK_STEADY, TOK_TRANSIENT, TOK_OUTPUT,
+  TOK_PLOT, TOK_IF, TOK_THEN, TOK_ELSE, TOK_AND, TOK_OR, TOK_NOT, TOK_VARY, TOK_MINIMIZE,
+  TOK_SUBJECT, TOK_TO, TOK_FIT, TOK_ALGORITHM,
+  TOK_DOTDOT, TOK_ARROW, TOK_LE, TOK_GE, TOK_EQEQ, TOK_NE,
+  TOK_LPAREN, TOK_RPAREN, TOK_LBRACKET, TOK_RBRACKET, TOK_LBRACE, TOK_RBRACE, TOK_COMMA,
+  TOK_SEMI, TOK_COLON, TOK_DOT, TOK_EQ, TOK_PLUS, TOK_MINUS, TOK_STAR, TOK_SLASH, TOK_CARET,
+  TOK_LT, TOK_GT,
+  TOK_COUNT
+} TokenId;
+
+const char *token_spelling(TokenId id);   /* "class", "->", ... */
+
 typedef struct Token {
   TokenKind kind;
+  TokenId id;           /* TK_KEYWORD, TK_PUNCT: which; TOK_NONE otherwise */
   const char *text;     /* interned spelling (idents, keywords, punctuators) */
-  double num;           /* TK_NUM */
-  const char *str;      /* TK_STR: contents with escapes resolved */
+  union {
+    double num;         /* TK_NUM */
+    const char *str;    /* TK_STR: contents with escapes resolved */
+  };
   const char *doc;      /* doc comment (/// or slash-star-star) right before it, or NULL */
   Pos pos;
   const char *loc;      /* start of its spelling in pos.file->text */
   int len;              /* length of its spelling in bytes */
 } Token;
 
+/* The lexer hands out one token at a time (lex_next), so that a big file's
+ * tokens never exist all at once. */
+typedef struct Lexer {
+  SrcFile *file;
+  const char *p, *end;
+  const char *line_start;
+  int line;
+  Pos after;            /* right after the last token: where end of file is */
+  const char *after_loc;
+  VEC(char) doc;        /* doc comment text waiting for the next token */
+  bool have_doc;
+  const char *spelled[TOK_COUNT];   /* the fixed spellings, interned once a file */
+} Lexer;
+
 /* Keywords: use class super param var alias rel for in fun task on given find
  * static steady transient output plot if then else and or not vary minimize
  * subject to fit algorithm.  (der, pre, time, sweep, step... are identifiers.)
  * Punctuators: ( ) [ ] { } , ; : . .. = -> + - * / ^ < <= > >= == != */
-Token *lex_file(SrcFile *f);           /* array ending with TK_EOF */
+void lex_init(Lexer *L, SrcFile *f);
+void lex_next(Lexer *L, Token *t);     /* TK_EOF at the end, and again after it */
+Token *lex_file(SrcFile *f);           /* every token, ending with TK_EOF (tests) */
 
 /* ---- expressions ------------------------------------------------------------- */
 typedef enum {

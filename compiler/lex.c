@@ -1,5 +1,5 @@
 /*
- * lex.c — turns one source file into an array of tokens (see ast.h).
+ * lex.c — turns one source file into tokens, one at a time (see ast.h).
  *
  * The lexer works on bytes and counts columns in bytes (a tab is one
  * column), so that a caret printed under the source line by error_at
@@ -13,29 +13,49 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *keywords[] = {
-  "use", "class", "super", "param", "var", "alias", "rel", "for", "in", "fun",
-  "task", "on", "given", "find", "static", "steady", "transient", "output",
-  "plot", "if", "then", "else", "and", "or", "not", "vary", "minimize",
-  "subject", "to", "fit", "algorithm",
+/* Keywords first, then punctuators longest first, so that `..` wins over
+ * `.` and `->` over `-`. */
+static const char *const spellings[TOK_COUNT] = {
+  [TOK_NONE] = "",
+  [TOK_USE] = "use", [TOK_CLASS] = "class", [TOK_SUPER] = "super", [TOK_PARAM] = "param",
+  [TOK_VAR] = "var", [TOK_ALIAS] = "alias", [TOK_REL] = "rel", [TOK_FOR] = "for", [TOK_IN] = "in",
+  [TOK_FUN] = "fun", [TOK_TASK] = "task", [TOK_ON] = "on", [TOK_GIVEN] = "given", [TOK_FIND] = "find",
+  [TOK_STATIC] = "static", [TOK_STEADY] = "steady", [TOK_TRANSIENT] = "transient",
+  [TOK_OUTPUT] = "output", [TOK_PLOT] = "plot", [TOK_IF] = "if", [TOK_THEN] = "then",
+  [TOK_ELSE] = "else", [TOK_AND] = "and", [TOK_OR] = "or", [TOK_NOT] = "not", [TOK_VARY] = "vary",
+  [TOK_MINIMIZE] = "minimize", [TOK_SUBJECT] = "subject", [TOK_TO] = "to", [TOK_FIT] = "fit",
+  [TOK_ALGORITHM] = "algorithm",
+  [TOK_DOTDOT] = "..", [TOK_ARROW] = "->", [TOK_LE] = "<=", [TOK_GE] = ">=", [TOK_EQEQ] = "==",
+  [TOK_NE] = "!=", [TOK_LPAREN] = "(", [TOK_RPAREN] = ")", [TOK_LBRACKET] = "[", [TOK_RBRACKET] = "]",
+  [TOK_LBRACE] = "{", [TOK_RBRACE] = "}", [TOK_COMMA] = ",", [TOK_SEMI] = ";", [TOK_COLON] = ":",
+  [TOK_DOT] = ".", [TOK_EQ] = "=", [TOK_PLUS] = "+", [TOK_MINUS] = "-", [TOK_STAR] = "*",
+  [TOK_SLASH] = "/", [TOK_CARET] = "^", [TOK_LT] = "<", [TOK_GT] = ">",
 };
+#define FIRST_KEYWORD TOK_USE
+#define LAST_KEYWORD TOK_ALGORITHM
+#define FIRST_PUNCT TOK_DOTDOT
+#define LAST_PUNCT TOK_GT
 
-/* Longest first, so that `..` wins over `.` and `->` over `-`. */
-static const char *punctuators[] = {
-  "..", "->", "<=", ">=", "==", "!=",
-  "(", ")", "[", "]", "{", "}", ",", ";", ":", ".", "=", "+", "-", "*", "/",
-  "^", "<", ">",
-};
+const char *token_spelling(TokenId id) {
+  return (unsigned)id < TOK_COUNT ? spellings[id] : "?";
+}
 
-typedef struct Lexer {
-  SrcFile *file;
-  const char *p, *end;
-  const char *line_start;
-  int line;
-  VEC(Token) toks;
-  VEC(char) doc;        /* doc comment text waiting for the next token */
-  bool have_doc;
-} Lexer;
+/* For each first byte, the fixed spellings that start with it (bit i:
+ * FIRST_KEYWORD + i, or FIRST_PUNCT + i), so that a token is held against
+ * the one to four that can match, not all fifty-five.  Filled on first
+ * use; they depend on nothing but the table above. */
+_Static_assert(LAST_KEYWORD - FIRST_KEYWORD < 32 && LAST_PUNCT - FIRST_PUNCT < 32, "masks of 32 bits");
+static uint32_t keywords_at[256], punctuators_at[256];
+
+static void index_spellings(void) {
+  static bool done;
+  if (done) return;
+  for (int i = FIRST_KEYWORD; i <= LAST_KEYWORD; i++)
+    keywords_at[(unsigned char)spellings[i][0]] |= (uint32_t)1 << (i - FIRST_KEYWORD);
+  for (int i = FIRST_PUNCT; i <= LAST_PUNCT; i++)
+    punctuators_at[(unsigned char)spellings[i][0]] |= (uint32_t)1 << (i - FIRST_PUNCT);
+  done = true;
+}
 
 static Pos pos_of(Lexer *L, const char *at) {
   return (Pos){L->file, L->line, (int)(at - L->line_start) + 1};
@@ -151,6 +171,7 @@ static void skip_space(Lexer *L) {
     char c = *L->p;
     if (c == '\n') { newline(L, L->p); L->p++; }
     else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') L->p++;
+    else if (c != '/') return;   /* a token: the common case */
     else if (starts_with(L, "//")) line_comment(L);
     else if (starts_with(L, "/*")) block_comment(L);
     else return;
@@ -159,29 +180,37 @@ static void skip_space(Lexer *L) {
 
 /* ---- tokens ------------------------------------------------------------------ */
 
-static Token *new_token(Lexer *L, TokenKind kind, const char *start, const char *end) {
-  Token t = {0};
-  t.kind = kind;
-  t.pos = pos_of(L, start);
-  t.loc = start;
-  t.len = (int)(end - start);
-  t.text = intern(start, (size_t)(end - start));
-  t.doc = take_doc(L);
-  vec_push(&L->toks, t);
+/* Fills *t with the token spelled start..end (a keyword or punctuator
+ * when id is not TOK_NONE) and moves past it. */
+static void new_token(Lexer *L, Token *t, TokenKind kind, TokenId id, const char *start, const char *end) {
+  *t = (Token){0};
+  t->kind = kind;
+  t->id = id;
+  t->pos = pos_of(L, start);
+  t->loc = start;
+  t->len = (int)(end - start);
+  t->text = id ? L->spelled[id] : intern(start, (size_t)(end - start));
+  t->doc = take_doc(L);
   L->p = end;
-  return &L->toks.data[L->toks.len - 1];
+  L->after = t->pos;          /* tokens do not span lines */
+  L->after.col += t->len;
+  L->after_loc = end;
 }
 
-static bool is_keyword(const char *s, size_t n) {
-  for (size_t i = 0; i < sizeof keywords / sizeof *keywords; i++)
-    if (keywords[i][0] == s[0] && strlen(keywords[i]) == n && memcmp(keywords[i], s, n) == 0) return true;
-  return false;
+static TokenId keyword_id(const char *s, size_t n) {
+  uint32_t m = keywords_at[(unsigned char)s[0]];
+  for (int i = FIRST_KEYWORD; m; i++, m >>= 1) {
+    const char *kw = spellings[i];
+    if ((m & 1) && strncmp(kw, s, n) == 0 && kw[n] == 0) return (TokenId)i;
+  }
+  return TOK_NONE;
 }
 
-static void ident(Lexer *L) {
+static void ident(Lexer *L, Token *t) {
   const char *q = L->p;
   while (q < L->end && is_ident_char((unsigned char)*q)) q++;
-  new_token(L, is_keyword(L->p, (size_t)(q - L->p)) ? TK_KEYWORD : TK_IDENT, L->p, q);
+  TokenId id = keyword_id(L->p, (size_t)(q - L->p));
+  new_token(L, t, id ? TK_KEYWORD : TK_IDENT, id, L->p, q);
 }
 
 static const char *digits(const char *q, const char *end) {
@@ -189,9 +218,19 @@ static const char *digits(const char *q, const char *end) {
   return q;
 }
 
+/* The value of the number spelled s..s+n: strtod wants a terminated string,
+ * and a copy on the stack costs nothing (a long spelling, 000...1, is rare). */
+static double number_value(const char *s, size_t n) {
+  char tmp[64];
+  char *copy = n < sizeof tmp ? tmp : xalloc(n + 1);
+  memcpy(copy, s, n);
+  copy[n] = 0;
+  return strtod(copy, NULL);
+}
+
 /* 12, 0.5, .5, 1., 1e-6, 2.5E+3.  A `.` followed by another `.` is not
  * part of the number, so that `1..N` is 1 `..` N. */
-static void number(Lexer *L) {
+static void number(Lexer *L, Token *t) {
   const char *start = L->p, *end = L->end;
   const char *q = digits(start, end);
   if (q < end && *q == '.' && !(q + 1 < end && q[1] == '.')) q = digits(q + 1, end);
@@ -205,10 +244,10 @@ static void number(Lexer *L) {
     while (bad < end && (is_ident_char((unsigned char)*bad) || *bad == '.')) bad++;
     error_at(pos_of(L, start), "invalid number '%.*s'", (int)(bad - start), start);
   }
-  char *spelling = xstrndup(start, (size_t)(q - start));
-  double v = strtod(spelling, NULL);
+  double v = number_value(start, (size_t)(q - start));
   if (isinf(v)) error_at(pos_of(L, start), "number out of range");
-  new_token(L, TK_NUM, start, q)->num = v;
+  new_token(L, t, TK_NUM, TOK_NONE, start, q);
+  t->num = v;
 }
 
 /* Where the string starting at `start` ends (its closing quote); it must
@@ -222,7 +261,7 @@ static const char *string_end(Lexer *L, const char *start) {
 }
 
 /* "...": escapes \" \\ \n \t. */
-static void string(Lexer *L) {
+static void string(Lexer *L, Token *t) {
   const char *start = L->p;
   const char *close = string_end(L, start);
   char *val = xalloc((size_t)(close - start));  /* escapes only shrink */
@@ -242,56 +281,63 @@ static void string(Lexer *L) {
     if ((c < ' ' && c != '\t') || c == 0x7f) invalid_char(L, q);
     val[n++] = (char)c;
   }
-  new_token(L, TK_STR, start, close + 1)->str = val;
+  new_token(L, t, TK_STR, TOK_NONE, start, close + 1);
+  t->str = val;
 }
 
-static bool punctuator(Lexer *L) {
-  for (size_t i = 0; i < sizeof punctuators / sizeof *punctuators; i++) {
-    if (starts_with(L, punctuators[i])) {
-      new_token(L, TK_PUNCT, L->p, L->p + strlen(punctuators[i]));
-      return true;
-    }
+/* Every punctuator is one or two bytes long; the two-byte ones come first. */
+static bool punctuator(Lexer *L, Token *t) {
+  const char *p = L->p;
+  bool two = p + 1 < L->end;
+  uint32_t m = punctuators_at[(unsigned char)p[0]];
+  for (int i = FIRST_PUNCT; m; i++, m >>= 1) {
+    const char *s = spellings[i];
+    if (!(m & 1) || (s[1] && !(two && p[1] == s[1]))) continue;
+    new_token(L, t, TK_PUNCT, (TokenId)i, p, p + (s[1] ? 2 : 1));
+    return true;
   }
   return false;
 }
 
 /* The end-of-file token sits right after the last token, so that
  * "expected '}' before end of file" points at a line with text on it. */
-static void end_of_file(Lexer *L) {
-  Token t = {0};
-  t.kind = TK_EOF;
-  t.text = intern_str("end of file");
-  if (L->toks.len) {
-    Token *last = &L->toks.data[L->toks.len - 1];
-    t.pos = last->pos;
-    t.pos.col += last->len;
-    t.loc = last->loc + last->len;
-  } else {
-    t.pos = (Pos){L->file, 1, 1};
-    t.loc = L->file->text;
-  }
-  t.doc = take_doc(L);
-  vec_push(&L->toks, t);
+static void end_of_file(Lexer *L, Token *t) {
+  *t = (Token){0};
+  t->kind = TK_EOF;
+  t->text = intern_str("end of file");
+  t->pos = L->after;
+  t->loc = L->after_loc;
+  t->doc = take_doc(L);
 }
 
+void lex_init(Lexer *L, SrcFile *f) {
+  *L = (Lexer){.file = f, .p = f->text, .end = f->text + f->len, .line_start = f->text, .line = 1};
+  L->after = (Pos){f, 1, 1};
+  L->after_loc = f->text;
+  for (int i = 1; i < TOK_COUNT; i++) L->spelled[i] = intern_str(spellings[i]);
+  index_spellings();
+  if (starts_with(L, "\xef\xbb\xbf")) { L->p += 3; L->line_start = L->p; }  /* UTF-8 BOM */
+}
+
+void lex_next(Lexer *L, Token *t) {
+  skip_space(L);
+  if (L->p >= L->end) { end_of_file(L, t); return; }
+  unsigned char c = (unsigned char)*L->p;
+  if (is_ident_start(c)) ident(L, t);
+  else if (isdigit(c) || (c == '.' && L->p + 1 < L->end && isdigit((unsigned char)L->p[1]))) number(L, t);
+  else if (c == '"') string(L, t);
+  else if (!punctuator(L, t)) invalid_char(L, L->p);
+}
+
+/* The parser pulls tokens one by one; the unit tests look at a whole file's. */
 Token *lex_file(SrcFile *f) {
-  Lexer L = {.file = f, .p = f->text, .end = f->text + f->len, .line_start = f->text, .line = 1};
-  /* room for a token every 4 bytes (model files have about one in 5-6): few regrowths */
-  size_t guess = f->len / 4 + 8;
-  if (guess < (size_t)1 << 30) {
-    L.toks.data = xrealloc_arr(NULL, 0, guess, sizeof(Token));
-    L.toks.cap = (int)guess;
-  }
-  if (starts_with(&L, "\xef\xbb\xbf")) { L.p += 3; L.line_start = L.p; }  /* UTF-8 BOM */
-  for (;;) {
-    skip_space(&L);
-    if (L.p >= L.end) break;
-    unsigned char c = (unsigned char)*L.p;
-    if (is_ident_start(c)) ident(&L);
-    else if (isdigit(c) || (c == '.' && L.p + 1 < L.end && isdigit((unsigned char)L.p[1]))) number(&L);
-    else if (c == '"') string(&L);
-    else if (!punctuator(&L)) invalid_char(&L, L.p);
-  }
-  end_of_file(&L);
-  return L.toks.data;
+  Lexer L;
+  lex_init(&L, f);
+  VEC(Token) toks = {0};
+  Token t;
+  do {
+    lex_next(&L, &t);
+    vec_push(&toks, t);
+  } while (t.kind != TK_EOF);
+  return toks.data;
 }

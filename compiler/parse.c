@@ -21,78 +21,131 @@
 typedef struct Parser {
   Program *prog;
   SrcFile *file;
-  Token *tok;           /* the current token */
+  Lexer lex;            /* tokens come on demand: a file's are never all held */
+  Token tok;            /* the current token */
+  Token next;           /* the one after it, when has_next (peek) */
+  bool has_next;
   int depth;
+  /* While recording, each consumed token's spelling goes to text (a
+   * relation's source text, for plans); text_end is where the last one
+   * ended in the source, to tell whether a blank goes between. */
+  bool recording;
+  VEC(char) text;
+  const char *text_end;
 } Parser;
 
 static Expr *expr(Parser *P);
-static int member_list(Parser *P, Token *lbrace, Member ***out);
+static int member_list(Parser *P, const Token *lbrace, Member ***out);
 static TypeRef *type_ref(Parser *P);
 
-/* ---- token helpers ------------------------------------------------------------ */
+/* ---- token helpers ------------------------------------------------------------
+ * Parsing functions keep the tokens they need later (a keyword for its
+ * position and doc, a name) as copies: P->tok changes with every advance. */
 
-static bool equal(Token *t, const char *s) {
-  return (t->kind == TK_PUNCT || t->kind == TK_KEYWORD) && strcmp(t->text, s) == 0;
+static bool equal(const Token *t, TokenId id) { return t->id == id; }
+
+static bool at(Parser *P, TokenId id) { return P->tok.id == id; }
+
+/* The token after the current one (a task item looks one further). */
+static const Token *peek(Parser *P) {
+  if (!P->has_next) {
+    lex_next(&P->lex, &P->next);
+    P->has_next = true;
+  }
+  return &P->next;
 }
 
-static bool at(Parser *P, const char *s) { return equal(P->tok, s); }
+static void record(Parser *P, const Token *t) {
+  int need = P->text.len + 1 + t->len;
+  if (need > P->text.cap) {
+    int cap = 2 * need;
+    P->text.data = xrealloc_arr(P->text.data, (size_t)P->text.cap, (size_t)cap, 1);
+    P->text.cap = cap;
+  }
+  if (P->text_end && P->text_end != t->loc) P->text.data[P->text.len++] = ' ';
+  memcpy(P->text.data + P->text.len, t->loc, (size_t)t->len);
+  P->text.len += t->len;
+  P->text_end = t->loc + t->len;
+}
 
-static Token *advance(Parser *P) {
-  Token *t = P->tok;
-  if (t->kind != TK_EOF) P->tok++;
+/* Consumes the current token and returns it. */
+static Token advance(Parser *P) {
+  Token t = P->tok;
+  if (t.kind == TK_EOF) return t;
+  if (P->recording) record(P, &t);
+  if (P->has_next) {
+    P->tok = P->next;
+    P->has_next = false;
+  } else {
+    lex_next(&P->lex, &P->tok);
+  }
   return t;
 }
 
-static bool consume(Parser *P, const char *s) {
-  if (!at(P, s)) return false;
+/* The tokens consumed from here to end_text, white space and comments
+ * between them folded to one blank. */
+static void start_text(Parser *P) {
+  P->recording = true;
+  P->text.len = 0;
+  P->text_end = NULL;
+}
+
+static const char *end_text(Parser *P) {
+  P->recording = false;
+  return P->text.len ? xstrndup(P->text.data, (size_t)P->text.len) : "";
+}
+
+static bool consume(Parser *P, TokenId id) {
+  if (!at(P, id)) return false;
   advance(P);
   return true;
 }
 
 /* How a token is named in a message: 'x', or end of file. */
-static const char *tok_desc(Token *t) {
+static const char *tok_desc(const Token *t) {
   if (t->kind == TK_EOF) return "end of file";
   if (t->len > 40) return xprintf("'%.37s...'", t->loc);
   return xprintf("'%.*s'", t->len, t->loc);
 }
 
-/* expect(P, ";", "after declaration") → "expected ';' after declaration";
+/* expect(P, TOK_SEMI, "after declaration") → "expected ';' after declaration";
  * without a context the message names the token found instead. */
-static Token *expect(Parser *P, const char *s, const char *context) {
-  if (!at(P, s)) {
-    if (context) error_at(P->tok->pos, "expected '%s' %s", s, context);
-    error_at(P->tok->pos, "expected '%s' before %s", s, tok_desc(P->tok));
+static Token expect(Parser *P, TokenId id, const char *context) {
+  if (!at(P, id)) {
+    const char *s = token_spelling(id);
+    if (context) error_at(P->tok.pos, "expected '%s' %s", s, context);
+    error_at(P->tok.pos, "expected '%s' before %s", s, tok_desc(&P->tok));
   }
   return advance(P);
 }
 
 /* A name: `what` says which ("class name", "parameter name"...). */
-static Token *expect_name(Parser *P, const char *what) {
-  Token *t = P->tok;
+static Token expect_name(Parser *P, const char *what) {
+  const Token *t = &P->tok;
   if (t->kind == TK_IDENT) return advance(P);
   if (t->kind == TK_KEYWORD) error_at(t->pos, "expected %s, but '%s' is a keyword", what, t->text);
   error_at(t->pos, "expected %s before %s", what, tok_desc(t));
 }
 
-static Token *expect_string(Parser *P, const char *what) {
-  if (P->tok->kind != TK_STR) error_at(P->tok->pos, "expected %s before %s", what, tok_desc(P->tok));
+static Token expect_string(Parser *P, const char *what) {
+  if (P->tok.kind != TK_STR) error_at(P->tok.pos, "expected %s before %s", what, tok_desc(&P->tok));
   return advance(P);
 }
 
 /* Blocks and nested expressions go through enter/leave. */
 static void enter(Parser *P) {
-  if (++P->depth > MAX_DEPTH) error_at(P->tok->pos, "nesting too deep (limit %d)", MAX_DEPTH);
+  if (++P->depth > MAX_DEPTH) error_at(P->tok.pos, "nesting too deep (limit %d)", MAX_DEPTH);
 }
 
 static void leave(Parser *P) { P->depth--; }
 
 /* The closing `}` of a block opened by lbrace. */
-static void expect_rbrace(Parser *P, Token *lbrace) {
-  if (at(P, "}")) { advance(P); return; }
-  if (P->tok->kind == TK_EOF)
-    error_at(P->tok->pos, "expected '}' before end of file, to close the '{' of line %d",
+static void expect_rbrace(Parser *P, const Token *lbrace) {
+  if (at(P, TOK_RBRACE)) { advance(P); return; }
+  if (P->tok.kind == TK_EOF)
+    error_at(P->tok.pos, "expected '}' before end of file, to close the '{' of line %d",
              lbrace->pos.line);
-  error_at(P->tok->pos, "expected '}' before %s", tok_desc(P->tok));
+  error_at(P->tok.pos, "expected '}' before %s", tok_desc(&P->tok));
 }
 
 /* ---- references -------------------------------------------------------------- */
@@ -103,17 +156,17 @@ static Ref ref(Parser *P, const char *what) {
   RefSeg first[4];      /* most references have one or two names: no vector */
   int nfirst = 0;
   Ref r = {0};
-  r.pos = P->tok->pos;
+  r.pos = P->tok.pos;
   do {
-    Token *name = expect_name(P, what);
-    RefSeg seg = {name->text, NULL, name->pos};
-    if (at(P, "[")) {
+    Token name = expect_name(P, what);
+    RefSeg seg = {name.text, NULL, name.pos};
+    if (at(P, TOK_LBRACKET)) {
       enter(P);
       advance(P);
       seg.index = expr(P);
-      expect(P, "]", "after array index");
+      expect(P, TOK_RBRACKET, "after array index");
       leave(P);
-      if (at(P, "[")) error_at(P->tok->pos, "only one index per name is allowed");
+      if (at(P, TOK_LBRACKET)) error_at(P->tok.pos, "only one index per name is allowed");
     }
     if (nfirst < 4 && !segs.data) first[nfirst++] = seg;
     else {
@@ -122,7 +175,7 @@ static Ref ref(Parser *P, const char *what) {
       vec_push(&segs, seg);
     }
     what = "name after '.'";
-  } while (consume(P, "."));
+  } while (consume(P, TOK_DOT));
   if (segs.data) { r.segs = segs.data; r.nsegs = segs.len; return r; }
   r.segs = xalloc(sizeof *r.segs * (size_t)nfirst);
   memcpy(r.segs, first, sizeof *r.segs * (size_t)nfirst);
@@ -134,7 +187,7 @@ static Ref ref(Parser *P, const char *what) {
 static Ref *ref_list(Parser *P, const char *what, int *n) {
   VEC(Ref) refs = {0};
   do vec_push(&refs, ref(P, what));
-  while (consume(P, ","));
+  while (consume(P, TOK_COMMA));
   *n = refs.len;
   return refs.data;
 }
@@ -171,8 +224,9 @@ static void grow(Expr *e, const Expr *kid) {
              "split it", MAX_HEIGHT);
 }
 
-static Expr *new_binary(OpKind op, Token *optok, Expr *lhs, Expr *rhs) {
-  Expr *e = new_expr(EX_BINARY, optok->pos);
+/* pos: the operator's */
+static Expr *new_binary(OpKind op, Pos pos, Expr *lhs, Expr *rhs) {
+  Expr *e = new_expr(EX_BINARY, pos);
   e->op = op;
   e->lhs = lhs;
   e->rhs = rhs;
@@ -180,8 +234,8 @@ static Expr *new_binary(OpKind op, Token *optok, Expr *lhs, Expr *rhs) {
   return e;
 }
 
-static Expr *new_unary(OpKind op, Token *optok, Expr *operand) {
-  Expr *e = new_expr(EX_UNARY, optok->pos);
+static Expr *new_unary(OpKind op, Pos pos, Expr *operand) {
+  Expr *e = new_expr(EX_UNARY, pos);
   e->op = op;
   e->lhs = operand;
   grow(e, operand);
@@ -195,18 +249,18 @@ static void grow_ref(Expr *e, const Ref *r) {
 /* ( expr ) or the tuple ( expr, expr, ... ) */
 static Expr *paren(Parser *P) {
   enter(P);
-  Token *lparen = advance(P);
+  Pos lparen = advance(P).pos;
   Expr *e = expr(P);
-  if (at(P, ",")) {
+  if (at(P, TOK_COMMA)) {
     VEC(Expr *) elems = {0};
     vec_push(&elems, e);
-    while (consume(P, ",")) vec_push(&elems, expr(P));
-    e = new_expr(EX_TUPLE, lparen->pos);
+    while (consume(P, TOK_COMMA)) vec_push(&elems, expr(P));
+    e = new_expr(EX_TUPLE, lparen);
     e->args = elems.data;
     e->nargs = elems.len;
     for (int i = 0; i < e->nargs; i++) grow(e, e->args[i]);
   }
-  expect(P, ")", "to close '('");
+  expect(P, TOK_RPAREN, "to close '('");
   leave(P);
   return e;
 }
@@ -218,11 +272,11 @@ static Expr *call(Parser *P, Ref callee) {
   enter(P);
   advance(P);
   VEC(Expr *) args = {0};
-  if (!at(P, ")")) {
+  if (!at(P, TOK_RPAREN)) {
     do vec_push(&args, expr(P));
-    while (consume(P, ","));
+    while (consume(P, TOK_COMMA));
   }
-  expect(P, ")", "after function arguments");
+  expect(P, TOK_RPAREN, "after function arguments");
   leave(P);
   e->args = args.data;
   e->nargs = args.len;
@@ -233,27 +287,29 @@ static Expr *call(Parser *P, Ref callee) {
 
 /* primary = number | string | ref | call | "(" expr ")" | tuple */
 static Expr *primary(Parser *P) {
-  Token *t = P->tok;
+  const Token *t = &P->tok;
   if (t->kind == TK_NUM) {
-    Expr *e = new_expr(EX_NUM, advance(P)->pos);
+    Expr *e = new_expr(EX_NUM, t->pos);
     e->num = t->num;
+    advance(P);
     return e;
   }
   if (t->kind == TK_STR) {
-    Expr *e = new_expr(EX_STR, advance(P)->pos);
+    Expr *e = new_expr(EX_STR, t->pos);
     e->str = t->str;
+    advance(P);
     return e;
   }
   if (t->kind == TK_IDENT) {
     Ref r = ref(P, "name");
-    if (at(P, "(")) return call(P, r);
+    if (at(P, TOK_LPAREN)) return call(P, r);
     Expr *e = new_expr(EX_REF, r.pos);
     e->ref = r;
     grow_ref(e, &r);
     return e;
   }
-  if (equal(t, "(")) return paren(P);
-  if (equal(t, "if"))
+  if (equal(t, TOK_LPAREN)) return paren(P);
+  if (equal(t, TOK_IF))
     error_at(t->pos, "an 'if' expression inside an operation needs parentheses");
   error_at(t->pos, "expected expression before %s", tok_desc(t));
 }
@@ -266,13 +322,13 @@ static Expr *unary(Parser *P);
 static Expr *exponent(Parser *P) {
   enter(P);
   Expr *e;
-  if (at(P, "-")) {
-    Token *minus = advance(P);
+  if (at(P, TOK_MINUS)) {
+    Pos minus = advance(P).pos;
     e = new_unary(OP_NEG, minus, exponent(P));
   } else {
     e = primary(P);
-    if (at(P, "^")) {
-      Token *op = advance(P);
+    if (at(P, TOK_CARET)) {
+      Pos op = advance(P).pos;
       e = new_binary(OP_POW, op, e, exponent(P));
     }
   }
@@ -282,8 +338,8 @@ static Expr *exponent(Parser *P) {
 
 static Expr *power(Parser *P) {
   Expr *e = primary(P);
-  if (at(P, "^")) {
-    Token *op = advance(P);
+  if (at(P, TOK_CARET)) {
+    Pos op = advance(P).pos;
     e = new_binary(OP_POW, op, e, exponent(P));
   }
   return e;
@@ -291,9 +347,9 @@ static Expr *power(Parser *P) {
 
 /* unary = "-" unary | power */
 static Expr *unary(Parser *P) {
-  if (!at(P, "-")) return power(P);
+  if (!at(P, TOK_MINUS)) return power(P);
   enter(P);
-  Token *minus = advance(P);
+  Pos minus = advance(P).pos;
   Expr *e = new_unary(OP_NEG, minus, unary(P));
   leave(P);
   return e;
@@ -303,9 +359,9 @@ static Expr *unary(Parser *P) {
 static Expr *mul(Parser *P) {
   Expr *e = unary(P);
   for (;;) {
-    Token *op = P->tok;
-    if (consume(P, "*")) e = new_binary(OP_MUL, op, e, unary(P));
-    else if (consume(P, "/")) e = new_binary(OP_DIV, op, e, unary(P));
+    Pos op = P->tok.pos;
+    if (consume(P, TOK_STAR)) e = new_binary(OP_MUL, op, e, unary(P));
+    else if (consume(P, TOK_SLASH)) e = new_binary(OP_DIV, op, e, unary(P));
     else return e;
   }
 }
@@ -314,19 +370,19 @@ static Expr *mul(Parser *P) {
 static Expr *add(Parser *P) {
   Expr *e = mul(P);
   for (;;) {
-    Token *op = P->tok;
-    if (consume(P, "+")) e = new_binary(OP_ADD, op, e, mul(P));
-    else if (consume(P, "-")) e = new_binary(OP_SUB, op, e, mul(P));
+    Pos op = P->tok.pos;
+    if (consume(P, TOK_PLUS)) e = new_binary(OP_ADD, op, e, mul(P));
+    else if (consume(P, TOK_MINUS)) e = new_binary(OP_SUB, op, e, mul(P));
     else return e;
   }
 }
 
-static bool comparison_op(Token *t, OpKind *op) {
-  static const struct { const char *text; OpKind op; } ops[] = {
-    {"<", OP_LT}, {"<=", OP_LE}, {">", OP_GT}, {">=", OP_GE}, {"==", OP_EQ}, {"!=", OP_NE},
+static bool comparison_op(const Token *t, OpKind *op) {
+  static const struct { TokenId id; OpKind op; } ops[] = {
+    {TOK_LT, OP_LT}, {TOK_LE, OP_LE}, {TOK_GT, OP_GT}, {TOK_GE, OP_GE}, {TOK_EQEQ, OP_EQ}, {TOK_NE, OP_NE},
   };
   for (size_t i = 0; i < sizeof ops / sizeof *ops; i++)
-    if (equal(t, ops[i].text)) { *op = ops[i].op; return true; }
+    if (equal(t, ops[i].id)) { *op = ops[i].op; return true; }
   return false;
 }
 
@@ -334,18 +390,18 @@ static bool comparison_op(Token *t, OpKind *op) {
 static Expr *compare(Parser *P) {
   Expr *e = add(P);
   OpKind op;
-  if (!comparison_op(P->tok, &op)) return e;
-  Token *optok = advance(P);
+  if (!comparison_op(&P->tok, &op)) return e;
+  Pos optok = advance(P).pos;
   e = new_binary(op, optok, e, add(P));
-  if (comparison_op(P->tok, &op)) error_at(P->tok->pos, "comparisons do not chain");
+  if (comparison_op(&P->tok, &op)) error_at(P->tok.pos, "comparisons do not chain");
   return e;
 }
 
 /* not = "not" not | compare */
 static Expr *not_expr(Parser *P) {
-  if (!at(P, "not")) return compare(P);
+  if (!at(P, TOK_NOT)) return compare(P);
   enter(P);
-  Token *op = advance(P);
+  Pos op = advance(P).pos;
   Expr *e = new_unary(OP_NOT, op, not_expr(P));
   leave(P);
   return e;
@@ -354,8 +410,8 @@ static Expr *not_expr(Parser *P) {
 /* and = not { "and" not } */
 static Expr *and_expr(Parser *P) {
   Expr *e = not_expr(P);
-  while (at(P, "and")) {
-    Token *op = advance(P);
+  while (at(P, TOK_AND)) {
+    Pos op = advance(P).pos;
     e = new_binary(OP_AND, op, e, not_expr(P));
   }
   return e;
@@ -364,8 +420,8 @@ static Expr *and_expr(Parser *P) {
 /* or = and { "or" and } */
 static Expr *or_expr(Parser *P) {
   Expr *e = and_expr(P);
-  while (at(P, "or")) {
-    Token *op = advance(P);
+  while (at(P, TOK_OR)) {
+    Pos op = advance(P).pos;
     e = new_binary(OP_OR, op, e, and_expr(P));
   }
   return e;
@@ -373,13 +429,13 @@ static Expr *or_expr(Parser *P) {
 
 /* expr = "if" expr "then" expr "else" expr | or */
 static Expr *expr(Parser *P) {
-  if (!at(P, "if")) return or_expr(P);
+  if (!at(P, TOK_IF)) return or_expr(P);
   enter(P);
-  Expr *e = new_expr(EX_IF, advance(P)->pos);
+  Expr *e = new_expr(EX_IF, advance(P).pos);
   e->cond = expr(P);
-  expect(P, "then", "after the condition of 'if'");
+  expect(P, TOK_THEN, "after the condition of 'if'");
   e->lhs = expr(P);
-  expect(P, "else", "in 'if' expression");
+  expect(P, TOK_ELSE, "in 'if' expression");
   e->rhs = expr(P);
   leave(P);
   grow(e, e->cond); grow(e, e->lhs); grow(e, e->rhs);
@@ -391,29 +447,29 @@ static Expr *expr(Parser *P) {
 /* mod = ref "=" expr | ref ":" type */
 static Mod mod(Parser *P) {
   Mod m = {0};
-  m.pos = P->tok->pos;
+  m.pos = P->tok.pos;
   m.target = ref(P, "name of a parameter or component to modify");
-  if (consume(P, "=")) m.value = expr(P);
-  else if (consume(P, ":")) m.type = type_ref(P);
-  else error_at(P->tok->pos, "expected '=' or ':' in modification");
+  if (consume(P, TOK_EQ)) m.value = expr(P);
+  else if (consume(P, TOK_COLON)) m.type = type_ref(P);
+  else error_at(P->tok.pos, "expected '=' or ':' in modification");
   return m;
 }
 
 /* type = Name [ "(" [ mod {, mod} ] ")" ] */
 static TypeRef *type_ref(Parser *P) {
   TypeRef *t = xalloc(sizeof *t);
-  Token *name = expect_name(P, "class name");
-  t->name = name->text;
-  t->pos = name->pos;
-  if (!at(P, "(")) return t;
+  Token name = expect_name(P, "class name");
+  t->name = name.text;
+  t->pos = name.pos;
+  if (!at(P, TOK_LPAREN)) return t;
   enter(P);
   advance(P);
   VEC(Mod) mods = {0};
-  if (!at(P, ")")) {
+  if (!at(P, TOK_RPAREN)) {
     do vec_push(&mods, mod(P));
-    while (consume(P, ","));
+    while (consume(P, TOK_COMMA));
   }
-  expect(P, ")", "after modifications");
+  expect(P, TOK_RPAREN, "after modifications");
   leave(P);
   t->mods = mods.data;
   t->nmods = mods.len;
@@ -434,54 +490,54 @@ typedef VEC(Member *) MemberVec;
 
 /* An optional description string after a declarator. */
 static const char *descr(Parser *P) {
-  return P->tok->kind == TK_STR ? advance(P)->str : NULL;
+  return P->tok.kind == TK_STR ? advance(P).str : NULL;
 }
 
 /* param name [= expr] ["descr"] {, ...} ; */
 static void param_decl(Parser *P, const char *doc, MemberVec *out) {
   do {
-    Token *name = expect_name(P, "parameter name");
-    Member *m = new_member(M_PARAM, name->pos, doc);
-    m->name = name->text;
-    if (consume(P, "=")) m->value = expr(P);
+    Token name = expect_name(P, "parameter name");
+    Member *m = new_member(M_PARAM, name.pos, doc);
+    m->name = name.text;
+    if (consume(P, TOK_EQ)) m->value = expr(P);
     m->descr = descr(P);
-    if (!at(P, ",") && !at(P, ";")) {
-      if (!m->value) error_at(P->tok->pos, "expected '=' in parameter declaration");
-      error_at(P->tok->pos, "expected ';' after declaration");
+    if (!at(P, TOK_COMMA) && !at(P, TOK_SEMI)) {
+      if (!m->value) error_at(P->tok.pos, "expected '=' in parameter declaration");
+      error_at(P->tok.pos, "expected ';' after declaration");
     }
     vec_push(out, m);
-  } while (consume(P, ","));
-  expect(P, ";", "after declaration");
+  } while (consume(P, TOK_COMMA));
+  expect(P, TOK_SEMI, "after declaration");
 }
 
 /* var name [ "[" expr "]" ] [ ":" type ] [ "=" expr ] ["descr"] {, ...} ; */
 static void var_decl(Parser *P, const char *doc, MemberVec *out) {
   do {
-    Token *name = expect_name(P, "variable name");
-    Member *m = new_member(M_VAR, name->pos, doc);
-    m->name = name->text;
-    if (consume(P, "[")) {
+    Token name = expect_name(P, "variable name");
+    Member *m = new_member(M_VAR, name.pos, doc);
+    m->name = name.text;
+    if (consume(P, TOK_LBRACKET)) {
       m->dim = expr(P);
-      expect(P, "]", "after array size");
+      expect(P, TOK_RBRACKET, "after array size");
     }
-    if (consume(P, ":")) m->type = type_ref(P);
-    if (consume(P, "=")) m->value = expr(P);
+    if (consume(P, TOK_COLON)) m->type = type_ref(P);
+    if (consume(P, TOK_EQ)) m->value = expr(P);
     m->descr = descr(P);
     vec_push(out, m);
-  } while (consume(P, ","));
-  expect(P, ";", "after declaration");
+  } while (consume(P, TOK_COMMA));
+  expect(P, TOK_SEMI, "after declaration");
 }
 
 /* alias name = "(" ref {, ref} ")" | ref  ["descr"] {, ...} ; */
 static void alias_decl(Parser *P, const char *doc, MemberVec *out) {
   do {
-    Token *name = expect_name(P, "alias name");
-    Member *m = new_member(M_ALIAS, name->pos, doc);
-    m->name = name->text;
-    expect(P, "=", "in alias declaration");
-    if (consume(P, "(")) {
+    Token name = expect_name(P, "alias name");
+    Member *m = new_member(M_ALIAS, name.pos, doc);
+    m->name = name.text;
+    expect(P, TOK_EQ, "in alias declaration");
+    if (consume(P, TOK_LPAREN)) {
       m->refs = ref_list(P, "variable name", &m->nrefs);
-      expect(P, ")", "after the elements of an alias");
+      expect(P, TOK_RPAREN, "after the elements of an alias");
     } else {
       m->refs = xalloc(sizeof *m->refs);
       m->refs[0] = ref(P, "variable name or '('");
@@ -489,22 +545,8 @@ static void alias_decl(Parser *P, const char *doc, MemberVec *out) {
     }
     m->descr = descr(P);
     vec_push(out, m);
-  } while (consume(P, ","));
-  expect(P, ";", "after declaration");
-}
-
-/* The source text from `first` up to (not including) `stop`, white space
- * and comments between tokens folded to one blank. */
-static const char *source_text(Token *first, Token *stop) {
-  Buf b = {0};
-  buf_puts(&b, "");
-  for (Token *t = first; t < stop; t++) {
-    if (t > first && t[-1].loc + t[-1].len != t->loc) buf_putc(&b, ' ');
-    buf_printf(&b, "%.*s", t->len, t->loc);
-  }
-  const char *s = xstrndup(b.data, b.len);
-  free(b.data);
-  return s;
+  } while (consume(P, TOK_COMMA));
+  expect(P, TOK_SEMI, "after declaration");
 }
 
 static Ref expr_to_ref(Expr *e, const char *msg) {
@@ -520,7 +562,7 @@ static Ref *method_inputs(Parser *P, Expr *first, int *n) {
   VEC(Ref) ins = {0};
   if (first) {
     vec_push(&ins, expr_to_ref(first, input_msg));
-    while (consume(P, ",")) vec_push(&ins, expr_to_ref(expr(P), input_msg));
+    while (consume(P, TOK_COMMA)) vec_push(&ins, expr_to_ref(expr(P), input_msg));
   }
   *n = ins.len;
   return ins.data;
@@ -529,119 +571,119 @@ static Ref *method_inputs(Parser *P, Expr *first, int *n) {
 /* "[" [refs] "->" refs "]" */
 static Subtask subtask(Parser *P) {
   Subtask s = {0};
-  s.pos = advance(P)->pos;
-  if (!at(P, "->")) s.ins = method_inputs(P, expr(P), &s.nins);
-  expect(P, "->", "in subtask");
+  s.pos = advance(P).pos;
+  if (!at(P, TOK_ARROW)) s.ins = method_inputs(P, expr(P), &s.nins);
+  expect(P, TOK_ARROW, "in subtask");
   s.outs = ref_list(P, "a variable name in a subtask's output list", &s.nouts);
-  expect(P, "]", "after subtask");
+  expect(P, TOK_RBRACKET, "after subtask");
   return s;
 }
 
 /* The rest of a method after its subtasks and inputs: "->" outs "{" fn "}". */
 static void method_tail(Parser *P, Member *m) {
-  expect(P, "->", "in method");
+  expect(P, TOK_ARROW, "in method");
   m->outs = ref_list(P, "a variable name in a method's output list", &m->nouts);
-  expect(P, "{", "before the method's function name");
-  Token *fn = expect_name(P, "function name");
-  m->fn = fn->text;
-  m->fn_pos = fn->pos;
-  expect(P, "}", "after the method's function name");
+  expect(P, TOK_LBRACE, "before the method's function name");
+  Token fn = expect_name(P, "function name");
+  m->fn = fn.text;
+  m->fn_pos = fn.pos;
+  expect(P, TOK_RBRACE, "after the method's function name");
 }
 
 /* rel: a method when it starts with `[` or `->`, or when its first
  * expression is followed by `,` or `->`; otherwise an equation. */
-static Member *rel_decl(Parser *P, Token *kw) {
-  Token *first = P->tok;
+static Member *rel_decl(Parser *P, const Token *kw) {
+  start_text(P);
   Member *m = new_member(M_EQ, kw->pos, kw->doc);
-  if (at(P, "[") || at(P, "->")) {
+  if (at(P, TOK_LBRACKET) || at(P, TOK_ARROW)) {
     m->kind = M_METHOD;
     VEC(Subtask) subs = {0};
-    while (at(P, "[")) {
+    while (at(P, TOK_LBRACKET)) {
       vec_push(&subs, subtask(P));
-      if (!consume(P, ",") && !at(P, "->")) error_at(P->tok->pos, "expected ',' or '->' after subtask");
+      if (!consume(P, TOK_COMMA) && !at(P, TOK_ARROW)) error_at(P->tok.pos, "expected ',' or '->' after subtask");
     }
     m->subs = subs.data;
     m->nsubs = subs.len;
-    if (!at(P, "->")) m->ins = method_inputs(P, expr(P), &m->nins);
+    if (!at(P, TOK_ARROW)) m->ins = method_inputs(P, expr(P), &m->nins);
     method_tail(P, m);
   } else {
     Expr *lhs = expr(P);
-    if (at(P, ",") || at(P, "->")) {
+    if (at(P, TOK_COMMA) || at(P, TOK_ARROW)) {
       m->kind = M_METHOD;
       m->ins = method_inputs(P, lhs, &m->nins);
       method_tail(P, m);
-    } else if (consume(P, "=")) {
+    } else if (consume(P, TOK_EQ)) {
       m->lhs = lhs;
       m->rhs = expr(P);
     } else {
-      error_at(P->tok->pos, "expected '=' or '->' in relation");
+      error_at(P->tok.pos, "expected '=' or '->' in relation");
     }
   }
-  m->text = source_text(first, P->tok);
-  expect(P, ";", "after relation");
+  m->text = end_text(P);
+  expect(P, TOK_SEMI, "after relation");
   return m;
 }
 
 /* for name in expr .. expr { member* } */
-static Member *for_decl(Parser *P, Token *kw) {
+static Member *for_decl(Parser *P, const Token *kw) {
   Member *m = new_member(M_FOR, kw->pos, kw->doc);
-  m->name = expect_name(P, "loop variable name")->text;
-  expect(P, "in", "after the loop variable");
+  m->name = expect_name(P, "loop variable name").text;
+  expect(P, TOK_IN, "after the loop variable");
   m->lhs = expr(P);
-  expect(P, "..", "in 'for' range");
+  expect(P, TOK_DOTDOT, "in 'for' range");
   m->rhs = expr(P);
-  Token *lbrace = expect(P, "{", "to begin the body of 'for'");
+  Token lbrace = expect(P, TOK_LBRACE, "to begin the body of 'for'");
   enter(P);
-  m->nbody = member_list(P, lbrace, &m->body);
+  m->nbody = member_list(P, &lbrace, &m->body);
   leave(P);
   return m;
 }
 
 /* fun name ( [ident {, ident}] ) = expr ; */
-static Member *fun_decl(Parser *P, Token *kw) {
+static Member *fun_decl(Parser *P, const Token *kw) {
   Member *m = new_member(M_FUN, kw->pos, kw->doc);
-  m->name = expect_name(P, "function name")->text;
-  expect(P, "(", "after the function name");
+  m->name = expect_name(P, "function name").text;
+  expect(P, TOK_LPAREN, "after the function name");
   VEC(const char *) params = {0};
-  if (!at(P, ")")) {
-    do vec_push(&params, expect_name(P, "parameter name")->text);
-    while (consume(P, ","));
+  if (!at(P, TOK_RPAREN)) {
+    do vec_push(&params, expect_name(P, "parameter name").text);
+    while (consume(P, TOK_COMMA));
   }
-  expect(P, ")", "after the function's parameters");
+  expect(P, TOK_RPAREN, "after the function's parameters");
   m->fparams = params.data;
   m->nfparams = params.len;
-  expect(P, "=", "before the function body");
+  expect(P, TOK_EQ, "before the function body");
   m->value = expr(P);
-  expect(P, ";", "after function definition");
+  expect(P, TOK_SEMI, "after function definition");
   return m;
 }
 
-static void use_decl(Parser *P, Token *kw, Member **c_member);
+static void use_decl(Parser *P, const Token *kw, Member **c_member);
 
 /* One member statement (possibly several declarators). */
 static void member(Parser *P, MemberVec *out) {
-  Token *kw = P->tok;
-  const char *doc = kw->doc;
-  if (consume(P, "param")) param_decl(P, doc, out);
-  else if (consume(P, "var")) var_decl(P, doc, out);
-  else if (consume(P, "alias")) alias_decl(P, doc, out);
-  else if (consume(P, "rel")) vec_push(out, rel_decl(P, kw));
-  else if (consume(P, "for")) vec_push(out, for_decl(P, kw));
-  else if (consume(P, "fun")) vec_push(out, fun_decl(P, kw));
-  else if (consume(P, "use")) {
+  Token kw = P->tok;
+  const char *doc = kw.doc;
+  if (consume(P, TOK_PARAM)) param_decl(P, doc, out);
+  else if (consume(P, TOK_VAR)) var_decl(P, doc, out);
+  else if (consume(P, TOK_ALIAS)) alias_decl(P, doc, out);
+  else if (consume(P, TOK_REL)) vec_push(out, rel_decl(P, &kw));
+  else if (consume(P, TOK_FOR)) vec_push(out, for_decl(P, &kw));
+  else if (consume(P, TOK_FUN)) vec_push(out, fun_decl(P, &kw));
+  else if (consume(P, TOK_USE)) {
     Member *m = NULL;
-    use_decl(P, kw, &m);
+    use_decl(P, &kw, &m);
     vec_push(out, m);
   } else {
-    error_at(kw->pos, "expected a member (param, var, alias, rel, for, fun or use) before %s",
-             tok_desc(kw));
+    error_at(kw.pos, "expected a member (param, var, alias, rel, for, fun or use) before %s",
+             tok_desc(&kw));
   }
 }
 
 /* Members up to the `}` closing lbrace; returns how many. */
-static int member_list(Parser *P, Token *lbrace, Member ***out) {
+static int member_list(Parser *P, const Token *lbrace, Member ***out) {
   MemberVec members = {0};
-  while (!at(P, "}") && P->tok->kind != TK_EOF) member(P, &members);
+  while (!at(P, TOK_RBRACE) && P->tok.kind != TK_EOF) member(P, &members);
   expect_rbrace(P, lbrace);
   *out = members.data;
   return members.len;
@@ -722,18 +764,18 @@ static void add_c_beside(Program *prog, SrcFile *f) {
 
 /* use "file" ;  — a .c file is recorded (and, inside a class, becomes an
  * M_USE_C member in *c_member); any other file is parsed, once. */
-static void use_decl(Parser *P, Token *kw, Member **c_member) {
-  Token *str = expect_string(P, "a file name string after 'use'");
-  expect(P, ";", "after 'use'");
-  const char *name = str->str;
+static void use_decl(Parser *P, const Token *kw, Member **c_member) {
+  Token str = expect_string(P, "a file name string after 'use'");
+  expect(P, TOK_SEMI, "after 'use'");
+  const char *name = str.str;
   bool is_c = ends_with(name, ".c");
-  if (c_member && !is_c) error_at(str->pos, "only a C file can be used inside a class");
+  if (c_member && !is_c) error_at(str.pos, "only a C file can be used inside a class");
   const char *path = *name ? find_file(P->file->dir, name) : NULL;
-  if (!path) error_at(str->pos, "cannot find '%s'", name);
+  if (!path) error_at(str.pos, "cannot find '%s'", name);
   if (is_c) {
     add_cfile(P->prog, path);
     if (c_member) {
-      *c_member = new_member(M_USE_C, str->pos, kw->doc);
+      *c_member = new_member(M_USE_C, str.pos, kw->doc);
       (*c_member)->name = name;
       (*c_member)->path = canonical(path);
     }
@@ -741,7 +783,7 @@ static void use_decl(Parser *P, Token *kw, Member **c_member) {
   }
   if (hashmap_get(&P->prog->file_by_path, canonical(path))) return;
   SrcFile *f = srcfile_read(path);
-  if (!f) error_at(str->pos, "cannot read '%s'", name);
+  if (!f) error_at(str.pos, "cannot read '%s'", name);
   parse_file_into(P->prog, f);
 }
 
@@ -750,32 +792,32 @@ static void use_decl(Parser *P, Token *kw, Member **c_member) {
 /* The error for a second definition, with a note at the first.  error_at
  * would unwind before the note, so the error is reported and parsing goes
  * on; parse_file_into stops at the end of the file. */
-static void duplicate(const char *what, Token *name, Pos first) {
+static void duplicate(const char *what, const Token *name, Pos first) {
   report_at(name->pos, "error", "duplicate %s '%s'", what, name->text);
   note_at(first, "previous definition is here");
 }
 
 /* class Name [super A, B] { member* } */
-static void class_decl(Parser *P, Token *kw) {
+static void class_decl(Parser *P, const Token *kw) {
   Class *c = xalloc(sizeof *c);
-  Token *name = expect_name(P, "class name");
-  c->name = name->text;
-  c->pos = name->pos;
+  Token name = expect_name(P, "class name");
+  c->name = name.text;
+  c->pos = name.pos;
   c->doc = kw->doc;
   Class *prev = hashmap_get(&P->prog->class_by_name, c->name);
-  if (prev) duplicate("class", name, prev->pos);
-  if (consume(P, "super")) {
+  if (prev) duplicate("class", &name, prev->pos);
+  if (consume(P, TOK_SUPER)) {
     VEC(TypeRef) supers = {0};
     do {
-      Token *s = expect_name(P, "superclass name");
-      if (at(P, "(")) error_at(P->tok->pos, "a superclass cannot take modifications");
-      vec_push(&supers, ((TypeRef){.name = s->text, .pos = s->pos}));
-    } while (consume(P, ","));
+      Token s = expect_name(P, "superclass name");
+      if (at(P, TOK_LPAREN)) error_at(P->tok.pos, "a superclass cannot take modifications");
+      vec_push(&supers, ((TypeRef){.name = s.text, .pos = s.pos}));
+    } while (consume(P, TOK_COMMA));
     c->supers = supers.data;
     c->nsupers = supers.len;
   }
-  Token *lbrace = expect(P, "{", "to begin the class body");
-  c->nmembers = member_list(P, lbrace, &c->members);
+  Token lbrace = expect(P, TOK_LBRACE, "to begin the class body");
+  c->nmembers = member_list(P, &lbrace, &c->members);
   if (prev) return;
   hashmap_put(&P->prog->class_by_name, c->name, c);
   vec_push(&P->prog->classes, c);
@@ -792,14 +834,14 @@ static void class_decl(Parser *P, Token *kw) {
 
 /* name = expr; `algorithm` is a keyword but also a setting name. */
 static Setting setting(Parser *P) {
-  Token *name = P->tok;
-  if (!equal(name, "algorithm")) name = expect_name(P, "setting name");
+  Token name = P->tok;
+  if (!equal(&name, TOK_ALGORITHM)) name = expect_name(P, "setting name");
   else advance(P);
-  expect(P, "=", "after the setting name");
-  return (Setting){name->text, expr(P), name->pos};
+  expect(P, TOK_EQ, "after the setting name");
+  return (Setting){name.text, expr(P), name.pos};
 }
 
-static void set_kind(Task *t, Token *kw, TaskKind kind) {
+static void set_kind(Task *t, const Token *kw, TaskKind kind) {
   if (t->kind_set) error_at(kw->pos, "task kind already given");
   t->kind = kind;
   t->kind_set = true;
@@ -809,24 +851,24 @@ static void set_kind(Task *t, Token *kw, TaskKind kind) {
 static void given_item(Parser *P, Task *t) {
   do {
     Given g = {0};
-    g.pos = P->tok->pos;
+    g.pos = P->tok.pos;
     g.target = ref(P, "name of a variable or parameter");
-    expect(P, "=", "after the name in 'given'");
+    expect(P, TOK_EQ, "after the name in 'given'");
     g.value = expr(P);
     PUSH(t->givens, t->ngivens, g);
-  } while (consume(P, ","));
+  } while (consume(P, TOK_COMMA));
 }
 
 /* static | steady | transient, each with optional settings in parentheses
  * (static and steady take only `loops = ...`; flatten.c checks). */
-static void kind_item(Parser *P, Task *t, Token *kw, TaskKind kind) {
+static void kind_item(Parser *P, Task *t, const Token *kw, TaskKind kind) {
   set_kind(t, kw, kind);
-  if (!consume(P, "(")) return;
-  if (!at(P, ")")) {
+  if (!consume(P, TOK_LPAREN)) return;
+  if (!at(P, TOK_RPAREN)) {
     do PUSH(t->settings, t->nsettings, setting(P));
-    while (consume(P, ","));
+    while (consume(P, TOK_COMMA));
   }
-  expect(P, ")", kind == TASK_TRANSIENT ? "after the settings of 'transient'" :
+  expect(P, TOK_RPAREN, kind == TASK_TRANSIENT ? "after the settings of 'transient'" :
                  kind == TASK_STATIC ? "after the settings of 'static'" : "after the settings of 'steady'");
 }
 
@@ -834,81 +876,82 @@ static void kind_item(Parser *P, Task *t, Token *kw, TaskKind kind) {
 static void vary_item(Parser *P, Task *t) {
   do {
     Vary v = {0};
-    v.pos = P->tok->pos;
+    v.pos = P->tok.pos;
     v.target = ref(P, "name of a parameter to vary");
-    expect(P, "in", "after the name in 'vary'");
-    expect(P, "[", "before the range of 'vary'");
+    expect(P, TOK_IN, "after the name in 'vary'");
+    expect(P, TOK_LBRACKET, "before the range of 'vary'");
     v.lo = expr(P);
-    expect(P, ",", "between the bounds of 'vary'");
+    expect(P, TOK_COMMA, "between the bounds of 'vary'");
     v.hi = expr(P);
-    expect(P, "]", "after the range of 'vary'");
-    if (consume(P, "=")) v.start = expr(P);
+    expect(P, TOK_RBRACKET, "after the range of 'vary'");
+    if (consume(P, TOK_EQ)) v.start = expr(P);
     PUSH(t->varies, t->nvaries, v);
-  } while (consume(P, ","));
+  } while (consume(P, TOK_COMMA));
 }
 
-static void once(bool already, Token *kw) {
+static void once(bool already, const Token *kw) {
   if (already) error_at(kw->pos, "'%s' already given in this task", kw->text);
 }
 
 /* One task item, up to and including its `;`. */
 static void task_item(Parser *P, Task *t) {
-  Token *kw = P->tok;
-  if (consume(P, "given")) given_item(P, t);
-  else if (consume(P, "find")) t->finds = append_ref_list(P, "name of a variable to find", t->finds, &t->nfinds);
-  else if (consume(P, "static")) kind_item(P, t, kw, TASK_STATIC);
-  else if (consume(P, "steady")) kind_item(P, t, kw, TASK_STEADY);
-  else if (consume(P, "transient")) kind_item(P, t, kw, TASK_TRANSIENT);
-  else if (consume(P, "output")) {
+  Token kw_copy = P->tok;
+  const Token *kw = &kw_copy;
+  if (consume(P, TOK_GIVEN)) given_item(P, t);
+  else if (consume(P, TOK_FIND)) t->finds = append_ref_list(P, "name of a variable to find", t->finds, &t->nfinds);
+  else if (consume(P, TOK_STATIC)) kind_item(P, t, kw, TASK_STATIC);
+  else if (consume(P, TOK_STEADY)) kind_item(P, t, kw, TASK_STEADY);
+  else if (consume(P, TOK_TRANSIENT)) kind_item(P, t, kw, TASK_TRANSIENT);
+  else if (consume(P, TOK_OUTPUT)) {
     once(t->output, kw);
-    t->output = expect_string(P, "a file name string after 'output'")->str;
+    t->output = expect_string(P, "a file name string after 'output'").str;
     t->output_pos = kw->pos;
-  } else if (consume(P, "plot")) t->plots = append_ref_list(P, "name of a variable to plot", t->plots, &t->nplots);
-  else if (consume(P, "vary")) vary_item(P, t);
-  else if (consume(P, "minimize")) {
+  } else if (consume(P, TOK_PLOT)) t->plots = append_ref_list(P, "name of a variable to plot", t->plots, &t->nplots);
+  else if (consume(P, TOK_VARY)) vary_item(P, t);
+  else if (consume(P, TOK_MINIMIZE)) {
     once(t->minimize, kw);
     t->minimize = expr(P);
     t->minimize_pos = kw->pos;
-  } else if (consume(P, "subject")) {
-    expect(P, "to", "after 'subject'");
+  } else if (consume(P, TOK_SUBJECT)) {
+    expect(P, TOK_TO, "after 'subject'");
     do PUSH(t->constraints, t->nconstraints, expr(P));
-    while (consume(P, ","));
-  } else if (consume(P, "fit")) {
+    while (consume(P, TOK_COMMA));
+  } else if (consume(P, TOK_FIT)) {
     once(t->fit_file, kw);
     t->fit_vars = ref_list(P, "name of a variable to fit", &t->nfit_vars);
-    expect(P, "to", "after the names in 'fit'");
-    t->fit_file = expect_string(P, "a file name string after 'to'")->str;
+    expect(P, TOK_TO, "after the names in 'fit'");
+    t->fit_file = expect_string(P, "a file name string after 'to'").str;
     t->fit_pos = kw->pos;
-  } else if ((kw->kind == TK_IDENT || equal(kw, "algorithm")) && equal(kw + 1, "=")) {
+  } else if ((kw->kind == TK_IDENT || equal(kw, TOK_ALGORITHM)) && equal(peek(P), TOK_EQ)) {
     PUSH(t->opt_settings, t->nopt_settings, setting(P));
   } else {
     error_at(kw->pos, "expected a task item (given, find, static, steady, transient, output, "
              "plot, vary, minimize, subject to, fit or name = value) before %s", tok_desc(kw));
   }
-  expect(P, ";", "after task item");
+  expect(P, TOK_SEMI, "after task item");
 }
 
 /* task Name on Type { item* } */
-static void task_decl(Parser *P, Token *kw) {
+static void task_decl(Parser *P, const Token *kw) {
   Task *t = xalloc(sizeof *t);
-  Token *name = expect_name(P, "task name");
-  t->name = name->text;
-  t->pos = name->pos;
+  Token name = expect_name(P, "task name");
+  t->name = name.text;
+  t->pos = name.pos;
   t->doc = kw->doc;
   Task *prev = hashmap_get(&P->prog->task_by_name, t->name);
-  if (prev) duplicate("task", name, prev->pos);
-  expect(P, "on", "after the task name");
+  if (prev) duplicate("task", &name, prev->pos);
+  expect(P, TOK_ON, "after the task name");
   t->on = *type_ref(P);
-  Token *lbrace = expect(P, "{", "to begin the task body");
-  while (!at(P, "}") && P->tok->kind != TK_EOF) task_item(P, t);
-  expect_rbrace(P, lbrace);
+  Token lbrace = expect(P, TOK_LBRACE, "to begin the task body");
+  while (!at(P, TOK_RBRACE) && P->tok.kind != TK_EOF) task_item(P, t);
+  expect_rbrace(P, &lbrace);
   if (prev) return;
   hashmap_put(&P->prog->task_by_name, t->name, t);
   vec_push(&P->prog->tasks, t);
 }
 
-static bool is_member_keyword(Token *t) {
-  static const char *kws[] = {"param", "var", "alias", "rel", "for", "fun"};
+static bool is_member_keyword(const Token *t) {
+  static const TokenId kws[] = {TOK_PARAM, TOK_VAR, TOK_ALIAS, TOK_REL, TOK_FOR, TOK_FUN};
   for (size_t i = 0; i < sizeof kws / sizeof *kws; i++)
     if (equal(t, kws[i])) return true;
   return false;
@@ -916,10 +959,11 @@ static bool is_member_keyword(Token *t) {
 
 /* program = { use | class | task } */
 static void top_level(Parser *P) {
-  Token *kw = P->tok;
-  if (consume(P, "use")) use_decl(P, kw, NULL);
-  else if (consume(P, "class")) class_decl(P, kw);
-  else if (consume(P, "task")) task_decl(P, kw);
+  Token kw_copy = P->tok;
+  const Token *kw = &kw_copy;
+  if (consume(P, TOK_USE)) use_decl(P, kw, NULL);
+  else if (consume(P, TOK_CLASS)) class_decl(P, kw);
+  else if (consume(P, TOK_TASK)) task_decl(P, kw);
   else if (is_member_keyword(kw)) error_at(kw->pos, "'%s' must be inside a class", kw->text);
   else error_at(kw->pos, "expected 'class', 'task' or 'use' before %s", tok_desc(kw));
 }
@@ -931,10 +975,10 @@ void parse_file_into(Program *prog, SrcFile *f) {
   vec_push(&prog->files, f);
   add_c_beside(prog, f);
   int errors_before = nutc_error_count;
-  Token *toks = lex_file(f);
-  Parser P = {.prog = prog, .file = f, .tok = toks};
-  while (P.tok->kind != TK_EOF) top_level(&P);
-  xfree(toks);   /* the tree keeps no token: a big file's tokens go now */
+  Parser P = {.prog = prog, .file = f};
+  lex_init(&P.lex, f);
+  lex_next(&P.lex, &P.tok);
+  while (P.tok.kind != TK_EOF) top_level(&P);
   /* Errors that came with notes (duplicates) did not unwind. */
   int errors = nutc_error_count - errors_before;
   if (errors) nutc_unwind();

@@ -402,6 +402,32 @@ static void test_lexer(void) {
              u[2].pos.line == 3 && u[2].pos.col == 7 && u[3].kind == TK_EOF, "positions");
 }
 
+/* The parser pulls tokens one at a time: a relation's text is gathered as
+ * its tokens go by, end of file sits right after the last token, errors
+ * come in the order of the text, and long numbers are read whole. */
+static void test_streaming(void) {
+  Program *p = parse("class A {\n  rel a /* one */ +b\n    // two\n    /// three\n    = c*(d); /* end */\n}\n");
+  Class *c = p ? class_named(p, "A") : NULL;
+  if (check_true("streaming parse", c && c->nmembers == 1, "one member"))
+    check_str("rel text across lines and comments", c->members[0]->text, "a +b = c*(d)");
+  check_str("end of file after the last token, comments after it",
+            first_error("class A {\n  param x = 1;\n// tail\n/* more */\n"),
+            "test.nut:2:15: error: expected '}' before end of file, to close the '{' of line 1");
+  check_str("a syntax error before a lexical one", first_error("class A { param x 1; } @"),
+            "test.nut:1:19: error: expected '=' in parameter declaration");
+  Buf num = {0};
+  buf_puts(&num, "class A { param x = ");
+  for (int i = 0; i < 100; i++) buf_putc(&num, '0');
+  buf_puts(&num, "1.5e0; }");
+  p = parse(num.data);
+  free(num.data);
+  c = p ? class_named(p, "A") : NULL;
+  check_true("a 106-byte number", c && c->members[0]->value->num == 1.5, "1.5");
+  p = parse("task t on A { xtol = 1e-6; algorithm = cobyla; }");
+  Task *t = p ? task_named(p, "t") : NULL;
+  check_true("name = value looks one token ahead", t && t->nopt_settings == 2, "two settings");
+}
+
 static void test_empty(void) {
   Program *p = parse("");
   check_true("empty file", p && p->classes.len == 0 && p->tasks.len == 0 && p->files.len == 1, "no error");
@@ -685,6 +711,7 @@ int main(void) {
   test_numbers();
   test_positions();
   test_lexer();
+  test_streaming();
   test_empty();
   test_docs_and_descr();
   test_member_forms();
