@@ -99,18 +99,25 @@ typedef struct Ref {
   Pos pos;
 } Ref;
 
+/* 64 bytes (a big model has millions): the fields of each kind share
+ * storage, so that only the kind's own fields may be read. */
 struct Expr {
-  ExprKind kind;
+  ExprKind kind : 8;
+  OpKind op : 8;        /* EX_UNARY, EX_BINARY */
+  unsigned height : 16; /* levels of the tree below and with it (parse.c limits it to 10000) */
+  int nargs;            /* EX_CALL, EX_TUPLE (beside the union: it fills the header's word) */
   Pos pos;
-  OpKind op;
-  double num;
-  const char *str;
-  Ref ref;              /* EX_REF, EX_CALL (callee) */
-  Expr *lhs, *rhs, *cond;
-  Expr **args;          /* EX_CALL, EX_TUPLE */
-  int nargs;
-  int height;           /* levels of the tree below and with it (parse.c limits it) */
+  union {
+    double num;         /* EX_NUM */
+    const char *str;    /* EX_STR */
+    struct {
+      Ref ref;          /* EX_REF, EX_CALL (callee) */
+      Expr **args;      /* EX_CALL, EX_TUPLE */
+    };
+    struct { Expr *lhs, *rhs, *cond; };   /* EX_UNARY (lhs), EX_BINARY, EX_IF */
+  };
 };
+_Static_assert(sizeof(Expr) <= 64, "Expr grew");
 
 /* ---- classes ----------------------------------------------------------------- */
 typedef struct Mod Mod;

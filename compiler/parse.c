@@ -216,6 +216,7 @@ static Expr *new_expr(ExprKind kind, Pos pos) {
  * operators (a sum of 10^5 terms) is as deep as it is long, and nesting
  * (limited by enter) adds to it. */
 #define MAX_HEIGHT 10000
+_Static_assert(MAX_HEIGHT < 0xffff, "Expr.height has 16 bits");
 static int height(const Expr *e) { return e ? e->height : 0; }
 static void grow(Expr *e, const Expr *kid) {
   if (height(kid) + 1 > e->height) e->height = height(kid) + 1;
