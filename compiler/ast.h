@@ -155,31 +155,39 @@ typedef struct Subtask {
 } Subtask;
 
 typedef struct Member Member;
+/* 128 bytes: the fields of each kind share storage (a union), so that only
+ * the kind's own fields may be read. */
 struct Member {
   MemberKind kind;
   Pos pos;              /* declarators: the name; EQ/METHOD/FOR/FUN: the keyword */
+  const char *doc;      /* doc comment before the member, or NULL */
+  const char *name;     /* PARAM VAR ALIAS FUN FOR(loop variable); USE_C: the file as written */
   const char *text;     /* EQ/METHOD: source text from after `rel` to before `;`,
                            runs of white space folded to one blank (for plans) */
-  const char *doc;      /* doc comment before the member, or NULL */
-  const char *descr;    /* description string after the declarator, or NULL */
-  const char *path;     /* USE_C: the C file's resolved path (name: as written) */
-  const char *name;     /* PARAM VAR ALIAS FUN FOR(loop variable) */
   Expr *value;          /* PARAM value, VAR start value, FUN body */
-  Expr *dim;            /* VAR array size, or NULL */
-  TypeRef *type;        /* VAR component type, or NULL for a real */
-  Ref *refs; int nrefs; /* ALIAS elements */
-  Expr *lhs, *rhs;      /* EQ; FOR: lo (lhs) .. hi (rhs) */
-  /* METHOD */
-  Subtask *subs; int nsubs;
-  Ref *ins;  int nins;
-  Ref *outs; int nouts;
-  const char *fn;       /* C function name, or a runtime procedure (wegstein) */
-  Pos fn_pos;
-  /* FUN */
-  const char **fparams; int nfparams;
-  /* FOR */
-  Member **body; int nbody;
+  const char *descr;    /* PARAM VAR ALIAS: description string after the declarator, or NULL */
+  union {
+    struct {            /* VAR */
+      Expr *dim;        /* array size, or NULL */
+      TypeRef *type;    /* component type, or NULL for a real */
+    };
+    struct { Ref *refs; int nrefs; };                 /* ALIAS elements */
+    struct { const char **fparams; int nfparams; };   /* FUN */
+    struct {            /* EQ: lhs = rhs; FOR: lo (lhs) .. hi (rhs) { body } */
+      Expr *lhs, *rhs;
+      Member **body; int nbody;
+    };
+    struct {            /* METHOD: rel [subs], ins -> outs { fn } */
+      Subtask *subs;
+      Ref *ins, *outs;
+      int nsubs, nins, nouts;
+      const char *fn;   /* C function name, or a runtime procedure (wegstein) */
+      Pos fn_pos;
+    };
+    const char *path;   /* USE_C: the C file's resolved path */
+  };
 };
+_Static_assert(sizeof(Member) <= 128, "Member grew");
 
 typedef struct Class {
   const char *name;
