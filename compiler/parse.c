@@ -266,21 +266,35 @@ static Expr *paren(Parser *P) {
   return e;
 }
 
-/* ref ( [expr {, expr}] ) */
+/* ref ( [expr {, expr}] ) — the arguments in an array of their own size (a
+ * vector's first 8 would be most of a big model's der(x) calls' memory). */
 static Expr *call(Parser *P, Ref callee) {
   Expr *e = new_expr(EX_CALL, callee.pos);
   e->ref = callee;
   enter(P);
   advance(P);
-  VEC(Expr *) args = {0};
+  Expr *few[4];
+  VEC(Expr *) many = {0};
+  int n = 0;
   if (!at(P, TOK_RPAREN)) {
-    do vec_push(&args, expr(P));
-    while (consume(P, TOK_COMMA));
+    do {
+      Expr *arg = expr(P);
+      if (n < 4) few[n] = arg;
+      else {
+        for (int i = 0; n == 4 && i < 4; i++) vec_push(&many, few[i]);
+        vec_push(&many, arg);
+      }
+      n++;
+    } while (consume(P, TOK_COMMA));
   }
   expect(P, TOK_RPAREN, "after function arguments");
   leave(P);
-  e->args = args.data;
-  e->nargs = args.len;
+  if (n > 4) e->args = many.data;
+  else if (n) {
+    e->args = xalloc(sizeof *e->args * (size_t)n);
+    memcpy(e->args, few, sizeof *e->args * (size_t)n);
+  }
+  e->nargs = n;
   grow_ref(e, &callee);
   for (int i = 0; i < e->nargs; i++) grow(e, e->args[i]);
   return e;

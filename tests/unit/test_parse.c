@@ -342,6 +342,8 @@ static void test_precedence(void) {
     {"(a, b + 1, c)", "(a, (b + 1), c)"},
     {"f()", "f()"},
     {"max(a, b) + min(c, 1)", "(max(a, b) + min(c, 1))"},
+    {"max(a, b, c, d)", "max(a, b, c, d)"},
+    {"min(a, b, c, d, e, f(g, h, i, j, k))", "min(a, b, c, d, e, f(g, h, i, j, k))"},
     {"seg[i + 1].left.p", "seg[(i + 1)].left.p"},
     {"table(\"f.csv\")", "table(\"f.csv\")"},
     {"2 * (if a then 1 else 2)", "(2 * (if a then 1 else 2))"},
