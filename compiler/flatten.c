@@ -209,9 +209,9 @@ static void collect_members(Flat *F, Inst *in, Class *c, ClassStack *stack, Hash
   for (int i = 0; i < stack->len; i++)
     if (stack->data[i] == c) {
       if (i == stack->len - 1) error_at(c->pos, "inheritance cycle: class '%s' is its own super", c->name);
-      Buf chain = {0};
-      for (int j = i; j < stack->len; j++) buf_printf(&chain, "%s -> ", stack->data[j]->name);
-      error_at(c->pos, "inheritance cycle: %s%s", chain.data, c->name);
+      const char *chain = "";   /* in the arena: error_at unwinds, a Buf would leak */
+      for (int j = i; j < stack->len; j++) chain = xprintf("%s%s -> ", chain, stack->data[j]->name);
+      error_at(c->pos, "inheritance cycle: %s%s", chain, c->name);
     }
   if (hashmap_get(seen, c->name)) return;   /* diamond: each base once */
   hashmap_put(seen, c->name, c);
@@ -1424,8 +1424,8 @@ Task *find_task(Program *prog, const char *name, SrcFile *main_file) {
   if (name) error_plain("no task '%s' in %s", name, main_file->path);
   if (in_main == 1) return only;
   if (in_main == 0) error_plain("%s has no task", main_file->path);
-  Buf b = {0};
+  const char *names = "";   /* in the arena: error_plain unwinds */
   for (int i = 0; i < prog->tasks.len; i++)
-    if (prog->tasks.data[i]->pos.file == main_file) buf_printf(&b, "%s%s", b.len ? ", " : "", prog->tasks.data[i]->name);
-  error_plain("%s has several tasks; choose one with -t: %s", main_file->path, b.data);
+    if (prog->tasks.data[i]->pos.file == main_file) names = xprintf("%s%s%s", names, *names ? ", " : "", prog->tasks.data[i]->name);
+  error_plain("%s has several tasks; choose one with -t: %s", main_file->path, names);
 }

@@ -275,7 +275,7 @@ void buf_printf(Buf *b, const char *fmt, ...) {
 
 void buf_number(Buf *b, double v) {
   char s[40];
-  if (v == (double)(long long)v && fabs(v) < 1e15 && !(v == 0 && signbit(v))) {
+  if (fabs(v) < 1e15 && v == (double)(long long)v && !(v == 0 && signbit(v))) {   /* range first: the cast of a bigger one is undefined */
     snprintf(s, sizeof s, "%lld", (long long)v);   /* what %.15g prints for it, sooner */
   } else {
     for (int prec = 15; prec <= 17; prec++) {
