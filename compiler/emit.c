@@ -1014,17 +1014,28 @@ static void emit_params(Emit *E) {
   Model *m = E->m;
   FILE *out = E->out;
   int np = m->params.len;
+  /* the two tables a line at a time, straight to the file: a component
+   * array of 10^6 elements has 2*10^6 parameters */
   Buf b = {0};
-  buf_printf(&b, "static const char *const param_names[%d] = {\n", np ? np : 1);
-  for (int i = 0; i < np; i++) { buf_puts(&b, "  "); c_string(&b, m->params.data[i].name); buf_puts(&b, ",\n"); }
-  if (!np) buf_puts(&b, "  \"\"\n");
-  buf_printf(&b, "};\nstatic const double param_defaults[%d] = {\n", np ? np : 1);
+  fprintf(out, "static const char *const param_names[%d] = {\n", np ? np : 1);
   for (int i = 0; i < np; i++) {
+    b.len = 0;
+    buf_puts(&b, "  ");
+    c_string(&b, m->params.data[i].name);
+    buf_puts(&b, ",\n");
+    fputs(b.data, out);
+  }
+  if (!np) fputs("  \"\"\n", out);
+  fprintf(out, "};\nstatic const double param_defaults[%d] = {\n", np ? np : 1);
+  for (int i = 0; i < np; i++) {
+    b.len = 0;
     buf_puts(&b, "  ");
     c_number(&b, m->params.data[i].is_num ? m->params.data[i].num : 0);
     buf_puts(&b, m->params.data[i].is_num ? ",\n" : ",  /* derived */\n");
+    fputs(b.data, out);
   }
-  if (!np) buf_puts(&b, "  0\n");
+  if (!np) fputs("  0\n", out);
+  b.len = 0;
   buf_puts(&b, "};\n\n/* parameters given by expressions, in dependency order (-p overrides) */\n"
                "static int derive(nrt_inst *in) {\n");
   E->in_derive = true;

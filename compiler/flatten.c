@@ -32,13 +32,15 @@ typedef enum { SYM_PARAM, SYM_VAR, SYM_COMP, SYM_ALIAS, SYM_FUN } SymKind;
 typedef struct ModApp { Mod *mod; Inst *scope; int depth; } ModApp;
 typedef VEC(ModApp) ModList;
 
-/* What only some symbols need, per instance: components, and values that
- * a modification gives (allocated when needed, in the scratch pool). */
+/* What only some symbols need, per instance: values that a modification
+ * gives, and components' (allocated when needed, in the scratch pool; a
+ * param's or var's is only the first two fields: read the rest only of a
+ * SYM_COMP). */
 typedef struct SymMore {
+  Expr *value; Inst *value_scope;   /* PARAM, VAR: the modification's value; COMP: a binding */
   Inst **comps;        /* COMP: one per element (size or 1) */
   ModList mods;        /* COMP: modifications aimed at it */
   TypeRef *type;       /* COMP: class (after class choice) */
-  Expr *value; Inst *value_scope;   /* PARAM, VAR: the modification's value; COMP: a binding */
 } SymMore;
 
 typedef struct Sym {   /* 40 bytes: a model has one per member per instance */
@@ -54,8 +56,8 @@ typedef struct Sym {   /* 40 bytes: a model has one per member per instance */
 } Sym;
 _Static_assert(sizeof(Sym) <= 40, "Sym grew");
 
-static SymMore *sym_more(Sym *s) {
-  if (!s->more) s->more = scratch_alloc(sizeof *s->more);
+static SymMore *sym_more(Sym *s) {   /* a component array of 10^6 elements has 2*10^6 modified params */
+  if (!s->more) s->more = scratch_alloc(s->kind == SYM_COMP ? sizeof *s->more : offsetof(SymMore, comps));
   return s->more;
 }
 
@@ -100,7 +102,8 @@ typedef struct Flat {
   long elems, iterations;  /* against nutc_limits */
   VEC(Inst *) insts;
   VEC(Sym *) param_syms;   /* by param id */
-  VEC(Sym *) var_syms;     /* by var id (start values) */
+  VEC(struct VarStart { int var; Sym *sym; }) var_starts;   /* the vars with a start value to resolve
+                              (their values are final when the var is made: mods come first) */
   VEC(int) param_state;    /* 0 unresolved, 1 resolving, 2 done */
   int fun_depth;
   AggHook agg; void *agg_ctx;   /* aggregates of task expressions (optimize.c) */
@@ -274,7 +277,7 @@ static int new_var(Flat *F, const char *name, Pos pos, const char *descr, Sym *s
   v.der_of = -1; v.der = -1;
   vec_push(&F->m->rep, F->m->vars.len);
   vec_push(&F->m->vars, v);
-  vec_push(&F->var_syms, s);
+  if (s && sym_value(s)) vec_push(&F->var_starts, ((struct VarStart){F->m->vars.len - 1, s}));
   return F->m->vars.len - 1;
 }
 
@@ -1102,10 +1105,9 @@ static void flatten_members(Flat *F, Member **mbs, int n, Inst *in, Env *env) {
 /* ---- after the tree: values, relations, ports ------------------------------------------ */
 static void resolve_values(Flat *F) {
   for (int i = 0; i < F->m->params.len; i++) resolve_param(F, i);
-  for (int i = 0; i < F->m->vars.len; i++) {
-    Sym *s = F->var_syms.data[i];
-    if (!s || !sym_value(s)) continue;
-    F->m->vars.data[i].start = resolve_value(F, sym_value(s), sym_scope(s));
+  for (int i = 0; i < F->var_starts.len; i++) {
+    Sym *s = F->var_starts.data[i].sym;
+    F->m->vars.data[F->var_starts.data[i].var].start = resolve_value(F, sym_value(s), sym_scope(s));
   }
 }
 
@@ -1164,7 +1166,7 @@ static Flat *new_flat(Program *prog, Task *task) {
 }
 
 static void release_flat(Flat *F) {
-  xfree(F->insts.data); xfree(F->param_syms.data); xfree(F->var_syms.data);
+  xfree(F->insts.data); xfree(F->param_syms.data); xfree(F->var_starts.data);
   xfree(F->param_state.data); xfree(F->conn_l.data); xfree(F->conn_r.data); xfree(F->port_ids.data);
   scratch_release();
 }
