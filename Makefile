@@ -10,7 +10,7 @@ BUILD   ?= build
 
 # What a generated simulator links besides libnutrt.a (nutc uses the same list).
 RT_LIBS = -lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense \
-          -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband \
+          -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
           -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -lm
 
 COMPILER_SRC = $(wildcard compiler/*.c)
@@ -30,9 +30,13 @@ $(BUILD)/compiler/%.o: compiler/%.c compiler/*.h | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -DNUTC_RT_LIBS='"$(RT_LIBS)"' -DNUTC_CFLAGS='"$(OPT)"' -c -o $@ $<
 
+# main.c holds RT_LIBS and OPT: rebuilt when they change
+$(BUILD)/compiler/main.o: Makefile
+
+# sunlinsol_klu.h includes <klu.h>, which Debian keeps in suitesparse/
 $(BUILD)/runtime/%.o: runtime/%.c runtime/*.h | deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+	$(CC) $(CPPFLAGS) -I/usr/include/suitesparse $(CFLAGS) -c -o $@ $<
 
 # Installs the Debian packages the project needs when they are missing.
 deps:

@@ -1375,6 +1375,32 @@ static int cmp_double(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+/* CVODE's linear solver follows the Jacobian's structure: a narrow band is
+ * factorised as a band; a structure that a band would fill poorly (a ring,
+ * a mesh, a network) goes to KLU, as compressed columns written here; small
+ * systems stay dense.  Returns the model's fields that say which. */
+enum { SPARSE_MIN_STATES = 64, BAND_NARROW = 16 };
+
+static char *emit_structure(Emit *E, Buf *b) {
+  Plan *p = E->p;
+  int ml, mu, n = p->nstates;
+  bool band = plan_band(p, &ml, &mu);
+  char *fields = band ? xprintf("  .band = 1, .band_ml = %d, .band_mu = %d,\n", ml, mu) : "";
+  if (n < SPARSE_MIN_STATES || (band && ml + mu + 1 <= BAND_NARROW)) return fields;
+  int *colptr, *rowind, nnz;
+  if (!plan_jac_pattern(p, &colptr, &rowind, &nnz)) return fields;
+  if (!band || (long)nnz * 4 <= (long)n * (ml + mu + 1)) {   /* else the band is mostly full */
+    buf_printf(b, "/* the structure of d(ydot)/dy: %d states, %d entries (CVODE: sparse, KLU) */\n", n, nnz);
+    int_table(b, "jac_colptr", colptr, n + 1);
+    int_table(b, "jac_rowind", rowind, nnz);
+    buf_printf(b, "static const nrt_sparsity jac_S = {%d, %d, jac_colptr, jac_rowind};\n", n, nnz);
+    fields = xprintf("%s  .jac = &jac_S,\n", fields);
+  }
+  xfree(colptr);
+  xfree(rowind);
+  return fields;
+}
+
 static void emit_model(Emit *E) {
   Model *m = E->m;
   Plan *p = E->p;
@@ -1400,6 +1426,7 @@ static void emit_model(Emit *E) {
     for (int i = 0; i < stops.len; i++) { if (i) buf_puts(&b, ", "); c_number(&b, stops.data[i]); }
     buf_puts(&b, "};\n");
   }
+  char *structure = emit_structure(E, &b);
   buf_puts(&b, "\nstatic void output(nrt_inst *in, double *row) {\n");
   for (int i = 0; i < m->nfinds; i++) buf_printf(&b, "  row[%d] = V[%d];\n", i, var_rep(m, m->finds[i]));
   buf_puts(&b, "}\n\n");
@@ -1428,8 +1455,7 @@ static void emit_model(Emit *E) {
   buf_puts(&b, ",\n");
   if (stops.len) buf_printf(&b, "  .tstops = tstops, .ntstops = %d,\n", stops.len);
   buf_printf(&b, "  .nroots = %d,%s\n", E->nroots, E->nroots ? " .root_names = root_names," : "");
-  int ml, mu;
-  if (plan_band(p, &ml, &mu)) buf_printf(&b, "  .band = 1, .band_ml = %d, .band_mu = %d,\n", ml, mu);
+  buf_puts(&b, structure);
   buf_puts(&b, "  .output_path = ");
   if (m->output) c_string(&b, m->output); else buf_puts(&b, "NULL");
   buf_printf(&b, ",\n  .nplot = %d, .plot_out = %s,\n", m->nplots, m->nplots ? "plot_out" : "NULL");

@@ -225,6 +225,10 @@ void plan_print(Plan *p, FILE *out);
 /* Transient plans: true when the half bandwidths of d(ydot)/dy (states in
  * y order) are known, into *ml (below the diagonal) and *mu (structure.c). */
 bool plan_band(Plan *p, int *ml, int *mu);
+/* Transient plans: the sparse structure of d(ydot)/dy as compressed columns
+ * (column j: the derivatives state j enters, rows ascending, the diagonal
+ * always in), when it is sparse enough to pay (structure.c). */
+bool plan_jac_pattern(Plan *p, int **colptr, int **rowind, int *nnz);
 void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);
 
 /* ---- emit ----------------------------------------------------------------------------- */

@@ -1,5 +1,9 @@
 /* cvode.c — the NRT_CVODE branch of nrt_integrate: SUNDIALS CVODE, BDF with
- * Newton iteration and a dense difference-quotient Jacobian.
+ * Newton iteration.  Its linear solver follows the structure of d(ydot)/dy
+ * that the compiler found: sparse (KLU, the Jacobian by differences of
+ * column groups that share no row: a few right-hand sides, not n), band
+ * (band LU, CVODE's own difference quotients over ml + mu + 1 groups), or
+ * dense.
  *
  * CVODE runs in CV_ONE_STEP mode so that on_step follows every internal
  * step; output rows come from its interpolant (CVodeGetDky) on the grid
@@ -17,10 +21,12 @@
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
-#include "nutrt.h"
+#include "colgroups.h"
 
 /* What the CVODE callbacks need, and the first callback failure. */
 typedef struct cv_user {
@@ -32,6 +38,13 @@ typedef struct cv_user {
   int soft_status;   /* the last recoverable failure of the model (NaN, loop) */
   double nan_t;      /* last time the rhs gave NaN/Inf (NAN: never) */
   int *held;         /* root components held at zero since the last event */
+  /* sparse Jacobian: its structure, column groups, steps, CVODE's memory
+   * (for the error weights), right-hand sides spent on it */
+  const nrt_sparsity *jac;
+  nrt_colgroups groups;
+  double *inc;
+  void *mem;
+  long jac_rhs;
 } cv_user;
 
 /* One run: the SUNDIALS objects (NULL until created) and our bookkeeping. */
@@ -45,6 +58,8 @@ typedef struct cv_run {
   N_Vector y, ytmp;
   SUNMatrix A;
   SUNLinearSolver ls;
+  int linsol;                /* NRT_LS_DENSE, _BAND or _SPARSE */
+  nrt_sparsity band_pattern; /* a band as a sparse structure (--jacobian sparse) */
   nrt_ivp_stats st;
   long kout, nintervals;
   nrt_progress pb;
@@ -91,6 +106,42 @@ static int cv_roots(realtype t, N_Vector y, realtype *g, void *data) {
   return 0;
 }
 
+/* d(ydot)/dy into the sparse matrix J, column group by column group: the
+ * states of a group are stepped together, each by sqrt(eps) times the larger
+ * of |y_j| and its error tolerance (CVODE's choice for its own quotients).
+ * CVODE zeroes J's structure before each call: it is written anew. */
+static int cv_jac(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector tmp1,
+                  N_Vector tmp2, N_Vector tmp3) {
+  cv_user *u = data;
+  const nrt_sparsity *S = u->jac;
+  sunindextype *colptr = SUNSparseMatrix_IndexPointers(J), *rowind = SUNSparseMatrix_IndexValues(J);
+  realtype *Ax = SUNSparseMatrix_Data(J);
+  for (int j = 0; j <= S->n; j++) colptr[j] = S->colptr[j];
+  for (int k = 0; k < S->nnz; k++) rowind[k] = S->rowind[k];
+  if (CVodeGetErrWeights(u->mem, tmp1)) return -1;
+  const double *yv = N_VGetArrayPointer(y), *f0 = N_VGetArrayPointer(fy), *w = N_VGetArrayPointer(tmp1);
+  double *yt = N_VGetArrayPointer(tmp2), *ft = N_VGetArrayPointer(tmp3);
+  const double srur = 1.4901161193847656e-08;   /* sqrt(DBL_EPSILON) */
+  memcpy(yt, yv, sizeof *yt * (size_t)S->n);
+  const nrt_colgroups *g = &u->groups;
+  for (int c = 0; c < g->ngroups; c++) {
+    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
+      int j = g->cols[q];
+      yt[j] = yv[j] + srur * fmax(fabs(yv[j]), w[j] > 0 ? 1 / w[j] : 1);
+      u->inc[j] = yt[j] - yv[j];   /* the step as represented */
+    }
+    int st = cv_rhs(t, tmp2, tmp3, u);
+    u->jac_rhs++;
+    if (st) return st;
+    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
+      int j = g->cols[q];
+      for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) Ax[k] = (ft[S->rowind[k]] - f0[S->rowind[k]]) / u->inc[j];
+      yt[j] = yv[j];
+    }
+  }
+  return 0;
+}
+
 /* CVODE would print its errors on stderr; we report them ourselves. */
 static void cv_silent(int code, const char *module, const char *function, char *msg,
                       void *data) {
@@ -105,6 +156,10 @@ static void run_free(cv_run *r) {
   if (r->ytmp) N_VDestroy(r->ytmp);
   if (r->sunctx) SUNContext_Free(&r->sunctx);
   free(r->user.held);
+  free(r->user.inc);
+  nrt_colgroups_free(&r->user.groups);
+  free((int *)r->band_pattern.colptr);
+  free((int *)r->band_pattern.rowind);
 }
 
 /* CVODE's counters into ours (before a re-initialisation resets them). */
@@ -123,24 +178,84 @@ static void harvest(cv_run *r) {
   r->st.rejected += etf;
 }
 
+/* A band of half bandwidths ml, mu as a sparse structure: column j holds
+ * rows j - mu .. j + ml. */
+static const nrt_sparsity *band_as_sparse(cv_run *r, int n, int ml, int mu) {
+  nrt_sparsity *S = &r->band_pattern;
+  int *colptr = malloc(sizeof *colptr * ((size_t)n + 1));
+  int *rowind = malloc(sizeof *rowind * (size_t)n * (size_t)(ml + mu + 1));
+  S->colptr = colptr, S->rowind = rowind;
+  if (!colptr || !rowind) return NULL;
+  int nnz = 0;
+  for (int j = 0; j < n; j++) {
+    colptr[j] = nnz;
+    for (int i = j - mu < 0 ? 0 : j - mu; i <= j + ml && i < n; i++) rowind[nnz++] = i;
+  }
+  colptr[n] = nnz;
+  S->n = n, S->nnz = nnz;
+  return S;
+}
+
+/* The linear solver: the one asked for, or the first of sparse, band, dense
+ * the model's structure allows; -1 with a message when the one asked for
+ * has no structure to go on. */
+static int choose_linsol(cv_run *r, int n) {
+  const nrt_ivp_opts *o = r->o;
+  bool sparse = o->jac && o->jac->n == n;
+  bool band = o->band && o->band_ml >= 0 && o->band_mu >= 0;
+  switch (o->linsol) {
+  case NRT_LS_DENSE: return NRT_LS_DENSE;
+  case NRT_LS_BAND:
+    if (band) return NRT_LS_BAND;
+    nrt_fail(r->err, NRT_EARG, o->t0, "CVODE: no band structure known for this model's Jacobian (dense%s)",
+             sparse ? " or sparse" : "");
+    return -1;
+  case NRT_LS_SPARSE:
+    if (sparse || band) return NRT_LS_SPARSE;
+    nrt_fail(r->err, NRT_EARG, o->t0, "CVODE: no sparse structure known for this model's Jacobian (dense)");
+    return -1;
+  }
+  if (sparse) return NRT_LS_SPARSE;
+  /* a band as wide as half the matrix saves nothing over dense */
+  if (band && 2 * (o->band_ml + o->band_mu + 1) < n) return NRT_LS_BAND;
+  return NRT_LS_DENSE;
+}
+
+/* The matrix and solver of r->linsol; a sparse one with its column groups. */
+static int linsol_setup(cv_run *r, int n) {
+  const nrt_ivp_opts *o = r->o;
+  if (r->linsol == NRT_LS_BAND) {
+    r->A = SUNBandMatrix(n, o->band_mu, o->band_ml, r->sunctx);
+    r->ls = r->A ? SUNLinSol_Band(r->y, r->A, r->sunctx) : NULL;
+  } else if (r->linsol == NRT_LS_SPARSE) {
+    const nrt_sparsity *S = o->jac && o->jac->n == n ? o->jac : band_as_sparse(r, n, o->band_ml, o->band_mu);
+    if (!S || nrt_colgroups_make(S, &r->user.groups) || !(r->user.inc = malloc(sizeof(double) * (size_t)n)))
+      return -1;
+    r->user.jac = S;
+    r->A = SUNSparseMatrix(n, n, S->nnz, CSC_MAT, r->sunctx);
+    r->ls = r->A ? SUNLinSol_KLU(r->y, r->A, r->sunctx) : NULL;
+  } else {
+    r->A = SUNDenseMatrix(n, n, r->sunctx);
+    r->ls = r->A ? SUNLinSol_Dense(r->y, r->A, r->sunctx) : NULL;
+  }
+  return r->ls ? 0 : -1;
+}
+
 static int cv_setup(cv_run *r, int n, const double *y0) {
   const nrt_ivp_opts *o = r->o;
   if (SUNContext_Create(NULL, &r->sunctx)) return -1;
   r->y = N_VNew_Serial(n, r->sunctx);
   r->ytmp = N_VNew_Serial(n, r->sunctx);
-  /* a banded Jacobian (a line, a rod, a ladder): band LU, and CVODE's
-   * difference quotients need ml + mu + 1 evaluations, not n */
-  bool band = o->band && o->band_ml >= 0 && o->band_mu >= 0 && 2 * (o->band_ml + o->band_mu + 1) < n;
-  r->A = band ? SUNBandMatrix(n, o->band_mu, o->band_ml, r->sunctx) : SUNDenseMatrix(n, n, r->sunctx);
-  if (!r->y || !r->ytmp || !r->A) return -1;
+  if (!r->y || !r->ytmp || linsol_setup(r, n)) return -1;
   memcpy(N_VGetArrayPointer(r->y), y0, n * sizeof *y0);
-  r->ls = band ? SUNLinSol_Band(r->y, r->A, r->sunctx) : SUNLinSol_Dense(r->y, r->A, r->sunctx);
   r->mem = CVodeCreate(CV_BDF, r->sunctx);
-  if (!r->ls || !r->mem) return -1;
+  r->user.mem = r->mem;
+  if (!r->mem) return -1;
   if (CVodeInit(r->mem, cv_rhs, o->t0, r->y) || CVodeSetUserData(r->mem, &r->user) ||
       CVodeSetErrHandlerFn(r->mem, cv_silent, NULL) ||
       CVodeSStolerances(r->mem, o->rtol, o->atol) ||
       CVodeSetLinearSolver(r->mem, r->ls, r->A) ||
+      (r->linsol == NRT_LS_SPARSE && CVodeSetJacFn(r->mem, cv_jac)) ||
       CVodeSetStopTime(r->mem, nrt_next_stop(o, o->t0)))
     return -1;
   if (o->hmax > 0 && CVodeSetMaxStep(r->mem, o->hmax)) return -1;
@@ -280,6 +395,10 @@ int nrt_cvode_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhs, nrt_outfn out, 
     return nrt_fail(err, NRT_ENOMEM, opts->t0, "out of memory for %d event functions",
                     opts->nroots);
   r.user.nroots = opts->nroots;
+  if ((r.linsol = choose_linsol(&r, n)) < 0) {
+    run_free(&r);
+    return NRT_EARG;
+  }
   if (cv_setup(&r, n, y)) {
     run_free(&r);
     return nrt_fail(err, NRT_ESUNDIALS, opts->t0, "CVODE: setting up the solver failed");
@@ -296,6 +415,9 @@ int nrt_cvode_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhs, nrt_outfn out, 
     stats->jacobians += r.st.jacobians;
     stats->newton_iters += r.st.newton_iters;
     stats->events += r.st.events;
+    stats->rhs_evals += r.user.jac_rhs;
+    stats->linsol = r.linsol;
+    if (r.linsol == NRT_LS_SPARSE) stats->jac_groups = r.user.groups.ngroups;
   }
   run_free(&r);
   return st;

@@ -26,6 +26,7 @@ enum { EXIT_FAILED = 1, EXIT_USAGE = 2, DONE = -1 /* --help, --params: stop, sta
 
 typedef struct Options {
   int method;
+  int linsol;                /* --jacobian: NRT_LS_AUTO or the one asked for */
   double t0, t1, dt, rtol, atol;
   const char *out_path;      /* NULL or "-": standard output */
   const char *plot_path;     /* --plot; NULL: the model decides */
@@ -176,7 +177,7 @@ static int set_param(Run *r, const char *arg) {
 
 /* ---- options ------------------------------------------------------------------ */
 enum { OPT_P, OPT_T0, OPT_T1, OPT_DT, OPT_METHOD, OPT_RTOL, OPT_ATOL, OPT_OUT, OPT_PLOT,
-       OPT_TRACE, OPT_RESPONSE, OPT_DATA, OPT_ALGORITHM, OPT_MAXEVAL };
+       OPT_TRACE, OPT_RESPONSE, OPT_DATA, OPT_ALGORITHM, OPT_MAXEVAL, OPT_JACOBIAN };
 
 static const struct {
   const char *name;
@@ -187,6 +188,7 @@ static const struct {
   {"--atol", OPT_ATOL, 1},   {"-o", OPT_OUT, 0},      {"--plot", OPT_PLOT, 0},
   {"--trace", OPT_TRACE, 2}, {"--response", OPT_RESPONSE, 2}, {"--data", OPT_DATA, 2},
   {"--algorithm", OPT_ALGORITHM, 2}, {"--maxeval", OPT_MAXEVAL, 2},
+  {"--jacobian", OPT_JACOBIAN, 1},
 };
 enum { NVALUE_OPTIONS = sizeof value_options / sizeof value_options[0] };
 
@@ -227,6 +229,10 @@ static int apply_option(Run *r, int id, const char *opt, const char *val) {
   case OPT_METHOD:
     o->method = nrt_method_parse(val);
     if (o->method < 0) return usage_error(m, "--method: unknown method '%s' (rk4, dopri5, cvode, twolevel)", val);
+    return 0;
+  case OPT_JACOBIAN:
+    o->linsol = nrt_linsol_parse(val);
+    if (o->linsol < 0) return usage_error(m, "--jacobian: unknown kind '%s' (auto, dense, band, sparse)", val);
     return 0;
   case OPT_OUT: o->out_path = val; return 0;
   case OPT_PLOT: o->plot_path = val; return 0;
@@ -289,6 +295,9 @@ static int check_options(Run *r) {
                        m->kind == NRT_STEADY ? "steady" : "static");
   if (m->kind != NRT_TRANSIENT) return 0;
   if (o->t1 < o->t0) return usage_error(m, "t1 = %.9g is before t0 = %.9g", o->t1, o->t0);
+  if (o->linsol != NRT_LS_AUTO && o->method != NRT_CVODE)
+    return usage_error(m, "--jacobian %s is a setting of method cvode; this run's method is %s",
+                       nrt_linsol_name(o->linsol), nrt_method_name(o->method));
   if (o->method == NRT_TWOLEVEL && m->nsubsys == 0)
     return usage_error(m, "method twolevel is not available for this task: it has no subsystems "
                           "(generate it with method = twolevel, or keep it small)");
@@ -328,6 +337,8 @@ static void print_help(const Run *r) {
            show_number(num, sizeof num, m->rtol > 0 ? m->rtol : 1e-6));
     printf("  --atol X         absolute tolerance of dopri5, cvode (%s)\n",
            show_number(num, sizeof num, m->atol > 0 ? m->atol : 1e-9));
+    printf("  --jacobian K     cvode's Jacobian: auto | dense | band | sparse (auto: %s)\n",
+           m->jac ? "sparse" : m->band ? "band" : "dense");
   }
   printf("  -o FILE.csv      the results (default: %s; - is standard output)\n",
          m->output_path ? m->output_path : "standard output");
@@ -632,6 +643,7 @@ static int run_transient(Run *r) {
     .on_step = m->step_done ? step_adapter : NULL,
     .progress = isatty(2) && !r->sample,
     .band = m->band, .band_ml = m->band_ml, .band_mu = m->band_mu,
+    .jac = m->jac, .linsol = o->linsol,
   };
   int st = open_csv(r, "t");
   if (!st && o->method == NRT_TWOLEVEL)
@@ -653,6 +665,11 @@ static void print_stats(const Run *r, double seconds) {
     fprintf(f, "  rejected steps     %ld\n", s->rejected);
     fprintf(f, "  rhs evaluations    %ld\n", s->rhs_evals);
     fprintf(f, "  Jacobians          %ld\n", s->jacobians);
+    if (s->linsol == NRT_LS_SPARSE)
+      fprintf(f, "  linear solver      sparse (KLU), %ld right-hand sides per Jacobian\n", s->jac_groups);
+    else if (s->linsol)
+      fprintf(f, "  linear solver      %s%s\n", nrt_linsol_name(s->linsol),
+              s->linsol == NRT_LS_BAND ? " (band LU)" : " (dense LU)");
     fprintf(f, "  Newton iterations  %ld (integrator), %ld (loops in the model)\n", s->newton_iters,
             r->in.newton.iterations);
     fprintf(f, "  events             %ld\n", s->events);
@@ -699,14 +716,15 @@ static int simulate(Run *r) {
 
 /* ---- optimisation: the runs optim.c asks for ------------------------------------------------------ */
 static nrt_ivp_opts base_opts(const Options *o) {
-  return (nrt_ivp_opts){.method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol};
+  return (nrt_ivp_opts){.method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol,
+                        .linsol = o->linsol};
 }
 
 int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nrt_samplefn sample,
                   void *ctx, nrt_ivp_stats *stats) {
   Run r = {.m = m, .in = *in, .sample = sample, .sample_ctx = ctx};
   r.o = (Options){.method = base->method, .t0 = base->t0, .t1 = base->t1, .dt = base->dt,
-                  .rtol = base->rtol, .atol = base->atol};
+                  .rtol = base->rtol, .atol = base->atol, .linsol = base->linsol};
   r.in.err = (nrt_err){.t = NAN};
   r.in.t = r.o.t0;
   r.y = alloc_array(m->nstates, sizeof *r.y);

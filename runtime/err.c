@@ -31,18 +31,26 @@ const char *nrt_status_name(int status) {
   return "unknown status";
 }
 
-/* Indexed by the NRT_RK4 ... NRT_TWOLEVEL constants. */
+/* Indexed by the NRT_RK4 ... NRT_TWOLEVEL and NRT_LS_* constants. */
 static const char *const method_names[] = {"rk4", "dopri5", "cvode", "twolevel"};
-enum { NMETHODS = sizeof method_names / sizeof method_names[0] };
+static const char *const linsol_names[] = {"auto", "dense", "band", "sparse"};
+#define COUNT(a) ((int)(sizeof a / sizeof a[0]))
 
-const char *nrt_method_name(int method) {
-  if (method < 0 || method >= NMETHODS) return "unknown";
-  return method_names[method];
-}
-
-int nrt_method_parse(const char *name) {
+static int name_index(const char *const *names, int n, const char *name) {
   if (!name) return -1;
-  for (int i = 0; i < NMETHODS; i++)
-    if (strcmp(name, method_names[i]) == 0) return i;
+  for (int i = 0; i < n; i++)
+    if (strcmp(name, names[i]) == 0) return i;
   return -1;
 }
+
+const char *nrt_method_name(int method) {
+  return method < 0 || method >= COUNT(method_names) ? "unknown" : method_names[method];
+}
+
+int nrt_method_parse(const char *name) { return name_index(method_names, COUNT(method_names), name); }
+
+const char *nrt_linsol_name(int linsol) {
+  return linsol < 0 || linsol >= COUNT(linsol_names) ? "unknown" : linsol_names[linsol];
+}
+
+int nrt_linsol_parse(const char *name) { return name_index(linsol_names, COUNT(linsol_names), name); }

@@ -140,11 +140,21 @@ typedef struct nrt_ivp_opts {
   int progress;       /* draw a progress bar on stderr */
   int band, band_ml, band_mu;          /* band = 1: d(ydot)/dy is banded, half bandwidths
                                           below and above the diagonal (CVODE: band solver) */
+  const nrt_sparsity *jac;             /* non-NULL: the structure of d(ydot)/dy, column j the
+                                          derivatives state j enters (CVODE: KLU) */
+  int linsol;                          /* CVODE's linear solver: NRT_LS_AUTO (the first of
+                                          sparse, band, dense the model allows) or one of them */
 } nrt_ivp_opts;
+
+enum { NRT_LS_AUTO = 0, NRT_LS_DENSE = 1, NRT_LS_BAND = 2, NRT_LS_SPARSE = 3 };
+const char *nrt_linsol_name(int linsol);   /* "dense", "band", "sparse" ("auto" for 0) */
+int nrt_linsol_parse(const char *name);    /* -1 when unknown */
 
 /* nrt_integrate adds to these (accumulated over calls, like nrt_solver_stats) */
 typedef struct nrt_ivp_stats {
   long steps, rejected, rhs_evals, jacobians, newton_iters, events;
+  int linsol;         /* CVODE: the linear solver it used (NRT_LS_*; 0: none) */
+  long jac_groups;    /* sparse: right-hand sides per Jacobian (column groups) */
 } nrt_ivp_stats;
 
 /* Integrate y' = f(t, y) from opts->t0 to opts->t1.  y holds y(t0) and
@@ -264,6 +274,7 @@ typedef struct nrt_model {
   int nroots;
   const char *const *root_names;   /* per event function: "file:line: a < b" */
   int band, band_ml, band_mu;  /* band = 1: d(ydot)/dy is banded, by the plan's structure */
+  const nrt_sparsity *jac;     /* non-NULL: the sparse structure of d(ydot)/dy, by the plan */
   /* output settings */
   const char *output_path;   /* NULL: stdout */
   int nplot; const int *plot_out;   /* indices into the outputs */

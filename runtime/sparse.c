@@ -9,7 +9,7 @@
  * The structure comes from the compiler (which residual holds which
  * unknown); it is fixed, so KLU's symbolic analysis is done once.
  */
-#include "nutrt.h"
+#include "colgroups.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -23,8 +23,7 @@
 struct nrt_sparse {
   int n, nnz;
   const int *colptr, *rowind;
-  int ncolors;
-  int *gstart, *gcols;      /* columns of each color group */
+  nrt_colgroups groups;     /* columns that share no row, differenced together */
   double *Ax;               /* Jacobian values, in the pattern's order */
   double *r, *rt, *xt, *dx, *D, *typ;
   klu_common common;
@@ -37,30 +36,34 @@ void nrt_sparse_free(nrt_sparse *w) {
   if (!w) return;
   if (w->num) klu_free_numeric(&w->num, &w->common);
   if (w->sym) klu_free_symbolic(&w->sym, &w->common);
-  free(w->gstart); free(w->gcols); free(w->Ax);
+  nrt_colgroups_free(&w->groups);
+  free(w->Ax);
   free(w->r); free(w->rt); free(w->xt); free(w->dx); free(w->D); free(w->typ);
   free(w);
 }
 
 /* Greedy coloring of the columns: two columns with a common row differ. */
-static int color_columns(nrt_sparse *w) {
-  int n = w->n, nnz = w->nnz;
+int nrt_colgroups_make(const nrt_sparsity *S, nrt_colgroups *g) {
+  int n = S->n, nnz = S->nnz;
+  g->ngroups = 0;
+  g->start = g->cols = NULL;
   int *rowptr = calloc((size_t)n + 1, sizeof *rowptr), *colind = malloc(sizeof *colind * (size_t)(nnz ? nnz : 1));
   int *color = malloc(sizeof *color * (size_t)(n ? n : 1)), *mark = malloc(sizeof *mark * (size_t)(n + 1));
   int *fill = calloc((size_t)n + 1, sizeof *fill);
-  if (!rowptr || !colind || !color || !mark || !fill) { free(rowptr); free(colind); free(color); free(mark); free(fill); return NRT_ENOMEM; }
-  for (int k = 0; k < nnz; k++) rowptr[w->rowind[k] + 1]++;
+  int st = NRT_ENOMEM;
+  if (!rowptr || !colind || !color || !mark || !fill) goto done;
+  for (int k = 0; k < nnz; k++) rowptr[S->rowind[k] + 1]++;
   for (int i = 0; i < n; i++) rowptr[i + 1] += rowptr[i];
   for (int j = 0; j < n; j++)
-    for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
-      int i = w->rowind[k];
+    for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) {
+      int i = S->rowind[k];
       colind[rowptr[i] + fill[i]++] = j;
     }
   for (int c = 0; c <= n; c++) mark[c] = -1;
   int ncolors = 0;
   for (int j = 0; j < n; j++) {
-    for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
-      int i = w->rowind[k];
+    for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) {
+      int i = S->rowind[k];
       for (int q = rowptr[i]; q < rowptr[i + 1]; q++) {
         int c2 = colind[q];
         if (c2 < j) mark[color[c2]] = j;
@@ -71,16 +74,25 @@ static int color_columns(nrt_sparse *w) {
     color[j] = c;
     if (c + 1 > ncolors) ncolors = c + 1;
   }
-  w->ncolors = ncolors;
-  w->gstart = calloc((size_t)ncolors + 1, sizeof *w->gstart);
-  w->gcols = malloc(sizeof *w->gcols * (size_t)(n ? n : 1));
-  if (!w->gstart || !w->gcols) { free(rowptr); free(colind); free(color); free(mark); free(fill); return NRT_ENOMEM; }
-  for (int j = 0; j < n; j++) w->gstart[color[j] + 1]++;
-  for (int c = 0; c < ncolors; c++) w->gstart[c + 1] += w->gstart[c];
+  g->start = calloc((size_t)ncolors + 1, sizeof *g->start);
+  g->cols = malloc(sizeof *g->cols * (size_t)(n ? n : 1));
+  if (!g->start || !g->cols) { nrt_colgroups_free(g); goto done; }
+  g->ngroups = ncolors;
+  for (int j = 0; j < n; j++) g->start[color[j] + 1]++;
+  for (int c = 0; c < ncolors; c++) g->start[c + 1] += g->start[c];
   memset(fill, 0, sizeof *fill * (size_t)(n + 1));
-  for (int j = 0; j < n; j++) w->gcols[w->gstart[color[j]] + fill[color[j]]++] = j;
+  for (int j = 0; j < n; j++) g->cols[g->start[color[j]] + fill[color[j]]++] = j;
+  st = NRT_OK;
+done:
   free(rowptr); free(colind); free(color); free(mark); free(fill);
-  return 0;
+  return st;
+}
+
+void nrt_colgroups_free(nrt_colgroups *g) {
+  free(g->start);
+  free(g->cols);
+  g->start = g->cols = NULL;
+  g->ngroups = 0;
 }
 
 static nrt_sparse *sparse_new(int n, const nrt_sparsity *S, nrt_err *err) {
@@ -91,7 +103,7 @@ static nrt_sparse *sparse_new(int n, const nrt_sparsity *S, nrt_err *err) {
   w->Ax = calloc((size_t)(S->nnz ? S->nnz : 1), sizeof *w->Ax);
   w->r = calloc(nd, sizeof(double)); w->rt = calloc(nd, sizeof(double)); w->xt = calloc(nd, sizeof(double));
   w->dx = calloc(nd, sizeof(double)); w->D = calloc(nd, sizeof(double)); w->typ = calloc(nd, sizeof(double));
-  if (!w->Ax || !w->r || !w->rt || !w->xt || !w->dx || !w->D || !w->typ || color_columns(w)) {
+  if (!w->Ax || !w->r || !w->rt || !w->xt || !w->dx || !w->D || !w->typ || nrt_colgroups_make(S, &w->groups)) {
     nrt_sparse_free(w);
     nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for a sparse system of %d unknowns", n);
     return NULL;
@@ -142,17 +154,18 @@ static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_
   }
   double floor = big > 0 ? 1e-6 * big : 1;
   memcpy(w->xt, x, sizeof(double) * (size_t)n);
-  for (int c = 0; c < w->ncolors; c++) {
-    for (int q = w->gstart[c]; q < w->gstart[c + 1]; q++) {
-      int j = w->gcols[q];
+  const nrt_colgroups *g = &w->groups;
+  for (int c = 0; c < g->ngroups; c++) {
+    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
+      int j = g->cols[q];
       double h = sq * fmax(fmax(fabs(x[j]), w->typ[j]), floor);
       w->xt[j] = x[j] + h;
       w->dx[j] = w->xt[j] - x[j];   /* the step as represented */
     }
     int s = eval(f, ctx, w->xt, w->rt, n, stats, err);
     if (s) return s;
-    for (int q = w->gstart[c]; q < w->gstart[c + 1]; q++) {
-      int j = w->gcols[q];
+    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
+      int j = g->cols[q];
       for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
         int i = w->rowind[k];
         w->Ax[k] = (w->rt[i] - w->r[i]) / w->dx[j];

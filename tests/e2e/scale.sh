@@ -66,3 +66,34 @@ series() { awk -v x="$1" 'BEGIN { pi = atan2(0, -1); t = 0.1; s = 0
   printf "%.15g", 1 - s }'; }
 expect_near scale.heat_middle "$(csv_get $TEST_OUT/warm.csv 'T[200]' -1)" "$(series 0.5)" 1e-4
 expect_near scale.heat_end "$(csv_get $TEST_OUT/warm.csv 'T[400]' -1)" "$(series 1)" 2e-4
+# the same rod through KLU (the band given to it as a sparse structure):
+# the same answer by a second linear solver
+run_task $D/heat.nut warm --jacobian sparse --stats
+expect_grep scale.heat_sparse_used "linear solver      sparse (KLU), 3 right-hand sides" $TEST_OUT/warm.err
+expect_near scale.heat_sparse_middle "$(csv_get $TEST_OUT/warm.csv 'T[200]' -1)" "$(series 0.5)" 1e-4
+expect_status scale.jacobian_unknown 2 "$NUTC" run $D/heat.nut -t warm --jacobian banded
+expect_grep scale.jacobian_unknown_msg "unknown kind 'banded' (auto, dense, band, sparse)" $TEST_OUT/last.err
+expect_status scale.jacobian_needs_cvode 2 "$NUTC" run $D/heat.nut -t warm --method rk4 --jacobian dense
+expect_grep scale.jacobian_needs_cvode_msg "is a setting of method cvode" $TEST_OUT/last.err
+
+# Heat conduction around a ring of 3000 nodes, heated at node 1: no band,
+# so the plan's sparse structure (3 entries per row) goes to KLU.  The
+# columns fall into 3 groups that share no row (columns j, j+1, j+2 meet in
+# a row; 3 divides N), so a Jacobian costs 3 right-hand sides, not 3000.
+# Reference: the circulant's eigenvectors,
+#   T_i(t) = q t/N + sum_k q/N cos(2 pi k (i-1)/N) (1 - exp(-l_k t))/l_k,
+#   l_k = 2 c (1 - cos(2 pi k/N)), c = N^2.
+"$NUTC" emit $D/ring.nut -o $TEST_OUT/ring_sim.c
+expect_grep scale.ring_sparse_structure "static const nrt_sparsity jac_S = {3000, 9000," $TEST_OUT/ring_sim.c
+run_task $D/ring.nut heat --stats
+expect_grep scale.ring_klu "linear solver      sparse (KLU), 3 right-hand sides per Jacobian" $TEST_OUT/heat.err
+# a right Jacobian: CVODE's Newton converges in about one iteration a step
+# (a wrong one, a column misplaced or a step mis-scaled, takes several or fails)
+iters=$(awk '/Newton iterations/ { print $3 }' $TEST_OUT/heat.err)
+steps=$(awk '$1 == "steps" { print $2 }' $TEST_OUT/heat.err)
+expect_true scale.ring_newton_per_step "$iters <= 1.5 * $steps && $steps > 50"
+ring() { awk -v i="$1" 'BEGIN { pi = atan2(0, -1); N = 3000; c = N*N; t = 0.1; s = t/N
+  for (k = 1; k < N; k++) { l = 2*c*(1 - cos(2*pi*k/N)); s += cos(2*pi*k*(i-1)/N)*(1 - exp(-l*t))/l/N }
+  printf "%.15g", s }'; }
+expect_near scale.ring_T1 "$(csv_get $TEST_OUT/heat.csv 'T[1]' -1)" "$(ring 1)" 1e-7
+expect_near scale.ring_T1500 "$(csv_get $TEST_OUT/heat.csv 'T[1500]' -1)" "$(ring 1500)" 1e-7
