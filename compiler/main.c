@@ -29,7 +29,8 @@ static const char usage[] =
   "  nutc run   FILE [-t TASK] [simulator options]   build and run it; CSV on stdout\n"
   "\n"
   "simulator options: -p name=value, --t1 T, --dt DT, --method rk4|dopri5|cvode|twolevel,\n"
-  "  --rtol R, --atol A, -o FILE.csv, --plot FILE.svg, --stats, --params, --help\n"
+  "  --rtol R, --atol A, --jacobian auto|dense|band|sparse, -o FILE.csv, --plot FILE.svg,\n"
+  "  --stats, --params, --help\n"
   "\n"
   "environment: NUTPATH (where `use` looks), NUTC_HOME (the nutc tree), CC, NUTC_SIM_CFLAGS\n";
 
