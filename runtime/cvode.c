@@ -106,40 +106,39 @@ static int cv_roots(realtype t, N_Vector y, realtype *g, void *data) {
   return 0;
 }
 
-/* d(ydot)/dy into the sparse matrix J, column group by column group: the
- * states of a group are stepped together, each by sqrt(eps) times the larger
- * of |y_j| and its error tolerance (CVODE's choice for its own quotients).
- * CVODE zeroes J's structure before each call: it is written anew. */
+/* f for the differences: the right-hand side at the stepped states, which
+ * live in the N_Vector yt (cv_rhs reads N_Vectors) */
+typedef struct JacCall { cv_user *u; double t; N_Vector yt, ft; } JacCall;
+
+static int jac_rhs(void *data, const double *x, double *f) {
+  JacCall *c = data;
+  (void)x, (void)f;   /* the arrays of yt and ft */
+  c->u->jac_rhs++;
+  return cv_rhs(c->t, c->yt, c->ft, c->u);
+}
+
+/* d(ydot)/dy into the sparse matrix J, column group by column group, each
+ * state stepped as CVODE steps it for its own dense quotients:
+ * max(sqrt(eps) |y_j|, minInc / w_j), w the error weights and
+ * minInc = 1000 |h| eps n ||f||_wrms (1 when f is zero).  CVODE zeroes J's
+ * structure before each call: it is written anew. */
 static int cv_jac(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector tmp1,
                   N_Vector tmp2, N_Vector tmp3) {
   cv_user *u = data;
   const nrt_sparsity *S = u->jac;
   sunindextype *colptr = SUNSparseMatrix_IndexPointers(J), *rowind = SUNSparseMatrix_IndexValues(J);
-  realtype *Ax = SUNSparseMatrix_Data(J);
   for (int j = 0; j <= S->n; j++) colptr[j] = S->colptr[j];
   for (int k = 0; k < S->nnz; k++) rowind[k] = S->rowind[k];
-  if (CVodeGetErrWeights(u->mem, tmp1)) return -1;
-  const double *yv = N_VGetArrayPointer(y), *f0 = N_VGetArrayPointer(fy), *w = N_VGetArrayPointer(tmp1);
-  double *yt = N_VGetArrayPointer(tmp2), *ft = N_VGetArrayPointer(tmp3);
+  double h = 0;
+  if (CVodeGetErrWeights(u->mem, tmp1) || CVodeGetCurrentStep(u->mem, &h)) return -1;
   const double srur = 1.4901161193847656e-08;   /* sqrt(DBL_EPSILON) */
-  memcpy(yt, yv, sizeof *yt * (size_t)S->n);
-  const nrt_colgroups *g = &u->groups;
-  for (int c = 0; c < g->ngroups; c++) {
-    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
-      int j = g->cols[q];
-      yt[j] = yv[j] + srur * fmax(fabs(yv[j]), w[j] > 0 ? 1 / w[j] : 1);
-      u->inc[j] = yt[j] - yv[j];   /* the step as represented */
-    }
-    int st = cv_rhs(t, tmp2, tmp3, u);
-    u->jac_rhs++;
-    if (st) return st;
-    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
-      int j = g->cols[q];
-      for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) Ax[k] = (ft[S->rowind[k]] - f0[S->rowind[k]]) / u->inc[j];
-      yt[j] = yv[j];
-    }
-  }
-  return 0;
+  double fnorm = N_VWrmsNorm(fy, tmp1);
+  double min_inc = fnorm != 0 ? 1000 * fabs(h) * 2.220446049250313e-16 * S->n * fnorm : 1;
+  double *scale = N_VGetArrayPointer(tmp1);   /* w_j into the scale of step j */
+  for (int j = 0; j < S->n; j++) scale[j] = scale[j] > 0 ? min_inc / (srur * scale[j]) : 1;
+  JacCall call = {u, t, tmp2, tmp3};
+  return nrt_colgroups_fd(&u->groups, S, jac_rhs, &call, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), scale,
+                          N_VGetArrayPointer(tmp2), N_VGetArrayPointer(tmp3), u->inc, SUNSparseMatrix_Data(J));
 }
 
 /* CVODE would print its errors on stderr; we report them ourselves. */

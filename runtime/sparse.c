@@ -142,10 +142,39 @@ static int eval(nrt_resfn f, void *ctx, const double *x, double *r, int n, nrt_s
   return 0;
 }
 
+int nrt_colgroups_fd(const nrt_colgroups *g, const nrt_sparsity *S, nrt_colfn f, void *ctx,
+                     const double *x, const double *f0, const double *scale, double *xt,
+                     double *ft, double *inc, double *Ax) {
+  const double srur = 1.4901161193847656e-08;   /* sqrt(DBL_EPSILON) */
+  memcpy(xt, x, sizeof *xt * (size_t)S->n);
+  for (int c = 0; c < g->ngroups; c++) {
+    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
+      int j = g->cols[q];
+      xt[j] = x[j] + srur * fmax(fabs(x[j]), scale[j]);
+      inc[j] = xt[j] - x[j];   /* the step as represented */
+    }
+    int st = f(ctx, xt, ft);
+    if (st) return st;
+    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
+      int j = g->cols[q];
+      for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) Ax[k] = (ft[S->rowind[k]] - f0[S->rowind[k]]) / inc[j];
+      xt[j] = x[j];
+    }
+  }
+  return NRT_OK;
+}
+
+/* f for the differences: a residual evaluation, counted and checked */
+typedef struct FdCall { nrt_resfn f; void *ctx; int n; nrt_solver_stats *stats; nrt_err *err; } FdCall;
+
+static int fd_eval(void *data, const double *x, double *r) {
+  FdCall *c = data;
+  return eval(c->f, c->ctx, x, r, c->n, c->stats, c->err);
+}
+
 /* J at x (r = f(x) given), factorised; row scaling D. */
 static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_solver_stats *stats, nrt_err *err) {
   int n = w->n;
-  const double sq = sqrt(2.220446049250313e-16);
   double big = 0;
   for (int j = 0; j < n; j++) {
     double a = fabs(x[j]);
@@ -153,26 +182,11 @@ static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_
     if (w->typ[j] > big) big = w->typ[j];
   }
   double floor = big > 0 ? 1e-6 * big : 1;
-  memcpy(w->xt, x, sizeof(double) * (size_t)n);
-  const nrt_colgroups *g = &w->groups;
-  for (int c = 0; c < g->ngroups; c++) {
-    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
-      int j = g->cols[q];
-      double h = sq * fmax(fmax(fabs(x[j]), w->typ[j]), floor);
-      w->xt[j] = x[j] + h;
-      w->dx[j] = w->xt[j] - x[j];   /* the step as represented */
-    }
-    int s = eval(f, ctx, w->xt, w->rt, n, stats, err);
-    if (s) return s;
-    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
-      int j = g->cols[q];
-      for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
-        int i = w->rowind[k];
-        w->Ax[k] = (w->rt[i] - w->r[i]) / w->dx[j];
-      }
-      w->xt[j] = x[j];
-    }
-  }
+  for (int j = 0; j < n; j++) w->D[j] = fmax(w->typ[j], floor);   /* the steps' scales, for now */
+  FdCall call = {f, ctx, n, stats, err};
+  nrt_sparsity S = {n, w->nnz, w->colptr, w->rowind};
+  int s = nrt_colgroups_fd(&w->groups, &S, fd_eval, &call, x, w->r, w->D, w->xt, w->rt, w->dx, w->Ax);
+  if (s) return s;
   if (stats) stats->jacobians++;
   /* rows in comparable units: D_i = 1 / max_j |J_ij| typ_j */
   for (int i = 0; i < n; i++) w->D[i] = 0;
