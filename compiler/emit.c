@@ -618,7 +618,8 @@ static void emit_sparsity(Emit *E, Loop *L, int k) {
   int_table(f, xprintf("loop%d_colptr", k), colptr, n + 1);
   int_table(f, xprintf("loop%d_rowind", k), rowind, nnz);
   buf_printf(f, "static const nrt_sparsity loop%d_S = {%d, %d, loop%d_colptr, loop%d_rowind};\n"
-                "static nrt_sparse *loop%d_ws;\n\n", k, n, nnz, k, k, k);
+                "static %s *loop%d_ws;\n\n", k, n, nnz, k, k,
+             strncmp(L->solver, "kinsol", 6) == 0 ? "nrt_kinsol_ws" : "nrt_sparse", k);
 }
 
 static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
@@ -683,9 +684,9 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
                 "  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n%s  return 0;\n}\n\n", k, body.data);
   free(body.data);
   int n = L->ntears;
-  bool sparse = !L->wtear && strcmp(L->solver, "sparse") == 0;
-  const char *solver = L->wtear ? "nrt_wegstein" : sparse ? "nrt_sparse_newton" :
-                       strcmp(L->solver, "kinsol") == 0 ? "nrt_kinsol" : "nrt_newton";
+  bool sparse = !L->wtear && L->whole, kinsol = strncmp(L->solver, "kinsol", 6) == 0;
+  const char *solver = L->wtear ? "nrt_wegstein" : sparse ? (kinsol ? "nrt_kinsol_klu" : "nrt_sparse_newton") :
+                       kinsol ? "nrt_kinsol" : "nrt_newton";
   if (sparse) emit_sparsity(E, L, k);
   buf_printf(b, "%s/* ", indent);
   c_comment_text(b, title.data);
@@ -701,8 +702,8 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
     buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
     buf_printf(b, "%s  int s = nrt_wegstein(loop%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, k, n);
   } else if (sparse) {
-    buf_printf(b, "%s  int s = nrt_sparse_newton(loop%d, in, %d, x, &loop%d_S, &loop%d_ws, &in->solver, &in->newton, &in->err);\n",
-               indent, k, n, k, k);
+    buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &loop%d_S, &loop%d_ws, &in->solver, &in->newton, &in->err);\n",
+               indent, solver, k, n, k, k);
   } else {
     buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, solver, k, n);
   }

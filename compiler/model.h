@@ -185,7 +185,9 @@ typedef struct Loop {
   int *resid_var;              /* per residual: -1 (equation lhs - rhs) or the torn
                                   output of a method (tear - method's value) */
   int *vars; int nvars;        /* all block vars */
-  const char *solver;          /* "newton" | "kinsol" | "wegstein" */
+  const char *solver;          /* "newton" | "kinsol" | "wegstein"; whole: "sparse" |
+                                  "kinsol (sparse, KLU)" */
+  bool whole;                  /* solved whole: every block var a tear, a sparse Jacobian */
   /* wegstein: residual i becomes the fixed-point map tears[wtear[i]] = wexpr[i]
    * (the relation solved for that tear; NULL: a method's torn output) */
   int *wtear;

@@ -407,15 +407,16 @@ static bool pair_for_wegstein(Model *m, Loop *L) {
   return true;
 }
 
-/* A big block is solved whole, by sparse Newton on all its unknowns (with
- * the structure of its Jacobian): tearing it greedily computes the block's
+/* A big block is solved whole, by sparse Newton (or KINSOL with KLU, when
+ * the task says `loops = kinsol`) on all its unknowns (with the structure of
+ * its Jacobian): tearing it greedily computes the block's
  * variables one from another along chains, and rounding errors grow along a
  * chain (a tridiagonal block of n unknowns torn to one amplifies them like
  * 3^n).  NULL when the block does not have that form (a method with an output
  * outside the block). */
 #define WHOLE_BLOCK 64
 
-static Step *whole_loop(Planner *P, Loop *L, int *rels, int nrels, int *vars, int nvars) {
+static Step *whole_loop(Planner *P, Loop *L, int *rels, int nrels, int *vars, int nvars, bool kinsol) {
   Model *m = P->m;
   if (!P->var_mark) P->var_mark = xalloc(sizeof(int) * (size_t)(P->g->nvars + 1));
   for (int i = 0; i < nvars; i++) P->var_mark[vars[i]] = L->id;
@@ -440,7 +441,8 @@ static Step *whole_loop(Planner *P, Loop *L, int *rels, int nrels, int *vars, in
   L->ntears = nvars;
   L->inner = inner.data; L->ninner = inner.len;
   L->resid = resid.data; L->resid_var = resid_var.data; L->nresid = resid.len;
-  L->solver = "sparse";
+  L->solver = kinsol ? "kinsol (sparse, KLU)" : "sparse";
+  L->whole = true;
   for (int i = 0; i < nvars; i++) { P->known[vars[i]] = true; P->computed_by[vars[i]] = -2; }
   Step *s = new_step(ST_LOOP, -1, -1);
   s->loop = L;
@@ -454,9 +456,10 @@ static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   L->id = ++P->p->nloops;
   L->vars = vars; L->nvars = nvars;
   const char *want = m->loop_solver;
+  bool kinsol = want && strcmp(want, "kinsol") == 0;
   if (want && strcmp(want, "sparse") == 0) want = NULL;   /* sparse when the block allows it */
-  if (!want && (m->loop_solver || nvars >= WHOLE_BLOCK)) {
-    Step *whole = whole_loop(P, L, rels, nrels, vars, nvars);
+  if ((!want && (m->loop_solver || nvars >= WHOLE_BLOCK)) || (kinsol && nvars >= WHOLE_BLOCK)) {
+    Step *whole = whole_loop(P, L, rels, nrels, vars, nvars, kinsol);
     if (whole) return whole;
   }
   VEC(Step *) inner = {0};

@@ -1,5 +1,6 @@
 /* kinsol.c — nrt_kinsol: the nrt_newton contract, solved by SUNDIALS KINSOL
- * (Newton with line search, dense difference-quotient Jacobian).
+ * (Newton with line search, dense difference-quotient Jacobian); and
+ * nrt_kinsol_klu, big sparse loops by KINSOL with KLU (at the end).
  *
  * KINSOL's own difference quotients perturb u_j by sqrt(eps)*max(|u_j|,
  * 1/uscale_j), and it stops on ||fscale*F||.  Both scalings come from one
@@ -8,6 +9,7 @@
  * that makes residuals in Pa and in m³/s comparable. */
 #include <float.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,9 +17,11 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
-#include "nutrt.h"
+#include "colgroups.h"
 
 /* What the residual wrapper needs, and the first callback failure. */
 typedef struct kin_user {
@@ -268,6 +272,208 @@ int nrt_kinsol(nrt_resfn f, void *ctx, int n, double *x, const nrt_solver_opts *
     stats->iterations += kstats[0];
     stats->fevals += kstats[1] + w.fevals;
     stats->jacobians += kstats[2] + w.jacobians;
+    stats->calls++;
+    if (st) stats->failures++;
+  }
+  return st;
+}
+
+/* ---- big sparse loops: KINSOL with KLU --------------------------------------
+ * A loop solved whole is solved again at every right-hand side, from the last
+ * solution: its workspace lives between calls.  The KINSOL memory, the sparse
+ * matrix and KLU's analysis of the structure are made once; the Jacobian, by
+ * differences of column groups that share no row (a few residuals, not n),
+ * is kept from one call to the next (KINSetNoInitSetup) and made afresh when
+ * KINSOL asks (every KLU_MSBSET iterations, or when its line search fails),
+ * or when a call that started from the old one fails.  The row scaling
+ * (fscale) comes from a Jacobian of the first call and of each retry. */
+enum { KLU_MSBSET = 10 };
+
+struct nrt_kinsol_ws {
+  kin_user ku;             /* first: KINSOL's user data, as kin_residual reads it */
+  int n;
+  const nrt_sparsity *S;
+  nrt_colgroups groups;
+  double *typ, *scale, *inc, *r, *xt, *ft, *Ax;
+  SUNContext sunctx;
+  void *mem;
+  N_Vector u, uscale, fscale, tmp;
+  SUNMatrix J;
+  SUNLinearSolver ls;
+  int have_jac;            /* KINSOL holds a factorised Jacobian from an earlier call */
+  long fevals, jacobians;  /* ours: the differences' residuals, the Jacobians */
+};
+
+void nrt_kinsol_free(nrt_kinsol_ws *w) {
+  if (!w) return;
+  if (w->mem) KINFree(&w->mem);
+  if (w->ls) SUNLinSolFree(w->ls);
+  if (w->J) SUNMatDestroy(w->J);
+  if (w->u) N_VDestroy(w->u);
+  if (w->uscale) N_VDestroy(w->uscale);
+  if (w->fscale) N_VDestroy(w->fscale);
+  if (w->tmp) N_VDestroy(w->tmp);
+  if (w->sunctx) SUNContext_Free(&w->sunctx);
+  nrt_colgroups_free(&w->groups);
+  free(w->typ);
+  free(w);
+}
+
+/* the residual for the differences: a failure of the model stops KINSOL,
+ * NaN/Inf is recoverable (KINSOL shortens its step) */
+static int klu_residual(void *data, const double *x, double *r) {
+  nrt_kinsol_ws *w = data;
+  w->fevals++;
+  int st = w->ku.f(w->ku.ctx, x, r);
+  if (st) { w->ku.status = st; return -1; }
+  for (int i = 0; i < w->n; i++)
+    if (!isfinite(r[i])) return 1;
+  return 0;
+}
+
+/* the steps' scales: the largest magnitude each unknown has had, floored */
+static void klu_scales(nrt_kinsol_ws *w, const double *x) {
+  double big = 0;
+  for (int j = 0; j < w->n; j++) {
+    w->typ[j] = fmax(w->typ[j], fabs(x[j]));
+    big = fmax(big, w->typ[j]);
+  }
+  double floor = big > 0 ? 1e-6 * big : 1;
+  double *us = N_VGetArrayPointer(w->uscale);
+  for (int j = 0; j < w->n; j++) {
+    w->scale[j] = fmax(w->typ[j], floor);
+    us[j] = 1 / w->scale[j];
+  }
+}
+
+static int klu_jac(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector tmp1, N_Vector tmp2) {
+  nrt_kinsol_ws *w = data;
+  const nrt_sparsity *S = w->S;
+  (void)tmp1, (void)tmp2;
+  sunindextype *colptr = SUNSparseMatrix_IndexPointers(J), *rowind = SUNSparseMatrix_IndexValues(J);
+  for (int j = 0; j <= S->n; j++) colptr[j] = S->colptr[j];
+  for (int k = 0; k < S->nnz; k++) rowind[k] = S->rowind[k];
+  w->jacobians++;
+  return nrt_colgroups_fd(&w->groups, S, klu_residual, w, N_VGetArrayPointer(u), N_VGetArrayPointer(fu), w->scale,
+                          w->xt, w->ft, w->inc, SUNSparseMatrix_Data(J));
+}
+
+/* fscale from a Jacobian of ours at x: row i divided by max_j |J_ij| scale_j,
+ * so that residuals in different units are compared as changes of x */
+static int klu_row_scale(nrt_kinsol_ws *w, const double *x, nrt_err *err) {
+  const nrt_sparsity *S = w->S;
+  int st = klu_residual(w, x, w->r);
+  if (!st) st = nrt_colgroups_fd(&w->groups, S, klu_residual, w, x, w->r, w->scale, w->xt, w->ft, w->inc, w->Ax);
+  if (st) return w->ku.status ? w->ku.status : nrt_fail(err, NRT_ENAN, NAN, "KINSOL: a residual is NaN/Inf at the start point");
+  w->jacobians++;
+  double *D = N_VGetArrayPointer(w->fscale);
+  for (int i = 0; i < w->n; i++) D[i] = 0;
+  for (int j = 0; j < w->n; j++)
+    for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++)
+      D[S->rowind[k]] = fmax(D[S->rowind[k]], fabs(w->Ax[k]) * w->scale[j]);
+  for (int i = 0; i < w->n; i++) {
+    if (D[i] == 0) return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian: residual #%d depends on no unknown", i);
+    D[i] = 1 / D[i];
+  }
+  return NRT_OK;
+}
+
+static nrt_kinsol_ws *klu_new(int n, const nrt_sparsity *S, int maxit, double rtol) {
+  nrt_kinsol_ws *w = calloc(1, sizeof *w);
+  if (!w) return NULL;
+  w->n = n, w->S = S, w->ku.n = n;
+  w->typ = calloc(6 * (size_t)n + (size_t)(S->nnz ? S->nnz : 1), sizeof(double));
+  if (!w->typ || nrt_colgroups_make(S, &w->groups) || SUNContext_Create(NULL, &w->sunctx)) goto fail;
+  w->scale = w->typ + n, w->inc = w->scale + n, w->r = w->inc + n, w->xt = w->r + n, w->ft = w->xt + n;
+  w->Ax = w->ft + n;
+  w->u = N_VNew_Serial(n, w->sunctx), w->uscale = N_VNew_Serial(n, w->sunctx);
+  w->fscale = N_VNew_Serial(n, w->sunctx), w->tmp = N_VNew_Serial(n, w->sunctx);
+  w->J = SUNSparseMatrix(n, n, S->nnz, CSC_MAT, w->sunctx);
+  if (!w->u || !w->uscale || !w->fscale || !w->tmp || !w->J) goto fail;
+  w->ls = SUNLinSol_KLU(w->u, w->J, w->sunctx);
+  w->mem = KINCreate(w->sunctx);
+  if (!w->ls || !w->mem) goto fail;
+  if (KINInit(w->mem, kin_residual, w->u) || KINSetUserData(w->mem, w) ||
+      KINSetErrHandlerFn(w->mem, kin_silent, NULL) || KINSetLinearSolver(w->mem, w->ls, w->J) ||
+      KINSetJacFn(w->mem, klu_jac) || KINSetNumMaxIters(w->mem, maxit) ||
+      KINSetMaxSetupCalls(w->mem, KLU_MSBSET) || KINSetFuncNormTol(w->mem, 1e-2 * rtol) ||
+      KINSetScaledStepTol(w->mem, rtol) || KINSetMaxNewtonStep(w->mem, 1e5 * sqrt(n)))
+    goto fail;
+  return w;
+fail:
+  nrt_kinsol_free(w);
+  return NULL;
+}
+
+/* KINSOL stops with KIN_STEP_LT_STPTOL both at a root and when stuck, and
+ * its line search fails at a root it cannot improve on (a scaled residual
+ * at the level of rounding, from a start already that close): a residual
+ * that small, or one more Newton correction within tolerance with the
+ * Jacobian KLU holds, tells a root. */
+static int klu_at_root(nrt_kinsol_ws *w, const double *x, double rtol, double atol) {
+  if (klu_residual(w, x, w->r)) return 0;
+  if (scaled_residual(w->n, N_VGetArrayPointer(w->fscale), w->r) <= 1e-14) return 1;
+  double *dx = N_VGetArrayPointer(w->tmp);
+  for (int i = 0; i < w->n; i++) dx[i] = -w->r[i];
+  N_Vector b = N_VMake_Serial(w->n, w->r, w->sunctx);
+  int ok = b && SUNLinSolSolve(w->ls, w->J, w->tmp, b, 0) == 0;
+  if (b) N_VDestroy(b);
+  for (int i = 0; i < w->n && ok; i++) ok = fabs(dx[i]) <= rtol * fabs(x[i]) + atol;
+  return ok;
+}
+
+/* One KINSOL solve from x; 0 when x holds the root. */
+static int klu_try(nrt_kinsol_ws *w, double *x, double rtol, double atol, int *flag) {
+  klu_scales(w, x);
+  memcpy(N_VGetArrayPointer(w->u), x, sizeof *x * (size_t)w->n);
+  KINSetNoInitSetup(w->mem, w->have_jac);
+  *flag = KINSol(w->mem, w->u, KIN_LINESEARCH, w->uscale, w->fscale);
+  if (w->ku.status) return w->ku.status;
+  const double *u = N_VGetArrayPointer(w->u);
+  bool found = *flag == KIN_SUCCESS || *flag == KIN_INITIAL_GUESS_OK ||
+               ((*flag == KIN_STEP_LT_STPTOL || *flag == KIN_LINESEARCH_NONCONV) && klu_at_root(w, u, rtol, atol));
+  if (found) memcpy(x, u, sizeof *x * (size_t)w->n);
+  w->have_jac = found && *flag != KIN_INITIAL_GUESS_OK;   /* KINSOL made no setup then */
+  return found ? NRT_OK : -1;
+}
+
+int nrt_kinsol_klu(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity *S, nrt_kinsol_ws **ws,
+                   const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err) {
+  if (n <= 0) return 0;
+  if (!S || S->n != n) return nrt_fail(err, NRT_EARG, NAN, "KINSOL: the structure is not of %d unknowns", n);
+  int maxit = opts && opts->maxit > 0 ? opts->maxit : 50;
+  double rtol = opts && opts->rtol > 0 ? opts->rtol : 1e-10, atol = opts && opts->atol > 0 ? opts->atol : 1e-12;
+  if (!*ws && !(*ws = klu_new(n, S, maxit, rtol)))
+    return nrt_fail(err, NRT_ENOMEM, NAN, "KINSOL: setting up a sparse system of %d unknowns failed", n);
+  nrt_kinsol_ws *w = *ws;
+  w->ku.f = f, w->ku.ctx = ctx, w->ku.status = 0;
+  long fevals0 = w->fevals, jac0 = w->jacobians, iters = 0, fe = 0;
+  int st = NRT_OK, flag = 0;
+  bool fresh = !w->have_jac;
+  if (fresh) { klu_scales(w, x); st = klu_row_scale(w, x, err); }
+  if (!st) {
+    st = klu_try(w, x, rtol, atol, &flag);
+    KINGetNumNonlinSolvIters(w->mem, &iters);
+    KINGetNumFuncEvals(w->mem, &fe);
+    if (st < 0 && !fresh) {   /* the old Jacobian and scaling misled it: once more, afresh */
+      long iters2 = 0, fe2 = 0;
+      klu_scales(w, x);
+      st = klu_row_scale(w, x, err);
+      if (!st) st = klu_try(w, x, rtol, atol, &flag);
+      KINGetNumNonlinSolvIters(w->mem, &iters2);
+      KINGetNumFuncEvals(w->mem, &fe2);
+      iters += iters2, fe += fe2;
+    }
+  }
+  if (st < 0) {
+    kin_run k = {.mem = w->mem};
+    kin_work kw = {.D = N_VGetArrayPointer(w->fscale), .r = w->r};
+    st = kin_failure(flag, &k, n, &kw, err);
+  }
+  if (stats) {
+    stats->iterations += iters;
+    stats->fevals += fe + w->fevals - fevals0;
+    stats->jacobians += w->jacobians - jac0;
     stats->calls++;
     if (st) stats->failures++;
   }

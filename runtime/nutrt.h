@@ -96,6 +96,13 @@ typedef struct nrt_sparse nrt_sparse;     /* one system's workspace, kept betwee
 int nrt_sparse_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity *S, nrt_sparse **ws,
                       const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
 void nrt_sparse_free(nrt_sparse *ws);
+/* The same contract by SUNDIALS KINSOL (line search) with a KLU linear
+ * solver, the Jacobian by the same column-group differences and kept
+ * between calls (the loop setting `loops = kinsol` for a big loop). */
+typedef struct nrt_kinsol_ws nrt_kinsol_ws;
+int nrt_kinsol_klu(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity *S, nrt_kinsol_ws **ws,
+                   const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+void nrt_kinsol_free(nrt_kinsol_ws *ws);
 
 /* Wegstein fixed-point iteration x = G(x), per-component acceleration
  * factor q clamped to [qmin, qmax]. */

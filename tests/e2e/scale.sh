@@ -48,6 +48,15 @@ set -- $ref
 expect_near scale.oscnet_x1 "$(csv_get $TEST_OUT/swing.csv 'x[1]' -1)" "$1" 1e-10
 expect_near scale.oscnet_y1 "$(csv_get $TEST_OUT/swing.csv 'y[1]' -1)" "$2" 1e-10
 expect_near scale.oscnet_x5 "$(csv_get $TEST_OUT/swing.csv 'x[5]' -1)" "$3" 1e-9
+# the same loop solved whole by KINSOL with KLU (loops = kinsol): the same reference
+"$NUTC" plan $D/oscnet.nut -t swing_kinsol >$TEST_OUT/oscnet_kinsol.plan
+expect_grep scale.oscnet_kinsol_whole "loop 1 over 100 unknowns .*kinsol (sparse, KLU)" $TEST_OUT/oscnet_kinsol.plan
+run_task $D/oscnet.nut swing_kinsol
+expect_near scale.oscnet_kinsol_x1 "$(csv_get $TEST_OUT/swing_kinsol.csv 'x[1]' -1)" "$1" 1e-10
+expect_near scale.oscnet_kinsol_y1 "$(csv_get $TEST_OUT/swing_kinsol.csv 'y[1]' -1)" "$2" 1e-10
+expect_near scale.oscnet_kinsol_x5 "$(csv_get $TEST_OUT/swing_kinsol.csv 'x[5]' -1)" "$3" 1e-9
+run_task $D/oscnet.nut rest_kinsol
+expect_near scale.oscnet_kinsol_rest_y50 "$(csv_get $TEST_OUT/rest_kinsol.csv 'y[50]')" "$(awk 'BEGIN{printf "%.17g", 1/(1 + 1/100)*51/100}')" 1e-12
 # static equilibrium: N+1 springs kc between the walls, F0 at node 1:
 # y[1] = F0/(kc + kc/N), y[i] = y[1] (N+1-i)/N, x[1] = y[1] + F0/k
 run_task $D/oscnet.nut rest

@@ -28,3 +28,14 @@ task rest on OscNet {
   find x[1], y[1], y[50];
   static;
 }
+// the same, the node loop solved whole by KINSOL with KLU
+task swing_kinsol on OscNet {
+  given F0 = 1;
+  find x[1], y[1], x[5];
+  transient(t1 = 1, dt = 0.01, method = rk4, loops = kinsol);
+}
+task rest_kinsol on OscNet {
+  given F0 = 1;
+  find x[1], y[1], y[50];
+  static(loops = kinsol);
+}
