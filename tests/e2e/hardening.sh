@@ -154,6 +154,14 @@ if [ -n "$VG" ]; then
   done
   expect_status valgrind.static_sweep 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q "$O/vg_sweep" -o "$O/vg_sweep.csv"
   expect_status valgrind.optimum 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q "$O/vg_opt" -o "$O/vg_opt.csv"
+  # the sparse solvers: CVODE with KLU (a ring of 3000 nodes), a big loop by KINSOL with KLU
+  "$NUTC" build tests/e2e/scale/ring.nut -t heat -o "$O/vg_ring" 2>>"$O/vg_build.err" &&
+  "$NUTC" build tests/e2e/scale/oscnet.nut -t swing_kinsol -o "$O/vg_kinsol" 2>>"$O/vg_build.err"
+  expect_true valgrind.sparse_builds "$? == 0"
+  expect_status valgrind.cvode_klu 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q \
+    "$O/vg_ring" --t1 0.01 -o "$O/vg_ring.csv"
+  expect_status valgrind.kinsol_klu 0 "$VG" --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q \
+    "$O/vg_kinsol" --t1 0.1 -o "$O/vg_kinsol.csv"
 fi
 
 # ---- inlining: f(u) = u + u nested 60 deep is 2^60 terms (it hung); deep bodies nested -----
