@@ -8,13 +8,15 @@
 #                 component array connected port to port (instances, aliases,
 #                 connections, union-find)
 #   heat N        1-D heat conduction on N nodes (stiff; method = cvode)
+#   ring N        heat conduction around a ring of N nodes, heated at node 1
+#                 (stiff; no band: CVODE with the sparse structure and KLU)
 #   oscnet N      harmonic oscillator network: N masses, each on a spring from a
 #                 massless node; the nodes are a chain of springs between two
 #                 walls, so their positions form one sparse algebraic loop of N
 #                 unknowns inside the right-hand side
 #
 # Each file has one task, `sim`.  The number of equations is about N
-# (rcladder, heat), N (cascade) and 3N (oscnet: der(x), der(v), node balance).
+# (rcladder, heat, ring), N (cascade) and 3N (oscnet: der(x), der(v), node balance).
 set -eu
 model=${1:?usage: gen.sh MODEL N}
 n=${2:?usage: gen.sh MODEL N}
@@ -127,5 +129,22 @@ task sim on OscNet {
 }
 EOF
 ;;
-*) echo "gen.sh: unknown model '$model' (cascade flat rcladder heat oscnet)" >&2; exit 2 ;;
+ring) cat <<EOF
+// Heat conduction around a ring of N = $n nodes, heated at node 1: T[N] and
+// T[1] are neighbours, so the Jacobian has no band, but 3 entries a row.
+class Ring {
+  param N = $n, a = 1, L = 1, q = 1;
+  param c = a*(N/L)^2;
+  var T[N] = 0;
+  rel der(T[1]) = c*(T[N] - 2*T[1] + T[2]) + q;
+  for i in 2 .. N-1 { rel der(T[i]) = c*(T[i-1] - 2*T[i] + T[i+1]); }
+  rel der(T[N]) = c*(T[N-1] - 2*T[N] + T[1]);
+}
+task sim on Ring {
+  find T[1], T[$n];
+  transient(t1 = 0.1, dt = 0.01, method = cvode);
+}
+EOF
+;;
+*) echo "gen.sh: unknown model '$model' (cascade flat rcladder heat ring oscnet)" >&2; exit 2 ;;
 esac
