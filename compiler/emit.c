@@ -20,6 +20,7 @@ typedef struct Emit {
   Model *m;
   FILE *out;
   int *pre_index;     /* var → index into in->pre, or -1 */
+  char *structure;    /* the model's fields that say CVODE's linear solver */
   bool transient;
   int nfn;            /* helper functions made so far */
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
@@ -1382,7 +1383,7 @@ static int cmp_double(const void *a, const void *b) {
  * systems stay dense.  Returns the model's fields that say which. */
 enum { SPARSE_MIN_STATES = 64, BAND_NARROW = 16 };
 
-static char *emit_structure(Emit *E, Buf *b) {
+static char *emit_structure(Emit *E, FILE *out) {
   Plan *p = E->p;
   int ml, mu, n = p->nstates;
   bool band = plan_band(p, &ml, &mu);
@@ -1391,10 +1392,13 @@ static char *emit_structure(Emit *E, Buf *b) {
   int *colptr, *rowind, nnz;
   if (!plan_jac_pattern(p, &colptr, &rowind, &nnz)) return fields;
   if (!band || (long)nnz * 4 <= (long)n * (ml + mu + 1)) {   /* else the band is mostly full */
-    buf_printf(b, "/* the structure of d(ydot)/dy: %d states, %d entries (CVODE: sparse, KLU) */\n", n, nnz);
-    int_table(b, "jac_colptr", colptr, n + 1);
-    int_table(b, "jac_rowind", rowind, nnz);
-    buf_printf(b, "static const nrt_sparsity jac_S = {%d, %d, jac_colptr, jac_rowind};\n", n, nnz);
+    Buf b = {0};
+    buf_printf(&b, "/* the structure of d(ydot)/dy: %d states, %d entries (CVODE: sparse, KLU) */\n", n, nnz);
+    int_table(&b, "jac_colptr", colptr, n + 1);
+    int_table(&b, "jac_rowind", rowind, nnz);
+    buf_printf(&b, "static const nrt_sparsity jac_S = {%d, %d, jac_colptr, jac_rowind};\n\n", n, nnz);
+    fputs(b.data, out);
+    free(b.data);
     fields = xprintf("%s  .jac = &jac_S,\n", fields);
   }
   xfree(colptr);
@@ -1427,7 +1431,6 @@ static void emit_model(Emit *E) {
     for (int i = 0; i < stops.len; i++) { if (i) buf_puts(&b, ", "); c_number(&b, stops.data[i]); }
     buf_puts(&b, "};\n");
   }
-  char *structure = emit_structure(E, &b);
   buf_puts(&b, "\nstatic void output(nrt_inst *in, double *row) {\n");
   for (int i = 0; i < m->nfinds; i++) buf_printf(&b, "  row[%d] = V[%d];\n", i, var_rep(m, m->finds[i]));
   buf_puts(&b, "}\n\n");
@@ -1456,7 +1459,7 @@ static void emit_model(Emit *E) {
   buf_puts(&b, ",\n");
   if (stops.len) buf_printf(&b, "  .tstops = tstops, .ntstops = %d,\n", stops.len);
   buf_printf(&b, "  .nroots = %d,%s\n", E->nroots, E->nroots ? " .root_names = root_names," : "");
-  buf_puts(&b, structure);
+  buf_puts(&b, E->structure);
   buf_puts(&b, "  .output_path = ");
   if (m->output) c_string(&b, m->output); else buf_puts(&b, "NULL");
   buf_printf(&b, ",\n  .nplot = %d, .plot_out = %s,\n", m->nplots, m->nplots ? "plot_out" : "NULL");
@@ -1642,6 +1645,9 @@ void emit_c(Plan *p, FILE *out) {
   for (int i = 0; i < p->npre; i++) E.pre_index[p->pre_vars[i]] = i;
   emit_header(&E);
   fprintf(out, "#define NSTATES %d\n\n", p->nstates);
+  /* before the rest, while little memory is held: a sparse structure's
+   * gathering is a transient of its own */
+  E.structure = emit_structure(&E, out);
   /* everything that emits expressions goes to memory first: derive(), which
    * computes the cached parameter values they found, comes before it */
   /* in a temporary file, not in memory: a big model's C is tens of MB */
