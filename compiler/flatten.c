@@ -256,7 +256,6 @@ static int new_param(Flat *F, Inst *in, Sym *s) {
   FParam p = {0};
   p.name = child_path(in->path, s->decl->name, 0);
   p.pos = s->decl->pos;
-  p.descr = s->decl->descr;
   vec_push(&F->m->params, p);
   vec_push(&F->param_syms, s);
   vec_push(&F->param_state, 0);
@@ -270,10 +269,10 @@ static void count_elem(Flat *F, Pos pos) {
              nutc_limits.elems);
 }
 
-static int new_var(Flat *F, const char *name, Pos pos, const char *descr, Sym *s) {
+static int new_var(Flat *F, const char *name, Pos pos, Sym *s) {
   count_elem(F, pos);
   FVar v = {0};
-  v.name = name; v.pos = pos; v.descr = descr;
+  v.name = name; v.pos = pos;
   v.der_of = -1; v.der = -1;
   vec_push(&F->m->rep, F->m->vars.len);
   vec_push(&F->m->vars, v);
@@ -506,7 +505,7 @@ static void create_vars(Flat *F, Inst *in) {
     s->size = array_size(F, mb, in);
     int n = s->size ? s->size : 1;
     for (int k = 0; k < n; k++) {
-      int id = new_var(F, child_path(in->path, mb->name, s->size ? k + 1 : 0), mb->pos, mb->descr, s);
+      int id = new_var(F, child_path(in->path, mb->name, s->size ? k + 1 : 0), mb->pos, s);
       if (k == 0) s->id = id;
     }
   }
@@ -721,7 +720,7 @@ static int der_var(Flat *F, int x, Pos pos) {
   Model *m = F->m;
   if (m->vars.data[x].der_of >= 0) error_at(pos, "der() of a derivative: write the second derivative with a velocity variable");
   if (m->vars.data[x].der >= 0) return m->vars.data[x].der;
-  int d = new_var(F, xprintf("der(%s)", m->vars.data[x].name), pos, NULL, NULL);
+  int d = new_var(F, xprintf("der(%s)", m->vars.data[x].name), pos, NULL);
   m->vars.data[d].der_of = x;
   m->vars.data[x].der = d;
   return d;
@@ -1382,7 +1381,7 @@ Model *flatten_task(Program *prog, Task *task) {
 void scope_set_hook(TaskScope *s, AggHook hook, void *ctx) { s->F->agg = hook; s->F->agg_ctx = ctx; }
 FExpr *scope_expr(TaskScope *s, Expr *e) { return resolve_expr(s->F, e, s->root, NULL); }
 const char *scope_ref_name(TaskScope *s, Ref *r) { return ref_name(s->F, r, s->root); }
-int scope_new_var(TaskScope *s, const char *name, Pos pos) { return new_var(s->F, name, pos, NULL, NULL); }
+int scope_new_var(TaskScope *s, const char *name, Pos pos) { return new_var(s->F, name, pos, NULL); }
 
 double scope_const(TaskScope *s, Expr *e, const char *what) {
   double v = const_eval(s->F, resolve_expr(s->F, e, s->root, NULL), e->pos);

@@ -49,19 +49,19 @@ static inline FExpr *fx_cond(const FExpr *e) { return e && e->kind == FX_IF ? e-
 /* ---- flat model ---------------------------------------------------------------- */
 typedef struct FVar {
   const char *name;    /* dotted path, e.g. "drive.vel.p"; "der(x)" for derivatives */
-  Pos pos;
-  const char *descr;
+  Pos pos;             /* (its description stays in the syntax tree: nothing here reads it) */
   FExpr *start;        /* start value (initial state / iteration guess), or NULL */
-  int der_of;          /* >= 0: this is der(var der_of) */
+  int der_of : 31;     /* >= 0: this is der(var der_of) (ids stay below nutc_limits.elems, 10^8) */
+  unsigned uses_pre : 1;  /* pre(this) occurs somewhere */
   int der;             /* >= 0: the var holding der(this): this is a state */
   FExpr *given;        /* task `given` value, or NULL */
-  bool uses_pre;       /* pre(this) occurs somewhere */
 } FVar;
+/* one per variable, millions in a big model: keep it at 48 bytes */
+_Static_assert(sizeof(void *) != 8 || sizeof(FVar) == 48, "FVar grew past 48 bytes");
 
 typedef struct FParam {
   const char *name;
   Pos pos;
-  const char *descr;
   FExpr *value;        /* NULL: no value (error if used) */
   double num;          /* value when it is a plain number */
   bool is_num;         /* value is a number (a default, not derived) */
