@@ -94,12 +94,14 @@ typedef struct RefSeg {
 } RefSeg;
 
 typedef struct Ref {
-  RefSeg *segs;
+  RefSeg *segs;         /* at least one: a reference starts with a name */
   int nsegs;
-  Pos pos;
 } Ref;
 
-/* 64 bytes (a big model has millions): the fields of each kind share
+/* where a reference starts: its first name */
+static inline Pos ref_pos(const Ref *r) { return r->nsegs ? r->segs[0].pos : (Pos){0}; }
+
+/* 48 bytes (a big model has millions): the fields of each kind share
  * storage, so that only the kind's own fields may be read. */
 struct Expr {
   ExprKind kind : 8;
@@ -117,7 +119,7 @@ struct Expr {
     struct { Expr *lhs, *rhs, *cond; };   /* EX_UNARY (lhs), EX_BINARY, EX_IF */
   };
 };
-_Static_assert(sizeof(Expr) <= 64, "Expr grew");
+_Static_assert(sizeof(Expr) <= 48, "Expr grew");
 
 /* ---- classes ----------------------------------------------------------------- */
 typedef struct Mod Mod;

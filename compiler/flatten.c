@@ -912,7 +912,7 @@ static void alias_ids(Flat *F, Sym *s, Inst *owner, IdList *out, int depth) {
       for (int k = 0; k < t.sym->size; k++) vec_push(out, t.sym->id + k);
       continue;
     }
-    if (t.kind != T_VAR) error_at(mb->refs[i].pos, "an alias holds variables; '%s' is not one", mb->refs[i].segs[mb->refs[i].nsegs - 1].name);
+    if (t.kind != T_VAR) error_at(ref_pos(&mb->refs[i]), "an alias holds variables; '%s' is not one", mb->refs[i].segs[mb->refs[i].nsegs - 1].name);
     vec_push(out, t.id);
   }
 }
@@ -1026,7 +1026,7 @@ static int *var_list(Flat *F, Ref *refs, int n, Inst *in, Env *env, const char *
   int *ids = xalloc(sizeof(int) * (size_t)(n ? n : 1));
   for (int i = 0; i < n; i++) {
     Target t = resolve_ref(F, &refs[i], in, env);
-    if (t.kind != T_VAR) error_at(refs[i].pos, "%s must be a variable", what);
+    if (t.kind != T_VAR) error_at(ref_pos(&refs[i]), "%s must be a variable", what);
     ids[i] = t.id;
   }
   return ids;
@@ -1049,8 +1049,8 @@ static void flatten_method(Flat *F, Member *mb, Inst *in, Env *env) {
   r.meth->ins = xalloc(sizeof(FExpr *) * (size_t)(mb->nins ? mb->nins : 1));
   for (int i = 0; i < mb->nins; i++) {
     Target t = resolve_ref(F, &mb->ins[i], in, env);
-    if (t.kind != T_VAR && t.kind != T_PARAM) error_at(mb->ins[i].pos, "a method's input must be a variable or a parameter");
-    Expr tmp = {.kind = EX_REF, .ref = mb->ins[i], .pos = mb->ins[i].pos};
+    if (t.kind != T_VAR && t.kind != T_PARAM) error_at(ref_pos(&mb->ins[i]), "a method's input must be a variable or a parameter");
+    Expr tmp = {.kind = EX_REF, .ref = mb->ins[i], .pos = ref_pos(&mb->ins[i])};
     r.meth->ins[i] = resolve_expr(F, &tmp, in, env);
   }
   r.meth->nouts = mb->nouts;
@@ -1232,11 +1232,11 @@ static void apply_givens(Flat *F, Inst *root) {
     Given *g = &task->givens[i];
     Target t = resolve_ref(F, &g->target, root, NULL);
     if (t.kind != T_VAR && t.kind != T_PARAM)
-      error_at(g->target.pos, "'%s' is not a variable or parameter and cannot be given", ref_name(F, &g->target, root));
+      error_at(ref_pos(&g->target), "'%s' is not a variable or parameter and cannot be given", ref_name(F, &g->target, root));
     bool sweep = g->value->kind == EX_CALL && g->value->ref.nsegs == 1 &&
                  strcmp(g->value->ref.segs[0].name, "sweep") == 0;
     int var = t.kind == T_VAR ? t.id : -1;
-    if (var >= 0 && m->vars.data[var].der_of >= 0) error_at(g->target.pos, "give the variable, not its derivative");
+    if (var >= 0 && m->vars.data[var].der_of >= 0) error_at(ref_pos(&g->target), "give the variable, not its derivative");
     if (sweep) { apply_sweep(F, g, root, var, t.id); continue; }
     FExpr *v = resolve_expr(F, g->value, root, NULL);
     if (t.kind == T_PARAM) {
@@ -1323,7 +1323,7 @@ static void apply_finds(Flat *F, Inst *root) {
   m->find_names = xalloc(sizeof(char *) * (size_t)task->nfinds);
   for (int i = 0; i < task->nfinds; i++) {
     Target t = resolve_ref(F, &task->finds[i], root, NULL);
-    if (t.kind != T_VAR) error_at(task->finds[i].pos, "'%s' is not a variable; find takes variables", ref_name(F, &task->finds[i], root));
+    if (t.kind != T_VAR) error_at(ref_pos(&task->finds[i]), "'%s' is not a variable; find takes variables", ref_name(F, &task->finds[i], root));
     m->finds[i] = t.id;
     m->find_names[i] = ref_name(F, &task->finds[i], root);
   }
@@ -1334,7 +1334,7 @@ static void apply_finds(Flat *F, Inst *root) {
     int k = -1;
     for (int j = 0; j < m->nfinds; j++)
       if (t.kind == T_VAR && var_rep(m, m->finds[j]) == var_rep(m, t.id)) k = j;
-    if (k < 0) error_at(task->plots[i].pos, "plot '%s': only variables in 'find' can be plotted", ref_name(F, &task->plots[i], root));
+    if (k < 0) error_at(ref_pos(&task->plots[i]), "plot '%s': only variables in 'find' can be plotted", ref_name(F, &task->plots[i], root));
     m->plots[i] = k;
   }
 }

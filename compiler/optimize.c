@@ -168,22 +168,22 @@ static void add_vary(Model *m, Optim *o, Vary *v) {
   const char *what = NULL;
   const char *name = scope_ref_name(o->scope, &v->target);
   int kind = scope_target(o->scope, &v->target, &id, &what);
-  if (kind == 0) error_at(v->target.pos, "'%s' is %s; vary takes parameters (or given numbers)", name, what);
+  if (kind == 0) error_at(ref_pos(&v->target), "'%s' is %s; vary takes parameters (or given numbers)", name, what);
   if (kind == 1) {
     FExpr *g = m->vars.data[var_rep(m, id)].given;
     if (!g)
-      error_at(v->target.pos, "'%s' is a variable, not a parameter: vary takes parameters, or variables "
+      error_at(ref_pos(&v->target), "'%s' is a variable, not a parameter: vary takes parameters, or variables "
                "given a number (given %s = ...;)", name, name);
     if (g->kind != FX_PARAM)
-      error_at(v->target.pos, "'%s' is given a signal or an expression; only a parameter or a given number can be varied", name);
+      error_at(ref_pos(&v->target), "'%s' is given a signal or an expression; only a parameter or a given number can be varied", name);
     id = g->id;
   }
   FParam *p = &m->params.data[id];
   if (p->structural)
-    error_at(v->target.pos, "'%s' sets a size or an index: it is fixed when the model is compiled and cannot be varied", name);
-  if (id == m->sweep_param) error_at(v->target.pos, "'%s' is swept by the task; it cannot be varied too", name);
+    error_at(ref_pos(&v->target), "'%s' sets a size or an index: it is fixed when the model is compiled and cannot be varied", name);
+  if (id == m->sweep_param) error_at(ref_pos(&v->target), "'%s' is swept by the task; it cannot be varied too", name);
   for (int i = 0; i < o->vary.len; i++)
-    if (o->vary.data[i].param == id) error_at(v->target.pos, "'%s' is varied twice", name);
+    if (o->vary.data[i].param == id) error_at(ref_pos(&v->target), "'%s' is varied twice", name);
   OptVary ov = {.param = id, .pos = v->pos};
   ov.lo = scope_const(o->scope, v->lo, "a lower bound");
   ov.hi = scope_const(o->scope, v->hi, "an upper bound");
@@ -219,9 +219,9 @@ static void add_fit(Model *m, Optim *o, Task *t) {
     const char *what = NULL;
     const char *name = scope_ref_name(o->scope, &t->fit_vars[i]);
     if (scope_target(o->scope, &t->fit_vars[i], &id, &what) != 1)
-      error_at(t->fit_vars[i].pos, "'%s' is not a variable; fit takes variables (the data's column names)", name);
+      error_at(ref_pos(&t->fit_vars[i]), "'%s' is not a variable; fit takes variables (the data's column names)", name);
     for (int k = 0; k < o->fit_vars.len; k++)
-      if (var_rep(m, o->fit_vars.data[k]) == var_rep(m, id)) error_at(t->fit_vars[i].pos, "'%s' is fitted twice", name);
+      if (var_rep(m, o->fit_vars.data[k]) == var_rep(m, id)) error_at(ref_pos(&t->fit_vars[i]), "'%s' is fitted twice", name);
     vec_push(&o->fit_vars, id);
     vec_push(&o->fit_names, name);
   }

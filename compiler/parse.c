@@ -156,7 +156,6 @@ static Ref ref(Parser *P, const char *what) {
   RefSeg first[4];      /* most references have one or two names: no vector */
   int nfirst = 0;
   Ref r = {0};
-  r.pos = P->tok.pos;
   do {
     Token name = expect_name(P, what);
     RefSeg seg = {name.text, NULL, name.pos};
@@ -269,7 +268,7 @@ static Expr *paren(Parser *P) {
 /* ref ( [expr {, expr}] ) — the arguments in an array of their own size (a
  * vector's first 8 would be most of a big model's der(x) calls' memory). */
 static Expr *call(Parser *P, Ref callee) {
-  Expr *e = new_expr(EX_CALL, callee.pos);
+  Expr *e = new_expr(EX_CALL, ref_pos(&callee));
   e->ref = callee;
   enter(P);
   advance(P);
@@ -318,7 +317,7 @@ static Expr *primary(Parser *P) {
   if (t->kind == TK_IDENT) {
     Ref r = ref(P, "name");
     if (at(P, TOK_LPAREN)) return call(P, r);
-    Expr *e = new_expr(EX_REF, r.pos);
+    Expr *e = new_expr(EX_REF, ref_pos(&r));
     e->ref = r;
     grow_ref(e, &r);
     return e;
