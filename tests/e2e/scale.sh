@@ -111,3 +111,22 @@ ring() { awk -v i="$1" 'BEGIN { pi = atan2(0, -1); N = 3000; c = N*N; t = 0.1; s
   printf "%.15g", s }'; }
 expect_near scale.ring_T1 "$(csv_get $TEST_OUT/heat.csv 'T[1]' -1)" "$(ring 1)" 1e-7
 expect_near scale.ring_T1500 "$(csv_get $TEST_OUT/heat.csv 'T[1500]' -1)" "$(ring 1500)" 1e-7
+
+# Heat on a square plate, a mesh of 40 x 40 nodes held at 0 on the edge,
+# heated evenly: the band is 81 wide with five entries a row, so KLU.
+# Reference: the discrete Laplacian's sine modes,
+#   U(I, J, t) = sum_kl (2/h)^2 sin(k pi I/h) sin(l pi J/h) q S_k S_l (1 - exp(-L t))/L,
+#   h = M + 1, S_k = sum_I sin(k pi I/h), L = c (4 - 2 cos(k pi/h) - 2 cos(l pi/h)).
+"$NUTC" emit $D/plate.nut -o $TEST_OUT/plate_sim.c
+expect_grep scale.plate_sparse_structure "static const nrt_sparsity jac_S = {1600, 7840," $TEST_OUT/plate_sim.c
+run_task $D/plate.nut warm --stats
+expect_grep scale.plate_klu "linear solver      sparse (KLU)" $TEST_OUT/warm.err
+plate() { awk -v I="$1" -v J="$2" 'BEGIN { pi = atan2(0, -1); M = 40; h = M + 1; c = h*h; t = 0.05; q = 1
+  for (k = 1; k <= M; k++) { S[k] = 0; for (i = 1; i <= M; i++) S[k] += sin(k*pi*i/h) }
+  s = 0
+  for (k = 1; k <= M; k++) for (l = 1; l <= M; l++) {
+    L = c*(4 - 2*cos(k*pi/h) - 2*cos(l*pi/h))
+    s += (2/h)^2 * sin(k*pi*I/h)*sin(l*pi*J/h) * q*S[k]*S[l] * (1 - exp(-L*t))/L }
+  printf "%.15g", s }'; }
+expect_near scale.plate_corner "$(csv_get $TEST_OUT/warm.csv 'U[44]' -1)" "$(plate 1 1)" 1e-7
+expect_near scale.plate_middle "$(csv_get $TEST_OUT/warm.csv 'U[861]' -1)" "$(plate 20 20)" 1e-7
