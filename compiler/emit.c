@@ -1012,6 +1012,83 @@ void emit_check_params(Model *m) {
   for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
 }
 
+/* A name as pre, a number, post around its last number (seg[12].R: "seg[",
+ * 12, "].R"); false when it has none that prints back as it is written. */
+static bool split_name(const char *name, size_t *pre, int *k, size_t *post) {
+  const char *end = NULL, *start;
+  for (const char *c = name; *c; c++)
+    if (*c >= '0' && *c <= '9' && !(c[1] >= '0' && c[1] <= '9')) end = c + 1;
+  if (!end) return false;
+  for (start = end; start > name && start[-1] >= '0' && start[-1] <= '9'; start--) {}
+  if (end - start > 9 || (*start == '0' && end - start > 1)) return false;
+  *k = atoi(start);
+  *pre = (size_t)(start - name);
+  *post = (size_t)(end - name);
+  return true;
+}
+
+/* The tables of a big model (a component array of 10^5 elements has 2*10^5
+ * parameters) as code that fills them when the simulator starts: names of
+ * one pattern (seg[k].R) and equal defaults become C loops like the steps'
+ * runs, instead of megabytes of initialisers for cc to read. */
+enum { PARAM_TABLE_MAX = 512, PARAM_CHUNK = 8192 };
+
+static void emit_param_init(Emit *E) {
+  Model *m = E->m;
+  FILE *out = E->out;
+  int np = m->params.len;
+  size_t text = 1;
+  for (int i = 0; i < np; i++) {
+    size_t pre, post;
+    int k;
+    if (split_name(m->params.data[i].name, &pre, &k, &post)) text += strlen(m->params.data[i].name) + 1;
+  }
+  fprintf(out, "/* the parameters' names and defaults, filled in when the simulator starts */\n"
+               "static const char *param_names[%d];\nstatic double param_defaults[%d];\n"
+               "static char param_text_[%zu];\nstatic size_t param_used_;\n\n"
+               "static void pname_(int i, const char *pre, int k, const char *post) {\n"
+               "  param_names[i] = param_text_ + param_used_;\n"
+               "  param_used_ += (size_t)sprintf(param_text_ + param_used_, \"%%s%%d%%s\", pre, k, post) + 1;\n}\n\n"
+               "static void params_init_(void) {\n", np, np, text);
+  /* statements a chunk at a time: two per parameter would be a peak of
+   * their own (a run that crosses a chunk's end becomes two loops) */
+  StmtVec st = {0};
+  Buf code = {0}, b = {0};
+  for (int i = 0; i < np; i++) {
+    const FParam *p = &m->params.data[i];
+    size_t pre, post;
+    int k;
+    code.len = 0;
+    if (split_name(p->name, &pre, &k, &post)) {
+      buf_printf(&code, "pname_(%d, ", i);
+      c_string(&code, xstrndup(p->name, pre));
+      buf_printf(&code, ", %d, ", k);
+      c_string(&code, p->name + post);
+      buf_puts(&code, ");");
+    } else {
+      buf_printf(&code, "param_names[%d] = ", i);
+      c_string(&code, p->name);
+      buf_puts(&code, ";");
+    }
+    push_code(&st, NULL, &code);
+    code.len = 0;
+    buf_printf(&code, "param_defaults[%d] = ", i);
+    c_number(&code, p->is_num ? p->num : 0);
+    buf_puts(&code, p->is_num ? ";" : ";  /* derived */");
+    push_code(&st, NULL, &code);
+    if (st.len >= 2 * PARAM_CHUNK || i == np - 1) {
+      b.len = 0;
+      emit_stmts(E, &b, "  ", st.data, st.len);
+      fputs(b.data ? b.data : "", out);
+      st.len = 0;
+    }
+  }
+  stmts_free(&st);
+  free(code.data);
+  free(b.data);
+  fputs("}\n\n", out);
+}
+
 static void emit_params(Emit *E) {
   Model *m = E->m;
   FILE *out = E->out;
@@ -1019,6 +1096,8 @@ static void emit_params(Emit *E) {
   /* the two tables a line at a time, straight to the file: a component
    * array of 10^6 elements has 2*10^6 parameters */
   Buf b = {0};
+  if (np > PARAM_TABLE_MAX) emit_param_init(E);
+  else {
   fprintf(out, "static const char *const param_names[%d] = {\n", np ? np : 1);
   for (int i = 0; i < np; i++) {
     b.len = 0;
@@ -1037,8 +1116,10 @@ static void emit_params(Emit *E) {
     fputs(b.data, out);
   }
   if (!np) fputs("  0\n", out);
+  fputs("};\n\n", out);
+  }
   b.len = 0;
-  buf_puts(&b, "};\n\n/* parameters given by expressions, in dependency order (-p overrides) */\n"
+  buf_puts(&b, "/* parameters given by expressions, in dependency order (-p overrides) */\n"
                "static int derive(nrt_inst *in) {\n");
   E->in_derive = true;
   int *order = xalloc(sizeof(int) * (size_t)(np + 1)), *state = xalloc(sizeof(int) * (size_t)(np + 1)), n = 0;
@@ -1469,9 +1550,10 @@ static void emit_model(Emit *E) {
                    "  .coup_names = coup_names, .sub_rhs = sub_rhs,\n", E->nsub, E->coup.len);
   if (m->optim) buf_puts(&b, "  .optim = &optim,\n");
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
-                 "  .output = output,\n};\n\nint main(int argc, char **argv) { return nrt_main(&model, argc, argv); }\n",
+                 "  .output = output,\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
-             p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL");
+             p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL",
+             m->params.len > PARAM_TABLE_MAX ? " params_init_();" : "");
   fputs(b.data, out);
   free(b.data);
 }

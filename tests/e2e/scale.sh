@@ -130,3 +130,19 @@ plate() { awk -v I="$1" -v J="$2" 'BEGIN { pi = atan2(0, -1); M = 40; h = M + 1;
   printf "%.15g", s }'; }
 expect_near scale.plate_corner "$(csv_get $TEST_OUT/warm.csv 'U[44]' -1)" "$(plate 1 1)" 1e-7
 expect_near scale.plate_middle "$(csv_get $TEST_OUT/warm.csv 'U[861]' -1)" "$(plate 20 20)" 1e-7
+
+# A ladder of 300 segments has 604 parameters: their names and defaults are
+# filled in by C loops when the simulator starts, not written out as tables.
+"$NUTC" emit $D/ladder300.nut -o $TEST_OUT/ladder300.c
+expect_grep scale.params_init_loop 'pname_(3 + 2\*k, "seg\[", 1 + k, "\].R");' $TEST_OUT/ladder300.c
+expect_true scale.params_init_small "$(wc -c <$TEST_OUT/ladder300.c) < 40000"
+"$NUTC" build $D/ladder300.nut -o $TEST_OUT/ladder300
+$TEST_OUT/ladder300 --params >$TEST_OUT/ladder300.params
+# every name once, in order, each segment's R = Rtot/N and C = Ctot/N (both 1/300)
+awk 'BEGIN { print "N"; print "Rtot"; print "Ctot"; for (k = 1; k <= 300; k++) printf "seg[%d].R\nseg[%d].C\n", k, k; print "u" }' >$TEST_OUT/ladder300.want
+awk '{ print $1 }' $TEST_OUT/ladder300.params >$TEST_OUT/ladder300.got
+if cmp -s $TEST_OUT/ladder300.want $TEST_OUT/ladder300.got; then echo "PASS scale.params_names"
+else echo "FAIL scale.params_names: --params lists other names than N, Rtot, Ctot, seg[k].R, seg[k].C, u"; fi
+expect_near scale.params_seg300_C "$(awk '$1 == "seg[300].C" { print $3 }' $TEST_OUT/ladder300.params)" "$(awk 'BEGIN { printf "%.17g", 1/300 }')" 1e-15
+$TEST_OUT/ladder300 -p 'seg[150].R=2.5' --params >$TEST_OUT/ladder300.p
+expect_near scale.params_set "$(awk '$1 == "seg[150].R" { print $3 }' $TEST_OUT/ladder300.p)" 2.5 0
