@@ -21,6 +21,7 @@ typedef struct Emit {
   FILE *out;
   int *pre_index;     /* var → index into in->pre, or -1 */
   char *structure;    /* the model's fields that say CVODE's linear solver */
+  Buf startup;        /* code filling big tables when the simulator starts */
   bool transient;
   int nfn;            /* helper functions made so far */
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
@@ -578,7 +579,27 @@ static void pattern_vars(Emit *E, const FExpr *e, const int *col_of, int *stamp,
 
 static int cmp_int(const void *a, const void *b) { return (*(const int *)a > *(const int *)b) - (*(const int *)a < *(const int *)b); }
 
-static void int_table(Buf *f, const char *name, const int *v, int n) {
+/* An int table: an initialiser when small; a big one (a sparse structure of
+ * 10^5 columns) filled when the simulator starts, by statements that become
+ * C loops where its entries advance regularly (E->startup), a chunk of
+ * INT_CHUNK at a time. */
+enum { INT_TABLE_MAX = 4096, INT_CHUNK = 16384 };
+
+static void int_table(Emit *E, Buf *f, const char *name, const int *v, int n) {
+  if (n > INT_TABLE_MAX) {
+    buf_printf(f, "static int %s[%d];  /* filled by tables_init_() */\n", name, n);
+    buf_printf(&E->startup, "  /* %s */\n", name);
+    StmtVec st = {0};
+    for (int i = 0; i < n; i++) {
+      push_line(&st, NULL, "%s[%d] = %d;", name, i, v[i]);
+      if (st.len >= INT_CHUNK || i == n - 1) {
+        emit_stmts(E, &E->startup, "  ", st.data, st.len);
+        st.len = 0;
+      }
+    }
+    stmts_free(&st);
+    return;
+  }
   buf_printf(f, "static const int %s[%d] = {", name, n ? n : 1);
   for (int i = 0; i < n; i++) buf_printf(f, "%s%d", i % 16 ? ", " : i ? ",\n  " : "\n  ", v[i]);
   buf_puts(f, n ? "\n};\n" : "0};\n");
@@ -616,8 +637,8 @@ static void emit_sparsity(Emit *E, Loop *L, int k) {
   for (int j = 0; j < n; j++) qsort(rowind + colptr[j], (size_t)(colptr[j + 1] - colptr[j]), sizeof(int), cmp_int);
   Buf *f = &E->funcs;
   buf_printf(f, "/* loop %d: the structure of its Jacobian (%d unknowns, %d entries) */\n", L->id, n, nnz);
-  int_table(f, xprintf("loop%d_colptr", k), colptr, n + 1);
-  int_table(f, xprintf("loop%d_rowind", k), rowind, nnz);
+  int_table(E, f, xprintf("loop%d_colptr", k), colptr, n + 1);
+  int_table(E, f, xprintf("loop%d_rowind", k), rowind, nnz);
   buf_printf(f, "static const nrt_sparsity loop%d_S = {%d, %d, loop%d_colptr, loop%d_rowind};\n"
                 "static %s *loop%d_ws;\n\n", k, n, nnz, k, k,
              strncmp(L->solver, "kinsol", 6) == 0 ? "nrt_kinsol_ws" : "nrt_sparse", k);
@@ -1475,8 +1496,8 @@ static char *emit_structure(Emit *E, FILE *out) {
   if (!band || (long)nnz * 4 <= (long)n * (ml + mu + 1)) {   /* else the band is mostly full */
     Buf b = {0};
     buf_printf(&b, "/* the structure of d(ydot)/dy: %d states, %d entries (CVODE: sparse, KLU) */\n", n, nnz);
-    int_table(&b, "jac_colptr", colptr, n + 1);
-    int_table(&b, "jac_rowind", rowind, nnz);
+    int_table(E, &b, "jac_colptr", colptr, n + 1);
+    int_table(E, &b, "jac_rowind", rowind, nnz);
     buf_printf(&b, "static const nrt_sparsity jac_S = {%d, %d, jac_colptr, jac_rowind};\n\n", n, nnz);
     fputs(b.data, out);
     free(b.data);
@@ -1517,6 +1538,11 @@ static void emit_model(Emit *E) {
   buf_puts(&b, "}\n\n");
   if (!E->transient) buf_puts(&b, "static int solve(nrt_inst *in) {\n  in->diagnose = 1;  /* one pass: check every value */\n  return steps(in, in->t);\n}\n\n");
   if (m->optim) optim_emit(m, &b);
+  if (E->startup.len) {
+    buf_puts(&b, "/* the big tables, filled when the simulator starts */\nstatic void tables_init_(void) {\n");
+    buf_puts(&b, E->startup.data);
+    buf_puts(&b, "}\n\n");
+  }
   static const char *const kinds[] = {"NRT_STATIC", "NRT_STEADY", "NRT_TRANSIENT"};
   buf_puts(&b, "static const nrt_model model = {\n  .task = ");
   c_string(&b, m->task->name);
@@ -1553,7 +1579,8 @@ static void emit_model(Emit *E) {
                  "  .output = output,\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
              p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL",
-             m->params.len > PARAM_TABLE_MAX ? " params_init_();" : "");
+             m->params.len > PARAM_TABLE_MAX && E->startup.len ? " params_init_(); tables_init_();" :
+             m->params.len > PARAM_TABLE_MAX ? " params_init_();" : E->startup.len ? " tables_init_();" : "");
   fputs(b.data, out);
   free(b.data);
 }
@@ -1779,4 +1806,5 @@ void emit_c(Plan *p, FILE *out) {
   }
   emit_messages(&E);
   emit_model(&E);
+  free(E.startup.data);
 }

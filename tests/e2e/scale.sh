@@ -94,8 +94,11 @@ expect_grep scale.jacobian_needs_cvode_msg "is a setting of method cvode" $TEST_
 #   l_k = 2 c (1 - cos(2 pi k/N)), c = N^2.
 "$NUTC" emit $D/ring.nut -o $TEST_OUT/ring_sim.c
 expect_grep scale.ring_sparse_structure "static const nrt_sparsity jac_S = {3000, 9000," $TEST_OUT/ring_sim.c
-# column 1: rows 1, 2 and 3000 (0-based 0, 1, 2999); column 2: rows 1, 2, 3
-expect_grep scale.ring_first_columns "^  0, 1, 2999, 0, 1, 2, 1, 2, 3," $TEST_OUT/ring_sim.c
+# column 1: rows 1, 2 and 3000 (0-based 0, 1, 2999); columns 2 on: rows
+# j-1, j, j+1, one C loop filling the table when the simulator starts
+expect_grep scale.ring_first_column "jac_rowind\[2\] = 2999;" $TEST_OUT/ring_sim.c
+expect_grep scale.ring_columns_loop "jac_rowind\[3 + 3\*k\] = 0 + k;" $TEST_OUT/ring_sim.c
+expect_true scale.ring_c_small "$(wc -c <$TEST_OUT/ring_sim.c) < 40000"
 # the oscillator network's loop couples every state with every other: no sparse structure
 "$NUTC" emit $D/oscnet.nut -t swing -o $TEST_OUT/oscnet_sim.c
 expect_true scale.oscnet_dense_structure "$(grep -c jac_S $TEST_OUT/oscnet_sim.c) == 0"
