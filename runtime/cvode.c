@@ -181,6 +181,9 @@ static void harvest(cv_run *r) {
  * rows j - mu .. j + ml. */
 static const nrt_sparsity *band_as_sparse(cv_run *r, int n, int ml, int mu) {
   nrt_sparsity *S = &r->band_pattern;
+  if (ml > n - 1) ml = n - 1;
+  if (mu > n - 1) mu = n - 1;
+  if ((double)n * (ml + mu + 1) > 2e9) return NULL;   /* beyond KLU's int indices */
   int *colptr = malloc(sizeof *colptr * ((size_t)n + 1));
   int *rowind = malloc(sizeof *rowind * (size_t)n * (size_t)(ml + mu + 1));
   S->colptr = colptr, S->rowind = rowind;
