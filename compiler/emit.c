@@ -373,7 +373,16 @@ static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
 
 /* The messages' table, at the end of the file (rel_where is declared in the
  * header, before any step uses it). */
+enum { MSG_TABLE_MAX = 512 };
+static void emit_messages_lazy(Emit *E);
+
 static void emit_messages(Emit *E) {
+  if (E->msgs.len > MSG_TABLE_MAX) {
+    emit_messages_lazy(E);
+    xfree(E->msgs.data);
+    E->msgs.data = NULL; E->msgs.len = E->msgs.cap = 0;
+    return;
+  }
   fprintf(E->out, "/* the relations as the messages name them */\nstatic const char *rel_where(int i) {\n"
                   "  static const char *const text[%d] = {\n", E->msgs.len ? E->msgs.len : 1);
   for (int i = 0; i < E->msgs.len; i++) {
@@ -1046,6 +1055,73 @@ static bool split_name(const char *name, size_t *pre, int *k, size_t *post) {
   *pre = (size_t)(start - name);
   *post = (size_t)(end - name);
   return true;
+}
+
+/* A big model's messages (one per relation: flat.nut:1006 (tau*der(x2) =
+ * x1 - x2)) as printf formats with their numbers apart, written by
+ * statements that become C loops where consecutive relations differ only in
+ * numbers, and only when a message is first asked for. */
+enum { MSG_CHUNK = 16384 };
+
+/* the text as a format: each number after the file's name (up to 9 digits,
+ * no leading zero) a %d into ints, % doubled */
+static void msg_format(const char *text, Buf *fmt, IntVec *ints) {
+  const char *line = text;   /* "path:line (...)": numbers from the line on */
+  while (*line && !(line[0] == ':' && line[1] >= '0' && line[1] <= '9')) line++;
+  if (!*line) line = text;
+  for (const char *c = text; *c;) {
+    if (*c >= '0' && *c <= '9' && c > line) {
+      const char *e = c;
+      while (*e >= '0' && *e <= '9') e++;
+      if (e - c <= 9 && (*c != '0' || e - c == 1)) {
+        vec_push(ints, atoi(c));
+        buf_puts(fmt, "%d");
+        c = e;
+        continue;
+      }
+      while (c < e) buf_putc(fmt, *c++);
+      continue;
+    }
+    if (*c == '%') buf_putc(fmt, '%');
+    buf_putc(fmt, *c++);
+  }
+}
+
+static void emit_messages_lazy(Emit *E) {
+  FILE *out = E->out;
+  int n = E->msgs.len;
+  size_t text = 1;
+  for (int i = 0; i < n; i++) text += strlen(E->msgs.data[i]) + 1;
+  fprintf(out, "/* the relations as the messages name them, written when one is first asked for */\n"
+               "#include <stdarg.h>\nstatic const char *where_msg_[%d];\nstatic char where_text_[%zu];\nstatic size_t where_used_;\n\n"
+               "static void where_(int i, const char *fmt, ...) {\n  va_list ap;\n  va_start(ap, fmt);\n"
+               "  where_msg_[i] = where_text_ + where_used_;\n"
+               "  where_used_ += (size_t)vsprintf(where_text_ + where_used_, fmt, ap) + 1;\n  va_end(ap);\n}\n\n"
+               "static void where_init_(void) {\n", n, text);
+  StmtVec st = {0};
+  Buf code = {0}, fmt = {0}, b = {0};
+  IntVec ints = {0};
+  for (int i = 0; i < n; i++) {
+    fmt.len = 0;
+    if (fmt.data) fmt.data[0] = 0;
+    ints.len = 0;
+    msg_format(E->msgs.data[i], &fmt, &ints);
+    code.len = 0;
+    buf_printf(&code, "where_(%d, ", i);
+    c_string(&code, fmt.data ? fmt.data : "");
+    for (int k = 0; k < ints.len; k++) buf_printf(&code, ", %d", ints.data[k]);
+    buf_puts(&code, ");");
+    push_code(&st, NULL, &code);
+    if (st.len >= MSG_CHUNK || i == n - 1) {
+      b.len = 0;
+      emit_stmts(E, &b, "  ", st.data, st.len);
+      fputs(b.data ? b.data : "", out);
+      st.len = 0;
+    }
+  }
+  stmts_free(&st);
+  free(code.data); free(fmt.data); free(b.data);
+  fputs("}\n\nstatic const char *rel_where(int i) {\n  if (!where_used_) where_init_();\n  return where_msg_[i];\n}\n\n", out);
 }
 
 /* The tables of a big model (a component array of 10^5 elements has 2*10^5

@@ -149,3 +149,18 @@ else echo "FAIL scale.params_names: --params lists other names than N, Rtot, Cto
 expect_near scale.params_seg300_C "$(awk '$1 == "seg[300].C" { print $3 }' $TEST_OUT/ladder300.params)" "$(awk 'BEGIN { printf "%.17g", 1/300 }')" 1e-15
 $TEST_OUT/ladder300 -p 'seg[150].R=2.5' --params >$TEST_OUT/ladder300.p
 expect_near scale.params_set "$(awk '$1 == "seg[150].R" { print $3 }' $TEST_OUT/ladder300.p)" 2.5 0
+
+# 600 scalar lags, each its own line and time constant: more than 512
+# messages, so the relations' names are written by C loops when a message
+# is first asked for.  t550 = 0 makes der(x550) infinite: the message must
+# name that relation, its line and its text.
+awk 'BEGIN { print "class Lags {"; print "  var u;"
+  for (k = 1; k <= 600; k++) printf "  param t%d = %s;\n  var x%d = 0;\n", k, k == 550 ? 0 : 1, k
+  print "  rel der(x1) = (u - x1)/t1;"
+  for (k = 2; k <= 600; k++) printf "  rel der(x%d) = (x%d - x%d)/t%d;\n", k, k - 1, k, k
+  print "}"; print "task lags on Lags { given u = 1; find x600; transient(t1 = 0.1, dt = 0.05, method = rk4); }" }' >$TEST_OUT/lags600.nut
+"$NUTC" emit $TEST_OUT/lags600.nut -o $TEST_OUT/lags600_sim.c
+expect_grep scale.messages_loop 'where_(.* + k, ".*lags600.nut:%d (der(x%d) = (x%d - x%d)/t%d)", ' $TEST_OUT/lags600_sim.c
+"$NUTC" run $TEST_OUT/lags600.nut -o $TEST_OUT/lags600.csv 2>$TEST_OUT/lags600.err
+line=$(grep -n 'rel der(x550) ' $TEST_OUT/lags600.nut | cut -d: -f1)
+expect_grep scale.messages_name_550 "lags600.nut:$line (der(x550) = (x549 - x550)/t550) gave a value that is not a number" $TEST_OUT/lags600.err
