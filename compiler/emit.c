@@ -22,6 +22,7 @@ typedef struct Emit {
   int *pre_index;     /* var → index into in->pre, or -1 */
   char *structure;    /* the model's fields that say CVODE's linear solver */
   Buf startup;        /* code filling big tables when the simulator starts */
+  bool have_put_text; /* put_text_ written */
   bool transient;
   int nfn;            /* helper functions made so far */
   Buf funcs;          /* loop / solve1 / subtask functions, emitted before their use */
@@ -373,11 +374,11 @@ static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
 
 /* The messages' table, at the end of the file (rel_where is declared in the
  * header, before any step uses it). */
-enum { MSG_TABLE_MAX = 512 };
+enum { BIG_TABLE = 512 };   /* more texts than this: filled by loops (below) */
 static void emit_messages_lazy(Emit *E);
 
 static void emit_messages(Emit *E) {
-  if (E->msgs.len > MSG_TABLE_MAX) {
+  if (E->msgs.len > BIG_TABLE) {
     emit_messages_lazy(E);
     xfree(E->msgs.data);
     E->msgs.data = NULL; E->msgs.len = E->msgs.cap = 0;
@@ -588,23 +589,140 @@ static void pattern_vars(Emit *E, const FExpr *e, const int *col_of, int *stamp,
 
 static int cmp_int(const void *a, const void *b) { return (*(const int *)a > *(const int *)b) - (*(const int *)a < *(const int *)b); }
 
-/* An int table: an initialiser when small; a big one (a sparse structure of
- * 10^5 columns) filled when the simulator starts, by statements that become
- * C loops where its entries advance regularly (E->startup), a chunk of
- * INT_CHUNK at a time. */
-enum { INT_TABLE_MAX = 4096, INT_CHUNK = 16384 };
+/* ---- big tables, filled when the simulator starts ---------------------------
+ * A big model's tables (the 2*10^5 parameter names of a component array,
+ * the sparse structure of a ring, a message per relation) are not written as
+ * initialisers, megabytes for cc to read, but as statements that become C
+ * loops where consecutive entries differ only in numbers; texts as printf
+ * formats with their numbers apart (put_text_(..., "seg[%d].R", 1 + k)).
+ * The statements go a chunk at a time, as all of them at once would be a
+ * peak of their own (a run across a chunk's end becomes two loops). */
+enum { BIG_INT_TABLE = 4096, STMT_CHUNK = 16384 };
 
+static void flush_stmts(Emit *E, StmtVec *st, Buf *to, bool last) {
+  if (st->len < STMT_CHUNK && !(last && st->len)) return;
+  emit_stmts(E, to, "  ", st->data, st->len);
+  st->len = 0;
+}
+
+/* text as a format: each number after the file's name (up to 9 digits, no
+ * leading zero: it prints back as written) a %d into ints, % doubled */
+static void text_format(const char *text, Buf *fmt, IntVec *ints) {
+  const char *line = text;   /* "path:line (...)": numbers from the line on */
+  while (*line && !(line[0] == ':' && line[1] >= '0' && line[1] <= '9')) line++;
+  if (!*line) line = text;
+  for (const char *c = text; *c;) {
+    if (*c >= '0' && *c <= '9' && c > line) {
+      const char *e = c;
+      while (*e >= '0' && *e <= '9') e++;
+      if (e - c <= 9 && (*c != '0' || e - c == 1)) {
+        vec_push(ints, atoi(c));
+        buf_puts(fmt, "%d");
+        c = e;
+        continue;
+      }
+      while (c < e) buf_putc(fmt, *c++);
+      continue;
+    }
+    if (*c == '%') buf_putc(fmt, '%');
+    buf_putc(fmt, *c++);
+  }
+}
+
+/* scratch of push_text */
+typedef struct TextPush { Buf code, fmt; IntVec ints; } TextPush;
+
+static void push_text(StmtVec *st, TextPush *tp, const char *table, int i, const char *text) {
+  tp->fmt.len = 0;
+  if (tp->fmt.data) tp->fmt.data[0] = 0;
+  tp->ints.len = 0;
+  text_format(text, &tp->fmt, &tp->ints);
+  tp->code.len = 0;
+  buf_printf(&tp->code, "put_text_(%s, %s_text_, &%s_used_, %d, ", table, table, table, i);
+  c_string(&tp->code, tp->fmt.data ? tp->fmt.data : "");
+  for (int k = 0; k < tp->ints.len; k++) buf_printf(&tp->code, ", %d", tp->ints.data[k]);
+  buf_puts(&tp->code, ");");
+  push_code(st, NULL, &tp->code);
+}
+
+static void text_push_free(TextPush *tp) { free(tp->code.data); free(tp->fmt.data); }
+
+/* A table of n texts of bytes in all, and put_text_ once per file. */
+static void text_table_decl(Emit *E, FILE *out, const char *table, int n, size_t bytes) {
+  if (!E->have_put_text) {
+    fputs("#include <stdarg.h>\n/* text i of a table: fmt with its numbers, into the table's buffer */\n"
+          "static void put_text_(const char **tab, char *buf, size_t *used, int i, const char *fmt, ...) {\n"
+          "  va_list ap;\n  va_start(ap, fmt);\n  tab[i] = buf + *used;\n"
+          "  *used += (size_t)vsprintf(buf + *used, fmt, ap) + 1;\n  va_end(ap);\n}\n\n", out);
+    E->have_put_text = true;
+  }
+  fprintf(out, "static const char *%s[%d];\nstatic char %s_text_[%zu];\nstatic size_t %s_used_;\n",
+          table, n, table, bytes + 1, table);
+}
+
+/* A big model's messages, written when one is first asked for. */
+static void emit_messages_lazy(Emit *E) {
+  FILE *out = E->out;
+  int n = E->msgs.len;
+  size_t bytes = 0;
+  for (int i = 0; i < n; i++) bytes += strlen(E->msgs.data[i]) + 1;
+  fputs("/* the relations as the messages name them, written when one is first asked for */\n", out);
+  text_table_decl(E, out, "rel_msgs", n, bytes);
+  StmtVec st = {0};
+  TextPush tp = {0};
+  Buf fill = {0};
+  for (int i = 0; i < n; i++) {
+    push_text(&st, &tp, "rel_msgs", i, E->msgs.data[i]);
+    flush_stmts(E, &st, &fill, i == n - 1);
+  }
+  stmts_free(&st);
+  text_push_free(&tp);
+  fprintf(out, "\nstatic void rel_msgs_fill_(void) {\n%s}\n\n"
+               "static const char *rel_where(int i) {\n  if (!rel_msgs_used_) rel_msgs_fill_();\n  return rel_msgs[i];\n}\n\n",
+          fill.data ? fill.data : "");
+  free(fill.data);
+}
+
+/* A big model's parameter names and defaults, filled by tables_init_(). */
+static void emit_param_fill(Emit *E) {
+  Model *m = E->m;
+  FILE *out = E->out;
+  int np = m->params.len;
+  size_t bytes = 0;
+  for (int i = 0; i < np; i++) bytes += strlen(m->params.data[i].name) + 1;
+  fputs("/* the parameters' names and defaults, filled by tables_init_() */\n", out);
+  text_table_decl(E, out, "param_names", np, bytes);
+  fprintf(out, "static double param_defaults[%d];\n\n", np);
+  StmtVec st = {0};
+  TextPush tp = {0};
+  buf_puts(&E->startup, "  /* param_names */\n");
+  for (int i = 0; i < np; i++) {
+    push_text(&st, &tp, "param_names", i, m->params.data[i].name);
+    flush_stmts(E, &st, &E->startup, i == np - 1);
+  }
+  buf_puts(&E->startup, "  /* param_defaults */\n");
+  for (int i = 0; i < np; i++) {
+    const FParam *p = &m->params.data[i];
+    tp.code.len = 0;
+    buf_printf(&tp.code, "param_defaults[%d] = ", i);
+    c_number(&tp.code, p->is_num ? p->num : 0);
+    buf_puts(&tp.code, p->is_num ? ";" : ";  /* derived */");
+    push_code(&st, NULL, &tp.code);
+    flush_stmts(E, &st, &E->startup, i == np - 1);
+  }
+  stmts_free(&st);
+  text_push_free(&tp);
+}
+
+/* An int table: an initialiser when small, filled by tables_init_() when big. */
 static void int_table(Emit *E, Buf *f, const char *name, const int *v, int n) {
-  if (n > INT_TABLE_MAX) {
+  if (n > BIG_INT_TABLE) {
     buf_printf(f, "static int %s[%d];  /* filled by tables_init_() */\n", name, n);
     buf_printf(&E->startup, "  /* %s */\n", name);
     StmtVec st = {0};
     for (int i = 0; i < n; i++) {
       push_line(&st, NULL, "%s[%d] = %d;", name, i, v[i]);
-      if (st.len >= INT_CHUNK || i == n - 1) {
-        emit_stmts(E, &E->startup, "  ", st.data, st.len);
-        st.len = 0;
-      }
+      flush_stmts(E, &st, &E->startup, i == n - 1);
     }
     stmts_free(&st);
     return;
@@ -1042,150 +1160,6 @@ void emit_check_params(Model *m) {
   for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
 }
 
-/* A name as pre, a number, post around its last number (seg[12].R: "seg[",
- * 12, "].R"); false when it has none that prints back as it is written. */
-static bool split_name(const char *name, size_t *pre, int *k, size_t *post) {
-  const char *end = NULL, *start;
-  for (const char *c = name; *c; c++)
-    if (*c >= '0' && *c <= '9' && !(c[1] >= '0' && c[1] <= '9')) end = c + 1;
-  if (!end) return false;
-  for (start = end; start > name && start[-1] >= '0' && start[-1] <= '9'; start--) {}
-  if (end - start > 9 || (*start == '0' && end - start > 1)) return false;
-  *k = atoi(start);
-  *pre = (size_t)(start - name);
-  *post = (size_t)(end - name);
-  return true;
-}
-
-/* A big model's messages (one per relation: flat.nut:1006 (tau*der(x2) =
- * x1 - x2)) as printf formats with their numbers apart, written by
- * statements that become C loops where consecutive relations differ only in
- * numbers, and only when a message is first asked for. */
-enum { MSG_CHUNK = 16384 };
-
-/* the text as a format: each number after the file's name (up to 9 digits,
- * no leading zero) a %d into ints, % doubled */
-static void msg_format(const char *text, Buf *fmt, IntVec *ints) {
-  const char *line = text;   /* "path:line (...)": numbers from the line on */
-  while (*line && !(line[0] == ':' && line[1] >= '0' && line[1] <= '9')) line++;
-  if (!*line) line = text;
-  for (const char *c = text; *c;) {
-    if (*c >= '0' && *c <= '9' && c > line) {
-      const char *e = c;
-      while (*e >= '0' && *e <= '9') e++;
-      if (e - c <= 9 && (*c != '0' || e - c == 1)) {
-        vec_push(ints, atoi(c));
-        buf_puts(fmt, "%d");
-        c = e;
-        continue;
-      }
-      while (c < e) buf_putc(fmt, *c++);
-      continue;
-    }
-    if (*c == '%') buf_putc(fmt, '%');
-    buf_putc(fmt, *c++);
-  }
-}
-
-static void emit_messages_lazy(Emit *E) {
-  FILE *out = E->out;
-  int n = E->msgs.len;
-  size_t text = 1;
-  for (int i = 0; i < n; i++) text += strlen(E->msgs.data[i]) + 1;
-  fprintf(out, "/* the relations as the messages name them, written when one is first asked for */\n"
-               "#include <stdarg.h>\nstatic const char *where_msg_[%d];\nstatic char where_text_[%zu];\nstatic size_t where_used_;\n\n"
-               "static void where_(int i, const char *fmt, ...) {\n  va_list ap;\n  va_start(ap, fmt);\n"
-               "  where_msg_[i] = where_text_ + where_used_;\n"
-               "  where_used_ += (size_t)vsprintf(where_text_ + where_used_, fmt, ap) + 1;\n  va_end(ap);\n}\n\n"
-               "static void where_init_(void) {\n", n, text);
-  StmtVec st = {0};
-  Buf code = {0}, fmt = {0}, b = {0};
-  IntVec ints = {0};
-  for (int i = 0; i < n; i++) {
-    fmt.len = 0;
-    if (fmt.data) fmt.data[0] = 0;
-    ints.len = 0;
-    msg_format(E->msgs.data[i], &fmt, &ints);
-    code.len = 0;
-    buf_printf(&code, "where_(%d, ", i);
-    c_string(&code, fmt.data ? fmt.data : "");
-    for (int k = 0; k < ints.len; k++) buf_printf(&code, ", %d", ints.data[k]);
-    buf_puts(&code, ");");
-    push_code(&st, NULL, &code);
-    if (st.len >= MSG_CHUNK || i == n - 1) {
-      b.len = 0;
-      emit_stmts(E, &b, "  ", st.data, st.len);
-      fputs(b.data ? b.data : "", out);
-      st.len = 0;
-    }
-  }
-  stmts_free(&st);
-  free(code.data); free(fmt.data); free(b.data);
-  fputs("}\n\nstatic const char *rel_where(int i) {\n  if (!where_used_) where_init_();\n  return where_msg_[i];\n}\n\n", out);
-}
-
-/* The tables of a big model (a component array of 10^5 elements has 2*10^5
- * parameters) as code that fills them when the simulator starts: names of
- * one pattern (seg[k].R) and equal defaults become C loops like the steps'
- * runs, instead of megabytes of initialisers for cc to read. */
-enum { PARAM_TABLE_MAX = 512, PARAM_CHUNK = 8192 };
-
-static void emit_param_init(Emit *E) {
-  Model *m = E->m;
-  FILE *out = E->out;
-  int np = m->params.len;
-  size_t text = 1;
-  for (int i = 0; i < np; i++) {
-    size_t pre, post;
-    int k;
-    if (split_name(m->params.data[i].name, &pre, &k, &post)) text += strlen(m->params.data[i].name) + 1;
-  }
-  fprintf(out, "/* the parameters' names and defaults, filled in when the simulator starts */\n"
-               "static const char *param_names[%d];\nstatic double param_defaults[%d];\n"
-               "static char param_text_[%zu];\nstatic size_t param_used_;\n\n"
-               "static void pname_(int i, const char *pre, int k, const char *post) {\n"
-               "  param_names[i] = param_text_ + param_used_;\n"
-               "  param_used_ += (size_t)sprintf(param_text_ + param_used_, \"%%s%%d%%s\", pre, k, post) + 1;\n}\n\n"
-               "static void params_init_(void) {\n", np, np, text);
-  /* statements a chunk at a time: two per parameter would be a peak of
-   * their own (a run that crosses a chunk's end becomes two loops) */
-  StmtVec st = {0};
-  Buf code = {0}, b = {0};
-  for (int i = 0; i < np; i++) {
-    const FParam *p = &m->params.data[i];
-    size_t pre, post;
-    int k;
-    code.len = 0;
-    if (split_name(p->name, &pre, &k, &post)) {
-      buf_printf(&code, "pname_(%d, ", i);
-      c_string(&code, xstrndup(p->name, pre));
-      buf_printf(&code, ", %d, ", k);
-      c_string(&code, p->name + post);
-      buf_puts(&code, ");");
-    } else {
-      buf_printf(&code, "param_names[%d] = ", i);
-      c_string(&code, p->name);
-      buf_puts(&code, ";");
-    }
-    push_code(&st, NULL, &code);
-    code.len = 0;
-    buf_printf(&code, "param_defaults[%d] = ", i);
-    c_number(&code, p->is_num ? p->num : 0);
-    buf_puts(&code, p->is_num ? ";" : ";  /* derived */");
-    push_code(&st, NULL, &code);
-    if (st.len >= 2 * PARAM_CHUNK || i == np - 1) {
-      b.len = 0;
-      emit_stmts(E, &b, "  ", st.data, st.len);
-      fputs(b.data ? b.data : "", out);
-      st.len = 0;
-    }
-  }
-  stmts_free(&st);
-  free(code.data);
-  free(b.data);
-  fputs("}\n\n", out);
-}
-
 static void emit_params(Emit *E) {
   Model *m = E->m;
   FILE *out = E->out;
@@ -1193,7 +1167,7 @@ static void emit_params(Emit *E) {
   /* the two tables a line at a time, straight to the file: a component
    * array of 10^6 elements has 2*10^6 parameters */
   Buf b = {0};
-  if (np > PARAM_TABLE_MAX) emit_param_init(E);
+  if (np > BIG_TABLE) emit_param_fill(E);
   else {
   fprintf(out, "static const char *const param_names[%d] = {\n", np ? np : 1);
   for (int i = 0; i < np; i++) {
@@ -1655,8 +1629,7 @@ static void emit_model(Emit *E) {
                  "  .output = output,\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
              p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL",
-             m->params.len > PARAM_TABLE_MAX && E->startup.len ? " params_init_(); tables_init_();" :
-             m->params.len > PARAM_TABLE_MAX ? " params_init_();" : E->startup.len ? " tables_init_();" : "");
+             E->startup.len ? " tables_init_();" : "");
   fputs(b.data, out);
   free(b.data);
 }

@@ -137,7 +137,7 @@ expect_near scale.plate_middle "$(csv_get $TEST_OUT/warm.csv 'U[861]' -1)" "$(pl
 # A ladder of 300 segments has 604 parameters: their names and defaults are
 # filled in by C loops when the simulator starts, not written out as tables.
 "$NUTC" emit $D/ladder300.nut -o $TEST_OUT/ladder300.c
-expect_grep scale.params_init_loop 'pname_(3 + 2\*k, "seg\[", 1 + k, "\].R");' $TEST_OUT/ladder300.c
+expect_grep scale.params_init_loop 'put_text_(param_names, param_names_text_, &param_names_used_, 3 + 2\*k, "seg\[%d\].R", 1 + k);' $TEST_OUT/ladder300.c
 expect_true scale.params_init_small "$(wc -c <$TEST_OUT/ladder300.c) < 40000"
 "$NUTC" build $D/ladder300.nut -o $TEST_OUT/ladder300
 $TEST_OUT/ladder300 --params >$TEST_OUT/ladder300.params
@@ -160,7 +160,7 @@ awk 'BEGIN { print "class Lags {"; print "  var u;"
   for (k = 2; k <= 600; k++) printf "  rel der(x%d) = (x%d - x%d)/t%d;\n", k, k - 1, k, k
   print "}"; print "task lags on Lags { given u = 1; find x600; transient(t1 = 0.1, dt = 0.05, method = rk4); }" }' >$TEST_OUT/lags600.nut
 "$NUTC" emit $TEST_OUT/lags600.nut -o $TEST_OUT/lags600_sim.c
-expect_grep scale.messages_loop 'where_(.* + k, ".*lags600.nut:%d (der(x%d) = (x%d - x%d)/t%d)", ' $TEST_OUT/lags600_sim.c
+expect_grep scale.messages_loop 'put_text_(rel_msgs, rel_msgs_text_, &rel_msgs_used_, .* + k, ".*lags600.nut:%d (der(x%d) = (x%d - x%d)/t%d)", ' $TEST_OUT/lags600_sim.c
 "$NUTC" run $TEST_OUT/lags600.nut -o $TEST_OUT/lags600.csv 2>$TEST_OUT/lags600.err
 line=$(grep -n 'rel der(x550) ' $TEST_OUT/lags600.nut | cut -d: -f1)
 expect_grep scale.messages_name_550 "lags600.nut:$line (der(x550) = (x549 - x550)/t550) gave a value that is not a number" $TEST_OUT/lags600.err
