@@ -21,7 +21,7 @@ RUNTIME_OBJ  = $(RUNTIME_SRC:%.c=$(BUILD)/%.o)
 all: $(BUILD)/nutc $(BUILD)/libnutrt.a
 
 $(BUILD)/nutc: $(COMPILER_OBJ)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@.tmp $^ -lm && mv $@.tmp $@   # whole, never half-linked
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@.tmp $^ -ludunits2 -lm && mv $@.tmp $@   # whole, never half-linked
 
 $(BUILD)/libnutrt.a: $(RUNTIME_OBJ)
 	rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@   # whole, never half-written
@@ -64,7 +64,7 @@ FUZZ_SRC = $(filter-out compiler/main.c,$(COMPILER_SRC))
 $(BUILD)/fuzz_nutc: fuzz/fuzz_nutc.c $(FUZZ_SRC) compiler/*.h
 	@mkdir -p $(BUILD)
 	clang -std=c11 -g -O2 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-	  $(CPPFLAGS) -o $@ fuzz/fuzz_nutc.c $(FUZZ_SRC) -lm
+	  $(CPPFLAGS) -o $@ fuzz/fuzz_nutc.c $(FUZZ_SRC) -ludunits2 -lm
 
 fuzz: $(BUILD)/fuzz_nutc
 	@mkdir -p $(BUILD)/fuzz-corpus $(BUILD)/fuzz-seeds

@@ -65,6 +65,9 @@ typedef struct Lexer {
  * Punctuators: ( ) [ ] { } , ; : . .. = -> + - * / ^ < <= > >= == != */
 void lex_init(Lexer *L, SrcFile *f);
 void lex_next(Lexer *L, Token *t);     /* TK_EOF at the end, and again after it */
+/* Right after a `[` that opens a unit: its text up to the `]` on the same
+ * line, as a TK_STR token (blanks trimmed); the lexer moves past the `]`. */
+void lex_unit(Lexer *L, Token *t);
 Token *lex_file(SrcFile *f);           /* every token, ending with TK_EOF (tests) */
 
 /* ---- expressions ------------------------------------------------------------- */
@@ -121,6 +124,12 @@ struct Expr {
 };
 _Static_assert(sizeof(Expr) <= 48, "Expr grew");
 
+/* A declared unit, `[bar]` (units.h: its dimension and conversion); unit
+ * NULL when none was written.  Values written with a unit are SI in the
+ * tree already: the parser converts them. */
+struct Unit;
+typedef struct UnitSpec { const struct Unit *unit; Pos pos; } UnitSpec;
+
 /* ---- classes ----------------------------------------------------------------- */
 typedef struct Mod Mod;
 typedef struct TypeRef {
@@ -137,6 +146,7 @@ struct Mod {
   Expr *value;          /* `= expr`, or NULL */
   TypeRef *type;        /* `: Class(...)` (class choice), or NULL */
   Pos pos;
+  UnitSpec unit;        /* `= 2 [m]` */
 };
 
 typedef enum {
@@ -169,9 +179,10 @@ struct Member {
   Expr *value;          /* PARAM value, VAR start value, FUN body */
   const char *descr;    /* PARAM VAR ALIAS: description string after the declarator, or NULL */
   union {
-    struct {            /* VAR */
+    struct {            /* VAR (and PARAM: unit only) */
       Expr *dim;        /* array size, or NULL */
       TypeRef *type;    /* component type, or NULL for a real */
+      UnitSpec unit;    /* var p [Pa], param A = 1e-6 [m2] */
     };
     struct { Ref *refs; int nrefs; };                 /* ALIAS elements */
     struct { const char **fparams; int nfparams; };   /* FUN */
@@ -208,7 +219,7 @@ typedef struct Setting {        /* name = expr  (method = rk4 is an EX_REF) */
   Pos pos;
 } Setting;
 
-typedef struct Given { Ref target; Expr *value; Pos pos; } Given;
+typedef struct Given { Ref target; Expr *value; Pos pos; UnitSpec unit; } Given;
 
 /* vary name in [lo, hi] = start */
 typedef struct Vary { Ref target; Expr *lo, *hi, *start; Pos pos; } Vary;
@@ -220,10 +231,12 @@ typedef struct Task {
   TypeRef on;                    /* class with task-level modifications */
   Given *givens; int ngivens;
   Ref *finds; int nfinds;
+  UnitSpec *find_units;          /* per find: the unit to show it in (find Qp [L/min]) */
   TaskKind kind; bool kind_set; Pos kind_pos;
   Setting *settings; int nsettings;       /* transient(...) arguments */
   const char *output; Pos output_pos;
   Ref *plots; int nplots;
+  UnitSpec *plot_units;
   /* optimisation (issue 7) */
   Vary *varies; int nvaries;
   Expr *minimize; Pos minimize_pos;

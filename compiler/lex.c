@@ -329,6 +329,24 @@ void lex_next(Lexer *L, Token *t) {
   else if (!punctuator(L, t)) invalid_char(L, L->p);
 }
 
+void lex_unit(Lexer *L, Token *t) {
+  const char *open = L->p - 1, *q = L->p;
+  while (q < L->end && *q != ']' && *q != '\n') {
+    unsigned char c = (unsigned char)*q;
+    if ((c < ' ' && c != '\t') || c == 0x7f || c == '[') invalid_char(L, q);
+    q++;
+  }
+  if (q >= L->end || *q != ']') error_at(pos_of(L, open), "expected ']' to close the unit");
+  const char *s = L->p, *e = q;
+  trim(&s, &e);
+  if (s == e) error_at(pos_of(L, open), "empty unit");
+  new_token(L, t, TK_STR, TOK_NONE, s, e);
+  t->str = t->text;
+  L->p = q + 1;
+  L->after = pos_of(L, q + 1);
+  L->after_loc = q + 1;
+}
+
 /* The parser pulls tokens one by one; the unit tests look at a whole file's. */
 Token *lex_file(SrcFile *f) {
   Lexer L;

@@ -8,6 +8,9 @@
  * at a fixed limit, so that no input can overflow the C stack.
  */
 #include "ast.h"
+#include "units.h"
+
+#include <ctype.h>
 
 #include <errno.h>
 #include <stdio.h>
@@ -32,6 +35,9 @@ typedef struct Parser {
   bool recording;
   VEC(char) text;
   const char *text_end;
+  /* While a value that may end in a unit is read (param A = B [m2]), a `[`
+   * after a blank starts the unit, not an index of the name before it. */
+  bool unit_may_follow;
 } Parser;
 
 static Expr *expr(Parser *P);
@@ -148,6 +154,71 @@ static void expect_rbrace(Parser *P, const Token *lbrace) {
   error_at(P->tok.pos, "expected '}' before %s", tok_desc(&P->tok));
 }
 
+/* ---- units -------------------------------------------------------------------
+ * A unit is written in square brackets after a declared name or a value:
+ * `var p1 [Pa]`, `param nu = 46 [cSt]`.  An array size sits right after
+ * its name (`var p[N]`); a `[` after a blank is a unit (`var F [N]`). */
+
+static bool blank_before(const Token *t) {
+  return t->pos.file && t->loc > t->pos.file->text && isspace((unsigned char)t->loc[-1]);
+}
+
+/* [ "[" unit "]" ] — the unit's text is taken as written (L/min, N*m/rad,
+ * m^2 are no tokens of the language) and read by UDUNITS-2. */
+static UnitSpec unit_spec(Parser *P) {
+  UnitSpec u = {0};
+  if (!at(P, TOK_LBRACKET) || P->has_next) return u;
+  Token text;
+  lex_unit(&P->lex, &text);
+  u.pos = text.pos;
+  u.unit = unit_parse(text.str, text.pos);
+  lex_next(&P->lex, &P->tok);
+  return u;
+}
+
+static Expr *new_expr(ExprKind kind, Pos pos);
+static Expr *new_binary(OpKind op, Pos pos, Expr *lhs, Expr *rhs);
+
+static Expr *num_expr(double v, Pos pos) {
+  Expr *e = new_expr(EX_NUM, pos);
+  e->num = v;
+  return e;
+}
+
+/* The value e, written in unit u, in SI: a number is converted here, once;
+ * sweep(a, b, n) converts its ends; anything else becomes scale*e + offset. */
+static Expr *in_si(Expr *e, UnitSpec u) {
+  if (!e || !u.unit || u.unit->identity) return e;
+  if (e->kind == EX_NUM) { e->num = unit_to_si(u.unit, e->num); return e; }
+  if (e->kind == EX_UNARY && e->op == OP_NEG && e->lhs->kind == EX_NUM)
+    return num_expr(unit_to_si(u.unit, -e->lhs->num), e->pos);
+  if (e->kind == EX_CALL && e->ref.nsegs == 1 && strcmp(e->ref.segs[0].name, "sweep") == 0 && e->nargs == 3) {
+    e->args[0] = in_si(e->args[0], u);
+    e->args[1] = in_si(e->args[1], u);
+    return e;
+  }
+  Expr *r = new_binary(OP_MUL, u.pos, e, num_expr(u.unit->scale, u.pos));
+  if (u.unit->offset) r = new_binary(OP_ADD, u.pos, r, num_expr(u.unit->offset, u.pos));
+  return r;
+}
+
+/* A value that may end in its unit: `= 210 [bar]`.  *unit is the declared
+ * one (var p [Pa] = 2 [bar]): the value's unit converts the value and must
+ * have its dimension; without a declared unit it becomes the declared one. */
+static Expr *value_with_unit(Parser *P, UnitSpec *unit) {
+  bool was = P->unit_may_follow;
+  P->unit_may_follow = true;
+  Expr *e = expr(P);
+  P->unit_may_follow = was;
+  UnitSpec own = unit_spec(P);
+  if (!own.unit) return in_si(e, *unit);
+  if (unit->unit && !dim_equal(unit->unit->dim, own.unit->dim))
+    error_at(own.pos, "a value in %s (%s) for a quantity declared in %s (%s)", own.unit->text,
+             dim_text(own.unit->dim), unit->unit->text, dim_text(unit->unit->dim));
+  if (!unit->unit) *unit = own;
+  return in_si(e, own);
+}
+
 /* ---- references -------------------------------------------------------------- */
 
 /* a.b[expr].c — one optional index per name. */
@@ -159,7 +230,7 @@ static Ref ref(Parser *P, const char *what) {
   do {
     Token name = expect_name(P, what);
     RefSeg seg = {name.text, NULL, name.pos};
-    if (at(P, TOK_LBRACKET)) {
+    if (at(P, TOK_LBRACKET) && !(P->unit_may_follow && blank_before(&P->tok))) {
       enter(P);
       advance(P);
       seg.index = expr(P);
@@ -191,14 +262,23 @@ static Ref *ref_list(Parser *P, const char *what, int *n) {
   return refs.data;
 }
 
-/* ref {, ref} appended to list[0..*n) (`find a; find b;` is `find a, b;`). */
-static Ref *append_ref_list(Parser *P, const char *what, Ref *list, int *n) {
-  int more;
-  Ref *refs = ref_list(P, what, &more);
-  Ref *all = xrealloc_arr(list, (size_t)*n, (size_t)(*n + more), sizeof *all);
-  memcpy(all + *n, refs, (size_t)more * sizeof *refs);
-  *n += more;
-  return all;
+/* name [unit] {, name [unit]} appended to *list (finds, plots), each with its
+ * unit (or none) in *units. */
+static void append_outputs(Parser *P, const char *what, Ref **list, UnitSpec **units, int *n) {
+  VEC(Ref) refs = {0};
+  VEC(UnitSpec) us = {0};
+  bool was = P->unit_may_follow;
+  P->unit_may_follow = true;
+  do {
+    vec_push(&refs, ref(P, what));
+    vec_push(&us, unit_spec(P));
+  } while (consume(P, TOK_COMMA));
+  P->unit_may_follow = was;
+  *list = xrealloc_arr(*list, (size_t)*n, (size_t)(*n + refs.len), sizeof **list);
+  *units = xrealloc_arr(*units, (size_t)*n, (size_t)(*n + refs.len), sizeof **units);
+  memcpy(*list + *n, refs.data, (size_t)refs.len * sizeof *refs.data);
+  memcpy(*units + *n, us.data, (size_t)us.len * sizeof *us.data);
+  *n += refs.len;
 }
 
 /* ---- expressions -------------------------------------------------------------- */
@@ -463,7 +543,7 @@ static Mod mod(Parser *P) {
   Mod m = {0};
   m.pos = P->tok.pos;
   m.target = ref(P, "name of a parameter or component to modify");
-  if (consume(P, TOK_EQ)) m.value = expr(P);
+  if (consume(P, TOK_EQ)) m.value = value_with_unit(P, &m.unit);
   else if (consume(P, TOK_COLON)) m.type = type_ref(P);
   else error_at(P->tok.pos, "expected '=' or ':' in modification");
   return m;
@@ -507,13 +587,14 @@ static const char *descr(Parser *P) {
   return P->tok.kind == TK_STR ? advance(P).str : NULL;
 }
 
-/* param name [= expr] ["descr"] {, ...} ; */
+/* param name [unit] [= expr [unit]] ["descr"] {, ...} ; */
 static void param_decl(Parser *P, const char *doc, MemberVec *out) {
   do {
     Token name = expect_name(P, "parameter name");
     Member *m = new_member(M_PARAM, name.pos, doc);
     m->name = name.text;
-    if (consume(P, TOK_EQ)) m->value = expr(P);
+    m->unit = unit_spec(P);
+    if (consume(P, TOK_EQ)) m->value = value_with_unit(P, &m->unit);
     m->descr = descr(P);
     if (!at(P, TOK_COMMA) && !at(P, TOK_SEMI)) {
       if (!m->value) error_at(P->tok.pos, "expected '=' in parameter declaration");
@@ -524,18 +605,22 @@ static void param_decl(Parser *P, const char *doc, MemberVec *out) {
   expect(P, TOK_SEMI, "after declaration");
 }
 
-/* var name [ "[" expr "]" ] [ ":" type ] [ "=" expr ] ["descr"] {, ...} ; */
+/* var name [ "[" expr "]" ] [unit] [ ":" type ] [ "=" expr [unit] ] ["descr"] {, ...} ; */
 static void var_decl(Parser *P, const char *doc, MemberVec *out) {
   do {
     Token name = expect_name(P, "variable name");
     Member *m = new_member(M_VAR, name.pos, doc);
     m->name = name.text;
-    if (consume(P, TOK_LBRACKET)) {
+    if (at(P, TOK_LBRACKET) && !blank_before(&P->tok)) {
+      advance(P);
       m->dim = expr(P);
       expect(P, TOK_RBRACKET, "after array size");
     }
+    m->unit = unit_spec(P);
     if (consume(P, TOK_COLON)) m->type = type_ref(P);
-    if (consume(P, TOK_EQ)) m->value = expr(P);
+    if (m->type && m->unit.unit)
+      error_at(m->unit.pos, "a component has no unit (its variables have): '%s' is a %s", m->name, m->type->name);
+    if (consume(P, TOK_EQ)) m->value = value_with_unit(P, &m->unit);
     m->descr = descr(P);
     vec_push(out, m);
   } while (consume(P, TOK_COMMA));
@@ -868,7 +953,7 @@ static void given_item(Parser *P, Task *t) {
     g.pos = P->tok.pos;
     g.target = ref(P, "name of a variable or parameter");
     expect(P, TOK_EQ, "after the name in 'given'");
-    g.value = expr(P);
+    g.value = value_with_unit(P, &g.unit);
     PUSH(t->givens, t->ngivens, g);
   } while (consume(P, TOK_COMMA));
 }
@@ -912,7 +997,7 @@ static void task_item(Parser *P, Task *t) {
   Token kw_copy = P->tok;
   const Token *kw = &kw_copy;
   if (consume(P, TOK_GIVEN)) given_item(P, t);
-  else if (consume(P, TOK_FIND)) t->finds = append_ref_list(P, "name of a variable to find", t->finds, &t->nfinds);
+  else if (consume(P, TOK_FIND)) append_outputs(P, "name of a variable to find", &t->finds, &t->find_units, &t->nfinds);
   else if (consume(P, TOK_STATIC)) kind_item(P, t, kw, TASK_STATIC);
   else if (consume(P, TOK_STEADY)) kind_item(P, t, kw, TASK_STEADY);
   else if (consume(P, TOK_TRANSIENT)) kind_item(P, t, kw, TASK_TRANSIENT);
@@ -920,7 +1005,7 @@ static void task_item(Parser *P, Task *t) {
     once(t->output, kw);
     t->output = expect_string(P, "a file name string after 'output'").str;
     t->output_pos = kw->pos;
-  } else if (consume(P, TOK_PLOT)) t->plots = append_ref_list(P, "name of a variable to plot", t->plots, &t->nplots);
+  } else if (consume(P, TOK_PLOT)) append_outputs(P, "name of a variable to plot", &t->plots, &t->plot_units, &t->nplots);
   else if (consume(P, TOK_VARY)) vary_item(P, t);
   else if (consume(P, TOK_MINIMIZE)) {
     once(t->minimize, kw);

@@ -35,7 +35,7 @@ for src in tests/unit/test_*.c; do
   name=$(basename "$src" .c)
   exe="$OUT/$name"
   if ! ${CC:-cc} -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 ${NUTC_SIM_CFLAGS:-} \
-       -Iruntime -Icompiler -Itests/unit -o "$exe" "$src" $COMPILER_OBJS "$BUILD/libnutrt.a" $RT_LIBS \
+       -Iruntime -Icompiler -Itests/unit -o "$exe" "$src" $COMPILER_OBJS "$BUILD/libnutrt.a" $RT_LIBS -ludunits2 \
        >"$OUT/$name.build" 2>&1; then
     echo "FAIL $name: does not compile" >>"$log"; sed 's/^/    /' "$OUT/$name.build" | head -20 >&2
     continue

@@ -1,0 +1,205 @@
+/*
+ * units.c — units read by UDUNITS-2 and the arithmetic of dimensions
+ * (see units.h).
+ *
+ * UDUNITS-2 knows the prefixes, the derived and the customary units
+ * (bar, cSt, L/min, rpm, degC); nutc asks it once per spelling, walks
+ * the unit down to its SI product of base units (ut_accept_visitor) for
+ * the dimension, and keeps its converter to that product for values.
+ */
+#include "units.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <udunits2.h>
+
+static ut_system *units_system;
+static HashMap units_by_text;
+
+/* The database is read on the first unit, so that a file without units
+ * costs nothing. */
+static ut_system *system_at(Pos pos) {
+  if (units_system) return units_system;
+  ut_set_error_message_handler(ut_ignore);
+  units_system = ut_read_xml(NULL);
+  if (!units_system)
+    error_at(pos, "cannot read the UDUNITS-2 units database (is libudunits2-data installed? "
+             "UDUNITS2_XML_PATH names another)");
+  return units_system;
+}
+
+/* ---- walking a unit down to its dimension -------------------------------- */
+
+typedef struct Walk {
+  Dim dim;
+  const ut_unit *si;    /* the product of base units it is a multiple of */
+  bool scaled;          /* met a Galilean unit: a scale or an offset */
+  const char *bad;      /* why it cannot be used, or NULL */
+} Walk;
+
+static int base_index(const ut_unit *u) {
+  static const char *const names[] = {
+    [DIM_KG] = "kilogram", [DIM_M] = "meter", [DIM_S] = "second", [DIM_A] = "ampere",
+    [DIM_K] = "kelvin", [DIM_MOL] = "mole", [DIM_CD] = "candela", [DIM_RAD] = "radian",
+  };
+  const char *name = ut_get_name(u, UT_ASCII);
+  for (int i = 0; name && i < DIM_COUNT; i++)
+    if (strcmp(name, names[i]) == 0) return i;
+  return -1;   /* steradian: dimensionless */
+}
+
+static ut_status visit_basic(const ut_unit *u, void *arg) {
+  Walk *w = arg;
+  int i = base_index(u);
+  if (i >= 0) w->dim.e[i] += DIM_DEN;
+  w->si = u;
+  return UT_SUCCESS;
+}
+
+static ut_status visit_product(const ut_unit *u, int n, const ut_unit *const *bases, const int *powers,
+                               void *arg) {
+  Walk *w = arg;
+  for (int k = 0; k < n; k++) {
+    int i = base_index(bases[k]);
+    if (i >= 0) w->dim.e[i] = (short)(w->dim.e[i] + powers[k] * DIM_DEN);
+  }
+  w->si = u;
+  return UT_SUCCESS;
+}
+
+static ut_visitor walker;
+
+static ut_status visit_galilean(const ut_unit *u, double scale, const ut_unit *under, double offset,
+                                void *arg) {
+  (void)u; (void)scale; (void)offset;
+  ((Walk *)arg)->scaled = true;
+  return ut_accept_visitor(under, &walker, arg);
+}
+
+static ut_status visit_timestamp(const ut_unit *u, const ut_unit *t, double origin, void *arg) {
+  (void)u; (void)t; (void)origin;
+  ((Walk *)arg)->bad = "a time stamp is not a unit of a model's quantity";
+  return UT_SUCCESS;
+}
+
+static ut_status visit_log(const ut_unit *u, double base, const ut_unit *ref, void *arg) {
+  (void)u; (void)base; (void)ref;
+  ((Walk *)arg)->bad = "a logarithmic unit cannot be converted to SI by a scale";
+  return UT_SUCCESS;
+}
+
+static ut_visitor walker = {visit_basic, visit_product, visit_galilean, visit_timestamp, visit_log};
+
+/* ---- units ------------------------------------------------------------------ */
+
+static bool is_number(const char *s) {
+  char *end;
+  strtod(s, &end);
+  return end != s && *end == 0;
+}
+
+static const Unit *read_unit(const char *text, Pos pos) {
+  /* The knowledge base writes [-] for "no unit"; UDUNITS-2 spells it 1. */
+  const char *spelling = strcmp(text, "-") == 0 ? "1" : text;
+  if (is_number(spelling) && strcmp(spelling, "1") != 0)
+    error_at(pos, "a unit cannot be a number ('%s'); an array size goes right after the name, "
+             "without a blank: x[%s]", text, text);
+  ut_system *sys = system_at(pos);
+  ut_unit *u = ut_parse(sys, spelling, UT_UTF8);
+  if (!u) error_at(pos, "unknown unit '%s'", text);
+  Walk w = {0};
+  if (ut_accept_visitor(u, &walker, &w) != UT_SUCCESS || (!w.bad && !w.si)) w.bad = "UDUNITS-2 cannot take it apart";
+  if (w.bad) error_at(pos, "unit '%s': %s", text, w.bad);
+  Unit *unit = xalloc(sizeof *unit);
+  unit->text = text;
+  unit->dim = w.dim;
+  unit->identity = !w.scaled;
+  unit->scale = 1;
+  if (unit->identity) return unit;
+  cv_converter *to = ut_get_converter(u, (ut_unit *)w.si), *back = ut_get_converter((ut_unit *)w.si, u);
+  if (!to || !back) error_at(pos, "unit '%s': UDUNITS-2 gives no conversion to SI", text);
+  unit->conv = to;
+  unit->inverse = back;
+  unit->offset = cv_convert_double(to, 0);
+  unit->scale = cv_convert_double(to, 1) - unit->offset;
+  return unit;
+}
+
+const Unit *unit_parse(const char *text, Pos pos) {
+  const Unit *u = hashmap_get(&units_by_text, text);
+  if (!u) {
+    u = read_unit(intern_str(text), pos);
+    hashmap_put(&units_by_text, u->text, (void *)u);
+  }
+  return u;
+}
+
+double unit_to_si(const Unit *u, double x) {
+  return u->identity ? x : cv_convert_double(u->conv, x);
+}
+
+double unit_from_si(const Unit *u, double si) {
+  return u->identity ? si : cv_convert_double(u->inverse, si);
+}
+
+/* ---- dimensions ------------------------------------------------------------- */
+
+bool dim_equal(Dim a, Dim b) {
+  for (int i = 0; i < DIM_COMPARED; i++)
+    if (a.e[i] != b.e[i]) return false;
+  return true;
+}
+
+bool dim_is_none(Dim a) { return dim_equal(a, dim_none()); }
+
+Dim dim_mul(Dim a, Dim b) {
+  for (int i = 0; i < DIM_COUNT; i++) a.e[i] = (short)(a.e[i] + b.e[i]);
+  return a;
+}
+
+Dim dim_div(Dim a, Dim b) {
+  for (int i = 0; i < DIM_COUNT; i++) a.e[i] = (short)(a.e[i] - b.e[i]);
+  return a;
+}
+
+bool dim_pow(Dim a, long num, long den, Dim *out) {
+  if (den <= 0 || num > 1000 || num < -1000 || den > 1000) return false;
+  for (int i = 0; i < DIM_COUNT; i++) {
+    long e = (long)a.e[i] * num;
+    if (e % den) return false;
+    e /= den;
+    if (e > 30000 || e < -30000) return false;
+    out->e[i] = (short)e;
+  }
+  return true;
+}
+
+static void put_exponent(Buf *b, int twelfths) {
+  static const char *const sup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  if (twelfths == DIM_DEN) return;
+  if (twelfths % DIM_DEN) {   /* a fraction: m^(1/2) */
+    int n = twelfths, d = DIM_DEN;
+    for (int g = 12; g > 1; g--)
+      if (n % g == 0 && d % g == 0) { n /= g; d /= g; }
+    buf_printf(b, "^(%d/%d)", n, d);
+    return;
+  }
+  int e = twelfths / DIM_DEN;
+  if (e < 0) { buf_puts(b, "⁻"); e = -e; }
+  char digits[16];
+  snprintf(digits, sizeof digits, "%d", e);
+  for (const char *c = digits; *c; c++) buf_puts(b, sup[*c - '0']);
+}
+
+const char *dim_text(Dim d) {
+  static const char *const symbols[] = {"kg", "m", "s", "A", "K", "mol", "cd", "rad"};
+  Buf b = {0};
+  for (int i = 0; i < DIM_COUNT; i++) {
+    if (!d.e[i]) continue;
+    if (b.len) buf_puts(&b, "·");
+    buf_puts(&b, symbols[i]);
+    put_exponent(&b, d.e[i]);
+  }
+  return b.len ? b.data : "1";
+}
