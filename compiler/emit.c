@@ -8,6 +8,7 @@
  */
 #include "graph.h"
 #include "optimize.h"
+#include "runs.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -66,16 +67,6 @@ static void c_string(Buf *b, const char *s) {
     else buf_putc(b, (char)c);
   }
   buf_putc(b, '"');
-}
-
-/* Text safe inside a C comment. */
-static void c_comment_text(Buf *b, const char *s) {
-  for (; s && *s; s++) {
-    if (s[0] == '*' && s[1] == '/') { buf_puts(b, "* /"); s++; continue; }
-    if (s[0] == '/' && s[1] == '*') { buf_puts(b, "/ *"); s++; continue; }
-    unsigned char c = (unsigned char)*s;
-    buf_putc(b, c < 32 ? ' ' : (char)c);
-  }
 }
 
 static void c_number(Buf *b, double v) {
@@ -545,29 +536,8 @@ static void loop_title(Emit *E, Buf *b, Loop *L) {
   buf_putc(b, ')');
 }
 
-typedef struct Stmt Stmt;
-struct Stmt {
-  const char *key;       /* code shape, interned in Emit.run_keys; NULL: a step emitted as it is */
-  int *slot; int nslot;
-  Step *step;            /* its comment comes from the step (or NULL) */
-  const char *note;      /* trailing comment of the first line (a name), or NULL */
-  char *comment;         /* without a step: the comment line before it (malloc'ed), or NULL */
-};
-typedef VEC(Stmt) StmtVec;
 typedef VEC(int) PatVec;
 static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n);
-/* Statements are scratch: their vectors and slots are malloc'ed, emit_stmts
- * frees the slots and comments of what it emitted, stmts_free the vector. */
-static void stmt_push(StmtVec *v, Stmt st) {
-  if (v->len == v->cap) {
-    int nc = v->cap ? 2 * v->cap : 16;
-    Stmt *d = realloc(v->data, sizeof *d * (size_t)nc);
-    if (!d) error_plain("out of memory");
-    v->data = d; v->cap = nc;
-  }
-  v->data[v->len++] = st;
-}
-static void stmts_free(StmtVec *v) { free(v->data); *v = (StmtVec){0}; }
 static void push_line(StmtVec *v, const char *note, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static void push_code(StmtVec *v, const char *note, Buf *code);
 static char *expr_text(Emit *E, const FExpr *e);
@@ -869,130 +839,8 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   free(title.data);
 }
 
-/* ---- regular runs as C loops ---------------------------------------------------------------
- * A `for` loop or an array of components flattens to many relations that
- * differ only in the variables and parameters they use.  Consecutive
- * statements of the same shape whose integers (indices) advance by constant
- * strides become one C loop over k, a period of up to RUN_PERIOD statements
- * repeating, so that the generated C and its compile time stay small for big
- * regular models ("keep regular structure regular").  A statement is its
- * code with every integer replaced by RUN_HOLE (the key, shared by all
- * statements of that shape) and the integers in order (its slots). */
-#define RUN_HOLE '\001'    /* never in generated code: c_string escapes it */
-#define RUN_PERIOD 8
-#define RUN_MIN 4          /* repetitions that make a loop */
-
-
-static HashMap run_keys;  /* shapes of the current emit_c (reset there) */
-
-static bool ident_char(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-
-static Stmt stmt_of(const char *code, Step *s, const char *note) {
-  size_t len = strlen(code);
-  char small[512], *key = len < sizeof small ? small : malloc(len + 1);   /* no longer than code */
-  if (!key) error_plain("out of memory");
-  char *k = key;
-  struct { int *data; int len, cap; } slots = {0};
-  for (const char *c = code; *c;) {
-    if (*c == '"') {   /* a string literal: as it is */
-      *k++ = *c++;
-      while (*c && *c != '"') { if (*c == '\\' && c[1]) *k++ = *c++; *k++ = *c++; }
-      if (*c) *k++ = *c++;
-      continue;
-    }
-    if (*c >= '0' && *c <= '9' && (c == code || (!ident_char(c[-1]) && c[-1] != '.'))) {
-      const char *e = c;
-      int v = 0;
-      while (*e >= '0' && *e <= '9') { if (e - c < 9) v = 10 * v + (*e - '0'); e++; }
-      if (!ident_char(*e) && *e != '.' && e - c <= 9) {   /* an int */
-        if (slots.len == slots.cap) {
-          slots.cap = slots.cap ? 2 * slots.cap : 4;
-          if (!(slots.data = realloc(slots.data, sizeof(int) * (size_t)slots.cap))) error_plain("out of memory");
-        }
-        slots.data[slots.len++] = v;
-        *k++ = RUN_HOLE;
-        c = e;
-        continue;
-      }
-      while (ident_char(*e) || *e == '.' || ((*e == '+' || *e == '-') && (e[-1] == 'e' || e[-1] == 'E'))) e++;
-      while (c < e) *k++ = *c++;   /* a double literal */
-      continue;
-    }
-    *k++ = *c++;
-  }
-  *k = 0;
-  const char *shape = hashmap_get(&run_keys, key);
-  if (!shape) { shape = xstrdup(key); hashmap_put(&run_keys, shape, (void *)shape); }
-  if (key != small) free(key);
-  Stmt st = {shape, slots.data, slots.len, s, note, NULL};
-  return st;
-}
-
-/* k-th value of a slot: base + stride*k, as C text */
-static void run_index(Buf *b, int base, long long stride) {
-  if (!stride) buf_printf(b, "%d", base);
-  else if (stride == 1) buf_printf(b, "%d + k", base);
-  else if (stride == -1) buf_printf(b, "%d - k", base);
-  else buf_printf(b, "%d %c %lld*k", base, stride < 0 ? '-' : '+', stride < 0 ? -stride : stride);
-}
-
-/* The code of st, each slot j as base + stride[j]*k (stride NULL: as is);
- * every line indented, the note after the first. */
-static void stmt_code(Buf *b, const char *indent, Stmt *st, const long long *stride, const char *note) {
-  int j = 0;
-  bool first = true;
-  buf_puts(b, indent);
-  for (const char *c = st->key; *c; c++) {
-    if (*c == RUN_HOLE) { run_index(b, st->slot[j], stride ? stride[j] : 0); j++; continue; }
-    if (*c == '\n') {
-      if (first && note) { buf_puts(b, "  /* "); c_comment_text(b, note); buf_puts(b, " */"); }
-      first = false;
-      buf_putc(b, '\n');
-      if (c[1]) buf_puts(b, indent);
-      continue;
-    }
-    buf_putc(b, *c);
-  }
-}
-
-/* How many repetitions of a period p start at st[i] (at least 2, or 0). */
-static int run_count(Stmt *st, int i, int n, int p) {
-  if (i + 2 * p > n) return 0;
-  for (int q = 0; q < p; q++) {
-    Stmt *a = &st[i + q], *b = &st[i + p + q];
-    if (!a->key || a->key != b->key || a->nslot != b->nslot) return 0;
-  }
-  int k = 2;
-  for (; i + (k + 1) * p <= n; k++) {
-    bool ok = true;
-    for (int q = 0; q < p && ok; q++) {
-      Stmt *a = &st[i + q], *b = &st[i + p + q], *c = &st[i + k * p + q];
-      if (c->key != a->key) { ok = false; break; }
-      for (int j = 0; j < a->nslot && ok; j++)
-        ok = (long long)c->slot[j] == a->slot[j] + (long long)k * ((long long)b->slot[j] - a->slot[j]);
-    }
-    if (!ok) break;
-  }
-  return k;
-}
-
+/* ---- regular runs as C loops (runs.c finds them) --------------------------------------- */
 static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s);
-
-/* A run of "A[a + k] = B[b + k];" is a memcpy (the libc one is vectorised;
- * -O2 leaves such a loop scalar). */
-static bool copy_run(Buf *b, const char *indent, Stmt *a, Stmt *c, int n) {
-  const char *k = a->key, *eq = strstr(k, "[\001] = ");
-  if (a->nslot != 2 || c->slot[0] - a->slot[0] != 1 || c->slot[1] - a->slot[1] != 1 || !eq) return false;
-  const char *src = eq + 6, *close = strstr(src, "[\001];\n");
-  if (!close || close[5] || src == close || eq == k) return false;
-  for (const char *p = k; p < eq; p++) if (!(ident_char(*p) || *p == '-' || *p == '>')) return false;
-  for (const char *p = src; p < close; p++) if (!ident_char(*p)) return false;
-  buf_printf(b, "%smemcpy(&%.*s[%d], &%.*s[%d], %d * sizeof(double));", indent, (int)(eq - k), k, a->slot[0],
-             (int)(close - src), src, a->slot[1], n);
-  if (a->note) { buf_puts(b, "  /* "); c_comment_text(b, a->note); buf_puts(b, " .. */"); }
-  buf_putc(b, '\n');
-  return true;
-}
 
 static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
   char inner[64];
@@ -1019,20 +867,18 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
     Buf checks = {0};
     buf_printf(b, "%s/* %d times: */\n%sfor (int k = 0; k < %d; k++) {\n", indent, best, indent, best);
     for (int q = 0; q < period; q++) {
-      Stmt *a = &st[i + q], *c = &st[i + period + q], *z = &st[i + (best - 1) * period + q];
-      long long *stride = malloc(sizeof *stride * (size_t)(a->nslot + 1));
-      if (!stride) error_plain("out of memory");
-      for (int j = 0; j < a->nslot; j++) stride[j] = (long long)c->slot[j] - a->slot[j];
+      Stmt *a = &st[i + q], *z = &st[i + (best - 1) * period + q];
+      RunForm form = run_form(st, i, period, q, best);
       if (a->step) step_comment(E, b, inner, a->step);
       else if (a->comment) buf_printf(b, "%s/* %s */\n", inner, a->comment);
       const char *note = a->note && z->note ? xprintf("%s .. %s", a->note, z->note) : NULL;
       Buf code = {0};
-      stmt_code(&code, inner, a, stride, note);
+      stmt_code(&code, inner, a, &form, note);
       char *nl = strchr(code.data, '\n');
       if (nl && nl[1]) { buf_puts(&checks, nl + 1); nl[1] = 0; }
       buf_puts(b, code.data);
       free(code.data);
-      free(stride);
+      run_form_free(&form);
     }
     buf_printf(b, "%s}\n", indent);
     if (checks.data) {
@@ -1047,10 +893,7 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
     }
     i += best * period;
   }
-  for (int i = 0; i < n; i++) {
-    free(st[i].slot); free(st[i].comment);
-    st[i].slot = NULL; st[i].comment = NULL;
-  }
+  for (int i = 0; i < n; i++) stmt_clear(&st[i]);
 }
 
 /* An assignment step as a statement: the value, then its check. */
@@ -1088,7 +931,7 @@ static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent)
   for (int i = 0; i < n; i++) {
     Step *s = steps[i];
     if (s->kind == ST_ASSIGN && s->expr) stmt_push(&st, assign_stmt(E, s));
-    else stmt_push(&st, ((Stmt){NULL, NULL, 0, s, NULL, NULL}));
+    else stmt_push(&st, ((Stmt){.step = s}));
   }
   emit_stmts(E, b, indent, st.data, st.len);
   stmts_free(&st);
@@ -1792,7 +1635,7 @@ static bool wants_twolevel(Emit *E) {
 void emit_c(Plan *p, FILE *out) {
   Emit E = {0};
   E.p = p; E.m = p->m; E.out = out;
-  run_keys = (HashMap){0};
+  runs_reset();
   last_text = last_how = NULL;
   last_msg = -1;
   last_pos = (Pos){0};

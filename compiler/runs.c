@@ -1,0 +1,270 @@
+/*
+ * runs.c — regular runs of generated statements as C loops (see runs.h).
+ *
+ * A statement's key is its code with each integer replaced by RUN_HOLE and
+ * each double literal by RUN_DHOLE; the numbers are its slots.  A run is a
+ * period of up to RUN_PERIOD statements repeating with equal keys, each int
+ * slot advancing by a constant stride, each double slot either one number
+ * throughout or fam(a + b*k) for one of a few functions fam, bit for bit (a
+ * `for` index used as a value, k or 1/k folded to a number by flattening,
+ * comes back as the same arithmetic on the loop variable: the results do not
+ * change by one ulp).
+ */
+#include "runs.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+static HashMap run_keys;   /* shapes of the current file */
+
+void runs_reset(void) { run_keys = (HashMap){0}; }
+
+static bool ident_char(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+
+/* Text safe inside a C comment. */
+void c_comment_text(Buf *b, const char *s) {
+  for (; s && *s; s++) {
+    if (s[0] == '*' && s[1] == '/') { buf_puts(b, "* /"); s++; continue; }
+    if (s[0] == '/' && s[1] == '*') { buf_puts(b, "/ *"); s++; continue; }
+    unsigned char c = (unsigned char)*s;
+    buf_putc(b, c < 32 ? ' ' : (char)c);
+  }
+}
+
+static void *grow(void *p, int *cap, size_t size) {
+  *cap = *cap ? 2 * *cap : 4;
+  if (!(p = realloc(p, size * (size_t)*cap))) error_plain("out of memory");
+  return p;
+}
+
+Stmt stmt_of(const char *code, Step *s, const char *note) {
+  size_t len = strlen(code);
+  char small[512], *key = len < sizeof small ? small : malloc(len + 1);   /* no longer than code */
+  if (!key) error_plain("out of memory");
+  char *k = key;
+  int *slot = NULL, nslot = 0, cap = 0;
+  double *dslot = NULL;
+  int ndslot = 0, dcap = 0;
+  Buf dtext = {0};
+  for (const char *c = code; *c;) {
+    if (*c == '"') {   /* a string literal: as it is */
+      *k++ = *c++;
+      while (*c && *c != '"') { if (*c == '\\' && c[1]) *k++ = *c++; *k++ = *c++; }
+      if (*c) *k++ = *c++;
+      continue;
+    }
+    if (*c >= '0' && *c <= '9' && (c == code || (!ident_char(c[-1]) && c[-1] != '.'))) {
+      const char *e = c;
+      int v = 0;
+      while (*e >= '0' && *e <= '9') { if (e - c < 9) v = 10 * v + (*e - '0'); e++; }
+      if (!ident_char(*e) && *e != '.' && e - c <= 9) {   /* an int */
+        if (nslot == cap) slot = grow(slot, &cap, sizeof *slot);
+        slot[nslot++] = v;
+        *k++ = RUN_HOLE;
+        c = e;
+        continue;
+      }
+      while (ident_char(*e) || *e == '.' || ((*e == '+' || *e == '-') && (e[-1] == 'e' || e[-1] == 'E'))) e++;
+      char *end;
+      double d = strtod(c, &end);
+      if (end == e) {   /* a double literal, as cc reads it */
+        if (ndslot == dcap) dslot = grow(dslot, &dcap, sizeof *dslot);
+        dslot[ndslot++] = d;
+        buf_printf(&dtext, "%.*s", (int)(e - c), c);
+        buf_putc(&dtext, 0);
+        *k++ = RUN_DHOLE;
+        c = e;
+        continue;
+      }
+      while (c < e) *k++ = *c++;
+      continue;
+    }
+    *k++ = *c++;
+  }
+  *k = 0;
+  const char *shape = hashmap_get(&run_keys, key);
+  if (!shape) { shape = xstrdup(key); hashmap_put(&run_keys, shape, (void *)shape); }
+  if (key != small) free(key);
+  return (Stmt){shape, slot, nslot, dslot, ndslot, dtext.data, s, note, NULL};
+}
+
+void stmt_push(StmtVec *v, Stmt st) {
+  if (v->len == v->cap) {
+    int nc = v->cap ? 2 * v->cap : 16;
+    Stmt *d = realloc(v->data, sizeof *d * (size_t)nc);
+    if (!d) error_plain("out of memory");
+    v->data = d; v->cap = nc;
+  }
+  v->data[v->len++] = st;
+}
+
+void stmt_clear(Stmt *st) {
+  free(st->slot); free(st->dslot); free(st->dtext); free(st->comment);
+  st->slot = NULL; st->dslot = NULL; st->dtext = NULL; st->comment = NULL;
+}
+
+void stmts_free(StmtVec *v) { free(v->data); *v = (StmtVec){0}; }
+
+/* ---- doubles as functions of the loop variable ---- */
+static bool same_double(double a, double b) {
+  uint64_t x, y;
+  memcpy(&x, &a, sizeof x);
+  memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+/* fam(i), as the generated C computes it (see fam_code) */
+static double fam_value(int fam, long long i) {
+  double x = (double)i;
+  switch (fam) {
+  case RUN_ID: return x;
+  case RUN_REC: return 1.0 / x;
+  case RUN_SQ: return x * x;
+  default: return 1.0 / (x * x);
+  }
+}
+
+/* The integer i with fam(i) == d exactly, if there is one (|i| < 2^24). */
+static bool fam_index(int fam, double d, long long *i) {
+  double x = fam == RUN_ID ? d : fam == RUN_REC ? 1 / d : fam == RUN_SQ ? sqrt(d) : 1 / sqrt(d);
+  if (!(fabs(x) < (double)(1 << 24))) return false;   /* NaN too */
+  long long r = llround(x);
+  if ((r == 0 && fam != RUN_ID && fam != RUN_SQ) || !same_double(fam_value(fam, r), d)) return false;
+  *i = r;
+  return true;
+}
+
+/* Does double slot j of statement a (rep 0), b (rep 1) reach c at rep r by fam? */
+static bool fam_holds(int fam, double a, double b, double c, int r) {
+  if (fam == RUN_CONST) return same_double(a, c);
+  long long i0, i1;
+  if (!fam_index(fam, a, &i0) || !fam_index(fam, b, &i1)) return false;
+  return same_double(fam_value(fam, i0 + (long long)r * (i1 - i0)), c);
+}
+
+int run_count(const Stmt *st, int i, int n, int p) {
+  if (i + 2 * p > n) return 0;
+  int nd = 0;
+  for (int q = 0; q < p; q++) {
+    const Stmt *a = &st[i + q], *b = &st[i + p + q];
+    if (!a->key || a->key != b->key || a->nslot != b->nslot || a->ndslot != b->ndslot) return 0;
+    nd += a->ndslot;
+  }
+  /* the families each double slot may still follow (a bit each) */
+  unsigned small[64], *alive = nd <= 64 ? small : malloc(sizeof *alive * (size_t)nd);
+  if (!alive) error_plain("out of memory");
+  for (int q = 0, at = 0; q < p; q++) {
+    const Stmt *a = &st[i + q], *b = &st[i + p + q];
+    for (int j = 0; j < a->ndslot; j++, at++) {
+      alive[at] = 0;
+      for (int f = 0; f < RUN_NFAM; f++)
+        if (fam_holds(f, a->dslot[j], b->dslot[j], b->dslot[j], 1)) alive[at] |= 1u << f;
+      if (!alive[at]) { if (alive != small) free(alive); return 0; }
+    }
+  }
+  int k = 2;
+  for (; i + (k + 1) * p <= n; k++) {
+    bool ok = true;
+    for (int q = 0, at = 0; q < p && ok; q++) {
+      const Stmt *a = &st[i + q], *b = &st[i + p + q], *c = &st[i + k * p + q];
+      if (c->key != a->key) { ok = false; break; }
+      for (int j = 0; j < a->nslot && ok; j++)
+        ok = (long long)c->slot[j] == a->slot[j] + (long long)k * ((long long)b->slot[j] - a->slot[j]);
+      for (int j = 0; j < a->ndslot && ok; j++, at++) {
+        unsigned still = 0;
+        for (int f = 0; f < RUN_NFAM; f++)
+          if ((alive[at] >> f & 1) && fam_holds(f, a->dslot[j], b->dslot[j], c->dslot[j], k)) still |= 1u << f;
+        ok = still != 0;
+        if (ok) alive[at] = still;
+      }
+    }
+    if (!ok) break;   /* a failed rep may have narrowed some masks: only reps before it count, and they hold */
+  }
+  if (alive != small) free(alive);
+  return k;
+}
+
+RunForm run_form(const Stmt *st, int i, int p, int q, int count) {
+  const Stmt *a = &st[i + q], *b = &st[i + p + q];
+  RunForm f = {malloc(sizeof *f.stride * (size_t)(a->nslot + 1)), malloc(sizeof *f.d * (size_t)(a->ndslot + 1))};
+  if (!f.stride || !f.d) error_plain("out of memory");
+  for (int j = 0; j < a->nslot; j++) f.stride[j] = (long long)b->slot[j] - a->slot[j];
+  for (int j = 0; j < a->ndslot; j++) {
+    int fam = 0;
+    for (; fam < RUN_NFAM; fam++) {   /* the first that holds for every rep */
+      int r = 2;
+      while (r < count && fam_holds(fam, a->dslot[j], b->dslot[j], st[i + r * p + q].dslot[j], r)) r++;
+      if (r >= count) break;
+    }
+    long long i0 = 0, i1 = 0;
+    if (fam < RUN_NFAM && fam != RUN_CONST) { fam_index(fam, a->dslot[j], &i0); fam_index(fam, b->dslot[j], &i1); }
+    if (fam >= RUN_NFAM) fam = RUN_CONST;   /* cannot be: run_count checked */
+    f.d[j].fam = fam; f.d[j].a = i0; f.d[j].b = i1 - i0;
+  }
+  return f;
+}
+
+void run_form_free(RunForm *f) { free(f->stride); free(f->d); f->stride = NULL; f->d = NULL; }
+
+/* k-th value of a slot: base + stride*k, as C text */
+static void run_index(Buf *b, long long base, long long stride) {
+  if (!stride) buf_printf(b, "%lld", base);
+  else if (stride == 1) buf_printf(b, "%lld + k", base);
+  else if (stride == -1) buf_printf(b, "%lld - k", base);
+  else buf_printf(b, "%lld %c %lld*k", base, stride < 0 ? '-' : '+', stride < 0 ? -stride : stride);
+}
+
+/* fam(a + b*k) in C, computed as fam_value computes it */
+static void fam_code(Buf *b, int fam, long long a, long long s) {
+  Buf i = {0};
+  run_index(&i, a, s);
+  switch (fam) {
+  case RUN_ID: buf_printf(b, "(double)(%s)", i.data); break;
+  case RUN_REC: buf_printf(b, "(1.0 / (%s))", i.data); break;
+  case RUN_SQ: buf_printf(b, "((double)(%s) * (%s))", i.data, i.data); break;
+  default: buf_printf(b, "(1.0 / ((double)(%s) * (%s)))", i.data, i.data); break;
+  }
+  free(i.data);
+}
+
+void stmt_code(Buf *b, const char *indent, const Stmt *st, const RunForm *f, const char *note) {
+  int j = 0, d = 0;
+  const char *text = st->dtext;
+  bool first = true;
+  buf_puts(b, indent);
+  for (const char *c = st->key; *c; c++) {
+    if (*c == RUN_HOLE) { run_index(b, st->slot[j], f ? f->stride[j] : 0); j++; continue; }
+    if (*c == RUN_DHOLE) {
+      if (f && f->d[d].fam != RUN_CONST) fam_code(b, f->d[d].fam, f->d[d].a, f->d[d].b);
+      else buf_puts(b, text);
+      text += strlen(text) + 1;
+      d++;
+      continue;
+    }
+    if (*c == '\n') {
+      if (first && note) { buf_puts(b, "  /* "); c_comment_text(b, note); buf_puts(b, " */"); }
+      first = false;
+      buf_putc(b, '\n');
+      if (c[1]) buf_puts(b, indent);
+      continue;
+    }
+    buf_putc(b, *c);
+  }
+}
+
+/* The libc memcpy is vectorised; -O2 leaves such a loop scalar. */
+bool copy_run(Buf *b, const char *indent, const Stmt *a, const Stmt *c, int n) {
+  const char *k = a->key, *eq = strstr(k, "[\001] = ");
+  if (a->nslot != 2 || a->ndslot || c->slot[0] - a->slot[0] != 1 || c->slot[1] - a->slot[1] != 1 || !eq) return false;
+  const char *src = eq + 6, *close = strstr(src, "[\001];\n");
+  if (!close || close[5] || src == close || eq == k) return false;
+  for (const char *p = k; p < eq; p++) if (!(ident_char(*p) || *p == '-' || *p == '>')) return false;
+  for (const char *p = src; p < close; p++) if (!ident_char(*p)) return false;
+  buf_printf(b, "%smemcpy(&%.*s[%d], &%.*s[%d], %d * sizeof(double));", indent, (int)(eq - k), k, a->slot[0],
+             (int)(close - src), src, a->slot[1], n);
+  if (a->note) { buf_puts(b, "  /* "); c_comment_text(b, a->note); buf_puts(b, " .. */"); }
+  buf_putc(b, '\n');
+  return true;
+}
