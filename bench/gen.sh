@@ -14,6 +14,17 @@
 #                 massless node; the nodes are a chain of springs between two
 #                 walls, so their positions form one sparse algebraic loop of N
 #                 unknowns inside the right-hand side
+#   rccircuit N   the SciMLBenchmarks RC circuit: a 10 Hz unit sine source
+#                 feeding a ladder of N resistors R_k = 1/k, each node k with
+#                 a capacitor C_k = 1/k^2 to ground, v_k(0) = k, t1 = 10;
+#                 written with w_k = v_k/k (so that every w_k starts at 1),
+#                 a `for` whose index is a value: (k-1)*w[k-1] - k*w[k] = (1/k)*i[k]
+#   rcplain N     the same circuit in v_k, unrolled: one scalar line per
+#                 resistor and capacitor with its own numbers (R = 1/k,
+#                 C = 1/k^2 written out) and its own start value v_k = k, as
+#                 a flattening Modelica tool hands it on
+#   rcconst N     the structure of rccircuit with constant coefficients
+#                 (R = C = 1, w(0) = 1): the build time rccircuit is held to
 #
 # Each file has one task, `sim`.  The number of equations is about N
 # (rcladder, heat, ring), N (cascade) and 3N (oscnet: der(x), der(v), node balance).
@@ -146,5 +157,59 @@ task sim on Ring {
 }
 EOF
 ;;
-*) echo "gen.sh: unknown model '$model' (cascade flat rcladder heat ring oscnet)" >&2; exit 2 ;;
+rccircuit) cat <<EOF
+// SciMLBenchmarks RCCircuit, N = $n: source u = sin(2 pi 10 t), resistor k
+// (R = 1/k) from node k-1 to node k, capacitor k (C = 1/k^2) at node k;
+// w[k] = v[k]/k, v[k](0) = k.  i[k] is the current through resistor k.
+class RCCircuit {
+  param N = $n, f = 10, pi = 3.141592653589793;
+  var w[N] = 1, i[N];
+  var u;
+  rel u = sin(2*pi*f*time);
+  rel u - w[1] = i[1];
+  for k in 2 .. N { rel (k - 1)*w[k-1] - k*w[k] = (1/k)*i[k]; }
+  for k in 1 .. N-1 { rel (1/k)*der(w[k]) = i[k] - i[k+1]; }
+  rel (1/N)*der(w[N]) = i[N];
+}
+task sim on RCCircuit {
+  find w[1], w[$n];
+  transient(t1 = 10, dt = 0.01, method = cvode);
+}
+EOF
+;;
+rcplain)
+  echo "// SciMLBenchmarks RCCircuit unrolled, N = $n: v_k(0) = k, R_k = 1/k, C_k = 1/k^2."
+  echo "class RCPlain {"
+  echo "  param f = 10, pi = 3.141592653589793;"
+  echo "  var u;"
+  awk -v n="$n" 'BEGIN {
+    for (k = 1; k <= n; k++) printf "  var v%d = %d, i%d;\n", k, k, k
+    print "  rel u = sin(2*pi*f*time);"
+    print "  rel u - v1 = 1*i1;"
+    for (k = 2; k <= n; k++) printf "  rel v%d - v%d = (1/%d)*i%d;\n", k - 1, k, k, k
+    for (k = 1; k < n; k++) printf "  rel (1/%d^2)*der(v%d) = i%d - i%d;\n", k, k, k, k + 1
+    printf "  rel (1/%d^2)*der(v%d) = i%d;\n", n, n, n
+  }'
+  echo "}"
+  echo "task sim on RCPlain { find v1, v$n; transient(t1 = 10, dt = 0.01, method = cvode); }"
+;;
+rcconst) cat <<EOF
+// The structure of bench/gen.sh rccircuit with constant coefficients, N = $n.
+class RCConst {
+  param N = $n, f = 10, pi = 3.141592653589793;
+  var w[N] = 1, i[N];
+  var u;
+  rel u = sin(2*pi*f*time);
+  rel u - w[1] = i[1];
+  for k in 2 .. N { rel w[k-1] - w[k] = i[k]; }
+  for k in 1 .. N-1 { rel der(w[k]) = i[k] - i[k+1]; }
+  rel der(w[N]) = i[N];
+}
+task sim on RCConst {
+  find w[1], w[$n];
+  transient(t1 = 10, dt = 0.01, method = cvode);
+}
+EOF
+;;
+*) echo "gen.sh: unknown model '$model' (cascade flat rcladder heat ring oscnet rccircuit rcplain rcconst)" >&2; exit 2 ;;
 esac

@@ -1114,15 +1114,35 @@ static void emit_header(Emit *E) {
   fputs(b.data, E->out);
   free(b.data);
   emit_prototypes(E);
-  if (m->vars.len <= 5000) {
+  if (m->vars.len <= 5000) {   /* a run of names, "V[0] w[1] .. V[999] w[1000]": one line */
     fputs("\n/* variables:\n", E->out);
+    StmtVec st = {0};
     for (int v = 0; v < m->vars.len; v++)
       if (var_rep(m, v) == v) {
         Buf n = {0};
+        buf_printf(&n, "V[%d] ", v);
         c_comment_text(&n, m->vars.data[v].name);
-        fprintf(E->out, " *   V[%d] %s\n", v, n.data);
-        free(n.data);
+        push_code(&st, NULL, &n);
       }
+    for (int i = 0; i < st.len;) {   /* period p, k times: "first p; .. last p" */
+      int best = 1, period = 1;
+      for (int p = 1; p <= RUN_PERIOD; p++) {
+        int k = run_count(st.data, i, st.len, p);
+        if (k >= RUN_MIN && k * p > best * period) { best = k; period = p; }
+      }
+      Buf line = {0};
+      for (int r = 0; r < (best > 1 ? 2 : 1); r++)
+        for (int q = 0; q < period; q++) {
+          stmt_code(&line, r ? (q ? "; " : " .. ") : q ? "; " : " *   ", &st.data[i + r * (best - 1) * period + q], NULL, NULL);
+          line.data[--line.len] = 0;
+        }
+      buf_putc(&line, '\n');
+      fputs(line.data, E->out);
+      free(line.data);
+      for (int j = i; j < i + best * period; j++) stmt_clear(&st.data[j]);
+      i += best * period;
+    }
+    stmts_free(&st);
     fputs(" */\n", E->out);
   }
   fputs("\n/* A value that is not finite: name the relation that made it. */\n"

@@ -164,3 +164,38 @@ expect_grep scale.messages_loop 'put_text_(rel_msgs, rel_msgs_text_, &rel_msgs_u
 "$NUTC" run $TEST_OUT/lags600.nut -o $TEST_OUT/lags600.csv 2>$TEST_OUT/lags600.err
 line=$(grep -n 'rel der(x550) ' $TEST_OUT/lags600.nut | cut -d: -f1)
 expect_grep scale.messages_name_550 "lags600.nut:$line (der(x550) = (x549 - x550)/t550) gave a value that is not a number" $TEST_OUT/lags600.err
+
+# The SciMLBenchmarks RC circuit (bench/gen.sh rccircuit and rcplain, N = 40,
+# 0.005 s of RK4 at dt = 2e-6): a `for` whose index is a value ((1/k)*i[k],
+# k*w[k]) and the same circuit unrolled with its own numbers and start
+# values v_k = k in each line.  Both are C loops computing the numbers from
+# the loop variable, and both match RK4 of w' = -M w + e_1 u written here
+# (M_kk = k^2 (2k+1), N^3 at k = N, M_k,k+1 = M_k+1,k = -k (k+1)^2).
+rcref=$(awk 'function f(w, d,   k) {
+    for (k = 1; k <= N; k++) d[k] = -M[k] * w[k] - (k > 1 ? E[k-1] * w[k-1] : 0) - (k < N ? E[k] * w[k+1] : 0)
+    d[1] += sin(2 * pi * 10 * tt) }
+  BEGIN { N = 40; pi = 3.141592653589793; h = 2e-6
+    for (k = 1; k <= N; k++) { M[k] = k < N ? k*k*(2*k + 1) : N*N*N; E[k] = -k*(k + 1)*(k + 1); w[k] = 1 }
+    for (s = 0; s < 2500; s++) { t = s * h
+      tt = t; f(w, a); for (k = 1; k <= N; k++) x[k] = w[k] + h/2*a[k]
+      tt = t + h/2; f(x, b); for (k = 1; k <= N; k++) x[k] = w[k] + h/2*b[k]
+      f(x, c); for (k = 1; k <= N; k++) x[k] = w[k] + h*c[k]
+      tt = t + h; f(x, e); for (k = 1; k <= N; k++) w[k] += h/6*(a[k] + 2*b[k] + 2*c[k] + e[k]) }
+    printf "%.17g %.17g %.17g", w[1], w[20], w[40] }')
+set -- $rcref
+run_task $D/rccircuit.nut rc
+expect_near scale.rccircuit_w1 "$(csv_get $TEST_OUT/rc.csv 'w[1]' -1)" "$1" 1e-9
+expect_near scale.rccircuit_w20 "$(csv_get $TEST_OUT/rc.csv 'w[20]' -1)" "$2" 1e-9
+expect_near scale.rccircuit_w40 "$(csv_get $TEST_OUT/rc.csv 'w[40]' -1)" "$3" 1e-9
+run_task $D/rcplain.nut rc
+expect_near scale.rcplain_v1 "$(csv_get $TEST_OUT/rc.csv 'v1' -1)" "$1" 1e-9
+expect_near scale.rcplain_v20 "$(csv_get $TEST_OUT/rc.csv 'v20' -1)" "$(awk -v w="$2" 'BEGIN { printf "%.17g", 20*w }')" 1e-9
+expect_near scale.rcplain_v40 "$(csv_get $TEST_OUT/rc.csv 'v40' -1)" "$(awk -v w="$3" 'BEGIN { printf "%.17g", 40*w }')" 1e-9
+"$NUTC" emit $D/rccircuit.nut -o $TEST_OUT/rccircuit.c
+"$NUTC" emit $D/rcplain.nut -o $TEST_OUT/rcplain.c
+expect_grep scale.rccircuit_index_as_value "V\[42 + k\] = ((((double)(2 + k) \* y\[1 + k\]) - ((double)(3 + k) \* y\[2 + k\])) / (1.0 / (3 + k)));" $TEST_OUT/rccircuit.c
+expect_grep scale.rcplain_start_loop "V\[1 + 2\*k\] = (double)(1 + k);" $TEST_OUT/rcplain.c
+for m in rccircuit rcplain; do
+  steps=$(awk '/^static int steps/ { on = 1 } on { n++ } on && /^}/ { print n; exit }' $TEST_OUT/$m.c)
+  expect_true scale.${m}_steps_are_loops "$steps < 50"
+done
