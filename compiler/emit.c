@@ -53,6 +53,10 @@ typedef struct Emit {
   bool rhs_direct;    /* steps() was printed so */
   int *y_of, *ydot_of;
   Buf *sub_bodies;
+  /* loop residuals: sqrt, powers, asin/acos with their domain extended when
+   * the runtime asks (in->relax, runtime/loop.c) */
+  bool relaxing;      /* emitting a loop's residual function */
+  bool relax_used;    /* it has such a function */
 } Emit;
 
 /* ---- C text helpers ----------------------------------------------------------------- */
@@ -166,6 +170,13 @@ static int cache_slot(Emit *E, const FExpr *e) {
   return E->m->params.len + (int)slot - 1;
 }
 
+/* Inside a loop's residual (not a cached value): the domain may be extended. */
+static bool relaxable(Emit *E) {
+  if (!E->relaxing || E->in_derive) return false;
+  E->relax_used = true;
+  return true;
+}
+
 /* x^n for a number n: multiplications for small whole n (pow is slow). */
 static bool power(Emit *E, Buf *b, const FExpr *e) {
   if (e->b->kind != FX_NUM) return false;
@@ -174,6 +185,14 @@ static bool power(Emit *E, Buf *b, const FExpr *e) {
   const char *fn = n == 2 ? "sq_(" : n == 3 ? "cube_(" : n == 0.5 ? "sqrt(" : n == 0.25 ? "sqrt(sqrt(" :
                    n == -0.5 ? "(1.0 / sqrt(" : n == -0.25 ? "(1.0 / sqrt(sqrt(" : NULL;
   const char *close = n == 0.25 || n == -0.5 ? "))" : n == -0.25 ? ")))" : ")";
+  if (fn && (n == 0.5 || n == 0.25 || n == -0.5 || n == -0.25) && relaxable(E)) {
+    bool quarter = n == 0.25 || n == -0.25;
+    buf_puts(b, n < 0 ? "(1.0 / " : "(");
+    buf_puts(b, quarter ? "nrt_xsqrt(in->relax, nrt_xsqrt(in->relax, " : "nrt_xsqrt(in->relax, ");
+    expr(E, b, e->a);
+    buf_puts(b, quarter ? ")))" : "))");
+    return true;
+  }
   if (fn) { buf_puts(b, fn); expr(E, b, e->a); buf_puts(b, close); return true; }
   if (fabs(n) <= 16 && n == (int)n) {   /* the bound first: (int)n of a huge n is undefined */
     buf_puts(b, "powi_(");
@@ -207,6 +226,17 @@ static void call(Emit *E, Buf *b, const FExpr *e) {
     for (int i = 1; i < e->nargs; i++) { buf_puts(b, ", "); expr(E, b, e->args[i]); buf_putc(b, ')'); }
     return;
   }
+  case FN_SQRT: case FN_ASIN: case FN_ACOS: case FN_POW:
+    if (!relaxable(E)) break;
+    if (e->id == FN_SQRT) buf_puts(b, "nrt_xsqrt(in->relax, ");
+    else if (e->id == FN_POW) buf_puts(b, "nrt_xpow(in->relax, ");
+    else buf_printf(b, "%s(nrt_xclamp1(in->relax, ", c_name[e->id]);
+    call_args(E, b, e, 0);
+    buf_puts(b, e->id == FN_ASIN || e->id == FN_ACOS ? "))" : ")");
+    return;
+  default: break;
+  }
+  switch (e->id) {
   case FN_STEP: buf_puts(b, "nrt_sig_step(t, "); call_args(E, b, e, 0); buf_putc(b, ')'); return;
   case FN_RAMP: buf_puts(b, "nrt_sig_ramp(t, "); call_args(E, b, e, 0); buf_putc(b, ')'); return;
   case FN_SINE:
@@ -271,7 +301,7 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
   case FX_BINARY:
     if (e->op == OP_POW) {
       if (power(E, b, e)) return;
-      buf_puts(b, "pow(");
+      buf_puts(b, relaxable(E) ? "nrt_xpow(in->relax, " : "pow(");
       expr(E, b, e->a);
       buf_puts(b, ", ");
       expr(E, b, e->b);
@@ -422,11 +452,20 @@ static void emit_solve1(Emit *E, Buf *b, const char *indent, Step *s) {
   c_comment_text(f, m->rels.data[s->rel].text);
   buf_printf(f, " */\nstatic int solve%d(void *ctx, const double *x, double *r) {\n"
                 "  nrt_inst *in = ctx;\n  double t = in->t;\n  (void)t;\n  V[%d] = x[0];\n  r[0] = ", k, s->var);
+  E->relaxing = true;
+  E->relax_used = false;
   residual(E, f, s->rel);
+  E->relaxing = false;
   buf_puts(f, ";\n  return 0;\n}\n\n");
   step_comment(E, b, indent, s);
+  buf_printf(f, "static const char *const solve%d_tear[1] = {", k);
+  c_string(f, m->vars.data[s->var].name);
+  buf_printf(f, "};\nstatic const char *const solve%d_resid[1] = {", k);
+  c_string(f, xprintf("%s: %s", where(m, s->rel), m->rels.data[s->rel].text));
+  buf_printf(f, "};\nstatic const nrt_loop solve%d_L = {1, NRT_LOOP_NEWTON, solve%d_tear, solve%d_resid, NULL, NULL, NULL, 0};\n\n", k, k, k);
   buf_printf(b, "%s{ double x = V[%d];  /* %s */\n", indent, s->var, m->vars.data[s->var].name);
-  buf_printf(b, "%s  int s = nrt_newton(solve%d, in, 1, &x, &in->solver, &in->newton, &in->err);\n", indent, k);
+  buf_printf(b, "%s  int s = nrt_solve_loop(&solve%d_L, solve%d, in, %s, in->v, &x, &in->solver, &in->newton, &in->err);\n", indent, k, k,
+             E->relax_used ? "&in->relax" : "NULL");
   buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
   Buf w = {0};
   buf_printf(&w, "solving %s (%s) for %s", m->rels.data[s->rel].text, where(m, s->rel), m->vars.data[s->var].name);
@@ -741,6 +780,75 @@ static void emit_sparsity(Emit *E, Loop *L, int k) {
              strncmp(L->solver, "kinsol", 6) == 0 ? "nrt_kinsol_ws" : "nrt_sparse", k);
 }
 
+/* The loop as nrt_solve_loop sees it: its solver and, up to LOOP_NAMED
+ * unknowns, the names its failures are told in. */
+enum { LOOP_NAMED = 512, LOOP_INPUTS = 64 };
+
+/* The known variables an expression reads (not the loop's own), once each. */
+static void loop_inputs(Emit *E, const FExpr *e, const bool *own, IntVec *in) {
+  if (!e || in->len >= LOOP_INPUTS) return;
+  if (e->kind == FX_VAR) {
+    int v = var_rep(E->m, e->id);
+    for (int i = 0; i < in->len; i++) if (in->data[i] == v) return;
+    if (!own[v]) vec_push(in, v);
+    return;
+  }
+  loop_inputs(E, e->a, own, in);
+  loop_inputs(E, e->b, own, in);
+  loop_inputs(E, fx_cond(e), own, in);
+  for (int i = 0; i < e->nargs; i++) loop_inputs(E, e->args[i], own, in);
+}
+
+/* Their indices: the runtime spreads failed starts over their range. */
+static int emit_loop_inputs(Emit *E, Loop *L, int k) {
+  Model *m = E->m;
+  bool *own = xalloc(sizeof(bool) * (size_t)(m->vars.len + 1));
+  for (int i = 0; i < L->nvars; i++) own[var_rep(m, L->vars[i])] = true;
+  for (int i = 0; i < L->ntears; i++) own[var_rep(m, L->tears[i])] = true;
+  IntVec in = {0};
+  for (int i = 0; i < L->ninner; i++) {
+    Step *st = L->inner[i];
+    if (st->kind == ST_METHOD) {
+      for (int a = 0; a < m->rels.data[st->rel].meth->nins; a++) loop_inputs(E, m->rels.data[st->rel].meth->ins[a], own, &in);
+    } else loop_inputs(E, st->expr, own, &in);
+  }
+  for (int i = 0; i < L->nresid; i++) {
+    if (L->resid_var[i] >= 0) continue;
+    loop_inputs(E, m->rels.data[L->resid[i]].lhs, own, &in);
+    loop_inputs(E, m->rels.data[L->resid[i]].rhs, own, &in);
+  }
+  if (in.len) {
+    buf_printf(&E->funcs, "static const int loop%d_in[%d] = {", k, in.len);
+    for (int i = 0; i < in.len; i++) buf_printf(&E->funcs, "%s%d", i ? ", " : "", in.data[i]);
+    buf_puts(&E->funcs, "};\n");
+  }
+  return in.len;
+}
+
+static void emit_loop_desc(Emit *E, Loop *L, int k, const char *solver, bool sparse) {
+  Model *m = E->m;
+  Buf *f = &E->funcs;
+  int nin = emit_loop_inputs(E, L, k);
+  bool named = L->ntears <= LOOP_NAMED;
+  if (named) {
+    buf_printf(f, "static const char *const loop%d_tear[%d] = {", k, L->ntears);
+    for (int i = 0; i < L->ntears; i++) { buf_puts(f, i ? ", " : ""); c_string(f, m->vars.data[L->tears[i]].name); }
+    buf_printf(f, "};\nstatic const char *const loop%d_resid[%d] = {", k, L->nresid);
+    for (int i = 0; i < L->nresid; i++) {
+      buf_puts(f, i ? ",\n  " : "\n  ");
+      c_string(f, xprintf("%s: %s", where(m, L->resid[i]), m->rels.data[L->resid[i]].text));
+    }
+    buf_puts(f, "};\n");
+  }
+  buf_printf(f, "static const nrt_loop loop%d_L = {%d, %s, ", k, L->ntears, solver);
+  if (named) buf_printf(f, "loop%d_tear, loop%d_resid, ", k, k);
+  else buf_puts(f, "NULL, NULL, ");
+  if (sparse) buf_printf(f, "&loop%d_S, (void **)&loop%d_ws, ", k, k);
+  else buf_puts(f, "NULL, NULL, ");
+  if (nin) buf_printf(f, "loop%d_in, %d};\n\n", k, nin);
+  else buf_puts(f, "NULL, 0};\n\n");
+}
+
 static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   Model *m = E->m;
   Loop *L = s->loop;
@@ -750,6 +858,8 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   for (int i = 0; i < L->ntears; i++)
     push_line(&st, xprintf("tear: %s", m->vars.data[L->tears[i]].name), "V[%d] = x[%d];", L->tears[i], i);
   int nres = 0;
+  E->relaxing = !L->wtear;
+  E->relax_used = false;
   for (int i = 0; i < L->ninner; i++) {
     Step *in = L->inner[i];
     if (in->kind == ST_METHOD) {
@@ -780,6 +890,7 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
     st.data[st.len - 1].comment = cm.data;
   }
   emit_stmts(E, &body, "  ", st.data, st.len);
+  E->relaxing = false;
   st.len = 0;
   for (int i = 0; i < L->nresid; i++) {
     if (L->resid_var[i] >= 0 || !L->wtear) continue;
@@ -820,11 +931,10 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   if (L->wtear) {
     buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
     buf_printf(b, "%s  int s = nrt_wegstein(loop%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, k, n);
-  } else if (sparse) {
-    buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &loop%d_S, &loop%d_ws, &in->solver, &in->newton, &in->err);\n",
-               indent, solver, k, n, k, k);
   } else {
-    buf_printf(b, "%s  int s = %s(loop%d, in, %d, x, &in->solver, &in->newton, &in->err);\n", indent, solver, k, n);
+    emit_loop_desc(E, L, k, sparse ? (kinsol ? "NRT_LOOP_KINSOL_KLU" : "NRT_LOOP_SPARSE") : kinsol ? "NRT_LOOP_KINSOL" : "NRT_LOOP_NEWTON", sparse);
+    buf_printf(b, "%s  int s = nrt_solve_loop(&loop%d_L, loop%d, in, %s, in->v, x, &in->solver, &in->newton, &in->err);\n", indent, k, k,
+               E->relax_used ? "&in->relax" : "NULL");
   }
   buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
   c_string(b, title.data);

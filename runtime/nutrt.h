@@ -104,6 +104,41 @@ int nrt_kinsol_klu(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity 
                    const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
 void nrt_kinsol_free(nrt_kinsol_ws *ws);
 
+/* An algebraic loop as the model states it (loop.c): its solver, and the
+ * names its failures are told in. */
+enum { NRT_LOOP_NEWTON = 0, NRT_LOOP_KINSOL = 1, NRT_LOOP_SPARSE = 2, NRT_LOOP_KINSOL_KLU = 3 };
+typedef struct nrt_loop {
+  int n;                              /* unknowns (tear variables) = residuals */
+  int solver;                         /* NRT_LOOP_* */
+  const char *const *tear_names;      /* per unknown, "a.p2" (may be NULL) */
+  const char *const *resid_names;     /* per residual, "file:line: text" (may be NULL) */
+  const nrt_sparsity *S;              /* the sparse solvers: structure and workspace */
+  void **ws;
+  const int *inputs; int ninputs;     /* the known values its relations read (indices
+                                         into nrt_solve_loop's known): their range is
+                                         where starts are spread when all else fails */
+} nrt_loop;
+/* Solves L from x with L's solver; when that fails, tries in turn a bracket
+ * (one unknown), the residual with its domain extended (*relax = 1 while
+ * so: the generated code continues sqrt and powers as odd functions, see
+ * nrt_xsqrt), and a Newton homotopy from the start values; a failure names
+ * the unknowns, their last iterate, the worst residual and what to try.
+ * relax may be NULL (nothing in the loop has a restricted domain). */
+int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const double *known,
+                   double *x, const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+/* The domain-extended functions of generated loop residuals: with relax
+ * set, continued beyond their domain (odd continuations of sqrt and x^a,
+ * asin/acos clamped), the same inside it. */
+static inline double nrt_xsqrt(int relax, double x) {
+  return relax && x < 0 ? -__builtin_sqrt(-x) : __builtin_sqrt(x);
+}
+static inline double nrt_xpow(int relax, double x, double a) {
+  return relax && x < 0 && a != __builtin_floor(a) ? -__builtin_pow(-x, a) : __builtin_pow(x, a);
+}
+static inline double nrt_xclamp1(int relax, double x) {
+  return relax ? (x > 1 ? 1 : x < -1 ? -1 : x) : x;
+}
+
 /* Wegstein fixed-point iteration x = G(x), per-component acceleration
  * factor q clamped to [qmin, qmax]. */
 int nrt_wegstein(nrt_fixfn g, void *ctx, int n, double *x,
@@ -218,6 +253,8 @@ typedef struct nrt_inst {
   double t;             /* current time */
   int diagnose;         /* set: generated code checks every computed value for
                            NaN/Inf and fails naming the relation */
+  int relax;            /* set by nrt_solve_loop: loop residuals with their
+                           domain extended (nrt_xsqrt, ...) */
   nrt_solver_stats newton;  /* loops solved inside the model */
   nrt_solver_opts solver;
   nrt_err err;

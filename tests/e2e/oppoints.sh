@@ -1,0 +1,61 @@
+# Operating points of models written the plain way (Q = K*sqrt(p1 - p2),
+# start values missing or on the wrong side), against closed forms worked
+# out by hand.  An orifice passes Q = K*sqrt(dp), K = Cd*A*sqrt(2/rho), so
+# conductances in parallel add (K_bc = K_b + K_c) and in series the drops
+# add: ps - pt = Q^2*(1/Ka^2 + 1/Kbc^2 + 1/Kd^2).
+. tests/lib.sh
+D=tests/e2e/oppoints
+K='function K(A) { return 0.62*A*sqrt(2/870) }'
+NET="$K"'
+function flow(ps, pt,   ka, kbc, kd) { ka = K(3e-6); kbc = K(1e-6) + K(2e-6); kd = K(4e-6)
+  return sqrt((ps - pt)/(1/ka^2 + 1/kbc^2 + 1/kd^2)) }
+function n1(ps, pt) { return ps - flow(ps, pt)^2/K(3e-6)^2 }
+function n2(ps, pt) { return pt + flow(ps, pt)^2/K(4e-6)^2 }'
+
+# 1. the network without start values: every unknown starts at 0, where
+# sqrt(0 - pt) is not a number
+run_task $D/network.nut net
+expect_near network.Q "$(csv_get $TEST_OUT/net.csv Q)" "$(awk -v OFMT=%.17g "$NET"' BEGIN { print flow(21e6, 0.3e6) }')" 1e-8
+expect_near network.n1 "$(csv_get $TEST_OUT/net.csv a.p2)" "$(awk -v OFMT=%.17g "$NET"' BEGIN { print n1(21e6, 0.3e6) }')" 1e-8
+expect_near network.n2 "$(csv_get $TEST_OUT/net.csv d.p1)" "$(awk -v OFMT=%.17g "$NET"' BEGIN { print n2(21e6, 0.3e6) }')" 1e-8
+
+# every row of a sweep against the closed form: the largest relative error
+sweep_error() {  # CSV, then awk code defining q(ps), a(ps), b(ps) for columns 2, 3, 4
+  awk -F, "$2"' NR > 1 { for (c = 2; c <= NF; c++) { w = c == 2 ? q($1) : c == 3 ? a($1) : b($1)
+      d = ($c - w)/w; if (d < 0) d = -d; if (!($c ~ /^[-+0-9.eE]+$/)) d = 1; if (d > m) m = d } n++ }
+    END { if (n == 0) m = 1; printf "%.3g\n", m }' "$1"
+}
+
+# 2. the sweep upwards from 0.5 MPa, start values 12 and 6 MPa above it
+run_task $D/sweeps.nut up
+expect_true sweep_up.rows "$(wc -l <$TEST_OUT/up.csv) == 41"
+expect_true sweep_up.closed_form "$(sweep_error $TEST_OUT/up.csv "$NET"' function q(p) { return flow(p, 0.3e6) }
+  function a(p) { return n1(p, 0.3e6) } function b(p) { return n2(p, 0.3e6) }') <= 1e-8"
+# and downwards to 10 kPa above the tank
+run_task $D/sweeps.nut down
+expect_true sweep_down.rows "$(wc -l <$TEST_OUT/down.csv) == 41"
+expect_true sweep_down.closed_form "$(sweep_error $TEST_OUT/down.csv "$NET"' function q(p) { return flow(p, 0.3e6) }
+  function a(p) { return n1(p, 0.3e6) } function b(p) { return n2(p, 0.3e6) }') <= 1e-8"
+
+# 4. the divider swept from 1 MPa with its middle pressure starting at 10 MPa:
+# pm = (ka^2 ps + kb^2 pt)/(ka^2 + kb^2), Q = ka kb sqrt((ps - pt)/(ka^2 + kb^2))
+run_task $D/sweeps.nut divider
+expect_true divider.rows "$(wc -l <$TEST_OUT/divider.csv) == 22"
+expect_true divider.closed_form "$(sweep_error $TEST_OUT/divider.csv "$K"' function q(p) { return K(2e-6)*K(1e-6)*sqrt((p - 0.3e6)/(K(2e-6)^2 + K(1e-6)^2)) }
+  function a(p) { return (K(2e-6)^2*p + K(1e-6)^2*0.3e6)/(K(2e-6)^2 + K(1e-6)^2) } function b(p) { return 0 }' | head -1) <= 1e-8"
+
+# 3. the cylinder held still against a spring, its chamber starting at 0:
+# nothing flows, so p = ps and the spring carries ps*A: dx = 21e6*2e-3/1e6
+run_task $D/cylinder.nut held
+expect_near cylinder.p "$(csv_get $TEST_OUT/held.csv ch.p)" 21e6 1e-8
+expect_near cylinder.Q "$(csv_get $TEST_OUT/held.csv o.Q)" 0 0 1e-15
+expect_near cylinder.dx "$(csv_get $TEST_OUT/held.csv k.dx)" 0.042 1e-8
+
+# a loop without a real solution: the unknowns by name, the relation by
+# file:line and text, the last iterate, what to try
+run_task $D/nosolution.nut none
+expect_status nosolution.status 1 "$NUTC" run $D/nosolution.nut -t none
+expect_grep nosolution.names "none: error: loop 1 over x ($D/nosolution.nut:5): no solution found" $TEST_OUT/none.err
+expect_grep nosolution.iterate "last iterate: x = " $TEST_OUT/none.err
+expect_grep nosolution.relation "residual of $D/nosolution.nut:5: y + x + 1 = 0 is " $TEST_OUT/none.err
+expect_grep nosolution.advice "try: give a start value near the answer: var x = \.\.\." $TEST_OUT/none.err
