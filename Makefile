@@ -11,7 +11,7 @@ BUILD   ?= build
 # What a generated simulator links besides libnutrt.a (nutc uses the same list).
 RT_LIBS = -lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense \
           -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse \
-          -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -lm
+          -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -llapack -lblas -lm
 
 COMPILER_SRC = $(wildcard compiler/*.c)
 RUNTIME_SRC  = $(wildcard runtime/*.c)

@@ -15,7 +15,7 @@ SIZES=${1:-"1000 10000 100000"}
 ROUNDS=${ROUNDS:-5}
 CC=${CC:-cc}
 FLAGS="-O2 -std=c11 -fno-math-errno -D_POSIX_C_SOURCE=200809L -Iruntime"
-LIBS="build/libnutrt.a -lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -lm"
+LIBS="build/libnutrt.a -lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -llapack -lblas -lm"
 mkdir -p "$OUT"
 csv=$OUT/rhs.csv
 echo "model,n,generated_ns,hand_ns,ratio" >"$csv"

@@ -224,6 +224,9 @@ typedef struct Given { Ref target; Expr *value; Pos pos; UnitSpec unit; } Given;
 /* vary name in [lo, hi] = start */
 typedef struct Vary { Ref target; Expr *lo, *hi, *start; Pos pos; } Vary;
 
+/* linear(...) and frequency(...): a transient plan analysed at its operating point */
+typedef enum { AN_NONE, AN_LINEAR, AN_FREQUENCY } TaskAnalysis;
+
 typedef struct Task {
   const char *name;
   Pos pos;
@@ -233,7 +236,9 @@ typedef struct Task {
   Ref *finds; int nfinds;
   UnitSpec *find_units;          /* per find: the unit to show it in (find Qp [L/min]) */
   TaskKind kind; bool kind_set; Pos kind_pos;
-  Setting *settings; int nsettings;       /* transient(...) arguments */
+  Setting *settings; int nsettings;       /* transient(...) arguments, or linear's, frequency's */
+  TaskAnalysis analysis;                  /* kind is then TASK_TRANSIENT */
+  Ref *inputs; int ninputs; Pos inputs_pos;   /* linear/frequency: inputs = (u1, u2) */
   const char *output; Pos output_pos;
   Ref *plots; int nplots;
   UnitSpec *plot_units;

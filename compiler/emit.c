@@ -1561,6 +1561,7 @@ static void emit_model(Emit *E) {
   buf_puts(&b, "}\n\n");
   if (!E->transient) buf_puts(&b, "static int solve(nrt_inst *in) {\n  in->diagnose = 1;  /* one pass: check every value */\n  return steps(in, in->t);\n}\n\n");
   if (m->optim) optim_emit(m, &b);
+  if (m->analysis) linear_emit(p, &b);
   if (E->startup.len) {
     buf_puts(&b, "/* the big tables, filled when the simulator starts */\nstatic void tables_init_(void) {\n");
     buf_puts(&b, E->startup.data);
@@ -1598,6 +1599,7 @@ static void emit_model(Emit *E) {
                    "  .ncoup = %d, .coup_vars = coup_vars, .coup_state = coup_state, .coup_subsys = coup_subsys,\n"
                    "  .coup_names = coup_names, .sub_rhs = sub_rhs,\n", E->nsub, E->coup.len);
   if (m->optim) buf_puts(&b, "  .optim = &optim,\n");
+  if (m->analysis) buf_puts(&b, "  .linear = &linear,\n");
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
                  "  .output = output,\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",

@@ -1263,11 +1263,93 @@ static const char *setting_ident(Setting *s) {
   return s->value->ref.segs[0].name;
 }
 
+/* An input of a linear or frequency task: a variable the task gives a
+ * number, or a parameter; its index into the parameters. */
+static int input_param(Flat *F, Inst *root, Ref *r) {
+  Model *m = F->m;
+  Target t = resolve_ref(F, r, root, NULL);
+  const char *name = ref_name(F, r, root);
+  if (t.kind == T_PARAM) {
+    if (!m->params.data[t.id].is_num) error_at(ref_pos(r), "input '%s' is a parameter computed from others; give it a number", name);
+    return t.id;
+  }
+  if (t.kind != T_VAR) error_at(ref_pos(r), "input '%s' is not a variable or parameter", name);
+  FExpr *g = m->vars.data[var_rep(m, t.id)].given;
+  if (!g) error_at(ref_pos(r), "input '%s' is not given: an input is a given variable (given %s = ...)", name, name);
+  if (g->kind != FX_PARAM || !m->params.data[g->id].is_num)
+    error_at(ref_pos(r), "input '%s' must be given a number (its value at the operating point), not a signal", name);
+  return g->id;
+}
+
+/* linear(inputs = (...), at = static | steady) and frequency(f1, f2, n,
+ * method = linear | sine, amplitude, inputs, at) */
+static void apply_analysis(Flat *F, Inst *root) {
+  Model *m = F->m;
+  Task *task = m->task;
+  bool freq = task->analysis == AN_FREQUENCY;
+  m->analysis = task->analysis;
+  m->f1 = 1; m->f2 = 1000; m->nfreq = 50; m->amplitude = 0;
+  bool have_amplitude = false;
+  for (int i = 0; i < task->nsettings; i++) {
+    Setting *s = &task->settings[i];
+    if (strcmp(s->name, "at") == 0) {
+      const char *v = setting_ident(s);
+      if (strcmp(v, "static") && strcmp(v, "steady")) error_at(s->value->pos, "'at' is static or steady, not '%s'", v);
+      m->at_steady = v[1] == 't' && v[2] == 'e';
+      continue;
+    }
+    if (freq && strcmp(s->name, "method") == 0) {
+      const char *v = setting_ident(s);
+      if (strcmp(v, "linear") && strcmp(v, "sine")) error_at(s->value->pos, "unknown frequency method '%s' (linear, sine)", v);
+      m->sine = v[0] == 's';
+      continue;
+    }
+    if (strcmp(s->name, "loops") == 0) {
+      const char *v = setting_ident(s);
+      if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol") && strcmp(v, "sparse"))
+        error_at(s->value->pos, "unknown loop solver '%s' (newton, wegstein, kinsol, sparse)", v);
+      m->loop_solver = v;
+      continue;
+    }
+    bool known = freq && (strcmp(s->name, "f1") == 0 || strcmp(s->name, "f2") == 0 || strcmp(s->name, "n") == 0 ||
+                          strcmp(s->name, "amplitude") == 0);
+    if (!known)
+      error_at(s->pos, freq ? "unknown frequency setting '%s' (f1, f2, n, method, amplitude, inputs, at, loops)"
+                            : "unknown linear setting '%s' (inputs, at, loops)", s->name);
+    double v = const_eval(F, resolve_expr(F, s->value, root, NULL), s->value->pos);
+    if (!isfinite(v) || v <= 0) error_at(s->value->pos, "'%s' must be a positive number, not %g", s->name, v);
+    if (s->name[0] == 'f' && s->name[1] == '1') m->f1 = v;
+    else if (s->name[0] == 'f') m->f2 = v;
+    else if (s->name[0] == 'a') { m->amplitude = v; have_amplitude = true; }
+    else if (v != floor(v) || v > 1e6) error_at(s->value->pos, "'n' is a whole number of frequencies up to 10^6, not %g", v);
+    else m->nfreq = (int)v;
+  }
+  if (freq && m->f2 < m->f1) error_at(task->kind_pos, "f2 (%g Hz) must not be below f1 (%g Hz)", m->f2, m->f1);
+  if (m->sine && !have_amplitude) error_at(task->kind_pos, "method = sine needs the input's amplitude (amplitude = ...)");
+  VEC(int) ids = {0};
+  VEC(const char *) names = {0};
+  for (int i = 0; i < task->ninputs; i++) {
+    vec_push(&ids, input_param(F, root, &task->inputs[i]));
+    vec_push(&names, ref_name(F, &task->inputs[i], root));
+  }
+  for (int i = 0; !task->inputs && i < task->ngivens; i++) {   /* default: every given variable */
+    Target t = resolve_ref(F, &task->givens[i].target, root, NULL);
+    if (t.kind != T_VAR) continue;
+    vec_push(&ids, input_param(F, root, &task->givens[i].target));
+    vec_push(&names, ref_name(F, &task->givens[i].target, root));
+  }
+  if (!ids.len) error_at(task->kind_pos, "a %s task needs an input: give a variable a number (given u = 0) or list inputs = (...)",
+                         freq ? "frequency" : "linear");
+  m->input_params = ids.data; m->input_names = names.data; m->ninputs = ids.len;
+  m->output = task->output;
+}
+
 static void apply_settings(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
   m->kind = task->kind;
   m->method = "rk4"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
+  if (task->analysis) { m->dt = 0.01; return; }   /* apply_analysis, after the givens */
   for (int i = 0; task->kind != TASK_TRANSIENT && i < task->nsettings; i++)
     if (strcmp(task->settings[i].name, "loops") != 0)
       error_at(task->settings[i].pos, "'%s' is a setting of transient tasks; a %s task takes only 'loops'",
@@ -1368,6 +1450,7 @@ Model *flatten_task(Program *prog, Task *task) {
       for (int j = 0; j < r->meth->nins; j++) pre_as_var(r->meth->ins[j]);
     }
   apply_givens(F, root);
+  if (task->analysis) apply_analysis(F, root);
   apply_finds(F, root);
   TaskScope scope = {F, root};
   optim_flatten(F->m, &scope);

@@ -130,6 +130,12 @@ typedef struct Model {
   double t0, t1, dt, rtol, atol;
   const char *output;
   const char *loop_solver;     /* newton | wegstein | kinsol | NULL (auto) */
+  /* linear / frequency tasks (a transient plan analysed at its operating point) */
+  TaskAnalysis analysis;
+  bool at_steady;              /* at = steady */
+  int *input_params; const char **input_names; int ninputs;
+  double f1, f2, amplitude; int nfreq;
+  bool sine;                   /* frequency: method = sine */
   /* optimisation (optimize.c): NULL when the task does not optimise */
   struct Optim *optim;
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
@@ -235,6 +241,8 @@ void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);
 
 /* ---- emit ----------------------------------------------------------------------------- */
 void emit_c(Plan *p, FILE *out);
-void emit_check_params(Model *m);   /* the parameters can be computed in some order */
+void emit_check_params(Model *m);
+/* linear and frequency tasks: the runtime's nrt_linear table, named `linear` (linear.c) */
+void linear_emit(Plan *p, Buf *b);   /* the parameters can be computed in some order */
 
 #endif

@@ -971,6 +971,30 @@ static void kind_item(Parser *P, Task *t, const Token *kw, TaskKind kind) {
                  kind == TASK_STATIC ? "after the settings of 'static'" : "after the settings of 'steady'");
 }
 
+/* linear(...) / frequency(...): the settings of transient, plus
+ * inputs = (u1, u2) — a list of names, not an expression (flatten.c checks
+ * the rest).  The plan is a transient's: the right-hand side. */
+static void analysis_item(Parser *P, Task *t, const Token *kw, TaskAnalysis an) {
+  set_kind(t, kw, TASK_TRANSIENT);
+  t->analysis = an;
+  if (!consume(P, TOK_LPAREN)) return;
+  while (!at(P, TOK_RPAREN)) {
+    if (P->tok.kind == TK_IDENT && strcmp(P->tok.text, "inputs") == 0 && equal(peek(P), TOK_EQ)) {
+      if (t->inputs) error_at(P->tok.pos, "'inputs' already given");
+      t->inputs_pos = P->tok.pos;
+      advance(P);
+      advance(P);
+      expect(P, TOK_LPAREN, "before the names of 'inputs'");
+      t->inputs = ref_list(P, "name of a given variable", &t->ninputs);
+      expect(P, TOK_RPAREN, "after the names of 'inputs'");
+    } else {
+      PUSH(t->settings, t->nsettings, setting(P));
+    }
+    if (!consume(P, TOK_COMMA)) break;
+  }
+  expect(P, TOK_RPAREN, an == AN_LINEAR ? "after the settings of 'linear'" : "after the settings of 'frequency'");
+}
+
 /* vary ref in [lo, hi] [= start] {, ...} */
 static void vary_item(Parser *P, Task *t) {
   do {
@@ -1001,7 +1025,11 @@ static void task_item(Parser *P, Task *t) {
   else if (consume(P, TOK_STATIC)) kind_item(P, t, kw, TASK_STATIC);
   else if (consume(P, TOK_STEADY)) kind_item(P, t, kw, TASK_STEADY);
   else if (consume(P, TOK_TRANSIENT)) kind_item(P, t, kw, TASK_TRANSIENT);
-  else if (consume(P, TOK_OUTPUT)) {
+  else if (kw->kind == TK_IDENT && (strcmp(kw->text, "linear") == 0 || strcmp(kw->text, "frequency") == 0) &&
+           (equal(peek(P), TOK_LPAREN) || equal(peek(P), TOK_SEMI))) {
+    advance(P);
+    analysis_item(P, t, kw, kw->text[0] == 'l' ? AN_LINEAR : AN_FREQUENCY);
+  } else if (consume(P, TOK_OUTPUT)) {
     once(t->output, kw);
     t->output = expect_string(P, "a file name string after 'output'").str;
     t->output_pos = kw->pos;
@@ -1024,7 +1052,7 @@ static void task_item(Parser *P, Task *t) {
   } else if ((kw->kind == TK_IDENT || equal(kw, TOK_ALGORITHM)) && equal(peek(P), TOK_EQ)) {
     PUSH(t->opt_settings, t->nopt_settings, setting(P));
   } else {
-    error_at(kw->pos, "expected a task item (given, find, static, steady, transient, output, "
+    error_at(kw->pos, "expected a task item (given, find, static, steady, transient, linear, frequency, output, "
              "plot, vary, minimize, subject to, fit or name = value) before %s", tok_desc(kw));
   }
   expect(P, TOK_SEMI, "after task item");

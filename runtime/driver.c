@@ -34,6 +34,8 @@ typedef struct Options {
   const char *transient_opt; /* the first transient-only option given */
   nrt_optim_args optim;      /* --trace, --response, --data, --algorithm, --maxeval */
   const char *optim_opt;     /* the first optimisation-only option given */
+  nrt_linear_args linear;    /* --matrices, --amplitude (linear and frequency tasks) */
+  const char *linear_opt;    /* the first of them given */
 } Options;
 
 /* The plotted columns of every output row, kept column by column. */
@@ -177,11 +179,12 @@ static int set_param(Run *r, const char *arg) {
 
 /* ---- options ------------------------------------------------------------------ */
 enum { OPT_P, OPT_T0, OPT_T1, OPT_DT, OPT_METHOD, OPT_RTOL, OPT_ATOL, OPT_OUT, OPT_PLOT,
-       OPT_TRACE, OPT_RESPONSE, OPT_DATA, OPT_ALGORITHM, OPT_MAXEVAL, OPT_JACOBIAN };
+       OPT_TRACE, OPT_RESPONSE, OPT_DATA, OPT_ALGORITHM, OPT_MAXEVAL, OPT_JACOBIAN, OPT_MATRICES,
+       OPT_AMPLITUDE };
 
 static const struct {
   const char *name;
-  int id, transient;         /* 1: transient tasks only, 2: optimisation tasks only */
+  int id, transient;         /* 1: transient tasks only, 2: optimisation tasks only, 3: linear/frequency */
 } value_options[] = {
   {"-p", OPT_P, 0},          {"--t0", OPT_T0, 1},     {"--t1", OPT_T1, 1},
   {"--dt", OPT_DT, 1},       {"--method", OPT_METHOD, 1}, {"--rtol", OPT_RTOL, 1},
@@ -189,6 +192,7 @@ static const struct {
   {"--trace", OPT_TRACE, 2}, {"--response", OPT_RESPONSE, 2}, {"--data", OPT_DATA, 2},
   {"--algorithm", OPT_ALGORITHM, 2}, {"--maxeval", OPT_MAXEVAL, 2},
   {"--jacobian", OPT_JACOBIAN, 1},
+  {"--matrices", OPT_MATRICES, 3}, {"--amplitude", OPT_AMPLITUDE, 3},
 };
 enum { NVALUE_OPTIONS = sizeof value_options / sizeof value_options[0] };
 
@@ -234,6 +238,8 @@ static int apply_option(Run *r, int id, const char *opt, const char *val) {
     o->linsol = nrt_linsol_parse(val);
     if (o->linsol < 0) return usage_error(m, "--jacobian: unknown kind '%s' (auto, dense, band, sparse)", val);
     return 0;
+  case OPT_MATRICES: o->linear.matrices = val; return 0;
+  case OPT_AMPLITUDE: return positive(m, opt, val, &o->linear.amplitude);
   case OPT_OUT: o->out_path = val; return 0;
   case OPT_PLOT: o->plot_path = val; return 0;
   case OPT_TRACE: o->optim.trace = val; return 0;
@@ -278,6 +284,7 @@ static int parse_options(Run *r, int argc, char **argv) {
     }
     if (value_options[k].transient == 1 && !r->o.transient_opt) r->o.transient_opt = value_options[k].name;
     if (value_options[k].transient == 2 && !r->o.optim_opt) r->o.optim_opt = value_options[k].name;
+    if (value_options[k].transient == 3 && !r->o.linear_opt) r->o.linear_opt = value_options[k].name;
     st = apply_option(r, value_options[k].id, value_options[k].name, val);
     if (st) return st;
   }
@@ -290,6 +297,8 @@ static int check_options(Run *r) {
   const Options *o = &r->o;
   if (!m->optim && o->optim_opt)
     return usage_error(m, "%s is an option of optimisation tasks (with 'vary'); task '%s' has none", o->optim_opt, m->task);
+  if (!m->linear && o->linear_opt)
+    return usage_error(m, "%s is an option of linear and frequency tasks; task '%s' is neither", o->linear_opt, m->task);
   if (m->kind != NRT_TRANSIENT && o->transient_opt)
     return usage_error(m, "%s is a setting of transient tasks; task '%s' is %s", o->transient_opt, m->task,
                        m->kind == NRT_STEADY ? "steady" : "static");
@@ -342,7 +351,12 @@ static void print_help(const Run *r) {
   }
   printf("  -o FILE.csv      the results (default: %s; - is standard output)\n",
          m->output_path ? m->output_path : "standard output");
-  printf("  --plot FILE.svg  an SVG plot of the outputs\n");
+  printf("  --plot FILE.svg  an SVG plot of the outputs%s\n", m->linear ? " (frequency: a Bode plot)" : "");
+  if (m->linear) {
+    printf("  --matrices F.mtx the linear model [A B; C D] at the operating point (Matrix Market)\n");
+    if (m->linear->kind == NRT_AN_FREQUENCY && m->linear->method == NRT_FR_SINE)
+      printf("  --amplitude X    the sine's amplitude on each input (%s)\n", show_number(num, sizeof num, m->linear->amplitude));
+  }
   if (m->optim) {
     printf("  --trace FILE.csv every simulation of the optimisation: vary values, objective, constraints\n");
     printf("  --response FILE.csv  the outputs of the run at the optimum\n");
@@ -702,6 +716,18 @@ static int simulate(Run *r) {
   if (st) return report_failure(r, callback_failed(in, st, "derive"), NULL);
   if (r->o.list_params) { print_params(r); return DONE; }
   if (m->optim) return optimise(r, started);
+  if (m->linear) {
+    nrt_linear_args a = r->o.linear;
+    a.out_path = r->o.out_path;
+    char *plot = r->o.plot_path || m->nplot <= 0 ? NULL : plot_file_for(r);
+    a.plot_path = r->o.plot_path ? r->o.plot_path : plot;
+    a.stats = r->o.stats;
+    a.method = -1;
+    st = nrt_linear_run(m, in, &a);
+    free(plot);
+    if (r->o.stats) fprintf(stderr, "  wall time          %.3g s\n", wall_seconds() - started);
+    return st;
+  }
   st = m->start ? m->start(in, r->y) : 0;
   if (st) return report_failure(r, callback_failed(in, st, "start"), NULL);
   st = plan_plot(r);

@@ -53,6 +53,17 @@ const char *nrt_status_name(int status);   /* "did not converge", ... */
 int nrt_lu_factor(int n, double *a, int *piv);
 void nrt_lu_solve(int n, const double *lu, const int *piv, double *b);
 
+/* ---- dense linear algebra by LAPACK (lapack.c) -------------------------- */
+/* Eigenvalues re[k] + i*im[k] of the row-major n×n matrix a (dgeev; a
+ * conjugate pair is adjacent, positive imaginary part first).  vl, vr: NULL,
+ * or n*n doubles receiving the left and right eigenvectors as LAPACK gives
+ * them (column k of the column-major array; a complex pair k, k+1 holds the
+ * real part in column k and the imaginary part in column k+1). */
+int nrt_eigen(int n, const double *a, double *re, double *im, double *vl, double *vr, nrt_err *err);
+/* Solves A X = B for n×n complex A and n×nrhs complex B, both row-major with
+ * (re, im) pairs; B receives X, A is left as it was.  piv: n ints or NULL. */
+int nrt_zsolve(int n, int nrhs, double *a, double *b, int *piv, nrt_err *err);
+
 /* ---- nonlinear algebraic systems --------------------------------------- */
 /* r = F(x); return 0 on success, non-zero to abort the solve (NRT_EUSER). */
 typedef int (*nrt_resfn)(void *ctx, const double *x, double *r);
@@ -241,6 +252,13 @@ int nrt_plot_svg(const char *path, const char *title, const char *xname,
                  int npoints, const double *x, int nseries,
                  const char *const *names, const double *const *ys, nrt_err *err);
 
+/* A Bode plot: magnitude (20 log10 |H|, dB) over phase (degrees), both over a
+ * logarithmic frequency axis; one curve per series, dashed[s] != 0 drawn
+ * dashed with markers (a second method beside the first). */
+int nrt_plot_bode(const char *path, const char *title, int nf, const double *f, int ncurves,
+                  const char *const *names, const double *const *mag, const double *const *phase,
+                  const int *dashed, nrt_err *err);
+
 /* ---- the generated model and the simulator driver ----------------------- */
 enum { NRT_STATIC = 0, NRT_STEADY = 1, NRT_TRANSIENT = 2 };
 
@@ -348,6 +366,7 @@ typedef struct nrt_model {
   int (*sub_rhs)(nrt_inst *in, int s, double t, const double *y, double *ydot);
 
   const nrt_optim *optim;      /* NULL: the task does not optimise */
+  const struct nrt_linear *linear;   /* NULL: not a linear or frequency task (linear.c) */
 } nrt_model;
 
 /* ---- the two-level method ----------------------------------------------- */
@@ -406,6 +425,58 @@ const char *nrt_optim_algorithms(void);   /* "bobyqa, cobyla, ..." */
 
 /* A table's points (the data of a fit). */
 int nrt_table_points(const nrt_table *tab, const double **t, const double **v);
+
+/* ---- linear analysis and frequency response (linear.c, freq.c) -----------
+ * A `linear` or `frequency` task is a transient model (rhs, output) with
+ * this table: the operating point is where rhs = 0 with the inputs at their
+ * given values; there A = d(ydot)/dy, B = d(ydot)/du, C = d(out)/dy,
+ * D = d(out)/du, u being the parameters input_param. */
+enum { NRT_AN_LINEAR = 1, NRT_AN_FREQUENCY = 2 };
+enum { NRT_FR_LINEAR = 0, NRT_FR_SINE = 1 };
+typedef struct nrt_linear {
+  int kind;                    /* NRT_AN_LINEAR | NRT_AN_FREQUENCY */
+  int at;                      /* NRT_STATIC | NRT_STEADY (held: states moving at a given velocity) */
+  int ninputs;
+  const int *input_param;      /* per input: its index into p */
+  const char *const *input_names;
+  const char *const *state_names;   /* per state (y order), dotted */
+  double f1, f2;               /* frequency: Hz, n points logarithmically spaced */
+  int n;
+  int method;                  /* NRT_FR_LINEAR | NRT_FR_SINE */
+  double amplitude;            /* sine: the input's amplitude (model units) */
+} nrt_linear;
+
+typedef struct nrt_linear_args {
+  const char *out_path;        /* -o (NULL: standard output) */
+  const char *plot_path;       /* --plot (NULL: none) */
+  const char *matrices;        /* --matrices FILE.mtx (NULL: none) */
+  int method;                  /* --sine / --linear: -1 the task's */
+  double amplitude;            /* --amplitude: 0 the task's */
+  int stats;
+} nrt_linear_args;
+
+/* The whole analysis of m->linear from the parameters in `in` (derived):
+ * returns the exit status (0, 1 failed) and writes the results. */
+int nrt_linear_run(const nrt_model *m, nrt_inst *in, const nrt_linear_args *args);
+
+/* The linear model at an operating point (linear.c; freq.c reads it). */
+typedef struct nrt_lin {
+  int n, nu, ny;               /* states, inputs, outputs */
+  double *x0, *u0, *y0;        /* the operating point: states (all of them), inputs, outputs */
+  int *state;                  /* per row of A: its index into y (held states left out) */
+  int nall;                    /* the model's states, held ones included */
+  double *A, *B, *C, *D;       /* row-major: n×n, n×nu, ny×n, ny×nu */
+  double fd_err;               /* estimated relative error of the differences */
+  long fevals;                 /* right-hand sides evaluated */
+} nrt_lin;
+int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err);
+void nrt_lin_free(nrt_lin *L);
+/* H(j*2*pi*f) = C (jwI - A)^-1 B + D: H[2*(i*nu + k)] + i*H[2*(i*nu+k)+1]
+ * for output i, input k; X (n*nu pairs, may be NULL): (jwI - A)^-1 B. */
+int nrt_lin_response(const nrt_lin *L, double f, double *H, double *X, nrt_err *err);
+/* The frequency task's CSV and plot at the linear model L (freq.c). */
+int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const nrt_linear_args *args,
+                      nrt_err *err);
 
 /* ---- runtime internals ---------------------------------------------------
  * Shared between the runtime's own files (newton.c/kinsol.c, ode.c/cvode.c);

@@ -561,3 +561,127 @@ int nrt_plot_svg(const char *path, const char *title, const char *xname,
                            strerror(errno));
   return NRT_OK;
 }
+
+/* ---- Bode plots -------------------------------------------------------------------
+ * Two panels over one logarithmic frequency axis (a grid line per decade and
+ * lighter ones at 2..9): the magnitude in dB above, the phase in degrees
+ * below.  A dashed curve (a second method) also marks its points. */
+typedef struct Bode {
+  FILE *f;
+  double left, top[2], h, lx0, lx1;   /* log10 of the axis ends */
+  Axis y[2];
+} Bode;
+
+static double bode_x(const Bode *b, double f) { return b->left + (log10(f) - b->lx0) / (b->lx1 - b->lx0) * PLOT_W; }
+static double bode_y(const Bode *b, int k, double v) {
+  return b->top[k] + b->h - (v - b->y[k].lo) / (b->y[k].hi - b->y[k].lo) * b->h;
+}
+
+static void bode_panel(Bode *b, int k, const char *label, int last) {
+  FILE *f = b->f;
+  char buf[96];
+  double bottom = b->top[k] + b->h;
+  fputs("<g stroke=\"#e4e4e4\" stroke-width=\"1\">\n", f);
+  for (int d = (int)floor(b->lx0); d <= (int)ceil(b->lx1); d++)
+    for (int m = 1; m < 10; m++) {
+      double lf = d + log10(m);
+      if (lf < b->lx0 - 1e-9 || lf > b->lx1 + 1e-9) continue;
+      double x = bode_x(b, pow(10, lf));
+      fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\"%s/>\n", x, b->top[k], x, bottom,
+              m == 1 ? " stroke=\"#c8c8c8\"" : "");
+    }
+  for (int i = 0; i < tick_count(&b->y[k]); i++) {
+    double y = bode_y(b, k, tick_value(&b->y[k], i));
+    fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\"/>\n", b->left, y, b->left + PLOT_W, y);
+  }
+  fprintf(f, "</g>\n<rect x=\"%.1f\" y=\"%.1f\" width=\"%d\" height=\"%.1f\" fill=\"none\" stroke=\"#555\"/>\n",
+          b->left, b->top[k], PLOT_W, b->h);
+  fputs("<g fill=\"#333\">\n", f);
+  for (int i = 0; i < tick_count(&b->y[k]); i++) {
+    double v = tick_value(&b->y[k], i);
+    snprintf(buf, sizeof buf, "%s%g", v < 0 ? "−" : "", fabs(v));
+    draw_text(f, b->left - 8, bode_y(b, k, v) + 4, "end", "", buf);
+  }
+  for (int d = (int)ceil(b->lx0 - 1e-9); last && d <= (int)floor(b->lx1 + 1e-9); d++) {
+    Axis a = {.e3 = 3 * (int)floor(d / 3.0), .step_exp = d};
+    format_tick(buf, sizeof buf, pow(10, d), &a);
+    snprintf(buf + strlen(buf), sizeof buf - strlen(buf), "%sHz", strchr(buf, ' ') ? "" : " ");
+    draw_text(f, bode_x(b, pow(10, d)), bottom + 19, "middle", "", buf);
+  }
+  fputs("</g>\n", f);
+  fprintf(f, "<text transform=\"translate(16 %.1f) rotate(-90)\" text-anchor=\"middle\" fill=\"#222\">%s</text>\n",
+          b->top[k] + b->h / 2, label);
+}
+
+static void bode_curve(Bode *b, int k, int nf, const double *f, const double *v, const char *color, int dashed) {
+  FILE *o = b->f;
+  int open = 0;
+  for (int j = 0; j < nf; j++) {
+    if (!isfinite(v[j]) || !(f[j] > 0)) { if (open) fputs("\"/>\n", o); open = 0; continue; }
+    if (!open)
+      fprintf(o, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"%s\"%s points=\"", color, dashed ? "1.4" : "1.8",
+              dashed ? " stroke-dasharray=\"6 4\"" : "");
+    fprintf(o, "%.1f,%.1f ", bode_x(b, f[j]), bode_y(b, k, v[j]));
+    open = 1;
+  }
+  if (open) fputs("\"/>\n", o);
+  for (int j = 0; dashed && j < nf; j++)
+    if (isfinite(v[j]) && f[j] > 0)
+      fprintf(o, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"2.2\" fill=\"none\" stroke=\"%s\"/>\n", bode_x(b, f[j]),
+              bode_y(b, k, v[j]), color);
+}
+
+int nrt_plot_bode(const char *path, const char *title, int nf, const double *f, int ncurves,
+                  const char *const *names, const double *const *mag, const double *const *phase,
+                  const int *dashed, nrt_err *err) {
+  if (nf < 1 || ncurves < 1) return NRT_OK;
+  double *db = malloc(sizeof *db * (size_t)nf * (size_t)ncurves);
+  if (!db) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (Bode plot)");
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (int c = 0; c < ncurves; c++)
+    for (int j = 0; j < nf; j++) {
+      double d = 20 * log10(mag[c][j]);
+      db[(size_t)c * nf + j] = d;
+      if (isfinite(d)) { lo[0] = fmin(lo[0], d); hi[0] = fmax(hi[0], d); }
+      if (isfinite(phase[c][j])) { lo[1] = fmin(lo[1], phase[c][j]); hi[1] = fmax(hi[1], phase[c][j]); }
+    }
+  Bode b = {.left = 78, .h = 230};
+  for (int k = 0; k < 2; k++) {
+    if (!(lo[k] <= hi[k])) { lo[k] = -1; hi[k] = 1; }
+    if (hi[k] - lo[k] < 1) { lo[k] -= 0.5; hi[k] += 0.5; }
+    b.y[k] = make_axis(lo[k], hi[k], 0.05, 6, NULL);
+  }
+  b.lx0 = log10(f[0]); b.lx1 = log10(f[nf - 1]);
+  if (b.lx1 <= b.lx0) { b.lx0 -= 0.5; b.lx1 += 0.5; }
+  b.top[0] = TITLE_H; b.top[1] = TITLE_H + b.h + PANEL_GAP;
+  int longest = 0;
+  for (int c = 0; c < ncurves; c++) longest = text_len(names[c]) > longest ? text_len(names[c]) : longest;
+  double legend_x = b.left + PLOT_W + 18, width = legend_x + 40 + longest * char_w + 12;
+  double height = b.top[1] + b.h + BOTTOM_H;
+  int to_stdout = !path || strcmp(path, "-") == 0;
+  b.f = to_stdout ? stdout : fopen(path, "w");
+  if (!b.f) { free(db); return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(errno)); }
+  fprintf(b.f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
+          "font-family=\"sans-serif\" font-size=\"%d\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+          width, height, width, height, FONT);
+  draw_text(b.f, b.left + PLOT_W / 2.0, 26, "middle", " font-size=\"15\" font-weight=\"bold\"", title ? title : "Bode plot");
+  bode_panel(&b, 0, "magnitude [dB]", 0);
+  bode_panel(&b, 1, "phase [°]", 1);
+  draw_text(b.f, b.left + PLOT_W / 2.0, height - 14, "middle", "", "frequency");
+  int paired = 0;   /* a dashed curve and a solid one per pair */
+  for (int c = 0; c < ncurves; c++) paired |= dashed[c];
+  for (int c = 0; c < ncurves; c++) {
+    const char *color = palette[(paired ? c / 2 : c) % NPALETTE];
+    bode_curve(&b, 0, nf, f, db + (size_t)c * nf, color, dashed[c]);
+    bode_curve(&b, 1, nf, f, phase[c], color, dashed[c]);
+    double y = b.top[0] + 14 + 18 * c;
+    fprintf(b.f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s/>\n", legend_x,
+            y - 4, legend_x + 28, y - 4, color, dashed[c] ? " stroke-dasharray=\"6 4\"" : "");
+    draw_text(b.f, legend_x + 34, y, "start", "", names[c]);
+  }
+  fputs("</svg>\n", b.f);
+  free(db);
+  int bad = ferror(b.f);
+  bad |= to_stdout ? fflush(b.f) != 0 : fclose(b.f) != 0;
+  return bad ? nrt_fail(err, NRT_EIO, NAN, "cannot write '%s'", to_stdout ? "standard output" : path) : NRT_OK;
+}

@@ -6,6 +6,7 @@ need=""
 [ -f /usr/include/nlopt.h ]         || need="$need libnlopt-dev"
 [ -f /usr/include/suitesparse/klu.h ] || need="$need libsuitesparse-dev"   # KLU: big sparse loops
 [ -f /usr/include/udunits2.h ]      || need="$need libudunits2-dev"   # units: [bar], [L/min]
+ls /usr/lib/*/liblapack.so >/dev/null 2>&1 || need="$need liblapack-dev"   # eigenvalues, complex LU
 command -v cc >/dev/null 2>&1       || need="$need gcc"
 command -v make >/dev/null 2>&1     || need="$need make"
 command -v awk >/dev/null 2>&1      || need="$need gawk"

@@ -14,7 +14,7 @@ cd "$ROOT" || exit 2
 OUT=tests/out/$(basename "$BUILD").$$
 rm -rf "$OUT"; mkdir -p "$OUT"
 export NUTC="$ROOT/$BUILD/nutc" NUTC_BUILD="$ROOT/$BUILD" TEST_OUT="$ROOT/$OUT"
-RT_LIBS="-lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -lm"
+RT_LIBS="-lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -llapack -lblas -lm"
 COMPILER_OBJS=$(ls "$BUILD"/compiler/*.o 2>/dev/null | grep -v '/main\.o$')
 log="$OUT/results.txt"; : >"$log"
 

@@ -1,0 +1,442 @@
+/* linear.c — a transient model linearised at its operating point.
+ *
+ * The operating point: the states where every derivative is zero (rhs = 0)
+ * with the inputs at their given values, by the runtime's Newton from the
+ * start values (at = steady: a state whose derivative is a non-zero
+ * constant, a coordinate moving at a given velocity, is held where it
+ * starts and left out).  There the model is
+ *     dx = A x + B u,   y = C x + D u
+ * with A = d(ydot)/dy, B = d(ydot)/du, C = d(out)/dy, D = d(out)/du, each
+ * column by central differences extrapolated (Richardson: error O(h^4)),
+ * the step shrunk until two extrapolations agree.  Algebraic loops inside the
+ * right-hand side are solved again at every perturbed point to 1e-13, so a
+ * column is the derivative of the loop's solution (the implicit function),
+ * not of an iteration.
+ *
+ * The `linear` task then reports the poles (eigenvalues of A by LAPACK),
+ * each with natural frequency, damping ratio and the subsystems whose states
+ * take part in it most (participation factors |w_i v_i| of the left and
+ * right eigenvectors), and writes the matrices in Matrix Market on request. */
+#include "nutrt.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- evaluation at (x, u) ---------------------------------------------------- */
+typedef struct Eval {
+  const nrt_model *m;
+  nrt_inst *in;
+  const nrt_linear *lin;
+  double t0;
+  double *y, *ydot;            /* the model's whole state vector, its derivative */
+  const int *state; int n;     /* the active states */
+  long fevals;
+} Eval;
+
+/* The inputs' values into p, then derive(): a parameter-only value the model
+ * computed once from an input follows it. */
+static int set_inputs(Eval *e, const double *u) {
+  for (int k = 0; k < e->lin->ninputs; k++) e->in->p[e->lin->input_param[k]] = u[k];
+  int st = e->m->derive ? e->m->derive(e->in) : 0;
+  return st;
+}
+
+/* ydot and the outputs at the current y and p. */
+static int eval_model(Eval *e, double *out) {
+  e->fevals++;
+  e->in->t = e->t0;
+  int st = e->m->rhs(e->in, e->t0, e->y, e->ydot);
+  if (st) return st;
+  if (out) e->m->output(e->in, out);
+  return 0;
+}
+
+/* Newton's residual: the active states' derivatives. */
+static int op_residual(void *ctx, const double *x, double *r) {
+  Eval *e = ctx;
+  for (int i = 0; i < e->n; i++) e->y[e->state[i]] = x[i];
+  int st = eval_model(e, NULL);
+  if (st) return st;
+  for (int i = 0; i < e->n; i++) r[i] = e->ydot[e->state[i]];
+  return 0;
+}
+
+/* at = steady: the states whose derivative is a non-zero value that no
+ * state changes (a coordinate moving at a given velocity) are held. */
+static int find_held(Eval *e, int nall, int *held) {
+  double *f0 = malloc(sizeof *f0 * (size_t)(nall + 1));
+  if (!f0) return NRT_ENOMEM;
+  int st = eval_model(e, NULL);
+  if (!st) memcpy(f0, e->ydot, sizeof *f0 * (size_t)nall);
+  for (int i = 0; i < nall; i++) held[i] = !st && f0[i] != 0;
+  for (int j = 0; j < nall && !st; j++) {
+    double yj = e->y[j], h = 1e-6 * fmax(fabs(yj), 1e-6);
+    e->y[j] = yj + h;
+    st = eval_model(e, NULL);
+    e->y[j] = yj;
+    for (int i = 0; i < nall && !st; i++)
+      if (e->ydot[i] != f0[i]) held[i] = 0;
+  }
+  free(f0);
+  return st;
+}
+
+/* ---- the differences ---------------------------------------------------------- */
+/* F(v) = (ydot of the active states, outputs) with v one coordinate of the
+ * state (col < n) or an input (col >= n); fills d with dF/dv. */
+typedef struct Diff {
+  Eval *e;
+  double *u;                   /* the inputs' values */
+  int ny;
+  double *fp, *fm, *d1, *d2, *out;
+} Diff;
+
+static int eval_at(Diff *D, int col, double v, double *F) {
+  Eval *e = D->e;
+  int n = e->n, st;
+  double keep;
+  if (col < n) { keep = e->y[e->state[col]]; e->y[e->state[col]] = v; }
+  else { keep = D->u[col - n]; D->u[col - n] = v; if ((st = set_inputs(e, D->u))) return st; }
+  st = eval_model(e, D->out);
+  if (col < n) e->y[e->state[col]] = keep;
+  else { D->u[col - n] = keep; int s2 = set_inputs(e, D->u); if (!st) st = s2; }
+  if (st) return st;
+  for (int i = 0; i < n; i++) F[i] = e->ydot[e->state[i]];
+  memcpy(F + n, D->out, sizeof *F * (size_t)D->ny);
+  return 0;
+}
+
+static int central(Diff *D, int col, double x, double h, double *d) {
+  int m = D->e->n + D->ny, st = eval_at(D, col, x + h, D->fp);
+  if (!st) st = eval_at(D, col, x - h, D->fm);
+  for (int i = 0; i < m && !st; i++) d[i] = (D->fp[i] - D->fm[i]) / (2 * h);
+  return st;
+}
+
+/* Richardson: R(h) = (4 D(h/2) - D(h)) / 3, error O(h^4).  Step control
+ * (after Ridders): R for steps h = 1e-2, 1e-2/4, ... 1e-2/4^5 times the
+ * coordinate's magnitude (absolute for a coordinate at zero); the error of
+ * R(h) is estimated by its distance from the previous, larger step's,
+ * entry by entry relative to the entry (entries below 1e-10 of the column's
+ * largest count as zero), and the step whose estimate is smallest wins.
+ * Too small a step drowns in rounding (the terms of a derivative at rest
+ * cancel: the noise is eps times the terms over h), too large a one in
+ * curvature; the estimates fall, then rise again, where the two meet. */
+static int column(Diff *D, int col, double x, double *d, double *relerr) {
+  int m = D->e->n + D->ny, st = 0;
+  double h = 1e-2 * (x != 0 ? fabs(x) : 1), best = INFINITY;
+  double *r = malloc(sizeof *r * (size_t)(m + 1)), *prev = malloc(sizeof *prev * (size_t)(m + 1));
+  if (!r || !prev) { free(r); free(prev); return NRT_ENOMEM; }
+  for (int k = 0; k < 6 && !st; k++, h /= 4) {
+    st = central(D, col, x, h, D->d1);
+    if (!st) st = central(D, col, x, h / 2, D->d2);
+    if (st) break;
+    double colmax = 0, rel = 0;
+    for (int i = 0; i < m; i++) {
+      r[i] = (4 * D->d2[i] - D->d1[i]) / 3;
+      colmax = fmax(colmax, fabs(r[i]));
+    }
+    if (k == 0) { memcpy(prev, r, sizeof *r * (size_t)m); memcpy(d, r, sizeof *d * (size_t)m); continue; }
+    for (int i = 0; i < m; i++)
+      if (fabs(r[i]) > 1e-10 * colmax) rel = fmax(rel, fabs(r[i] - prev[i]) / fabs(r[i]));
+    memcpy(prev, r, sizeof *r * (size_t)m);
+    if (!isfinite(rel)) continue;
+    if (rel < best) { best = rel; memcpy(d, r, sizeof *d * (size_t)m); }
+    if (best <= 1e-14) break;
+  }
+  free(r); free(prev);
+  if (!isfinite(best)) return st ? st : NRT_ENAN;
+  *relerr = best;
+  return st;
+}
+
+/* ---- the linear model ------------------------------------------------------------ */
+void nrt_lin_free(nrt_lin *L) {
+  free(L->x0); free(L->u0); free(L->y0); free(L->state);
+  free(L->A); free(L->B); free(L->C); free(L->D);
+  memset(L, 0, sizeof *L);
+}
+
+static int solve_point(Eval *e, const nrt_model *m, nrt_err *err) {
+  double *x = malloc(sizeof *x * (size_t)(e->n + 1));
+  if (!x) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory");
+  for (int i = 0; i < e->n; i++) x[i] = e->y[e->state[i]];
+  nrt_solver_opts o = {.maxit = 100, .rtol = 1e-13, .atol = 1e-300};
+  nrt_solver_stats s = {0};
+  int st;
+  if (m->jac && e->n == m->nstates) {
+    nrt_sparse *ws = NULL;
+    st = nrt_sparse_newton(op_residual, e, e->n, x, m->jac, &ws, &o, &s, err);
+    nrt_sparse_free(ws);
+  } else {
+    st = nrt_newton(op_residual, e, e->n, x, &o, &s, err);
+  }
+  e->fevals += s.fevals;
+  if (!st) st = op_residual(e, x, e->ydot);   /* v consistent with the point */
+  free(x);
+  return st;
+}
+
+static int alloc_lin(nrt_lin *L, int nall) {
+  int n = L->n, nu = L->nu, ny = L->ny;
+  L->x0 = calloc((size_t)nall + 1, sizeof *L->x0);
+  L->u0 = calloc((size_t)nu + 1, sizeof *L->u0);
+  L->y0 = calloc((size_t)ny + 1, sizeof *L->y0);
+  L->state = calloc((size_t)nall + 1, sizeof *L->state);
+  L->A = calloc((size_t)n * n + 1, sizeof *L->A);
+  L->B = calloc((size_t)n * nu + 1, sizeof *L->B);
+  L->C = calloc((size_t)ny * n + 1, sizeof *L->C);
+  L->D = calloc((size_t)ny * nu + 1, sizeof *L->D);
+  return L->x0 && L->u0 && L->y0 && L->state && L->A && L->B && L->C && L->D ? 0 : NRT_ENOMEM;
+}
+
+/* Every column of [A B; C D]. */
+static int differences(nrt_lin *L, Eval *e, nrt_err *err) {
+  int n = L->n, ny = L->ny, nu = L->nu;
+  Diff D = {.e = e, .u = L->u0, .ny = ny};
+  size_t m = (size_t)(n + ny) + 1;
+  D.fp = malloc(sizeof(double) * m); D.fm = malloc(sizeof(double) * m);
+  D.d1 = malloc(sizeof(double) * m); D.d2 = malloc(sizeof(double) * m);
+  D.out = malloc(sizeof(double) * m);
+  double *d = malloc(sizeof(double) * m);
+  int st = D.fp && D.fm && D.d1 && D.d2 && D.out && d ? 0 : NRT_ENOMEM;
+  for (int col = 0; col < n + nu && !st; col++) {
+    double x = col < n ? e->y[e->state[col]] : L->u0[col - n], rel;
+    st = column(&D, col, x, d, &rel);
+    if (st) break;
+    L->fd_err = fmax(L->fd_err, rel);
+    for (int i = 0; i < n; i++) {
+      if (col < n) L->A[(size_t)i * n + col] = d[i];
+      else L->B[(size_t)i * nu + col - n] = d[i];
+    }
+    for (int i = 0; i < ny; i++) {
+      if (col < n) L->C[(size_t)i * n + col] = d[n + i];
+      else L->D[(size_t)i * nu + col - n] = d[n + i];
+    }
+  }
+  if (st == NRT_ENOMEM) nrt_fail(err, st, NAN, "out of memory (the linear model's columns)");
+  free(D.fp); free(D.fm); free(D.d1); free(D.d2); free(D.out); free(d);
+  return st;
+}
+
+/* Newton names its equations and unknowns by number: #k is state k's. */
+static void name_state(nrt_err *err, nrt_inst *in, const nrt_linear *lin, const int *state, int n) {
+  char why[sizeof err->msg];
+  snprintf(why, sizeof why, "%s", err->msg[0] ? err->msg : in->err.msg);
+  const char *hash = strchr(why, '#');
+  int k = hash ? atoi(hash + 1) : -1;
+  if (k >= 0 && k < n)
+    snprintf(err->msg, sizeof err->msg, "no operating point (every derivative zero) from the start values: "
+             "%.600s; #%d is der(%s); give it a start value near the answer", why, k, lin->state_names[state[k]]);
+  else
+    snprintf(err->msg, sizeof err->msg, "no operating point (every derivative zero) from the start values: %.700s", why);
+}
+
+int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err) {
+  const nrt_linear *lin = m->linear;
+  int nall = m->nstates;
+  memset(L, 0, sizeof *L);
+  L->nu = lin->ninputs; L->ny = m->nout; L->nall = nall;
+  L->n = nall;   /* sized for all; fewer when some are held */
+  double *ydot = calloc((size_t)nall + 1, sizeof *ydot);
+  int *held = calloc((size_t)nall + 1, sizeof *held);
+  if (alloc_lin(L, nall) || !ydot || !held) {
+    free(ydot); free(held); nrt_lin_free(L);
+    return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (a linear model of %d states)", nall);
+  }
+  Eval e = {.m = m, .in = in, .lin = lin, .t0 = m->t0, .y = L->x0, .ydot = ydot, .state = L->state};
+  int st = m->start ? m->start(in, L->x0) : 0;
+  for (int k = 0; k < L->nu; k++) L->u0[k] = in->p[lin->input_param[k]];
+  /* loops re-solved at each perturbed point: far below the differences' error */
+  nrt_solver_opts keep = in->solver;
+  in->solver.rtol = 1e-15;
+  in->solver.atol = 1e-300;
+  in->solver.maxit = 100;
+  if (!st && lin->at == NRT_STEADY) {
+    e.n = 0;
+    st = find_held(&e, nall, held);
+  }
+  L->n = 0;
+  for (int i = 0; i < nall; i++)
+    if (!held[i]) L->state[L->n++] = i;
+  e.n = L->n;
+  if (!st) {
+    st = solve_point(&e, m, err);
+    if (st) name_state(err, in, lin, L->state, L->n);
+  }
+  if (st && !err->msg[0]) snprintf(err->msg, sizeof err->msg, "%s", in->err.msg);
+  if (!st) {
+    m->output(in, L->y0);
+    st = differences(L, &e, err);
+    if (st && !err->msg[0]) snprintf(err->msg, sizeof err->msg, "%s", in->err.msg);
+  }
+  if (!st) st = set_inputs(&e, L->u0);
+  if (!st) st = eval_model(&e, NULL);   /* v at the operating point again */
+  in->solver = keep;
+  L->fevals = e.fevals;
+  free(ydot); free(held);
+  if (st) { if (!err->status) err->status = st; nrt_lin_free(L); }
+  return st;
+}
+
+/* ---- poles ---------------------------------------------------------------------------- */
+typedef struct Pole { double re, im, fn, zeta; int k; } Pole;
+
+static int pole_order(const void *a, const void *b) {
+  const Pole *p = a, *q = b;
+  double mp = hypot(p->re, p->im), mq = hypot(q->re, q->im);
+  if (mp != mq) return mp < mq ? -1 : 1;
+  if (p->re != q->re) return p->re < q->re ? -1 : 1;
+  return p->im > q->im ? -1 : p->im < q->im ? 1 : 0;   /* positive imaginary part first */
+}
+
+static Pole make_pole(double re, double im, int k) {
+  double mag = hypot(re, im);
+  return (Pole){re, im, mag / (2 * M_PI), mag > 0 ? -re / mag : NAN, k};
+}
+
+/* "valve.x" → "valve"; a state of the root class → "(root)". */
+static void subsystem(const char *name, char *buf, size_t size) {
+  size_t n = strcspn(name, ".[");
+  if (name[n] == '\0') n = 0;
+  snprintf(buf, size, "%.*s", n ? (int)n : 6, n ? name : "(root)");
+}
+
+/* Participation of state i in eigenvalue k: |w_i v_i|, normalised to sum 1;
+ * summed per subsystem, the ones above 10 % named, largest first. */
+static void participation(const nrt_lin *L, const nrt_linear *lin, const double *re, const double *im,
+                          const double *vl, const double *vr, int k, char *buf, size_t size) {
+  int n = L->n, kk = k, conj = 0;
+  if (im[k] != 0 && k > 0 && im[k - 1] == -im[k] && re[k - 1] == re[k] && im[k] < 0) { kk = k - 1; conj = 1; }
+  (void)conj;   /* |w_i v_i| is the same for a conjugate pair */
+  double *p = calloc((size_t)n + 1, sizeof *p), sum = 0;
+  if (!p) { snprintf(buf, size, "?"); return; }
+  for (int i = 0; i < n; i++) {
+    double vr_ = vr[(size_t)kk * n + i], vi = im[kk] != 0 ? vr[(size_t)(kk + 1) * n + i] : 0;
+    double wr = vl[(size_t)kk * n + i], wi = im[kk] != 0 ? vl[(size_t)(kk + 1) * n + i] : 0;
+    p[i] = hypot(wr * vr_ + wi * vi, wr * vi - wi * vr_);   /* |conj(w) v| */
+    sum += p[i];
+  }
+  buf[0] = '\0';
+  size_t used = 0;
+  char names[8][64]; double share[8]; int ns = 0;
+  for (int i = 0; i < n && sum > 0; i++) {
+    char s[64];
+    subsystem(lin->state_names[L->state[i]], s, sizeof s);
+    int g = 0;
+    while (g < ns && strcmp(names[g], s) != 0) g++;
+    if (g == ns && ns < 8) { snprintf(names[ns], sizeof names[ns], "%s", s); share[ns++] = 0; }
+    if (g < ns) share[g] += p[i] / sum;
+  }
+  for (int pass = 0; pass < ns; pass++) {
+    int best = -1;
+    for (int g = 0; g < ns; g++)
+      if (share[g] >= 0.1 && (best < 0 || share[g] > share[best])) best = g;
+    if (best < 0) break;
+    used += (size_t)snprintf(buf + used, used < size ? size - used : 0, "%s%s %.2f", used ? ", " : "", names[best],
+                             share[best]);
+    share[best] = -1;
+    if (used >= size) break;
+  }
+  free(p);
+}
+
+static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_args *args, nrt_err *err) {
+  int n = L->n;
+  double *re = calloc((size_t)n + 1, sizeof *re), *im = calloc((size_t)n + 1, sizeof *im);
+  int with_vectors = n <= 2000;   /* participation: both eigenvector sets, O(n^2) memory */
+  double *vl = with_vectors ? calloc((size_t)n * n + 1, sizeof *vl) : NULL;
+  double *vr = with_vectors ? calloc((size_t)n * n + 1, sizeof *vr) : NULL;
+  Pole *poles = calloc((size_t)n + 1, sizeof *poles);
+  if (!re || !im || !poles || (with_vectors && (!vl || !vr))) {
+    free(re); free(im); free(vl); free(vr); free(poles);
+    return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (poles of %d states)", n);
+  }
+  int st = nrt_eigen(n, L->A, re, im, vl, vr, err);
+  for (int k = 0; k < n && !st; k++) poles[k] = make_pole(re[k], im[k], k);
+  if (!st) qsort(poles, (size_t)n, sizeof *poles, pole_order);
+  static const char *const names[] = {"re", "im", "fn", "zeta"};
+  nrt_csv *csv = st ? NULL : nrt_csv_open(args->out_path, 4, names, err);
+  if (!st && !csv) st = err->status ? err->status : NRT_EIO;
+  for (int k = 0; k < n && !st; k++) {
+    double row[4] = {poles[k].re, poles[k].im, poles[k].fn, poles[k].zeta};
+    if (nrt_csv_row(csv, row)) st = nrt_fail(err, NRT_EIO, NAN, "cannot write the poles");
+  }
+  nrt_csv_close(csv);
+  /* the table in words, on standard error */
+  if (!st) {
+    FILE *f = stderr;
+    fprintf(f, "%s: %d poles at the operating point (A by central differences, estimated relative error %.1e)\n",
+            m->task, n, L->fd_err);
+    fprintf(f, "  %-13s %-13s %-12s %-9s %s\n", "re [1/s]", "im [rad/s]", "fn [Hz]", "zeta", "participation");
+    double slow = INFINITY, fastre = 0, fast = 0;
+    int unstable = 0;
+    for (int k = 0; k < n; k++) {
+      char part[256] = "";
+      if (with_vectors) participation(L, m->linear, re, im, vl, vr, poles[k].k, part, sizeof part);
+      fprintf(f, "  %-13.6g %-13.6g %-12.6g %-9.4g %s\n", poles[k].re, poles[k].im, poles[k].fn, poles[k].zeta, part);
+      double a = fabs(poles[k].re), mag = hypot(poles[k].re, poles[k].im);
+      if (poles[k].re < 0) { slow = fmin(slow, a); fastre = fmax(fastre, a); }
+      if (poles[k].re > 0) unstable++;
+      fast = fmax(fast, mag);
+    }
+    if (unstable) fprintf(f, "  UNSTABLE: %d pole%s in the right half-plane\n", unstable, unstable > 1 ? "s" : "");
+    if (isfinite(slow) && slow > 0)
+      fprintf(f, "  stiffness ratio %.4g (|re| from %.4g to %.4g 1/s)\n", fastre / slow, slow, fastre);
+    if (fast > 0)
+      fprintf(f, "  fastest mode |lambda| = %.6g 1/s (%.6g Hz); RK4 step for 100 points per period: %.4g s\n", fast,
+              fast / (2 * M_PI), 2 * M_PI / fast / 100);
+  }
+  free(re); free(im); free(vl); free(vr); free(poles);
+  return st;
+}
+
+/* ---- the matrices, in Matrix Market ---------------------------------------------------
+ * One dense array, [A B; C D] ((n + ny) x (n + nu)), column by column, with
+ * comments naming the blocks, states, inputs and outputs (scipy.io.mmread
+ * reads it; slice it at n). */
+static int write_matrices(const nrt_model *m, const nrt_lin *L, const char *path, nrt_err *err) {
+  FILE *f = fopen(path, "w");
+  if (!f) return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s'", path);
+  int n = L->n, nu = L->nu, ny = L->ny;
+  fprintf(f, "%%%%MatrixMarket matrix array real general\n");
+  fprintf(f, "%% nutc %s: the linear model dx = A x + B u, y = C x + D u at the operating point,\n", m->task);
+  fprintf(f, "%% as one matrix [A B; C D]: rows %d states then %d outputs, columns %d states then %d inputs\n", n, ny, n, nu);
+  fprintf(f, "%% states:");
+  for (int i = 0; i < n; i++) fprintf(f, " %s", m->linear->state_names[L->state[i]]);
+  fprintf(f, "\n%% inputs:");
+  for (int k = 0; k < nu; k++) fprintf(f, " %s", m->linear->input_names[k]);
+  fprintf(f, "\n%% outputs:");
+  for (int i = 0; i < ny; i++) fprintf(f, " %s", m->out_names[i]);
+  fprintf(f, "\n%% operating point x0:");
+  char num[NRT_FMT_MAX];
+  for (int i = 0; i < n; i++) { nrt_fmt_g17(L->x0[L->state[i]], num); fprintf(f, " %s", num); }
+  fprintf(f, "\n%d %d\n", n + ny, n + nu);
+  for (int j = 0; j < n + nu; j++)
+    for (int i = 0; i < n + ny; i++) {
+      double v = i < n ? (j < n ? L->A[(size_t)i * n + j] : L->B[(size_t)i * nu + j - n])
+                       : (j < n ? L->C[(size_t)(i - n) * n + j] : L->D[(size_t)(i - n) * nu + j - n]);
+      nrt_fmt_g17(v, num);
+      fprintf(f, "%s\n", num);
+    }
+  int bad = ferror(f) | (fclose(f) != 0);
+  return bad ? nrt_fail(err, NRT_EIO, NAN, "cannot write '%s'", path) : 0;
+}
+
+/* ---- the task ---------------------------------------------------------------------------- */
+int nrt_linear_run(const nrt_model *m, nrt_inst *in, const nrt_linear_args *args) {
+  nrt_lin L;
+  nrt_err err = {.t = NAN};
+  int st = nrt_lin_form(m, in, &L, &err);
+  if (!st && args->matrices) st = write_matrices(m, &L, args->matrices, &err);
+  if (!st && m->linear->kind == NRT_AN_LINEAR) st = write_poles(m, &L, args, &err);
+  if (!st && m->linear->kind == NRT_AN_FREQUENCY) st = nrt_frequency_run(m, in, &L, args, &err);
+  if (!st && args->stats)
+    fprintf(stderr, "%s: statistics\n  states             %d (of %d)\n  inputs, outputs    %d, %d\n"
+            "  rhs evaluations    %ld (operating point and differences)\n  difference error   %.2g (relative, estimated)\n",
+            m->task, L.n, L.nall, L.nu, L.ny, L.fevals, L.fd_err);
+  if (st) fprintf(stderr, "%s: error: %s\n", m->task, err.msg[0] ? err.msg : nrt_status_name(st));
+  if (L.A) nrt_lin_free(&L);
+  return st ? 1 : 0;
+}
