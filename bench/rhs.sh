@@ -6,6 +6,12 @@
 #
 #   sh bench/rhs.sh                  # cascade and rcladder at 10^3 .. 10^5
 #   ROUNDS=9 sh bench/rhs.sh "1000"
+#   MODELS=rcladder_plain sh bench/rhs.sh "1000"
+#
+# rcladder is held to two hand-written versions: bench/hand/rcladder.c mirrors
+# the generated code (divides by each R and C, the currents in an array),
+# bench/hand/rcladder_plain.c is plain C (1/R and 1/C hoisted, one fused
+# loop): the row rcladder_plain is the generated ladder against the latter.
 #
 # Writes bench/out/rhs.csv: model,n,generated_ns,hand_ns,ratio.
 set -eu
@@ -31,14 +37,16 @@ best() {
   echo "$min"
 }
 
-for m in cascade rcladder; do
+for m in ${MODELS:-cascade rcladder rcladder_plain}; do
+  gm=${m%_plain}   # the generated model
   case $m in
   cascade) setup='#define HAND_SETUP(m, n) (m = (Model){n, 0.1, 1})' ;;
   rcladder) setup='#define HAND_SETUP(m, n) (m = (Model){n, 1.0 / n, 1.0 / n, 1, calloc((size_t)n, sizeof(double))})' ;;
+  rcladder_plain) setup='#define HAND_SETUP(m, n) (m = (Model){n, 1.0 / n, 1.0 / n, 1, NULL, 0, 0}, model_set(&m))' ;;
   esac
   for n in $SIZES; do
     base=$OUT/rhs-$m-$n
-    sh bench/gen.sh "$m" "$n" >"$base.nut"
+    sh bench/gen.sh "$gm" "$n" >"$base.nut"
     build/nutc emit "$base.nut" -o "$base.sim.c"
     $CC $FLAGS -DGENERATED="\"$PWD/$base.sim.c\"" bench/rhsbench.c $LIBS -o "$base.gen"
     printf '%s\n#include "%s"\n' "$setup" "$PWD/bench/hand/rhsbench_hand.c" >"$base.hand.c"

@@ -7,12 +7,18 @@
 #define _POSIX_C_SOURCE 200809L
 #include <time.h>
 
+/* the generated main fills the big tables (tables_init_) and runs nrt_main:
+ * here it only fills them */
+#include "nutrt.h"
+#define nrt_main(m, argc, argv) ((void)(m), (void)(argc), (void)(argv), 0)
 #define main nutc_generated_main
 #include GENERATED
 #undef main
+#undef nrt_main
 
 int main(int argc, char **argv) {
   long reps = argc > 1 ? atol(argv[1]) : 100;
+  nutc_generated_main(argc, argv);
   const nrt_model *m = &model;
   nrt_inst in = {0};
   in.p = calloc((size_t)(m->nparams + m->ncache + 1), sizeof *in.p);

@@ -37,6 +37,11 @@ typedef struct Emit {
   bool no_roots;      /* emitting a second copy of steps: events already known */
   /* values made of numbers and parameters only are computed once, in derive() */
   bool in_derive;     /* emitting derive() itself, or a cached value's text */
+  /* a relation written once for many elements (a `for`, a component array)
+   * divides by parameters through their reciprocals (computed in derive());
+   * a relation of its own keeps its division, to the last bit */
+  bool recip;         /* emitting a step of such a relation */
+  unsigned char *copies;  /* per relation: how many come from its source text (up to 255) */
   HashMap cache_map;  /* C text → slot + 1 */
   Buf cache_code;     /* the assignments, for derive() */
   int ncache;
@@ -154,11 +159,14 @@ static bool param_only(FExpr *e) {
   return k;
 }
 
-/* The slot in P[] (after the parameters) holding the value of e. */
-static int cache_slot(Emit *E, const FExpr *e) {
+/* The slot in P[] (after the parameters) holding the value of e (with
+ * recip, of 1/e). */
+static int cache_slot(Emit *E, const FExpr *e, bool recip) {
   Buf text = {0};
   E->in_derive = true;
+  if (recip) buf_puts(&text, "(1.0 / ");
   expr(E, &text, e);
+  if (recip) buf_putc(&text, ')');
   E->in_derive = false;
   intptr_t slot = (intptr_t)hashmap_get(&E->cache_map, text.data);
   if (!slot) {
@@ -271,7 +279,7 @@ static const char *c_op(OpKind op) {
 static void expr(Emit *E, Buf *b, const FExpr *e) {
   Model *m = E->m;
   if (!E->in_derive && e->kind != FX_NUM && e->kind != FX_PARAM && param_only((FExpr *)e)) {
-    buf_index(b, "P", cache_slot(E, e));
+    buf_index(b, "P", cache_slot(E, e, false));
     return;
   }
   switch (e->kind) {
@@ -305,6 +313,16 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
       expr(E, b, e->a);
       buf_puts(b, ", ");
       expr(E, b, e->b);
+      buf_putc(b, ')');
+      return;
+    }
+    if (e->op == OP_DIV && E->recip && !E->in_derive && e->b->kind != FX_NUM && param_only(e->b)) {
+      /* a divisor of parameters in a relation of many copies: its reciprocal
+       * computed once per parameter change (derive), a multiplication here */
+      buf_putc(b, '(');
+      expr(E, b, e->a);
+      buf_puts(b, " * ");
+      buf_index(b, "P", cache_slot(E, e->b, true));
       buf_putc(b, ')');
       return;
     }
@@ -1010,6 +1028,7 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
 static Stmt assign_stmt(Emit *E, Step *s) {
   Model *m = E->m;
   Buf code = {0};
+  E->recip = s->rel >= 0 && E->copies && E->copies[s->rel] >= RUN_MIN;
   if (E->direct && E->ydot_of[s->var] >= 0) {
     /* a derivative, with its finiteness test in the same statement (free
      * beside the arithmetic; a separate pass over ydot is not) */
@@ -1021,6 +1040,7 @@ static Stmt assign_stmt(Emit *E, Step *s) {
     expr(E, &code, s->expr);
     buf_puts(&code, ";\n");
   }
+  E->recip = false;
   check_value(E, &code, "", s->var, s);
   Stmt st = stmt_of(code.data, s, m->vars.data[s->var].name);
   free(code.data);
@@ -1036,8 +1056,11 @@ static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s) {
   }
 }
 
-static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent) {
+static void emit_steps(Emit *E, Buf *b, Step **plan_order, int n, const char *indent) {
   StmtVec st = {0};
+  Step **steps = malloc(sizeof *steps * (size_t)(n + 1));
+  if (!steps) error_plain("out of memory");
+  runs_schedule(E->m, plan_order, n, steps);   /* consumers after their producers: runs fuse */
   for (int i = 0; i < n; i++) {
     Step *s = steps[i];
     if (s->kind == ST_ASSIGN && s->expr) stmt_push(&st, assign_stmt(E, s));
@@ -1045,6 +1068,7 @@ static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent)
   }
   emit_stmts(E, b, indent, st.data, st.len);
   stmts_free(&st);
+  free(steps);
 }
 
 /* One line of code (with a trailing note, or NULL) as a statement. */
@@ -1759,6 +1783,30 @@ static void emit_twolevel_parts(Emit *E) {
   free(b.data);
 }
 
+/* Per relation, how many relations share its source text (the copies of a
+ * `for`'s or a component array's relation), up to 255. */
+static int cmp_ptr(const void *a, const void *b) {
+  uintptr_t x = (uintptr_t)*(const char *const *)a, y = (uintptr_t)*(const char *const *)b;
+  return (x > y) - (x < y);
+}
+static unsigned char *rel_copies(Model *m) {
+  int n = m->rels.len;
+  const char **text = malloc(sizeof *text * (size_t)(n + 1));
+  unsigned char *copies = malloc((size_t)n + 1);
+  if (!text || !copies) error_plain("out of memory");
+  for (int i = 0; i < n; i++) text[i] = m->rels.data[i].text;
+  qsort(text, (size_t)n, sizeof *text, cmp_ptr);
+  for (int i = 0; i < n; i++) {
+    const char *t = m->rels.data[i].text, **lo = text, **hi = text + n;   /* its run in the sorted texts */
+    while (lo < hi) { const char **mid = lo + (hi - lo) / 2; if ((uintptr_t)*mid < (uintptr_t)t) lo = mid + 1; else hi = mid; }
+    int c = 0;
+    while (lo + c < text + n && lo[c] == t && c < 255) c++;
+    copies[i] = (unsigned char)c;
+  }
+  free(text);
+  return copies;
+}
+
 /* Two-level code doubles the steps: only when asked for, or small. */
 static bool wants_twolevel(Emit *E) {
   return E->transient && (strcmp(E->m->method, "twolevel") == 0 || E->p->steps.len <= 2000);
@@ -1773,6 +1821,7 @@ void emit_c(Plan *p, FILE *out) {
   last_pos = (Pos){0};
   E.transient = p->m->kind == TASK_TRANSIENT;
   Model *m = p->m;
+  E.copies = rel_copies(m);
   E.pre_index = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
   for (int v = 0; v < m->vars.len; v++) E.pre_index[v] = -1;
   for (int i = 0; i < p->npre; i++) E.pre_index[p->pre_vars[i]] = i;
@@ -1831,4 +1880,5 @@ void emit_c(Plan *p, FILE *out) {
   emit_messages(&E);
   emit_model(&E);
   free(E.startup.data);
+  free(E.copies);
 }

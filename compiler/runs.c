@@ -268,3 +268,97 @@ bool copy_run(Buf *b, const char *indent, const Stmt *a, const Stmt *c, int n) {
   buf_putc(b, '\n');
   return true;
 }
+
+/* ---- an order of the steps that makes runs fuse ----
+ * The planner orders a ladder's steps as every current, then every
+ * derivative: two runs, two C loops, the second reading back what the first
+ * stored.  Emitting each assignment as soon as the steps it reads are done
+ * (a consumer right after its last producer, otherwise the plan's order)
+ * interleaves them, current k+1 then derivative k: one run of period 2, one
+ * loop.  Only assignments move; every step still follows what it reads, so
+ * the values are the same. */
+static int *prod_of, *prod_stamp, prod_cap, prod_gen;
+
+static void read_vars(Model *m, const FExpr *e, IntVec *vars) {
+  if (!e) return;
+  if (e->kind == FX_VAR) vec_push(vars, var_rep(m, e->id));
+  read_vars(m, e->a, vars);
+  read_vars(m, e->b, vars);
+  read_vars(m, fx_cond(e), vars);
+  for (int i = 0; i < e->nargs; i++) read_vars(m, e->args[i], vars);
+}
+
+static void produce(int v, int j) {
+  prod_of[v] = j;
+  prod_stamp[v] = prod_gen;
+}
+
+void runs_schedule(Model *m, Step **steps, int n, Step **out) {
+  if (m->vars.len > prod_cap) {
+    free(prod_of); free(prod_stamp);
+    prod_cap = m->vars.len;
+    prod_of = malloc(sizeof *prod_of * (size_t)prod_cap);
+    prod_stamp = calloc((size_t)prod_cap, sizeof *prod_stamp);
+    if (!prod_of || !prod_stamp) error_plain("out of memory");
+  }
+  prod_gen++;
+  for (int j = 0; j < n; j++) {
+    Step *s = steps[j];
+    if (s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) produce(s->var, j);
+    else if (s->kind == ST_LOOP) for (int i = 0; i < s->loop->nvars; i++) produce(var_rep(m, s->loop->vars[i]), j);
+    else {
+      FRel *r = &m->rels.data[s->rel];
+      for (int i = 0; i < r->meth->nouts; i++) produce(var_rep(m, r->meth->outs[i]), j);
+    }
+  }
+  /* missing[j]: producers of assignment j not yet emitted (-1: not an
+   * assignment, never pulled forward); the consumers of each step, CSR */
+  int *missing = malloc(sizeof *missing * (size_t)(n + 1)), *last = malloc(sizeof *last * (size_t)(n + 1));
+  int *cstart = calloc((size_t)n + 2, sizeof *cstart);
+  bool *done = calloc((size_t)n + 1, 1);
+  IntVec edges = {0}, reads = {0};   /* pairs (producer, consumer) */
+  if (!missing || !last || !cstart || !done) error_plain("out of memory");
+  for (int j = 0; j < n; j++) last[j] = -1;
+  for (int j = 0; j < n; j++) {
+    missing[j] = -1;
+    if (steps[j]->kind != ST_ASSIGN || !steps[j]->expr) continue;
+    missing[j] = 0;
+    reads.len = 0;
+    read_vars(m, steps[j]->expr, &reads);
+    for (int i = 0; i < reads.len; i++) {
+      int v = reads.data[i];
+      if (prod_stamp[v] != prod_gen) continue;   /* known before these steps */
+      int p = prod_of[v];
+      if (p >= j || last[p] == j) continue;
+      last[p] = j;
+      missing[j]++;
+      vec_push(&edges, p);
+      vec_push(&edges, j);
+      cstart[p + 1]++;
+    }
+  }
+  for (int j = 0; j < n; j++) cstart[j + 1] += cstart[j];
+  int *cons = malloc(sizeof *cons * (size_t)(edges.len / 2 + 1)), *fill = last;
+  if (!cons) error_plain("out of memory");
+  for (int j = 0; j < n; j++) fill[j] = cstart[j];
+  for (int e = 0; e < edges.len; e += 2) cons[fill[edges.data[e]]++] = edges.data[e + 1];
+  /* the plan's order, each step followed at once by the assignments it
+   * completes (depth first, an explicit stack: chains may be long) */
+  int len = 0, *stack = malloc(sizeof *stack * (size_t)(n + 1)), top = 0;
+  if (!stack) error_plain("out of memory");
+  for (int i = 0; i < n; i++) {
+    if (done[i]) continue;
+    stack[top++] = i;
+    done[i] = true;
+    while (top) {
+      int x = stack[--top];
+      out[len++] = steps[x];
+      for (int c = cstart[x + 1] - 1; c >= cstart[x]; c--) {   /* the first consumer on top */
+        int y = cons[c];
+        if (--missing[y] == 0 && !done[y] && y > i) { done[y] = true; stack[top++] = y; }
+      }
+    }
+  }
+  free(missing); free(last); free(cstart); free(done); free(cons); free(stack);
+  xfree(edges.data); xfree(reads.data);
+}

@@ -58,4 +58,8 @@ void stmt_code(Buf *b, const char *indent, const Stmt *st, const RunForm *f, con
 /* A run of "A[a + k] = B[b + k];" as one memcpy, if it is one. */
 bool copy_run(Buf *b, const char *indent, const Stmt *a, const Stmt *c, int n);
 
+/* The steps in an order that fuses runs: each assignment right after the
+ * last step it reads, otherwise the plan's order (out: n steps). */
+void runs_schedule(Model *m, Step **steps, int n, Step **out);
+
 #endif

@@ -149,6 +149,17 @@ else echo "FAIL scale.params_names: --params lists other names than N, Rtot, Cto
 expect_near scale.params_seg300_C "$(awk '$1 == "seg[300].C" { print $3 }' $TEST_OUT/ladder300.params)" "$(awk 'BEGIN { printf "%.17g", 1/300 }')" 1e-15
 $TEST_OUT/ladder300 -p 'seg[150].R=2.5' --params >$TEST_OUT/ladder300.p
 expect_near scale.params_set "$(awk '$1 == "seg[150].R" { print $3 }' $TEST_OUT/ladder300.p)" 2.5 0
+# The ladder's steps divide by each segment's R and C through reciprocals
+# computed once per parameter change (derive), and the currents and the
+# derivatives they feed are one fused loop.  At t = 0 every v is 0, so
+# seg[1].i1 = u/R1: 1/(1/300) by default, 1/2.5 with -p seg[1].R=2.5 (the
+# reciprocal recomputed from the new value).
+expect_grep scale.recip_hoisted "P\[605 + 2\*k\] = (1.0 / P\[5 + 2\*k\]);" $TEST_OUT/ladder300.c
+expect_grep scale.fused_loop "ydot\[1 + k\] = ((V\[4 + 4\*k\] - V\[8 + 4\*k\]) \* P\[608 + 2\*k\])" $TEST_OUT/ladder300.c
+$TEST_OUT/ladder300 -o $TEST_OUT/ladder300.csv
+expect_near scale.recip_default "$(csv_get $TEST_OUT/ladder300.csv 'seg[1].i1' 1)" 300 1e-12
+$TEST_OUT/ladder300 -p 'seg[1].R=2.5' -o $TEST_OUT/ladder300p.csv
+expect_near scale.recip_after_p "$(csv_get $TEST_OUT/ladder300p.csv 'seg[1].i1' 1)" 0.4 1e-15
 
 # 600 scalar lags, each its own line and time constant: more than 512
 # messages, so the relations' names are written by C loops when a message
