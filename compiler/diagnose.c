@@ -213,11 +213,11 @@ static bool report_known_unused(D *d) {
       fputs("    it ties the state", stderr);
       fputs(states.len == 1 ? " " : "s ", stderr);
       print_vars(m, states.data, states.len);
-      fputs(", which the integrator moves on its own; write it for the derivative", stderr);
+      fputs(", which the integrator moves on its own; differentiated in time (index reduction) it fixes the derivative", stderr);
       fputs(states.len == 1 ? " " : "s ", stderr);
       for (int k = 0; k < states.len; k++)
         fprintf(stderr, "%sder(%s)", k ? ", " : "", vname(m, states.data[k]));
-      fputs(" instead (with consistent start values)\n", stderr);
+      fputs(", which other relations fix already\n", stderr);
     }
   }
   return ties;
@@ -486,7 +486,8 @@ static void report_conflict(D *d) {
     print_vars(m, states.data, states.len);
     fputs(states.len == 1 ? " is moved by the integrator, so the relations cannot also fix it:\n"
                           : " are moved by the integrator independently, so relations between them cannot hold:\n", stderr);
-    fputs("  write the constraint for their derivatives instead, with consistent start values, or keep fewer states\n", stderr);
+    fputs("  nutc differentiates such a constraint in time (index reduction), but here its derivative holds no unknown\n"
+          "  that other relations leave free: the derivatives contradict it, or it is one relation too many\n", stderr);
   }
 }
 

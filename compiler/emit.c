@@ -1290,9 +1290,47 @@ static void emit_header(Emit *E) {
         "  return nrt_fail(&in->err, s, WHEN(t), \"%s: %s\", what, why);\n}\n\n", E->out);
 }
 
+/* Index reduction (index.c) made states dependent: those with a start value
+ * of their own have it checked against what the constraints give. */
+static bool checks_start(Emit *E) {
+  IndexInfo *I = E->m->index;
+  for (int i = 0; E->transient && I && i < I->ndep; i++)
+    if (E->m->vars.data[I->dep[i]].start) return true;
+  return false;
+}
+
+static void emit_consistent(Emit *E) {
+  Model *m = E->m;
+  IndexInfo *I = m->index;
+  FILE *out = E->out;
+  fputs("/* consistent start values: the dependent states follow from the constraints\n"
+        " * (index reduction); a start value of their own must agree */\n"
+        "static int consistent_(nrt_inst *in, double t, const double *y) {\n", out);
+  fprintf(out, "  double want[%d], ydot[NSTATES > 0 ? NSTATES : 1];\n", I->ndep);
+  for (int i = 0; i < I->ndep; i++) fprintf(out, "  want[%d] = V[%d];\n", i, I->dep[i]);
+  fputs("  int s = rhs(in, t, y, ydot);\n  if (s) return s;\n", out);
+  for (int i = 0; i < I->ndep; i++) {
+    FVar *fv = &m->vars.data[I->dep[i]];
+    if (!fv->start) continue;
+    Buf msg = {0};
+    buf_printf(&msg, "the start value of %s, %%.17g (%s), contradicts %s: %s, which gives %s = %%.17g from the "
+               "start values of the integrated states; give %s that start value, or none",
+               fv->name, pos_str(fv->start->pos.file ? fv->start->pos : fv->pos), where(m, I->dep_rel[i]),
+               m->rels.data[I->dep_rel[i]].text, fv->name, fv->name);
+    fprintf(out, "  if (!(fabs(V[%d] - want[%d]) <= 1e-6*fabs(want[%d]) + 1e-9))\n"
+                 "    return nrt_fail(&in->err, NRT_EARG, t, ", I->dep[i], i, i);
+    Buf c = {0};
+    c_string(&c, msg.data);
+    fprintf(out, "%s, want[%d], V[%d]);\n", c.data, i, I->dep[i]);
+    free(msg.data); free(c.data);
+  }
+  fputs("  return 0;\n}\n\n", out);
+}
+
 static void emit_start(Emit *E) {
   Model *m = E->m;
   Buf b = {0};
+  if (checks_start(E)) buf_puts(&b, "static int consistent_(nrt_inst *in, double t, const double *y);\n");
   buf_puts(&b, "/* start values: initial states and first guesses of the iterations */\n"
                "static int start(nrt_inst *in, double *y) {\n  double t = ");
   c_number(&b, m->t0);
@@ -1317,7 +1355,7 @@ static void emit_start(Emit *E) {
   for (int i = 0; i < E->p->npre; i++) push_line(&st, NULL, "in->pre[%d] = V[%d];", i, E->p->pre_vars[i]);
   emit_stmts(E, &b, "  ", st.data, st.len);
   stmts_free(&st);
-  buf_puts(&b, "  return 0;\n}\n\n");
+  buf_puts(&b, checks_start(E) ? "  return consistent_(in, t, y);\n}\n\n" : "  return 0;\n}\n\n");
   fputs(b.data, E->out);
   free(b.data);
 }
@@ -1337,7 +1375,7 @@ static bool direct_rhs(Emit *E) {
   Plan *p = E->p;
   Model *m = E->m;
   /* (an optimisation's sample() reads V after each step: not direct) */
-  if (!E->transient || !p->nstates || strcmp(m->method, "twolevel") == 0 || m->optim) return false;
+  if (!E->transient || !p->nstates || strcmp(m->method, "twolevel") == 0 || m->optim || checks_start(E)) return false;
   for (int i = 0; i < p->steps.len; i++)
     if (p->steps.data[i]->kind != ST_ASSIGN || !p->steps.data[i]->expr) return false;
   E->y_of = xalloc(sizeof(int) * (size_t)(m->vars.len + 1));
@@ -1857,6 +1895,7 @@ void emit_c(Plan *p, FILE *out) {
   free(body.data);
   free(E.funcs.data);
   if (E.transient) emit_transient_parts(&E);
+  if (checks_start(&E)) emit_consistent(&E);
   if (twolevel) emit_twolevel_parts(&E);
   E.nsub = twolevel ? E.nsub : 0;
   if (tmp) {

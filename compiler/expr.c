@@ -216,8 +216,9 @@ void fx_print(Model *m, Buf *b, const FExpr *e) { print_in(m, b, e, 0); }
  * x^2 = r and sqrt: the non-negative root; x^n for odd integer n: the real
  * root with the sign of r; sin/cos/tan: the principal value (asin, acos,
  * atan); cosh: the non-negative acosh. */
-static FExpr *invert_call(const FExpr *e, FExpr *r) {
+static FExpr *invert_call(const FExpr *e, FExpr *r, bool *branch) {
   Pos p = e->pos;
+  if (e->id == FN_SIN || e->id == FN_COS || e->id == FN_TAN || e->id == FN_COSH) *branch = true;
   switch (e->id) {
   case FN_SQRT: return fx_bin(OP_MUL, r, r, p);
   case FN_EXP: return call1(FN_LOG, r, p);
@@ -240,7 +241,8 @@ static FExpr *invert_call(const FExpr *e, FExpr *r) {
 }
 
 /* r = x^n  →  x = root */
-static FExpr *invert_power(FExpr *r, double n, Pos p) {
+static FExpr *invert_power(FExpr *r, double n, Pos p, bool *branch) {
+  if (n == floor(n) && fmod(n, 2) == 0) *branch = true;
   if (n == 2) return call1(FN_SQRT, r, p);
   if (n == -1) return fx_bin(OP_DIV, fx_num(1, p), r, p);
   double k = 1 / n;
@@ -251,14 +253,14 @@ static FExpr *invert_power(FExpr *r, double n, Pos p) {
   return fx_bin(OP_MUL, call1(FN_SIGN, r, p), mag, p);
 }
 
-static FExpr *peel(Model *m, const FExpr *e, FExpr *r, int var) {
+static FExpr *peel(Model *m, const FExpr *e, FExpr *r, int var, bool *branch) {
   for (;;) {
     Pos p = e->pos;
     if (e->kind == FX_VAR) return var_rep(m, e->id) == var ? r : NULL;
     if (e->kind == FX_UNARY && e->op == OP_NEG) { r = fx_un(OP_NEG, r, p); e = e->a; continue; }
     if (e->kind == FX_CALL) {
       if (e->nargs != 1) return NULL;
-      r = invert_call(e, r);
+      r = invert_call(e, r, branch);
       if (!r) return NULL;
       e = e->args[0];
       continue;
@@ -280,7 +282,7 @@ static FExpr *peel(Model *m, const FExpr *e, FExpr *r, int var) {
     case OP_POW:
       if (in_a) {
         if (b->kind != FX_NUM || b->num == 0) return NULL;
-        r = invert_power(r, b->num, p);
+        r = invert_power(r, b->num, p, branch);
         e = a;
       } else {   /* a^x = r → x = log(r)/log(a) */
         r = fx_bin(OP_DIV, call1(FN_LOG, r, p), call1(FN_LOG, a, p), p);
@@ -292,11 +294,22 @@ static FExpr *peel(Model *m, const FExpr *e, FExpr *r, int var) {
   }
 }
 
-FExpr *fx_solve_for(Model *m, FExpr *lhs, FExpr *rhs, int var) {
+static FExpr *solve_for(Model *m, FExpr *lhs, FExpr *rhs, int var, bool *branch) {
   bool cond = false;
   int nl = fx_count_var(m, lhs, var, &cond), nr = fx_count_var(m, rhs, var, &cond);
   if (cond || nl + nr != 1) return NULL;
-  return nl ? peel(m, lhs, rhs, var) : peel(m, rhs, lhs, var);
+  return nl ? peel(m, lhs, rhs, var, branch) : peel(m, rhs, lhs, var, branch);
+}
+
+FExpr *fx_solve_for(Model *m, FExpr *lhs, FExpr *rhs, int var) {
+  bool branch = false;
+  return solve_for(m, lhs, rhs, var, &branch);
+}
+
+FExpr *fx_solve_unique(Model *m, FExpr *lhs, FExpr *rhs, int var) {
+  bool branch = false;
+  FExpr *x = solve_for(m, lhs, rhs, var, &branch);
+  return branch ? NULL : x;
 }
 
 /* ---- d/dt of an expression of time and parameters ------------------------------ */
@@ -322,68 +335,144 @@ static FExpr *dt_signal(const FExpr *e) {
   return r;
 }
 
-static FExpr *dt_call(Model *m, const FExpr *e) {
-  Pos p = e->pos;
-  if (e->id == FN_SINE || e->id == FN_RAMP) return dt_signal(e);
-  FExpr *u = e->nargs > 0 ? e->args[0] : NULL;
-  FExpr *du = u ? fx_time_derivative(m, u) : NULL;
-  if (u && !du) return NULL;
-  switch (e->id) {
+/* The differentiation at work: what d/dt of a variable is comes from the
+ * caller (index.c: a state's der(), a given's signal derivative); without
+ * one a variable cannot be differentiated. */
+typedef struct Dt { Model *m; FxDerVar dvar; void *ctx; } Dt;
+static FExpr *dt(Dt *D, const FExpr *e);
+
+static FExpr *sq(FExpr *u, Pos p) { return fx_bin(OP_MUL, u, u, p); }
+
+/* d/dt f(u) = f'(u) u' for the builtins of one argument */
+static FExpr *dt_call1(int fn, FExpr *u, FExpr *du, Pos p) {
+  FExpr *one = fx_num(1, p);
+  switch (fn) {
   case FN_SIN: return fx_bin(OP_MUL, call1(FN_COS, u, p), du, p);
   case FN_COS: return fx_un(OP_NEG, fx_bin(OP_MUL, call1(FN_SIN, u, p), du, p), p);
+  case FN_TAN: return fx_bin(OP_DIV, du, sq(call1(FN_COS, u, p), p), p);
+  case FN_ASIN: return fx_bin(OP_DIV, du, call1(FN_SQRT, fx_bin(OP_SUB, one, sq(u, p), p), p), p);
+  case FN_ACOS: return fx_un(OP_NEG, fx_bin(OP_DIV, du, call1(FN_SQRT, fx_bin(OP_SUB, one, sq(u, p), p), p), p), p);
+  case FN_ATAN: return fx_bin(OP_DIV, du, fx_bin(OP_ADD, one, sq(u, p), p), p);
   case FN_EXP: return fx_bin(OP_MUL, call1(FN_EXP, u, p), du, p);
   case FN_LOG: return fx_bin(OP_DIV, du, u, p);
+  case FN_LOG10: return fx_bin(OP_DIV, du, fx_bin(OP_MUL, u, fx_num(log(10.0), p), p), p);
   case FN_SQRT: return fx_bin(OP_DIV, du, fx_bin(OP_MUL, fx_num(2, p), call1(FN_SQRT, u, p), p), p);
   case FN_TANH: {
     FExpr *th = call1(FN_TANH, u, p);
-    return fx_bin(OP_MUL, fx_bin(OP_SUB, fx_num(1, p), fx_bin(OP_MUL, th, th, p), p), du, p);
+    return fx_bin(OP_MUL, fx_bin(OP_SUB, one, sq(th, p), p), du, p);
   }
   case FN_SINH: return fx_bin(OP_MUL, call1(FN_COSH, u, p), du, p);
   case FN_COSH: return fx_bin(OP_MUL, call1(FN_SINH, u, p), du, p);
+  case FN_ASINH: return fx_bin(OP_DIV, du, call1(FN_SQRT, fx_bin(OP_ADD, sq(u, p), one, p), p), p);
+  case FN_ACOSH: return fx_bin(OP_DIV, du, call1(FN_SQRT, fx_bin(OP_SUB, sq(u, p), one, p), p), p);
+  case FN_ATANH: return fx_bin(OP_DIV, du, fx_bin(OP_SUB, one, sq(u, p), p), p);
   case FN_ABS: return fx_bin(OP_MUL, call1(FN_SIGN, u, p), du, p);
-  case FN_SIGN: case FN_FLOOR: case FN_STEP: case FN_PULSE:
-    return fx_num(0, p);   /* piecewise constant: zero between its jumps */
   default: return NULL;
   }
 }
 
-FExpr *fx_time_derivative(Model *m, const FExpr *e) {
+/* min and max: the derivative of the argument that is the value (ties:
+ * the first), as an if, so that it switches where the value does */
+static FExpr *dt_minmax(Dt *D, const FExpr *e) {
   Pos p = e->pos;
-  switch (e->kind) {
-  case FX_NUM: case FX_PARAM: return fx_num(0, p);
-  case FX_TIME: return fx_num(1, p);
-  case FX_VAR: case FX_PRE: case FX_TABLE: return NULL;
-  case FX_UNARY: {
-    if (e->op != OP_NEG) return fx_num(0, p);
-    FExpr *d = fx_time_derivative(m, e->a);
-    return d ? fx_un(OP_NEG, d, p) : NULL;
+  FExpr *best = e->args[0], *dbest = dt(D, best);
+  if (!dbest) return NULL;
+  for (int i = 1; i < e->nargs; i++) {
+    FExpr *a = e->args[i], *da = dt(D, a);
+    if (!da) return NULL;
+    FExpr *take = fx_bin(e->id == FN_MIN ? OP_LT : OP_GT, a, best, p);
+    FExpr *r = fx_new(FX_IF, p);
+    r->cond_ = take; r->a = da; r->b = dbest;
+    FExpr **args = xalloc(sizeof *args * 2);
+    args[0] = best; args[1] = a;
+    best = fx_call(e->id, args, 2, p);
+    dbest = r;
   }
-  case FX_IF: {
-    FExpr *da = fx_time_derivative(m, e->a), *db = fx_time_derivative(m, e->b);
+  return dbest;
+}
+
+static FExpr *dt_call(Dt *D, const FExpr *e) {
+  Pos p = e->pos;
+  if (e->id == FN_SINE || e->id == FN_RAMP) return dt_signal(e);
+  if (e->id == FN_SIGN || e->id == FN_FLOOR || e->id == FN_STEP || e->id == FN_PULSE)
+    return fx_num(0, p);   /* piecewise constant: zero between its jumps */
+  if (e->id == FN_MIN || e->id == FN_MAX) return e->nargs ? dt_minmax(D, e) : NULL;
+  if (e->nargs == 2 && (e->id == FN_ATAN2 || e->id == FN_HYPOT || e->id == FN_POW)) {
+    FExpr *a = e->args[0], *b = e->args[1], *da = dt(D, a), *db = dt(D, b);
     if (!da || !db) return NULL;
-    FExpr *r = xalloc(sizeof *r);
-    *r = *e;
-    r->a = da; r->b = db;
-    return r;
+    if (e->id == FN_POW) return dt(D, fx_bin(OP_POW, a, b, p));
+    if (e->id == FN_HYPOT)   /* (a a' + b b')/hypot(a, b) */
+      return fx_bin(OP_DIV, fx_bin(OP_ADD, fx_bin(OP_MUL, a, da, p), fx_bin(OP_MUL, b, db, p), p),
+                    (FExpr *)e, p);
+    /* atan2(a, b)' = (b a' - a b')/(a^2 + b^2) */
+    return fx_bin(OP_DIV, fx_bin(OP_SUB, fx_bin(OP_MUL, b, da, p), fx_bin(OP_MUL, a, db, p), p),
+                  fx_bin(OP_ADD, sq(a, p), sq(b, p), p), p);
   }
-  case FX_CALL: return dt_call(m, e);
-  case FX_BINARY: break;
-  }
-  if (e->op >= OP_LT) return fx_num(0, p);
+  if (e->nargs != 1) return NULL;
+  FExpr *u = e->args[0], *du = dt(D, u);
+  if (!du) return NULL;
+  if (du->kind == FX_NUM && du->num == 0 && e->id != FN_SINE) return fx_num(0, p);
+  return dt_call1(e->id, u, du, p);
+}
+
+static FExpr *dt_binary(Dt *D, const FExpr *e) {
+  Pos p = e->pos;
+  if (e->op >= OP_LT) return fx_num(0, p);   /* comparisons and logic: piecewise constant */
   FExpr *a = e->a, *b = e->b;
-  FExpr *da = fx_time_derivative(m, a), *db = fx_time_derivative(m, b);
+  FExpr *da = dt(D, a), *db = dt(D, b);
   if (!da || !db) return NULL;
   switch (e->op) {
   case OP_ADD: return fx_bin(OP_ADD, da, db, p);
   case OP_SUB: return fx_bin(OP_SUB, da, db, p);
   case OP_MUL: return fx_bin(OP_ADD, fx_bin(OP_MUL, da, b, p), fx_bin(OP_MUL, a, db, p), p);
   case OP_DIV:
+    if (db->kind == FX_NUM && db->num == 0) return fx_bin(OP_DIV, da, b, p);
     return fx_bin(OP_DIV, fx_bin(OP_SUB, fx_bin(OP_MUL, da, b, p), fx_bin(OP_MUL, a, db, p), p),
                   fx_bin(OP_MUL, b, b, p), p);
   case OP_POW:
-    if (b->kind == FX_NUM)   /* n a^(n-1) a' */
-      return fx_bin(OP_MUL, fx_bin(OP_MUL, fx_num(b->num, p), fx_bin(OP_POW, a, fx_num(b->num - 1, p), p), p), da, p);
-    return NULL;
+    if (db->kind == FX_NUM && db->num == 0) {   /* n a^(n-1) a' */
+      FExpr *n1 = b->kind == FX_NUM ? fx_num(b->num - 1, p) : fx_bin(OP_SUB, b, fx_num(1, p), p);
+      return fx_bin(OP_MUL, fx_bin(OP_MUL, b, fx_bin(OP_POW, a, n1, p), p), da, p);
+    }
+    /* a^b (b' log(a) + b a'/a) */
+    return fx_bin(OP_MUL, (FExpr *)e, fx_bin(OP_ADD, fx_bin(OP_MUL, db, call1(FN_LOG, a, p), p),
+                                                fx_bin(OP_DIV, fx_bin(OP_MUL, b, da, p), a, p), p), p);
   default: return NULL;
   }
+}
+
+static FExpr *dt(Dt *D, const FExpr *e) {
+  Pos p = e->pos;
+  switch (e->kind) {
+  case FX_NUM: case FX_PARAM: return fx_num(0, p);
+  case FX_TIME: return fx_num(1, p);
+  case FX_VAR: return D->dvar ? D->dvar(D->ctx, var_rep(D->m, e->id), p) : NULL;
+  case FX_PRE: case FX_TABLE: return NULL;
+  case FX_UNARY: {
+    if (e->op != OP_NEG) return fx_num(0, p);
+    FExpr *d = dt(D, e->a);
+    return d ? fx_un(OP_NEG, d, p) : NULL;
+  }
+  case FX_IF: {
+    FExpr *da = dt(D, e->a), *db = dt(D, e->b);
+    if (!da || !db) return NULL;
+    FExpr *r = xalloc(sizeof *r);
+    *r = *e;
+    r->a = da; r->b = db;
+    return r;
+  }
+  case FX_CALL: return dt_call(D, e);
+  case FX_BINARY: return dt_binary(D, e);
+  }
+  return NULL;
+}
+
+FExpr *fx_time_derivative(Model *m, const FExpr *e) {
+  Dt D = {m, NULL, NULL};
+  return dt(&D, e);
+}
+
+FExpr *fx_derivative(Model *m, const FExpr *e, FxDerVar dvar, void *ctx) {
+  Dt D = {m, dvar, ctx};
+  return dt(&D, e);
 }

@@ -107,6 +107,20 @@ typedef struct Elem {   /* an element instance with ports, for multi-port forms 
   int nports;
 } Elem;
 
+/* What index reduction (index.c) did to a transient model: relations from
+ * nrels0 on are time derivatives of earlier ones, variables from nvars0 on
+ * derivatives it introduced; the dependent states follow from the
+ * constraints instead of being integrated. */
+typedef struct IndexInfo {
+  int nrels0, nvars0;
+  int *base, *order;    /* per new relation r: base[r - nrels0] differentiated order[...] times */
+  int *dep; int ndep;   /* the dependent states (var ids) */
+  int *dep_rel;         /* per dependent: the constraint (or derivative) that gives it */
+  int *dep_der;         /* per dependent: its derivative, now a dummy derivative (var id) */
+  bool *is_dep;         /* per variable: a dependent state (solved without branch choices:
+                           numerically from its last value where the inversion has several) */
+} IndexInfo;
+
 typedef struct Model {
   Program *prog;
   Task *task;
@@ -139,6 +153,7 @@ typedef struct Model {
   /* optimisation (optimize.c): NULL when the task does not optimise */
   struct Optim *optim;
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
+  IndexInfo *index;            /* NULL: the task was planned as written */
 } Model;
 
 int var_rep(Model *m, int v);          /* union-find representative */
@@ -170,8 +185,14 @@ int fx_count_var(Model *m, const FExpr *e, int var, bool *in_cond);
 void fx_print(Model *m, Buf *b, const FExpr *e);
 /* symbolic inversion: the expression for var from lhs = rhs, or NULL */
 FExpr *fx_solve_for(Model *m, FExpr *lhs, FExpr *rhs, int var);
+/* the same, NULL when it would choose a branch (a root, a principal value) */
+FExpr *fx_solve_unique(Model *m, FExpr *lhs, FExpr *rhs, int var);
 /* d e / d time, for expressions of time and parameters only; NULL if not possible */
 FExpr *fx_time_derivative(Model *m, const FExpr *e);
+/* d e / d time with the chain rule through variables: dvar gives d/dt of a
+ * variable (its der(), a given's signal derivative), NULL if it has none */
+typedef FExpr *(*FxDerVar)(void *ctx, int var, Pos pos);
+FExpr *fx_derivative(Model *m, const FExpr *e, FxDerVar dvar, void *ctx);
 bool fx_has_time(const FExpr *e);
 
 /* ---- plan ------------------------------------------------------------------------- */

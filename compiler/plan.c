@@ -11,6 +11,7 @@
  * A goal that stays unknown is a structural diagnosis, with file:line.
  */
 #include "explain.h"
+#include "index.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -73,7 +74,9 @@ static int only_unknown(Planner *P, int r, bool *solvable) {
 
 static void fire_eq(Planner *P, int r, int v, bool wake) {
   FRel *rel = &P->m->rels.data[r];
-  FExpr *x = fx_solve_for(P->m, rel->lhs, rel->rhs, v);
+  /* a dependent state (index.c) keeps its branch: from its last value */
+  bool dep = P->m->index && v < P->m->index->nvars0 && P->m->index->is_dep[v];
+  FExpr *x = (dep ? fx_solve_unique : fx_solve_for)(P->m, rel->lhs, rel->rhs, v);
   Step *s = new_step(x ? ST_ASSIGN : ST_SOLVE1, r, v);
   s->expr = x;
   s->how = x ? "symbolic" : "numeric";
@@ -124,8 +127,11 @@ static void propagate(Planner *P) {
 }
 
 /* ---- methods with subtasks ------------------------------------------------------------------ */
+/* plan_with's modes: a subtask's plan (NULL when it fails), the task's
+ * (a diagnosis when it fails), a try (NULL when it would be diagnosed) */
+enum { PLAN_QUIET, PLAN_REPORT, PLAN_TRY };
 static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, const int *goals,
-                       int ngoals, bool diagnose);
+                       int ngoals, int mode);
 
 static bool try_subtasks(Planner *P) {
   bool progress = false;
@@ -144,7 +150,7 @@ static bool try_subtasks(Planner *P) {
       for (int j = 0; j < sub->nins; j++) known[var_rep(P->m, sub->ins[j])] = true;
       int *goals = xalloc(sizeof(int) * (size_t)sub->nouts);
       for (int j = 0; j < sub->nouts; j++) goals[j] = var_rep(P->m, sub->outs[j]);
-      Plan *sp = plan_with(P->m, P->g, known, r, goals, sub->nouts, false);
+      Plan *sp = plan_with(P->m, P->g, known, r, goals, sub->nouts, PLAN_QUIET);
       if (!sp) { ok = false; break; }
       sp->sub_nins = sub->nins; sp->sub_ins = sub->ins;
       sp->sub_nouts = sub->nouts; sp->sub_outs = sub->outs;
@@ -672,7 +678,7 @@ static void diagnose(Planner *P, Match *M, const int *goals, int ngoals) {
 
 /* An equation whose variables are all known but that the plan never used
  * would be silently violated: an over-determined task. */
-static void check_unused(Planner *P, const int *goals, int ngoals) {
+static int unused_rel(Planner *P) {
   Model *m = P->m;
   for (int r = 0; r < P->g->nrels; r++) {
     /* implied: der(x) = y with x given made y a given too (derive_givens) */
@@ -680,8 +686,14 @@ static void check_unused(Planner *P, const int *goals, int ngoals) {
     RelVars *rv = &P->g->rv[r];
     bool all_known = rv->n > 0;
     for (int k = 0; k < rv->n; k++) all_known &= P->known[rv->occ[k].var];
-    if (all_known) diagnose_with(P, goals, ngoals, r);
+    if (all_known) return r;
   }
+  return -1;
+}
+
+static void check_unused(Planner *P, const int *goals, int ngoals) {
+  int r = unused_rel(P);
+  if (r >= 0) diagnose_with(P, goals, ngoals, r);
 }
 
 /* ---- driver ------------------------------------------------------------------------------------- */
@@ -727,7 +739,8 @@ static bool all_known(Planner *P, const int *goals, int ngoals) {
 }
 
 static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, const int *goals,
-                       int ngoals, bool report) {
+                       int ngoals, int mode) {
+  bool report = mode == PLAN_REPORT;
   Plan *p = xalloc(sizeof *p);
   p->m = m;
   p->is_input = xalloc((size_t)g->nvars + 1);
@@ -748,7 +761,7 @@ static Plan *plan_with(Model *m, Graph *g, const bool *known, int exclude_rel, c
     while (try_subtasks(P)) propagate(P);
     if (p->steps.len == before) break;
   }
-  if (!all_known(P, goals, ngoals)) {
+  if (!all_known(P, goals, ngoals) || (mode == PLAN_TRY && unused_rel(P) >= 0)) {
     if (!report) { match_free(M); planner_free(P); xfree(P->known); return NULL; }
     if (!M) M = match_rest(P);
     diagnose(P, M, goals, ngoals);
@@ -818,7 +831,7 @@ static void derive_givens(Model *m) {
   }
 }
 
-Plan *plan_task(Model *m) {
+static Plan *plan_task_as(Model *m, int mode) {
   bool transient = m->kind == TASK_TRANSIENT;
   if (transient) derive_givens(m);
   Graph *g = graph_build(m, !transient);
@@ -859,7 +872,8 @@ Plan *plan_task(Model *m) {
   }
   for (int i = 0; i < m->nfinds; i++) vec_push(&goals, var_rep(m, m->finds[i]));
   for (int i = 0; i < m->nextra_goals; i++) vec_push(&goals, var_rep(m, m->extra_goals[i]));
-  Plan *p = plan_with(m, g, known, -1, goals.data, goals.len, true);
+  Plan *p = plan_with(m, g, known, -1, goals.data, goals.len, mode);
+  if (!p) { graph_free(g); return NULL; }
   /* the values known from the start come first */
   VEC(Step *) all = {0};
   for (int i = 0; i < pre_steps.len; i++) vec_push(&all, pre_steps.data[i]);
@@ -881,3 +895,15 @@ Plan *plan_task(Model *m) {
   return p;
 }
 
+
+/* A transient task with constraints between states plans after index
+ * reduction (index.c), which only runs when the task as written would be
+ * diagnosed. */
+Plan *plan_task(Model *m) {
+  if (m->kind == TASK_TRANSIENT && !m->index) {
+    Plan *p = plan_task_as(m, PLAN_TRY);
+    if (p) return p;
+    index_reduce(m);
+  }
+  return plan_task_as(m, PLAN_REPORT);
+}

@@ -23,12 +23,12 @@ task condition on Lonely { given v = 1; find k; static; }
 class Fix { var x, g, w, x0, xs; rel g = cos(w); rel [x -> g], x0 -> xs { wegstein }; }
 task subtask on Fix { given x0 = 1; find xs; static; }
 
-// two inertias on a rigid gear: both angles are states, and w2 = 2*w1 ties them
+// two states tied by w2 = 2*w1, but der(w2) = 3*der(w1): differentiating does not help
 class Gear {
   param J1 = 1, J2 = 2;
-  var w1 = 0, w2 = 0, T, Tg;
-  rel J1*der(w1) = T - Tg;
-  rel J2*der(w2) = 2*Tg;
+  var w1 = 0, w2 = 0, T;
+  rel J1*der(w1) = T;
+  rel J2*der(w2) = 6*T;
   rel w2 = 2*w1;
 }
 task index on Gear { given T = 1; find w1; transient(t1 = 1); }
