@@ -7,7 +7,8 @@
  *   linear model's periodic solution starts, x0 + a Im((jwI - A)^-1 B), and
  *   runs period by period (CVODE) until the periodic steady state is
  *   reached: the first harmonic and the state at the period's end both
- *   repeat the previous period's.  The first harmonic of each output is the
+ *   repeat the previous period's (to 1e-5 of the harmonic, 1e-4 of each
+ *   state's amplitude).  The first harmonic of each output is the
  *   Fourier integral over the last whole period, integrated with the states
  *   (two quadratures per output).  H = Y/U is then a describing function:
  *   at small amplitude the linear model's, at large the saturated one's.
@@ -109,8 +110,8 @@ static int sine_period(void *ctx, double t, const double *z) {
   memcpy(s->qprev, z + n, sizeof *z * 2 * (size_t)ny);
   memcpy(s->zprev, z, sizeof *z * (size_t)n);
   memcpy(s->Hprev, s->H, sizeof *s->H * 2 * (size_t)ny);
-  /* repeated to 1e-6 of the harmonic and 1e-5 of each state's amplitude */
-  if (s->periods >= 2 && s->change <= 1e-6 && dz <= 1e-5) { s->done = 1; return NRT_EUSER; }
+  /* repeated to 1e-5 of the harmonic (1e-4 dB) and 1e-4 of each state's amplitude */
+  if (s->periods >= 2 && s->change <= 1e-5 && dz <= 1e-4) { s->done = 1; return NRT_EUSER; }
   return 0;
 }
 
@@ -174,6 +175,49 @@ static int sine_response(const nrt_model *m, nrt_inst *in, const nrt_lin *L, int
   *periods += s.periods;
   *evals += s.rhs_evals;
   free(mem);
+  return st;
+}
+
+static double unwrap(double deg, double prev, int first);
+
+/* The plot: the task's curves; beside the sine method's, the linear
+ * model's on a fine grid (200 points over the same span). */
+static int bode_plot(const nrt_model *m, const nrt_lin *L, const char *path, int method, int nf, const double *f,
+                     const double *mag, const double *ph, nrt_err *err) {
+  const nrt_linear *lin = m->linear;
+  int nu = L->nu, npair = L->ny * nu, sine = method == NRT_FR_SINE, nfine = 200;
+  int ncurves = sine ? 2 * npair : npair, st = 0;
+  const double **cm = calloc((size_t)ncurves + 1, sizeof *cm), **cp = calloc((size_t)ncurves + 1, sizeof *cp);
+  const double **cf = calloc((size_t)ncurves + 1, sizeof *cf);
+  const char **cn = calloc((size_t)ncurves + 1, sizeof *cn);
+  int *dashed = calloc((size_t)ncurves + 1, sizeof *dashed), *npts = calloc((size_t)ncurves + 1, sizeof *npts);
+  char *lab = calloc((size_t)ncurves + 1, 600);
+  double *fine = sine ? calloc((size_t)nfine * (1 + 2 * (size_t)npair) + 2 * (size_t)npair + 2, sizeof *fine) : NULL;
+  if (!cm || !cp || !cf || !cn || !dashed || !npts || !lab || (sine && !fine)) st = nrt_fail(err, NRT_ENOMEM, NAN, "out of memory");
+  double *fm = sine && fine ? fine + nfine : NULL, *fp = fm ? fm + (size_t)nfine * npair : NULL;
+  double *H = fp ? fp + (size_t)nfine * npair : NULL;
+  for (int j = 0; sine && j < nfine && !st; j++) {
+    fine[j] = lin->f1 * pow(lin->f2 / lin->f1, (double)j / (nfine - 1));
+    st = nrt_lin_response(L, fine[j], H, NULL, err);
+    for (int c = 0; c < npair && !st; c++) {
+      size_t at = (size_t)c * nfine + j;
+      fm[at] = hypot(H[2 * c], H[2 * c + 1]);
+      fp[at] = unwrap(atan2(H[2 * c + 1], H[2 * c]) * 180 / M_PI, j ? fp[at - 1] : 0, j == 0);
+    }
+  }
+  for (int c = 0; c < npair && !st; c++) {
+    int i = c / nu, k = c % nu, at = sine ? 2 * c : c;
+    snprintf(lab + (size_t)at * 600, 600, "%s/%s%s", m->out_names[i], lin->input_names[k], sine ? " (sine)" : "");
+    cm[at] = mag + (size_t)c * nf; cp[at] = ph + (size_t)c * nf; cn[at] = lab + (size_t)at * 600;
+    cf[at] = f; npts[at] = nf; dashed[at] = sine;
+    if (sine) {
+      snprintf(lab + (size_t)(at + 1) * 600, 600, "%s/%s (linear)", m->out_names[i], lin->input_names[k]);
+      cm[at + 1] = fm + (size_t)c * nfine; cp[at + 1] = fp + (size_t)c * nfine; cn[at + 1] = lab + (size_t)(at + 1) * 600;
+      cf[at + 1] = fine; npts[at + 1] = nfine;
+    }
+  }
+  if (!st) st = nrt_plot_bode(path, m->task, ncurves, npts, cf, cn, cm, cp, dashed, err);
+  free(cm); free(cp); free(cf); free(cn); free(dashed); free(npts); free(lab); free(fine);
   return st;
 }
 
@@ -243,28 +287,7 @@ int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const 
     if (!st && nrt_csv_row(csv, row)) st = nrt_fail(err, NRT_EIO, NAN, "cannot write the results");
   }
   nrt_csv_close(csv);
-  if (!st && args->plot_path) {
-    /* the sine method's curves with the linear model's beside them */
-    int ncurves = method == NRT_FR_SINE ? 2 * npair : npair;
-    const double **cm = calloc((size_t)ncurves + 1, sizeof *cm), **cp = calloc((size_t)ncurves + 1, sizeof *cp);
-    const char **cn = calloc((size_t)ncurves + 1, sizeof *cn);
-    int *dashed = calloc((size_t)ncurves + 1, sizeof *dashed);
-    char *lab = calloc((size_t)ncurves + 1, 600);
-    if (!cm || !cp || !cn || !dashed || !lab) st = nrt_fail(err, NRT_ENOMEM, NAN, "out of memory");
-    for (int c = 0; c < npair && !st; c++) {
-      int i = c / nu, k = c % nu, at = method == NRT_FR_SINE ? 2 * c : c;
-      snprintf(lab + (size_t)at * 600, 600, "%s/%s%s", m->out_names[i], lin->input_names[k],
-               method == NRT_FR_SINE ? " (sine)" : "");
-      cm[at] = mag + (size_t)c * nf; cp[at] = ph + (size_t)c * nf; cn[at] = lab + (size_t)at * 600;
-      dashed[at] = method == NRT_FR_SINE;
-      if (method == NRT_FR_SINE) {
-        snprintf(lab + (size_t)(at + 1) * 600, 600, "%s/%s (linear)", m->out_names[i], lin->input_names[k]);
-        cm[at + 1] = lmag + (size_t)c * nf; cp[at + 1] = lph + (size_t)c * nf; cn[at + 1] = lab + (size_t)(at + 1) * 600;
-      }
-    }
-    if (!st) st = nrt_plot_bode(args->plot_path, m->task, nf, f, ncurves, cn, cm, cp, dashed, err);
-    free(cm); free(cp); free(cn); free(dashed); free(lab);
-  }
+  if (!st && args->plot_path) st = bode_plot(m, L, args->plot_path, method, nf, f, mag, ph, err);
   if (!st && args->stats && method == NRT_FR_SINE)
     fprintf(stderr, "%s: sine method: amplitude %g, %ld periods in all (%.1f per frequency and input), %ld rhs evaluations\n",
             m->task, a, periods, (double)periods / ((double)nf * nu), evals);

@@ -329,6 +329,8 @@ static void participation(const nrt_lin *L, const nrt_linear *lin, const double 
     if (g == ns && ns < 8) { snprintf(names[ns], sizeof names[ns], "%s", s); share[ns++] = 0; }
     if (g < ns) share[g] += p[i] / sum;
   }
+  int top = 0;   /* and the one state that takes the largest part */
+  for (int i = 1; i < n; i++) if (p[i] > p[top]) top = i;
   for (int pass = 0; pass < ns; pass++) {
     int best = -1;
     for (int g = 0; g < ns; g++)
@@ -339,6 +341,8 @@ static void participation(const nrt_lin *L, const nrt_linear *lin, const double 
     share[best] = -1;
     if (used >= size) break;
   }
+  if (sum > 0 && used < size)
+    snprintf(buf + used, size - used, "; most: %s %.2f", lin->state_names[L->state[top]], p[top] / sum);
   free(p);
 }
 

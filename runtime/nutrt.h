@@ -253,9 +253,10 @@ int nrt_plot_svg(const char *path, const char *title, const char *xname,
                  const char *const *names, const double *const *ys, nrt_err *err);
 
 /* A Bode plot: magnitude (20 log10 |H|, dB) over phase (degrees), both over a
- * logarithmic frequency axis; one curve per series, dashed[s] != 0 drawn
- * dashed with markers (a second method beside the first). */
-int nrt_plot_bode(const char *path, const char *title, int nf, const double *f, int ncurves,
+ * logarithmic frequency axis; curve c has npts[c] points at frequencies
+ * fs[c] (Hz), dashed[c] != 0 drawn dashed with markers (a second method
+ * beside the first). */
+int nrt_plot_bode(const char *path, const char *title, int ncurves, const int *npts, const double *const *fs,
                   const char *const *names, const double *const *mag, const double *const *phase,
                   const int *dashed, nrt_err *err);
 

@@ -631,15 +631,23 @@ static void bode_curve(Bode *b, int k, int nf, const double *f, const double *v,
               bode_y(b, k, v[j]), color);
 }
 
-int nrt_plot_bode(const char *path, const char *title, int nf, const double *f, int ncurves,
+int nrt_plot_bode(const char *path, const char *title, int ncurves, const int *npts, const double *const *fs,
                   const char *const *names, const double *const *mag, const double *const *phase,
                   const int *dashed, nrt_err *err) {
-  if (nf < 1 || ncurves < 1) return NRT_OK;
+  if (ncurves < 1) return NRT_OK;
+  int nf = 0;   /* the longest curve */
+  double flo = INFINITY, fhi = -INFINITY;
+  for (int c = 0; c < ncurves; c++) {
+    nf = npts[c] > nf ? npts[c] : nf;
+    for (int j = 0; j < npts[c]; j++)
+      if (fs[c][j] > 0) { flo = fmin(flo, fs[c][j]); fhi = fmax(fhi, fs[c][j]); }
+  }
+  if (nf < 1 || !(flo <= fhi)) return NRT_OK;
   double *db = malloc(sizeof *db * (size_t)nf * (size_t)ncurves);
   if (!db) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (Bode plot)");
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   for (int c = 0; c < ncurves; c++)
-    for (int j = 0; j < nf; j++) {
+    for (int j = 0; j < npts[c]; j++) {
       double d = 20 * log10(mag[c][j]);
       db[(size_t)c * nf + j] = d;
       if (isfinite(d)) { lo[0] = fmin(lo[0], d); hi[0] = fmax(hi[0], d); }
@@ -651,7 +659,7 @@ int nrt_plot_bode(const char *path, const char *title, int nf, const double *f, 
     if (hi[k] - lo[k] < 1) { lo[k] -= 0.5; hi[k] += 0.5; }
     b.y[k] = make_axis(lo[k], hi[k], 0.05, 6, NULL);
   }
-  b.lx0 = log10(f[0]); b.lx1 = log10(f[nf - 1]);
+  b.lx0 = log10(flo); b.lx1 = log10(fhi);
   if (b.lx1 <= b.lx0) { b.lx0 -= 0.5; b.lx1 += 0.5; }
   b.top[0] = TITLE_H; b.top[1] = TITLE_H + b.h + PANEL_GAP;
   int longest = 0;
@@ -672,8 +680,8 @@ int nrt_plot_bode(const char *path, const char *title, int nf, const double *f, 
   for (int c = 0; c < ncurves; c++) paired |= dashed[c];
   for (int c = 0; c < ncurves; c++) {
     const char *color = palette[(paired ? c / 2 : c) % NPALETTE];
-    bode_curve(&b, 0, nf, f, db + (size_t)c * nf, color, dashed[c]);
-    bode_curve(&b, 1, nf, f, phase[c], color, dashed[c]);
+    bode_curve(&b, 0, npts[c], fs[c], db + (size_t)c * nf, color, dashed[c]);
+    bode_curve(&b, 1, npts[c], fs[c], phase[c], color, dashed[c]);
     double y = b.top[0] + 14 + 18 * c;
     fprintf(b.f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" stroke-width=\"2\"%s/>\n", legend_x,
             y - 4, legend_x + 28, y - 4, color, dashed[c] ? " stroke-dasharray=\"6 4\"" : "");

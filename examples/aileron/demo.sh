@@ -35,6 +35,20 @@ run step_fi_dopri5 step_fi --method dopri5 --dt 1e-4
 run step_fi_cvode step_fi --method cvode --dt 1e-4
 run step_fi_twolevel step_fi --method twolevel --stats
 sed -n 's/^ *coupling */  two-level coupling: /p' step_fi_twolevel.log
+echo " linear analysis and frequency response at the static point (linear.nut):"
+LIN="$ROOT/examples/aileron/linear.nut"
+"$NUTC" run "$LIN" -t poles -o poles.csv --matrices poles.mtx 2>poles.log
+printf '  %-22s           %s (table with damping and participation: %s)\n' poles "$OUT/poles.csv" "$OUT/poles.log"
+for kf in 15 15.5; do   # the position loop gain at which a pole pair crosses
+  "$NUTC" run "$LIN" -t poles -p par.Kf=$kf -o poles_kf$kf.csv 2>poles_kf$kf.log
+  awk -F, -v kf=$kf 'NR > 1 && (m == "" || $1 > m) { m = $1; f = $3 } END {
+    printf "  Kf = %-5s A/m: rightmost pole re = %+.4g 1/s at %.4g Hz\n", kf, m, f }' poles_kf$kf.csv
+done
+LINM=$MODEL; MODEL=$LIN
+run bode bode
+run sine_small sine_small --stats
+run sine_large sine_large --stats
+MODEL=$LINM
 echo " identification and tuning (identify.nut, NLopt):"
 IDENT="$ROOT/examples/aileron/identify.nut"
 "$NUTC" run "$IDENT" -t measure -o measured.csv 2>measure.log

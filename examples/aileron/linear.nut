@@ -1,0 +1,42 @@
+// Linear analysis and frequency response of the aileron EHPCS at its static
+// point (Uin = 0, T = 0): poles, the position loop Uin -> fi and the
+// dynamic compliance T -> fi, by the linear model and by sine runs of the
+// nonlinear model (docs/aileron.md, "Frequency response").
+use "aileron.nut";
+
+/// The poles of the whole chain at rest, with damping and participation.
+task poles on Ehpcs {
+  given Uin = 0, T = 0, pp = 21e6, pt = 0.3e6;
+  find fi;
+  linear(inputs = (Uin, T));
+}
+
+/// Position loop and compliance by the linear model, 0.05 to 200 Hz.
+task bode on Ehpcs {
+  given Uin = 0, T = 0, pp = 21e6, pt = 0.3e6;
+  find fi;
+  frequency(f1 = 0.05, f2 = 200, n = 60, inputs = (Uin, T));
+}
+
+/// The position loop by sine runs at a small command amplitude (10 mV:
+/// the valve stays near null) ...
+task sine_small on Ehpcs {
+  given Uin = 0, T = 0, pp = 21e6, pt = 0.3e6;
+  find fi;
+  frequency(f1 = 0.05, f2 = 10, n = 5, inputs = (Uin), method = sine, amplitude = 0.01);
+}
+
+/// ... and at 2 V, where the amplifier's current limit (8 mA) and the
+/// valve's flow saturate: the describing function.
+task sine_large on Ehpcs {
+  given Uin = 0, T = 0, pp = 21e6, pt = 0.3e6;
+  find fi;
+  frequency(f1 = 0.05, f2 = 10, n = 7, inputs = (Uin), method = sine, amplitude = 2);
+}
+
+/// The compliance T -> fi by sine runs at 100 N*m.
+task sine_torque on Ehpcs {
+  given Uin = 0, T = 0, pp = 21e6, pt = 0.3e6;
+  find fi;
+  frequency(f1 = 0.05, f2 = 10, n = 5, inputs = (T), method = sine, amplitude = 100);
+}
