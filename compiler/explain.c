@@ -531,6 +531,9 @@ static void print_start(Model *m, Buf *out, int v) {
   free(b.data);
 }
 
+static void print_index(Model *m, FILE *out);
+static void why_index(Model *m, int v, FILE *out);
+
 void plan_print(Plan *p, FILE *out) {
   Model *m = p->m;
   Task *t = m->task;
@@ -578,6 +581,7 @@ void plan_print(Plan *p, FILE *out) {
   }
   fprintf(out, "  plan:      %d step%s, %d algebraic loop%s\n", p->steps.len, p->steps.len == 1 ? "" : "s",
           p->nloops, p->nloops == 1 ? "" : "s");
+  print_index(m, out);
   fputs("\nsteps:\n", out);
   print_steps(p, o, out, p->steps.data, p->steps.len, "", 2);
   print_forms(o, out);
@@ -592,6 +596,10 @@ static int find_var(Model *m, const char *name) {
 
 void plan_why(Model *m, const char *name, FILE *out) {
   int v = find_var(m, name);
+  if (v < 0 && m->kind == TASK_TRANSIENT && !m->index) {   /* a derivative index reduction makes */
+    plan_task(m);
+    v = find_var(m, name);
+  }
   if (v < 0) {
     Task *t = m->task;
     error_plain("task '%s' (class %s) has no variable '%s'", t ? t->name : "?", m->root ? m->root->name : "?", name);
@@ -617,4 +625,56 @@ void plan_why(Model *m, const char *name, FILE *out) {
   Orient *o = plan_orient(p);
   fprintf(out, "'%s' can be computed: %d step%s from the inputs\n", name, p->steps.len, p->steps.len == 1 ? "" : "s");
   print_steps(p, o, out, p->steps.data, p->steps.len, "", 2);
+  why_index(m, var_rep(m, v), out);
+}
+
+/* ---- index reduction (index.c) in words ------------------------------------------------------------ */
+static const char *times_word(int k) {
+  static const char *const w[] = {"", "once", "twice"};
+  return k < 3 ? w[k] : xprintf("%d times", k);
+}
+
+static const char *rel_ref(Model *m, int r) {
+  FRel *rel = &m->rels.data[r];
+  return xprintf("%s%s%s", rel->owner, *rel->owner ? " at " : "", pos_str(rel->pos));
+}
+
+/* The constraints differentiated and the states they made dependent. */
+static void print_index(Model *m, FILE *out) {
+  IndexInfo *I = m->index;
+  if (!I) return;
+  fputs("  index:     constraints between states, differentiated in time (index reduction):\n", out);
+  int nnew = m->rels.len - I->nrels0;
+  for (int r = 0; r < I->nrels0; r++) {
+    int most = 0;
+    for (int k = 0; k < nnew; k++)
+      if (I->base[k] == r && I->order[k] > most) most = I->order[k];
+    if (most) fprintf(out, "             %s: %s, %s\n", rel_ref(m, r), m->rels.data[r].text, times_word(most));
+  }
+  fputs("             dependent states (from the constraints, not integrated):", out);
+  for (int i = 0; i < I->ndep; i++)
+    fprintf(out, "%s %s by %s", i ? "," : "", m->vars.data[I->dep[i]].name, pos_str(m->rels.data[I->dep_rel[i]].pos));
+  fputs(I->ndep ? "\n" : " none\n", out);
+}
+
+/* --why of a dependent state, of its derivative, or of a derivative index
+ * reduction made: where it comes from. */
+static void why_index(Model *m, int v, FILE *out) {
+  IndexInfo *I = m->index;
+  if (!I) return;
+  for (int i = 0; i < I->ndep; i++) {
+    int x = I->dep[i], r = I->dep_rel[i];
+    const char *what = x == v ? "a dependent state" : I->dep_der[i] == v ? "a dummy derivative" : NULL;
+    if (!what) continue;
+    fprintf(out, "'%s' is %s: index reduction computes %s from %s: %s instead of integrating %s", m->vars.data[v].name,
+            what, m->vars.data[x].name, rel_ref(m, r), m->rels.data[r].text, m->vars.data[x].name);
+    if (I->dep_der[i] == v)
+      fprintf(out, ", so its derivative %s is an unknown like any other, computed from the constraint's derivative",
+              m->vars.data[v].name);
+    fputs("\n", out);
+    return;
+  }
+  if (v >= I->nvars0 && m->vars.data[v].der_of < 0)
+    fprintf(out, "'%s' is a derivative index reduction introduced: the differentiated relations hold it\n",
+            m->vars.data[v].name);
 }

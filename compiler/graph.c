@@ -224,15 +224,18 @@ static void dot_rel(DotCtx *c, FILE *out, int r, int ind) {
   FRel *rel = &m->rels.data[r];
   Orient *o = c->o;
   bool loop = o && o->loop_of_rel[r], sub = o && o->rel_sub[r], numeric = o && o->rel_numeric[r];
+  bool diff = m->index && r >= m->index->nrels0;   /* a derivative index reduction made: cut corners */
   const char *fill = loop ? "#ffd6d6" : rel->kind == REL_METHOD ? "#dde8ff" : "#f2f2f2";
-  fprintf(out, "%*sr%d [shape=%s, style=\"filled%s\", fillcolor=\"%s\"%s, label=\"", ind, "", r,
-          rel->kind == REL_METHOD ? "box3d" : "box", sub ? ",dashed" : "", fill, loop ? ", color=\"#c00000\"" : "");
+  fprintf(out, "%*sr%d [shape=%s, style=\"filled%s%s\", fillcolor=\"%s\"%s, label=\"", ind, "", r,
+          rel->kind == REL_METHOD ? "box3d" : "box", sub ? ",dashed" : "", diff ? ",diagonals" : "", fill,
+          loop ? ", color=\"#c00000\"" : "");
   dot_escape(out, wrap(rel->text ? rel->text : "", 34));
   fputs("\\n", out);
   dot_escape(out, base_pos(rel->pos));
   if (loop) fprintf(out, "  loop %d", o->loop_of_rel[r]);
   if (numeric) fputs("  numeric", out);
   if (sub) fputs("  subtask", out);
+  if (diff) fputs("  differentiated", out);
   fputs("\"];\n", out);
 }
 

@@ -77,3 +77,16 @@ expect_true index.pendulum_energy_follows_rtol "$e8 > 10*$e10"
 # the rod keeps its length at every output: the constraint holds, no drift
 expect_true index.pendulum_no_drift "$(colmax "$P" r 1) < 1e-12"
 expect_true index.pendulum_no_drift_loose "$(colmax "$TEST_OUT/loose.csv" r 1) < 1e-12"
+
+# ---- explained: the plan names what was differentiated and which states became dependent
+expect_grep index.plan_differentiated "^             tests/e2e/index/rigid.nut:17: b.x = a.x + L, twice$" "$TEST_OUT/push.plan"
+expect_grep index.plan_dependent "dependent states (from the constraints, not integrated): b.v by tests/e2e/index/rigid.nut:6, b.x by tests/e2e/index/rigid.nut:17" "$TEST_OUT/push.plan"
+expect_grep index.plan_step_from_derivative "from tests/e2e/index/rigid.nut:17: d/dt (b.x = a.x + L)" "$TEST_OUT/push.plan"
+"$NUTC" plan $D/rigid.nut -t push --why 'der(b.v)' >"$TEST_OUT/why_dummy.txt" 2>&1
+expect_grep index.why_dummy "'der(b.v)' is a dummy derivative: index reduction computes b.v from b at tests/e2e/index/rigid.nut:6: der(x) = v" "$TEST_OUT/why_dummy.txt"
+"$NUTC" plan $D/rigid.nut -t push --why 'der(der(b.x))' >"$TEST_OUT/why_new.txt" 2>&1
+expect_grep index.why_new_derivative "'der(der(b.x))' is a derivative index reduction introduced" "$TEST_OUT/why_new.txt"
+# the graph marks the four differentiated relations of the gear (d/dt and d^2/dt^2 of the
+# ratio, d/dt of both der() relations) and no other
+"$NUTC" graph $D/rigid.nut -t gear >"$TEST_OUT/gear.dot"
+expect_true index.graph_marks_derivatives "$(grep -c 'diagonals.*label="d' "$TEST_OUT/gear.dot") == 4 && $(grep -c diagonals "$TEST_OUT/gear.dot") == 4"
