@@ -30,8 +30,8 @@ $(BUILD)/compiler/%.o: compiler/%.c compiler/*.h | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -DNUTC_RT_LIBS='"$(RT_LIBS)"' -DNUTC_CFLAGS='"$(OPT)"' -c -o $@ $<
 
-# main.c holds RT_LIBS and OPT: rebuilt when they change
-$(BUILD)/compiler/main.o: Makefile
+# build.c holds RT_LIBS and OPT: rebuilt when they change
+$(BUILD)/compiler/build.o: Makefile
 
 # sunlinsol_klu.h includes <klu.h>, which Debian keeps in suitesparse/
 $(BUILD)/runtime/%.o: runtime/%.c runtime/*.h | deps

@@ -538,7 +538,7 @@ static void emit_method(Emit *E, Buf *b, const char *indent, Step *s) {
     Plan *sp = E->p->subplans.data[s->subplans[k]];
     buf_printf(b, "%s  nrt_subtask st%d = {sub%d, in, %d, %d};\n", indent, k, first + k, sp->sub_nins, sp->sub_nouts);
   }
-  buf_printf(b, "%s  int s = %s(", indent, rel->meth->fn);
+  buf_printf(b, "%s  int s = method_%s(", indent, rel->meth->fn);
   int narg = 0;
   for (int k = 0; k < s->nsubplans; k++) buf_printf(b, "%s&st%d", narg++ ? ", " : "", k);
   for (int i = 0; i < rel->meth->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->meth->ins[i]); }
@@ -562,7 +562,7 @@ static void emit_loop_method(Emit *E, Buf *b, Loop *L, Step *s, int *nres) {
   Model *m = E->m;
   FRel *rel = &m->rels.data[s->rel];
   step_comment(E, b, "  ", s);
-  buf_printf(b, "  { double o[%d];\n    int s = %s(", rel->meth->nouts, rel->meth->fn);
+  buf_printf(b, "  { double o[%d];\n    int s = method_%s(", rel->meth->nouts, rel->meth->fn);
   int narg = 0;
   for (int i = 0; i < rel->meth->nins; i++) { if (narg++) buf_puts(b, ", "); expr(E, b, rel->meth->ins[i]); }
   for (int i = 0; i < rel->meth->nouts; i++) buf_printf(b, "%s&o[%d]", narg++ ? ", " : "", i);
@@ -1208,12 +1208,13 @@ static void emit_prototypes(Emit *E) {
     FRel *rel = &m->rels.data[r];
     if (rel->kind != REL_METHOD || strcmp(rel->meth->fn, "wegstein") == 0 || hashmap_get(&seen, rel->meth->fn)) continue;
     hashmap_put(&seen, rel->meth->fn, rel);
-    fprintf(E->out, "int %s(", rel->meth->fn);
+    /* method_f is the C symbol f: the name cannot clash with a header's or this file's */
+    fprintf(E->out, "int method_%s(", rel->meth->fn);
     int n = 0;
     for (int i = 0; i < rel->meth->nsubs; i++) fprintf(E->out, "%sconst nrt_subtask *", n++ ? ", " : "");
     for (int i = 0; i < rel->meth->nins; i++) fprintf(E->out, "%sdouble", n++ ? ", " : "");
     for (int i = 0; i < rel->meth->nouts; i++) fprintf(E->out, "%sdouble *", n++ ? ", " : "");
-    fprintf(E->out, ");  /* %s */\n", emit_comment_safe(pos_str(rel->pos)));
+    fprintf(E->out, ") __asm__(\"%s\");  /* %s */\n", rel->meth->fn, emit_comment_safe(pos_str(rel->pos)));
   }
 }
 

@@ -1,0 +1,171 @@
+# Reliability: a cache that never serves a wrong result, builds that leave
+# nothing behind, C methods checked before cc, simulators that die with nutc,
+# whole result files.  Each case is one of issue 13's findings.
+. tests/lib.sh
+D=tests/e2e/reliability
+O=$TEST_OUT/reliability
+rm -rf "$O"; mkdir -p "$O"
+case $NUTC in /*) N=$NUTC ;; *) N=$(pwd)/$NUTC ;; esac
+C=$O/cache
+export NUTC_CACHE="$C"
+
+# expect_error NAME WANT-FIRST-LINE CMD...: status 1 and exactly that first line on stderr
+expect_error() {
+  n=$1; w=$2; shift 2
+  "$@" >"$O/$n.out" 2>"$O/$n.err"; s=$?
+  g=$(head -1 "$O/$n.err")
+  if [ "$s" -eq 1 ] && [ "$g" = "$w" ]; then echo "PASS $n"
+  else echo "FAIL $n: status $s, got '$g', want '$w'"; fi
+}
+# leftovers DIR: files and directories in DIR other than cache entries (NAME, NAME.sum, cc-*.version)
+leftovers() { ls -A "$1" 2>/dev/null | grep -v -e '^cc-.*\.version$' -e '\.sum$' -e '^[A-Za-z_][A-Za-z0-9_]*-[0-9a-f]\{16\}$' | wc -l; }
+
+# ---- the cache: an entry is run only when it is whole ----------------------------------------
+printf 'class A { param k = 3; var x, y; rel y = k*x; }\ntask t on A { given x = 7; find y; static; }\n' >"$O/lin.nut"
+"$N" run "$O/lin.nut" >"$O/lin1.csv" 2>"$O/lin1.err"
+expect_near cache.first_run "$(csv_get "$O/lin1.csv" y)" 21 0
+entry=$(ls "$C" | grep '^t-[0-9a-f]*$')
+expect_true cache.one_entry "$(echo "$entry" | grep -c .) == 1 && $(ls "$C" | grep -c '^t-.*\.sum$') == 1"
+# truncated to 0 bytes (it was run by the shell: exit 0, no output)
+: >"$C/$entry"
+"$N" run "$O/lin.nut" >"$O/lin2.csv" 2>"$O/lin2.err"; s=$?
+expect_true cache.truncated_rebuilt "$s == 0"
+expect_near cache.truncated_result "$(csv_get "$O/lin2.csv" y)" 21 0
+# 100 random bytes in its place, the same size as before or not
+head -c 100 /dev/urandom >"$C/$entry"; chmod 755 "$C/$entry"
+"$N" run "$O/lin.nut" >"$O/lin3.csv" 2>"$O/lin3.err"; s=$?
+expect_true cache.random_bytes_rebuilt "$s == 0"
+expect_near cache.random_bytes_result "$(csv_get "$O/lin3.csv" y)" 21 0
+sz=$(wc -c <"$C/$entry")
+head -c "$sz" /dev/urandom >"$C/$entry"
+"$N" run "$O/lin.nut" >"$O/lin4.csv" 2>"$O/lin4.err"
+expect_near cache.same_size_garbage_rebuilt "$(csv_get "$O/lin4.csv" y)" 21 0
+# whole but not executable: the exec fails, the entry is built again
+chmod 644 "$C/$entry"
+"$N" run "$O/lin.nut" >"$O/lin5.csv" 2>"$O/lin5.err"; s=$?
+expect_true cache.exec_failure_rebuilt "$s == 0 && $([ -x "$C/$entry" ] && echo 1 || echo 0) == 1"
+expect_near cache.exec_failure_result "$(csv_get "$O/lin5.csv" y)" 21 0
+# a header the C method includes is part of the key (cc -MD)
+mkdir -p "$O/gain"; cp $D/gain.nut $D/gain.c "$O/gain/"
+echo '#define GAIN 2.0' >"$O/gain/gain.h"
+"$N" run "$O/gain/gain.nut" >"$O/gain1.csv" 2>"$O/gain1.err"
+expect_near cache.header_before "$(csv_get "$O/gain1.csv" y)" 3 0
+echo '#define GAIN 3.0' >"$O/gain/gain.h"
+"$N" run "$O/gain/gain.nut" >"$O/gain2.csv" 2>"$O/gain2.err"
+expect_near cache.header_changed "$(csv_get "$O/gain2.csv" y)" 4.5 0
+# the compiler's version is part of the key: a wrapper whose --version changes
+cat >"$O/mycc" <<'CC'
+#!/bin/sh
+case "$*" in *--version*) echo "mycc $MYCC_VERSION"; exit 0 ;; esac
+echo "$*" >>"$MYCC_LOG"
+exec cc "$@"
+CC
+chmod 755 "$O/mycc"
+export MYCC_LOG="$O/mycc.log"
+: >"$MYCC_LOG"
+CC="$O/mycc" MYCC_VERSION=1 "$N" run "$O/lin.nut" >"$O/cc1.csv" 2>"$O/cc1.err"
+n1=$(wc -l <"$MYCC_LOG")
+CC="$O/mycc" MYCC_VERSION=1 "$N" run "$O/lin.nut" >"$O/cc2.csv" 2>"$O/cc2.err"
+n2=$(wc -l <"$MYCC_LOG")
+rm -f "$C"/cc-*.version   # the version is asked once per compiler binary; a new one is asked again
+CC="$O/mycc" MYCC_VERSION=2 "$N" run "$O/lin.nut" >"$O/cc3.csv" 2>"$O/cc3.err"
+n3=$(wc -l <"$MYCC_LOG")
+expect_true cache.cc_version_key "$n1 > 0 && $n2 == $n1 && $n3 > $n2"
+expect_near cache.cc_version_result "$(csv_get "$O/cc3.csv" y)" 21 0
+# a valid 240-character task name runs, with the cache and without
+long=$(awk 'BEGIN { for (i = 0; i < 240; i++) printf "t"; }')
+printf 'class A { var x, y; rel y = 2*x; }\ntask %s on A { given x = 4; find y; static; }\n' "$long" >"$O/long.nut"
+"$N" run "$O/long.nut" >"$O/long1.csv" 2>"$O/long1.err"
+expect_near cache.long_task_name "$(csv_get "$O/long1.csv" y)" 8 0
+NUTC_CACHE=off "$N" run "$O/long.nut" >"$O/long2.csv" 2>"$O/long2.err"
+expect_near cache.long_task_name_no_cache "$(csv_get "$O/long2.csv" y)" 8 0
+expect_true cache.no_leftovers "$(leftovers "$C") == 0"
+
+# ---- failed and killed builds leave nothing ----------------------------------------------------
+mkdir -p "$O/bad" "$O/tmp"
+printf 'class A { var u, y; rel u -> y { broken }; }\ntask t on A { given u = 1; find y; static; }\n' >"$O/bad/bad.nut"
+printf 'int broken(double u, double *y) { *y = u +; return 0; }\n' >"$O/bad/bad.c"
+"$N" run "$O/bad/bad.nut" >"$O/bad1.out" 2>"$O/bad1.err"; s=$?
+expect_true build.c_error_fails "$s == 1"
+expect_grep build.c_error_in_user_file 'bad.c:1:.*error' "$O/bad1.err"
+expect_true build.failed_leaves_nothing "$(leftovers "$C") == 0"
+NUTC_CACHE=off TMPDIR="$O/tmp" "$N" run "$O/bad/bad.nut" >"$O/bad2.out" 2>"$O/bad2.err"
+expect_true build.failed_no_cache_leaves_nothing "$(ls -A "$O/tmp" | wc -l) == 0"
+# a compiler that takes its time: nutc killed while it runs
+cat >"$O/slowcc" <<'CC'
+#!/bin/sh
+case "$*" in *--version*) exec cc "$@" ;; esac
+touch "$SLOWCC_MARK"
+sleep 30
+exec cc "$@"
+CC
+chmod 755 "$O/slowcc"
+killed_build() {  # killed_build NAME SIGNAL: nutc run killed during the build
+  export SLOWCC_MARK="$O/$1.mark"
+  rm -f "$SLOWCC_MARK"
+  # (perl: a shell starts a background job with SIGINT ignored)
+  CC="$O/slowcc" perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$N" run "$O/lin.nut" >"$O/$1.out" 2>"$O/$1.err" &
+  pid=$!
+  i=0; while [ ! -f "$SLOWCC_MARK" ] && [ $i -lt 200 ]; do sleep 0.05; i=$((i + 1)); done
+  kill -"$2" $pid; wait $pid 2>/dev/null
+  sleep 0.3
+}
+printf 'class A { param k = 3; var x, y; rel y = k*x + 0*x*x; }\ntask t on A { given x = 7; find y; static; }\n' >"$O/lin.nut"
+for sig in TERM INT HUP; do
+  killed_build kill_$sig $sig
+  expect_true build.killed_$sig.leaves_nothing "$(leftovers "$C") == 0"
+  expect_true build.killed_$sig.no_compiler_left "$(pgrep -f "$O/slowcc" | wc -l) == 0"
+done
+killed_build kill_KILL KILL
+expect_true build.sigkill_leaves_work_dir "$(ls -A "$C" | grep -c '^tmp-') == 1"
+pkill -f "$O/slowcc" 2>/dev/null   # the compiler of the nutc killed outright
+"$N" run "$O/lin.nut" >"$O/after_kill.csv" 2>"$O/after_kill.err"
+expect_near build.after_sigkill_runs "$(csv_get "$O/after_kill.csv" y)" 21 0
+expect_true build.next_run_sweeps_it "$(leftovers "$C") == 0"
+
+# ---- C methods: checked before cc sees them --------------------------------------------------
+mkdir -p "$O/meth"
+method_case() {  # method_case NAME FUNCTION WANT-MESSAGE [C-SOURCE]
+  printf 'class A {\n  var a, b;\n  rel a -> b { %s };\n}\ntask t on A { given a = 1; find b; static; }\n' "$2" >"$O/meth/$1.nut"
+  if [ -n "$4" ]; then printf '%s\n' "$4" >"$O/meth/$1.c"; fi
+  expect_error method.$1.check "$O/meth/$1.nut:3:16: error: $3" "$N" check "$O/meth/$1.nut"
+  expect_error method.$1.run "$O/meth/$1.nut:3:16: error: $3" "$N" run "$O/meth/$1.nut"
+}
+libc="is a name of the C library or of the simulator itself: a method's C function needs a name of its own"
+method_case system system "'system' $libc"
+method_case main main "'main' $libc"
+method_case exp exp "'exp' $libc"
+method_case fork fork "'fork' $libc"
+method_case sleep sleep "'sleep' $libc"
+method_case nrt nrt_newton "'nrt_newton' $libc"
+method_case unknown nowhere "no C file the model uses defines the method 'nowhere' (int nowhere(double, double *)): it uses none (\`use \"file.c\";\`, or a .c file beside the .nut file)"
+method_case undefined other "no C file the model uses defines the method 'other' (int other(double, double *))" \
+  'int twice(double a, double *b) { *b = 2 * a; return 0; }'
+method_case arity twice "$O/meth/arity.c:1 defines 'twice' with 1 parameter, but the method calls it with 2: int twice(double, double *)" \
+  'int twice(double a) { return a > 0; }'
+# defined in the text but compiled away: the object's symbols tell, before ld
+printf 'class A {\n  var a, b;\n  rel a -> b { twice };\n}\ntask t on A { given a = 1; find b; static; }\n' >"$O/meth/ifdef.nut"
+printf '#if 0\nint twice(double a, double *b) { *b = 2 * a; return 0; }\n#endif\n' >"$O/meth/ifdef.c"
+expect_error method.object_symbols "$O/meth/ifdef.nut:3:16: error: no C file the model uses defines the method 'twice'" "$N" run "$O/meth/ifdef.nut"
+# a C file that defines main
+printf 'int twice(double a, double *b) { *b = 2 * a; return 0; }\nint main(void) { return 0; }\n' >"$O/meth/ifdef.c"
+expect_error method.defines_main "nutc: error: $O/meth/ifdef.c defines 'main', a name the simulator itself defines: rename it" "$N" run "$O/meth/ifdef.nut"
+# a method named like one of the generated C's own functions (it called that one, forever)
+printf 'class A {\n  var a, b;\n  rel a -> b { solve };\n}\ntask t on A { given a = 1; find b; static; }\n' >"$O/meth/solve.nut"
+printf 'int solve(double a, double *b) { *b = 2 * a; return 0; }\n' >"$O/meth/solve.c"
+expect_error method.generated_name "$O/meth/solve.nut:3:16: error: 'solve' is a name the generated C uses for its own: a method's C function needs another" "$N" run "$O/meth/solve.nut"
+# nutc never links its own output: nutc emit X.nut -o X.c beside X.nut
+printf 'class A { var a, b; rel b = 2*a; }\ntask t on A { given a = 5; find b; static; }\n' >"$O/meth/own.nut"
+"$N" emit "$O/meth/own.nut" -o "$O/meth/own.c"
+"$N" build "$O/meth/own.nut" -o "$O/own_sim" >"$O/own.out" 2>"$O/own.err"; s=$?
+expect_true method.own_output_not_linked "$s == 0"
+expect_grep method.own_output_said "note: $O/meth/own.c was generated by nutc (nutc emit), so it is not linked" "$O/own.err"
+"$O/own_sim" >"$O/own.csv"
+expect_near method.own_output_result "$(csv_get "$O/own.csv" b)" 10 0
+printf 'use "own.c";\nclass B { var a, b; rel b = 3*a; }\ntask t on B { given a = 5; find b; static; }\n' >"$O/meth/useown.nut"
+expect_error method.use_own_output "$O/meth/useown.nut:1:5: error: 'own.c' was generated by nutc (nutc emit): it is no file of C methods" "$N" check "$O/meth/useown.nut"
+
+# ---- nutc's own output ----------------------------------------------------------------------
+if [ -w /dev/full ]; then
+  expect_status output.plan_to_dev_full 1 sh -c "\"$N\" plan \"$O/lin.nut\" >/dev/full"
+fi
