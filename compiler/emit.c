@@ -7,7 +7,6 @@
  * the file:line and the text of the relation it came from.
  */
 #include "graph.h"
-#include "optimize.h"
 #include "runs.h"
 
 #include <math.h>
@@ -1623,7 +1622,7 @@ static void emit_model(Emit *E) {
   for (int i = 0; i < m->nfinds; i++) buf_printf(&b, "  row[%d] = V[%d];\n", i, var_rep(m, m->finds[i]));
   buf_puts(&b, "}\n\n");
   if (!E->transient) buf_puts(&b, "static int solve(nrt_inst *in) {\n  in->diagnose = 1;  /* one pass: check every value */\n  return steps(in, in->t);\n}\n\n");
-  if (m->optim) optim_emit(m, &b);
+  if (m->optim_c) buf_puts(&b, m->optim_c);
   if (m->analysis) linear_emit(p, &b);
   if (E->startup.len) {
     buf_puts(&b, "/* the big tables, filled when the simulator starts */\nstatic void tables_init_(void) {\n");

@@ -1,44 +1,12 @@
 /*
- * explain.h — what a plan decided, for people: the orientation of every
- * relation (which variable it computes), the multi-port forms of the
- * elements, the plan in words (explain.c) and as a Graphviz graph (graph.c),
- * and the structural diagnosis of tasks that cannot be planned (diagnose.c).
+ * explain.h — what a plan decided, for people: the plan in words
+ * (explain.c), over the orientation and the multi-port forms (forms.h), and
+ * the structural diagnosis of tasks that cannot be planned (diagnose.c).
  */
 #ifndef NUTC_EXPLAIN_H
 #define NUTC_EXPLAIN_H
 
-#include "graph.h"
-
-/* The oriented graph of a plan.  Inside an algebraic loop the planner
- * computes some variables from the tears and keeps the other relations as
- * residuals; for the orientation every loop relation is given one variable
- * of the loop (a complete matching that keeps the planner's steps and lets
- * each residual take a tear, re-assigning along the shortest chain where a
- * residual does not hold one).  Arrays are indexed by variable or relation. */
-typedef struct Orient {
-  Plan *p;
-  Graph *g;
-  int *by;           /* var → relation computing it; -1: an input, or not computed */
-  int *loop_of_var;  /* loop id, 0 outside loops */
-  int *loop_of_rel;
-  bool *rel_used;    /* the relation takes part in the plan */
-  bool *rel_sub;     /* ... inside a subtask of a method */
-  bool *rel_numeric; /* solved numerically (1-D Newton) */
-  bool *var_used;    /* computed or read by the plan */
-  bool *tear;
-  bool *input;       /* known when the plan starts (given, held, der = 0, a state) */
-  bool *goal;
-  bool *state;       /* a state of a transient (integrated) */
-  int *derived;      /* a given that follows from another's signal (der(x) = y, x given): x, else -1 */
-  bool *elem_used;   /* per element (lazily): one of its relations is used */
-} Orient;
-
-Orient *plan_orient(Plan *p);
-
-/* The form of an element in the paper's notation (Y, Z, G, H, then the
- * extra ports' letters C and D, left and right of '/'), or NULL when no
- * relation of the element takes part in the plan. */
-const char *elem_form(Orient *o, Elem *el);
+#include "forms.h"
 
 /* Expression as nut source with only the parentheses it needs. */
 void pp_expr(Model *m, Buf *b, const FExpr *e);

@@ -106,7 +106,7 @@ typedef struct Flat {
                               (their values are final when the var is made: mods come first) */
   VEC(int) param_state;    /* 0 unresolved, 1 resolving, 2 done */
   int fun_depth;
-  AggHook agg; void *agg_ctx;   /* aggregates of task expressions (optimize.c) */
+  Optim *optim;             /* while the objective and constraints resolve: their aggregates */
   HashMap class_members;   /* class name → its members with inheritance (MemberList), once per class */
   HashMap class_syms;      /* class name → ClassSyms */
   /* Leaves that do not depend on the instance's variables (numbers,
@@ -842,6 +842,8 @@ static FExpr *inline_fun(Flat *F, Expr *call, Target t, Inst *scope, Env *env) {
 
 static Pos call_pos(Expr *e) { return e->ref.segs[0].pos; }
 
+static FExpr *resolve_aggregate(Flat *F, Expr *call, const char *name);
+
 static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
   const char *name = e->ref.segs[e->ref.nsegs - 1].name;
   bool local = false;
@@ -853,8 +855,8 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
     if (t.kind != T_FUN) error_at(e->pos, "'%s' is not a function", name);
     return inline_fun(F, e, t, scope, env);
   }
-  if (F->agg && e->nargs == 1) {
-    FExpr *a = F->agg(F->agg_ctx, e, name);
+  if (F->optim && e->nargs == 1) {
+    FExpr *a = resolve_aggregate(F, e, name);
     if (a) return a;
   }
   if (strcmp(name, "der") == 0 || strcmp(name, "pre") == 0) {
@@ -1433,7 +1435,7 @@ static void pre_as_var(FExpr *e) {
     for (int i = 0; i < e->nargs; i++) pre_as_var(e->args[i]);
 }
 
-Model *flatten_task(Program *prog, Task *task) {
+TaskScope *flatten_task_scope(Program *prog, Task *task) {
   Flat *F = new_flat(prog, task);
   Class *cls = hashmap_get(&prog->class_by_name, task->on.name);
   if (!cls) error_at(task->on.pos, "unknown class '%s'", task->on.name);
@@ -1452,16 +1454,23 @@ Model *flatten_task(Program *prog, Task *task) {
   apply_givens(F, root);
   if (task->analysis) apply_analysis(F, root);
   apply_finds(F, root);
-  TaskScope scope = {F, root};
-  optim_flatten(F->m, &scope);
-  Model *m = F->m;
-  release_flat(F);
+  TaskScope *scope = xalloc(sizeof *scope);
+  scope->F = F;
+  scope->root = root;
+  return scope;
+}
+
+Model *scope_model(TaskScope *s) { return s->F->m; }
+
+Model *scope_close(TaskScope *s) {
+  Model *m = s->F->m;
+  release_flat(s->F);
   return m;
 }
 
 /* ---- the task's scope, for optimize.c ------------------------------------------------------------ */
 
-void scope_set_hook(TaskScope *s, AggHook hook, void *ctx) { s->F->agg = hook; s->F->agg_ctx = ctx; }
+void scope_set_aggregates(TaskScope *s, Optim *o) { s->F->optim = o; }
 FExpr *scope_expr(TaskScope *s, Expr *e) { return resolve_expr(s->F, e, s->root, NULL); }
 const char *scope_ref_name(TaskScope *s, Ref *r) { return ref_name(s->F, r, s->root); }
 int scope_new_var(TaskScope *s, const char *name, Pos pos) { return new_var(s->F, name, pos, NULL); }
@@ -1486,6 +1495,90 @@ int scope_target(TaskScope *s, Ref *r, int *id, const char **what) {
   default: *what = "not a parameter"; break;
   }
   return 0;
+}
+
+/* ---- aggregates over the run in the objective and the constraints ------------------------------ */
+/* The expression as written, without the outer parentheses of the printer. */
+const char *expr_as_written(const Expr *e) {
+  Buf b = {0};
+  expr_print(&b, e);
+  char *s = xstrdup(b.data ? b.data : "");
+  free(b.data);
+  size_t n = strlen(s);
+  if (n >= 2 && s[0] == '(' && s[n - 1] == ')') {
+    int depth = 0;
+    size_t i = 0;
+    for (; i < n; i++) {
+      depth += s[i] == '(' ? 1 : s[i] == ')' ? -1 : 0;
+      if (depth == 0) break;
+    }
+    if (i == n - 1) { s[n - 1] = '\0'; s++; }
+  }
+  return s;
+}
+
+static int agg_kind(const char *name) {
+  static const char *const names[] = {"final", "initial", "max", "min", "integral", "mean"};
+  for (int i = 0; i < 6; i++)
+    if (strcmp(names[i], name) == 0) return i;
+  return -1;
+}
+
+/* A hidden variable for an aggregate, named as written: "max(fi)". */
+int scope_new_agg(Model *m, Optim *o, AggKind kind, FExpr *arg, const char *text, Pos pos) {
+  static const char *const names[] = {"final", "initial", "max", "min", "integral", "mean", "rate"};
+  Buf name = {0};
+  buf_printf(&name, "%s(", names[kind]);
+  if (text) buf_puts(&name, text);
+  else fx_print(m, &name, arg);
+  buf_putc(&name, ')');
+  OptAgg a = {kind, arg, scope_new_var(o->scope, xstrdup(name.data), pos), pos};
+  free(name.data);
+  vec_push(&o->aggs, a);
+  return a.var;
+}
+
+/* integral(e) of a transient task: a hidden state q, der(q) = e, q(t0) = 0. */
+static int integral_state(Model *m, Optim *o, FExpr *e, const char *text, Pos pos) {
+  const char *qname = xprintf("integral(%s)", text);
+  int q = scope_new_var(o->scope, qname, pos);
+  int d = scope_new_var(o->scope, xprintf("der(%s)", qname), pos);
+  m->vars.data[q].der = d;
+  m->vars.data[d].der_of = q;
+  m->vars.data[q].start = fx_num(0, pos);
+  FRel r = {0};
+  r.kind = REL_EQ; r.pos = pos; r.owner = "";
+  r.text = xprintf("der(%s) = %s  (the task's integral)", qname, text);
+  r.lhs = fx_var(d, pos);
+  r.rhs = e;
+  r.meth = &fmethod_none;
+  vec_push(&m->rels, r);
+  return q;
+}
+
+/* A call of name with one argument in the objective or a constraint: the
+ * expression standing for the aggregate, or NULL when name is not one (the
+ * call is then resolved as usual). */
+static FExpr *resolve_aggregate(Flat *F, Expr *call, const char *name) {
+  Optim *o = F->optim;
+  Model *m = F->m;
+  int kind = agg_kind(name);
+  if (kind < 0 || call->ref.nsegs != 1) return NULL;
+  Pos pos = call->ref.segs[0].pos;
+  if (o->depth) error_at(pos, "aggregates do not nest: %s() inside another aggregate", name);
+  o->depth++;
+  FExpr *arg = scope_expr(o->scope, call->args[0]);
+  o->depth--;
+  bool span = kind == AGG_INTEGRAL || kind == AGG_MEAN;
+  if (span && o->static_point)
+    error_at(pos, "%s() needs a run over time or a sweep; a static point has no span", name);
+  if (o->static_point) return arg;   /* one point: final, initial, max, min are the value */
+  const char *text = expr_as_written(call->args[0]);
+  if (span && m->kind == TASK_TRANSIENT) {
+    int q = integral_state(m, o, arg, text, pos);
+    return fx_var(scope_new_agg(m, o, kind == AGG_INTEGRAL ? AGG_FINAL : AGG_RATE, fx_var(q, pos), NULL, pos), pos);
+  }
+  return fx_var(scope_new_agg(m, o, (AggKind)kind, arg, text, pos), pos);
 }
 
 void flatten_check_class(Program *prog, Class *cls) {

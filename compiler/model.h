@@ -152,6 +152,7 @@ typedef struct Model {
   bool sine;                   /* frequency: method = sine */
   /* optimisation (optimize.c): NULL when the task does not optimise */
   struct Optim *optim;
+  const char *optim_c;         /* its tables and functions as C, for emit_c (optimize.c) */
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
   IndexInfo *index;            /* NULL: the task was planned as written */
 } Model;
@@ -164,7 +165,8 @@ int var_rep(Model *m, int v);          /* union-find representative */
 typedef struct NutcLimits { long array, elems, iterations; } NutcLimits;
 extern NutcLimits nutc_limits;
 
-/* Instantiate the task's class and produce the flat model; fatal errors. */
+/* Instantiate the task's class and produce the flat model, its optimisation
+ * items included; fatal errors.  (optimize.c, over flatten.c's scope below.) */
 Model *flatten_task(Program *prog, Task *task);
 /* Only classes: check every class instantiates with defaults (nutc check). */
 void flatten_check_class(Program *prog, Class *cls);
@@ -258,12 +260,15 @@ bool plan_band(Plan *p, int *ml, int *mu);
  * (column j: the derivatives state j enters, rows ascending, the diagonal
  * always in), when it is sparse enough to pay (structure.c). */
 bool plan_jac_pattern(Plan *p, int **colptr, int **rowind, int *nnz);
-void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);
+void graph_print_dot(Model *m, Plan *p, bool all, FILE *out);   /* dot.c */
 
 /* ---- emit ----------------------------------------------------------------------------- */
 void emit_c(Plan *p, FILE *out);
-void emit_check_params(Model *m);
+/* An expression as C over V[], P[] and t (optimize.c writes its own with it). */
+void emit_fx_c(Model *m, Buf *b, const FExpr *e);
+const char *emit_comment_safe(const char *s);   /* s safe inside a C comment */
+void emit_check_params(Model *m);   /* the parameters can be computed in some order */
 /* linear and frequency tasks: the runtime's nrt_linear table, named `linear` (linear.c) */
-void linear_emit(Plan *p, Buf *b);   /* the parameters can be computed in some order */
+void linear_emit(Plan *p, Buf *b);
 
 #endif

@@ -43,33 +43,7 @@ static const char *algorithm_list(bool ineq, bool eq) {
   return s;
 }
 
-/* The expression as written, without the outer parentheses of the printer. */
-static const char *expr_text(const Expr *e) {
-  Buf b = {0};
-  expr_print(&b, e);
-  char *s = xstrdup(b.data ? b.data : "");
-  free(b.data);
-  size_t n = strlen(s);
-  if (n >= 2 && s[0] == '(' && s[n - 1] == ')') {
-    int depth = 0;
-    size_t i = 0;
-    for (; i < n; i++) {
-      depth += s[i] == '(' ? 1 : s[i] == ')' ? -1 : 0;
-      if (depth == 0) break;
-    }
-    if (i == n - 1) { s[n - 1] = '\0'; s++; }
-  }
-  return s;
-}
-
 /* ---- aggregates ------------------------------------------------------------------ */
-static int agg_kind(const char *name) {
-  static const char *const names[] = {"final", "initial", "max", "min", "integral", "mean"};
-  for (int i = 0; i < 6; i++)
-    if (strcmp(names[i], name) == 0) return i;
-  return -1;
-}
-
 static bool has_time_leaf(const FExpr *e) {
   if (!e) return false;
   if (e->kind == FX_VAR || e->kind == FX_TIME || e->kind == FX_TABLE || e->kind == FX_PRE) return true;
@@ -77,62 +51,6 @@ static bool has_time_leaf(const FExpr *e) {
   for (int i = 0; i < e->nargs; i++)
     if (has_time_leaf(e->args[i])) return true;
   return false;
-}
-
-/* A hidden variable for an aggregate, named as written: "max(fi)". */
-static int new_agg(Model *m, Optim *o, AggKind kind, FExpr *arg, const char *text, Pos pos) {
-  static const char *const names[] = {"final", "initial", "max", "min", "integral", "mean", "rate"};
-  Buf name = {0};
-  buf_printf(&name, "%s(", names[kind]);
-  if (text) buf_puts(&name, text);
-  else fx_print(m, &name, arg);
-  buf_putc(&name, ')');
-  OptAgg a = {kind, arg, scope_new_var(o->scope, xstrdup(name.data), pos), pos};
-  free(name.data);
-  vec_push(&o->aggs, a);
-  return a.var;
-}
-
-/* integral(e) of a transient task: a hidden state q, der(q) = e, q(t0) = 0. */
-static int integral_state(Model *m, Optim *o, FExpr *e, const char *text, Pos pos) {
-  const char *qname = xprintf("integral(%s)", text);
-  int q = scope_new_var(o->scope, qname, pos);
-  int d = scope_new_var(o->scope, xprintf("der(%s)", qname), pos);
-  m->vars.data[q].der = d;
-  m->vars.data[d].der_of = q;
-  m->vars.data[q].start = fx_num(0, pos);
-  FRel r = {0};
-  r.kind = REL_EQ; r.pos = pos; r.owner = "";
-  r.text = xprintf("der(%s) = %s  (the task's integral)", qname, text);
-  r.lhs = fx_var(d, pos);
-  r.rhs = e;
-  r.meth = &fmethod_none;
-  vec_push(&m->rels, r);
-  return q;
-}
-
-typedef struct HookCtx { Model *m; Optim *o; } HookCtx;
-
-static FExpr *agg_hook(void *ctx, Expr *call, const char *name) {
-  HookCtx *h = ctx;
-  Optim *o = h->o;
-  int kind = agg_kind(name);
-  if (kind < 0 || call->ref.nsegs != 1) return NULL;
-  Pos pos = call->ref.segs[0].pos;
-  if (o->depth) error_at(pos, "aggregates do not nest: %s() inside another aggregate", name);
-  o->depth++;
-  FExpr *arg = scope_expr(o->scope, call->args[0]);
-  o->depth--;
-  bool span = kind == AGG_INTEGRAL || kind == AGG_MEAN;
-  if (span && o->static_point)
-    error_at(pos, "%s() needs a run over time or a sweep; a static point has no span", name);
-  if (o->static_point) return arg;   /* one point: final, initial, max, min are the value */
-  const char *text = expr_text(call->args[0]);
-  if (span && h->m->kind == TASK_TRANSIENT) {
-    int q = integral_state(h->m, o, arg, text, pos);
-    return fx_var(new_agg(h->m, o, kind == AGG_INTEGRAL ? AGG_FINAL : AGG_RATE, fx_var(q, pos), NULL, pos), pos);
-  }
-  return fx_var(new_agg(h->m, o, (AggKind)kind, arg, text, pos), pos);
 }
 
 /* Variables (and time) outside aggregates: their final values. */
@@ -143,7 +61,7 @@ static FExpr *finalize(Model *m, Optim *o, FExpr *e, int first_hidden) {
     if (e->id >= first_hidden) return e;   /* an aggregate's value */
     /* fall through */
   case FX_TIME: case FX_TABLE:
-    return fx_var(new_agg(m, o, AGG_FINAL, e, NULL, e->pos), e->pos);
+    return fx_var(scope_new_agg(m, o, AGG_FINAL, e, NULL, e->pos), e->pos);
   case FX_PRE:
     error_at(e->pos, "pre() has no meaning in an objective; use final(), initial(), max(), ...");
   default: break;
@@ -208,7 +126,7 @@ static void add_constraint(Model *m, Optim *o, Expr *e) {
   bool ge = e->op == OP_GE || e->op == OP_GT;
   vec_push(&o->cons, fx_bin(OP_SUB, ge ? b : a, ge ? a : b, e->pos));
   vec_push(&o->cons_eq, e->op == OP_EQ);
-  vec_push(&o->cons_text, expr_text(e));
+  vec_push(&o->cons_text, expr_as_written(e));
 }
 
 static void add_fit(Model *m, Optim *o, Task *t) {
@@ -318,15 +236,14 @@ void optim_flatten(Model *m, TaskScope *s) {
   o->penalty = NAN;
   o->static_point = m->kind != TASK_TRANSIENT && m->sweep_param < 0;
   m->optim = o;
-  HookCtx hc = {m, o};
   for (int i = 0; i < t->nvaries; i++) add_vary(m, o, &t->varies[i]);
-  scope_set_hook(s, agg_hook, &hc);
+  scope_set_aggregates(s, o);
   if (t->minimize) {
     o->objective = task_expr(m, o, t->minimize);
-    o->objective_text = expr_text(t->minimize);
+    o->objective_text = expr_as_written(t->minimize);
   }
   for (int i = 0; i < t->nconstraints; i++) add_constraint(m, o, t->constraints[i]);
-  scope_set_hook(s, NULL, NULL);
+  scope_set_aggregates(s, NULL);
   if (t->fit_file) add_fit(m, o, t);
   Pos alg_pos = t->pos;
   apply_opt_settings(o, t, &alg_pos);
@@ -486,4 +403,21 @@ void optim_emit(Model *m, Buf *b) {
   c_num(b, o->penalty);
   buf_puts(b, ", .fdstep = "); c_num(b, o->fdstep);
   buf_puts(b, ",\n};\n\n");
+}
+
+/* ---- the task ------------------------------------------------------------------------- */
+/* flatten.c's model of the task, then its optimisation items resolved in
+ * the task's scope, their C written while the model is fresh (emit_c puts
+ * it in the file: emit.c does not call up here). */
+Model *flatten_task(Program *prog, Task *task) {
+  TaskScope *s = flatten_task_scope(prog, task);
+  optim_flatten(scope_model(s), s);
+  Model *m = scope_close(s);
+  if (m->optim) {
+    Buf c = {0};
+    optim_emit(m, &c);
+    m->optim_c = xstrdup(c.data);
+    free(c.data);
+  }
+  return m;
 }

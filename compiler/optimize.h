@@ -14,15 +14,19 @@
 
 #include "model.h"
 
-/* ---- the task's scope while flatten_task runs (flatten.c) ------------------- */
+/* ---- the task's scope while flatten_task runs (flatten.c) -------------------
+ * optimize.c stands above flatten.c and emit.c and uses both: flatten_task
+ * (optimize.c) flattens the task's class with flatten.c, resolves the
+ * optimisation items in its scope and writes their C with emit.c's
+ * expressions; neither of them calls optimize.c. */
 typedef struct TaskScope TaskScope;
 
-/* Called for a call of `name` with one argument in a task expression while a
- * hook is set; returns the expression standing for it, or NULL when name is
- * not an aggregate (the call is then resolved as usual). */
-typedef FExpr *(*AggHook)(void *ctx, Expr *call, const char *name);
-
-void scope_set_hook(TaskScope *s, AggHook hook, void *ctx);
+/* The task's class flattened, givens and finds applied, its scope kept open
+ * for the optimisation items; scope_close releases what only flattening
+ * needed and returns the model. */
+TaskScope *flatten_task_scope(Program *prog, Task *task);
+Model *scope_model(TaskScope *s);
+Model *scope_close(TaskScope *s);
 FExpr *scope_expr(TaskScope *s, Expr *e);          /* in the task's class */
 double scope_const(TaskScope *s, Expr *e, const char *what);  /* numbers and parameters */
 /* What ref names: 1 variable (*id = var id), 2 parameter (*id = param id),
@@ -30,6 +34,7 @@ double scope_const(TaskScope *s, Expr *e, const char *what);  /* numbers and par
 int scope_target(TaskScope *s, Ref *r, int *id, const char **what);
 const char *scope_ref_name(TaskScope *s, Ref *r);  /* "a.b[2].c" */
 int scope_new_var(TaskScope *s, const char *name, Pos pos);
+const char *expr_as_written(const Expr *e);        /* without the outer parentheses */
 
 /* ---- the optimisation of one task ------------------------------------------- */
 /* The same numbering as the runtime's NRT_AGG_* (nutrt.h). */
@@ -69,16 +74,24 @@ typedef struct Optim {
   bool static_point;           /* a static/steady task without a sweep */
 } Optim;
 
+/* ---- aggregates (flatten.c) ------------------------------------------------ */
+/* While o is set (NULL: no longer), a call such as max(e) in an expression
+ * resolved by scope_expr becomes the hidden variable of an aggregate in
+ * o->aggs (integral(e) of a transient: of a hidden state). */
+void scope_set_aggregates(TaskScope *s, Optim *o);
+/* A hidden variable for an aggregate of arg, named as written: "max(fi)"
+ * (text NULL: arg printed). */
+int scope_new_agg(Model *m, Optim *o, AggKind kind, FExpr *arg, const char *text, Pos pos);
+
+/* ---- optimize.c -------------------------------------------------------------- */
 /* The task's vary/minimize/subject to/fit and settings into m->optim (NULL
  * when the task has none); fatal errors at file:line.  Called by
  * flatten_task once givens and finds are applied. */
 void optim_flatten(Model *m, TaskScope *s);
 
 /* The optimiser's tables and the sampling and finishing functions, as C
- * (emit.c calls it before the nrt_model; the model then names &optim). */
+ * (flatten_task keeps them in m->optim_c, emit_c writes them before the
+ * nrt_model; the model then names &optim). */
 void optim_emit(Model *m, Buf *b);
-/* An expression as C over V[], P[] and t (emit.c). */
-void emit_fx_c(Model *m, Buf *b, const FExpr *e);
-const char *emit_comment_safe(const char *s);   /* s safe inside a C comment */
 
 #endif
