@@ -1,9 +1,9 @@
 /* driver.c — nrt_main: the whole life of a generated simulator.
  *
  * A generated simulator is a table of callbacks (nrt_model) and a main()
- * that calls nrt_main.  Here: the command line, one nrt_inst, the solve
- * (static, steady, a sweep of one parameter) or the integration (transient),
- * the CSV, the plot and the statistics.
+ * that calls nrt_main.  Here: the command line, one nrt_inst, the plot and
+ * the statistics around one run of the model (run.c: the solve, the sweep
+ * or the integration, and the CSV), or the optimisation (optim.c).
  *
  * Exit status: 0 success, 1 the computation failed (the CSV keeps the rows
  * written before the failure), 2 the command line is wrong.
@@ -11,7 +11,7 @@
  * Error messages read "TASK: error: MESSAGE", MESSAGE being what the failing
  * callback or solver wrote into the nrt_err, with the time or the swept
  * value appended when the message does not say it. */
-#include "nutrt.h"
+#include "run.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -21,48 +21,6 @@
 #include <strings.h>
 #include <time.h>
 #include <unistd.h>
-
-enum { EXIT_FAILED = 1, EXIT_USAGE = 2, DONE = -1 /* --help, --params: stop, status 0 */ };
-
-typedef struct Options {
-  int method;
-  int linsol;                /* --jacobian: NRT_LS_AUTO or the one asked for */
-  double t0, t1, dt, rtol, atol;
-  const char *out_path;      /* NULL or "-": standard output */
-  const char *plot_path;     /* --plot; NULL: the model decides */
-  int stats, list_params, help;
-  const char *transient_opt; /* the first transient-only option given */
-  nrt_optim_args optim;      /* --trace, --response, --data, --algorithm, --maxeval */
-  const char *optim_opt;     /* the first optimisation-only option given */
-  nrt_linear_args linear;    /* --matrices, --amplitude (linear and frequency tasks) */
-  const char *linear_opt;    /* the first of them given */
-} Options;
-
-/* The plotted columns of every output row, kept column by column. */
-typedef struct Keep {
-  int ncols;                 /* x, then the plotted outputs */
-  double **cols;
-  long n, cap;
-} Keep;
-
-typedef struct Run {
-  nrt_inst in;               /* first member: the integrator's ctx is &run->in
-                                (the inst, as generated code expects), and the
-                                adapters recover the run from it */
-  const nrt_model *m;
-  Options o;
-  double *y, *scratch, *row; /* states, their derivatives, one output row */
-  nrt_csv *csv;
-  int nplot;                 /* plotted outputs */
-  int *plot_out;             /* their indices into the outputs */
-  char *plot_file;           /* where the plot goes, NULL: no plot */
-  Keep keep;
-  nrt_ivp_stats ivp;
-  nrt_twolevel_stats tl;
-  long points;               /* static points solved */
-  nrt_samplefn sample;       /* nrt_run_model: called at every output point instead of */
-  void *sample_ctx;          /* the CSV; failures are kept in in.err, not printed */
-} Run;
 
 /* ---- small helpers ------------------------------------------------------- */
 static int usage_error(const nrt_model *m, const char *fmt, ...)
@@ -101,7 +59,6 @@ static double wall_seconds(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void *alloc_array(int n, size_t size) { return calloc(n > 0 ? (size_t)n : 1, size); }
 
 /* ---- parameters on the command line ------------------------------------------ */
 static int edit_distance(const char *a, const char *b) {
@@ -426,88 +383,6 @@ static void free_run(Run *r) {
   nrt_csv_close(r->csv);
 }
 
-/* ---- failures ------------------------------------------------------------------------- */
-/* Whether a message already names a time: "t = 0.1", "t=0.1", "at t 0.1". */
-static int mentions_time(const char *msg) {
-  for (const char *s = msg; *s; s++) {
-    if (*s != 't' || (s > msg && (isalnum((unsigned char)s[-1]) || s[-1] == '_' || s[-1] == '.'))) continue;
-    const char *q = s + 1;
-    while (*q == ' ') q++;
-    if (*q == '=') return 1;
-  }
-  return 0;
-}
-
-/* "TASK: error: MESSAGE (at WHERE)"; where may be NULL.  A sampled run
- * (nrt_run_model) keeps the whole message in in.err instead. */
-static int report_failure(Run *r, int status, const char *where) {
-  nrt_err *e = &r->in.err;
-  const char *msg = e->msg[0] ? e->msg : nrt_status_name(status);
-  char at[80] = "", line[sizeof e->msg + 400];
-  if (!isnan(e->t) && !mentions_time(msg)) snprintf(at, sizeof at, " (at t = %.9g)", e->t);
-  snprintf(line, sizeof line, "%s%s%s%.300s%s", msg, at, where ? " (at " : "", where ? where : "", where ? ")" : "");
-  if (r->sample) {
-    size_t n = strlen(line);
-    if (n >= sizeof e->msg) n = sizeof e->msg - 1;
-    memcpy(e->msg, line, n);
-    e->msg[n] = '\0';
-    e->t = NAN;
-    if (!e->status) e->status = status;
-    return EXIT_FAILED;
-  }
-  fprintf(stderr, "%s: error: %s\n", r->m->task, line);
-  return EXIT_FAILED;
-}
-
-/* A callback that failed without a message still gets one. */
-static int callback_failed(nrt_inst *in, int status, const char *what) {
-  if (!in->err.msg[0]) nrt_fail(&in->err, status, in->err.t, "%s failed: %s", what, nrt_status_name(status));
-  if (!in->err.status) in->err.status = status;
-  return status;
-}
-
-/* ---- output rows ---------------------------------------------------------------------------- */
-static int keep_row(Run *r, const double *row) {
-  Keep *k = &r->keep;
-  if (!k->ncols) return 0;
-  if (k->n == k->cap) {
-    long cap = k->cap ? 2 * k->cap : 1024;
-    for (int c = 0; c < k->ncols; c++) {
-      double *col = realloc(k->cols[c], (size_t)cap * sizeof *col);
-      if (!col) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory keeping rows for the plot");
-      k->cols[c] = col;
-    }
-    k->cap = cap;
-  }
-  k->cols[0][k->n] = row[0];
-  for (int s = 0; s < r->nplot; s++) k->cols[1 + s][k->n] = row[1 + r->plot_out[s]];
-  k->n++;
-  return 0;
-}
-
-/* row[0] is x (t or the swept value), row[1..] the outputs; a single static
- * point writes no x column. */
-static int emit_row(Run *r, const double *row, int with_x, double t) {
-  if (r->sample) return r->sample(r->sample_ctx, &r->in, with_x ? row[0] : NAN);
-  if (nrt_csv_row(r->csv, with_x ? row : row + 1) != NRT_OK)
-    return nrt_fail(&r->in.err, NRT_EIO, t, "cannot write the results: the output is not writable");
-  return keep_row(r, row);
-}
-
-static int open_csv(Run *r, const char *xname) {
-  const nrt_model *m = r->m;
-  if (r->sample) return 0;
-  int n = m->nout + (xname ? 1 : 0);
-  const char **names = alloc_array(n, sizeof *names);
-  if (!names) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory");
-  int c = 0;
-  if (xname) names[c++] = xname;
-  for (int i = 0; i < m->nout; i++) names[c++] = m->out_names[i];
-  r->csv = nrt_csv_open(r->o.out_path, n, names, &r->in.err);
-  free(names);
-  return r->csv ? 0 : r->in.err.status;
-}
-
 /* ---- plot ---------------------------------------------------------------------------------------- */
 /* FILE.csv → FILE.svg; standard output → TASK.svg; /dev/null → /dev/null
  * (not a /dev/null.svg beside it). */
@@ -557,116 +432,6 @@ static int write_plot(Run *r, const char *xname) {
   return st ? EXIT_FAILED : 0;
 }
 
-/* ---- static and steady tasks -------------------------------------------------------------------- */
-static int solve_point(Run *r) {
-  nrt_inst *in = &r->in;
-  const nrt_model *m = r->m;
-  int st = m->solve(in);
-  if (st) return callback_failed(in, st, "solve");
-  m->output(in, r->row + 1);
-  r->points++;
-  return 0;
-}
-
-static int run_static(Run *r) {
-  int st = open_csv(r, NULL);
-  if (!st) st = solve_point(r);
-  if (!st) st = emit_row(r, r->row, 0, NAN);
-  return st ? report_failure(r, st, NULL) : 0;
-}
-
-/* One row per value of the swept parameter; each solve starts from the
- * previous point's solution (v is kept), which follows a characteristic
- * curve far more robustly than cold starts. */
-static int run_sweep(Run *r) {
-  const nrt_model *m = r->m;
-  nrt_inst *in = &r->in;
-  int k = m->sweep_param, n = m->sweep_n;
-  const char *name = m->param_names[k];
-  if (n < 1) {
-    fprintf(stderr, "%s: error: sweep of %s has %d points\n", m->task, name, n);
-    return EXIT_FAILED;
-  }
-  int st = open_csv(r, name);
-  if (st) return report_failure(r, st, NULL);
-  for (int i = 0; i < n; i++) {
-    double x = n == 1 ? m->sweep_a : m->sweep_a + (m->sweep_b - m->sweep_a) * i / (n - 1);
-    in->p[k] = x;
-    in->pset[k] = 1;
-    r->row[0] = x;
-    in->err.msg[0] = '\0';   /* a failure must not inherit an earlier point's words */
-    in->err.t = NAN;
-    st = m->derive ? m->derive(in) : 0;
-    if (st) callback_failed(in, st, "derive");
-    if (!st) st = solve_point(r);
-    if (!st) st = emit_row(r, r->row, 1, NAN);
-    if (st) {
-      char where[300];
-      snprintf(where, sizeof where, "%s = %.9g, point %d of %d", name, x, i + 1, n);
-      return report_failure(r, st, where);
-    }
-  }
-  return 0;
-}
-
-/* ---- transient tasks ----------------------------------------------------------------------------- */
-/* The adapters: ctx is &run->in (first member of Run). */
-static int rhs_adapter(void *ctx, double t, const double *y, double *ydot) {
-  Run *r = ctx;
-  r->in.t = t;
-  int st = r->m->rhs(&r->in, t, y, ydot);
-  if (st && isnan(r->in.err.t)) r->in.err.t = t;
-  return st ? callback_failed(&r->in, st, "rhs") : 0;
-}
-
-/* The integrator's last rhs call may have been at another stage point: one
- * more at (t, y) makes v consistent with the row written. */
-static int out_adapter(void *ctx, double t, const double *y) {
-  Run *r = ctx;
-  int st = rhs_adapter(ctx, t, y, r->scratch);
-  if (st) return st;
-  r->row[0] = t;
-  r->m->output(&r->in, r->row + 1);
-  return emit_row(r, r->row, 1, t);
-}
-
-static int step_adapter(void *ctx, double t, const double *y) {
-  Run *r = ctx;
-  r->in.t = t;
-  int st = r->m->step_done(&r->in, t, y);
-  if (st && isnan(r->in.err.t)) r->in.err.t = t;
-  return st ? callback_failed(&r->in, st, "step") : 0;
-}
-
-static int roots_adapter(void *ctx, double t, const double *y, double *g) {
-  Run *r = ctx;
-  r->in.t = t;
-  int st = r->m->roots(&r->in, t, y, g);
-  if (st && isnan(r->in.err.t)) r->in.err.t = t;
-  return st ? callback_failed(&r->in, st, "event function") : 0;
-}
-
-static int run_transient(Run *r) {
-  const nrt_model *m = r->m;
-  const Options *o = &r->o;
-  nrt_ivp_opts opts = {
-    .method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol,
-    .tstops = m->tstops, .ntstops = m->ntstops,
-    .nroots = m->roots ? m->nroots : 0, .roots = m->roots ? roots_adapter : NULL,
-    .root_names = m->root_names,
-    .on_step = m->step_done ? step_adapter : NULL,
-    .progress = isatty(2) && !r->sample,
-    .band = m->band, .band_ml = m->band_ml, .band_mu = m->band_mu,
-    .jac = m->jac, .linsol = o->linsol,
-  };
-  int st = open_csv(r, "t");
-  if (!st && o->method == NRT_TWOLEVEL)
-    st = nrt_twolevel(m, &r->in, &opts, 1, out_adapter, r, r->y, &r->ivp, &r->tl, &r->in.err);
-  else if (!st)
-    st = nrt_integrate(&opts, rhs_adapter, out_adapter, &r->in, m->nstates, r->y, &r->ivp, &r->in.err);
-  return st ? report_failure(r, st, NULL) : 0;
-}
-
 /* ---- statistics ---------------------------------------------------------------------------------------- */
 static void print_stats(const Run *r, double seconds) {
   const nrt_model *m = r->m;
@@ -713,7 +478,7 @@ static int simulate(Run *r) {
   double started = wall_seconds();
   in->t = r->o.t0;
   int st = m->derive ? m->derive(in) : 0;
-  if (st) return report_failure(r, callback_failed(in, st, "derive"), NULL);
+  if (st) return nrt_report_failure(r, nrt_callback_failed(in, st, "derive"), NULL);
   if (r->o.list_params) { print_params(r); return DONE; }
   if (m->optim) return optimise(r, started);
   if (m->linear) {
@@ -729,45 +494,21 @@ static int simulate(Run *r) {
     return st;
   }
   st = m->start ? m->start(in, r->y) : 0;
-  if (st) return report_failure(r, callback_failed(in, st, "start"), NULL);
+  if (st) return nrt_report_failure(r, nrt_callback_failed(in, st, "start"), NULL);
   st = plan_plot(r);
-  if (st) return report_failure(r, st, NULL);
+  if (st) return nrt_report_failure(r, st, NULL);
   const char *xname = m->kind == NRT_TRANSIENT ? "t" : m->sweep_param >= 0 ? m->param_names[m->sweep_param] : NULL;
-  int failed = m->kind == NRT_TRANSIENT ? run_transient(r) : m->sweep_param >= 0 ? run_sweep(r) : run_static(r);
+  int failed = nrt_run_task(r);
   /* the plot shows what was computed, also the way into a failure */
   int plot_failed = xname ? write_plot(r, xname) : 0;
   if (r->o.stats) print_stats(r, wall_seconds() - started);
   return failed ? failed : plot_failed;
 }
 
-/* ---- optimisation: the runs optim.c asks for ------------------------------------------------------ */
+/* ---- optimisation (optim.c, which runs the model with nrt_run_model) --------------------------------- */
 static nrt_ivp_opts base_opts(const Options *o) {
   return (nrt_ivp_opts){.method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol,
                         .linsol = o->linsol};
-}
-
-int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nrt_samplefn sample,
-                  void *ctx, nrt_ivp_stats *stats) {
-  Run r = {.m = m, .in = *in, .sample = sample, .sample_ctx = ctx};
-  r.o = (Options){.method = base->method, .t0 = base->t0, .t1 = base->t1, .dt = base->dt,
-                  .rtol = base->rtol, .atol = base->atol, .linsol = base->linsol};
-  r.in.err = (nrt_err){.t = NAN};
-  r.in.t = r.o.t0;
-  r.y = alloc_array(m->nstates, sizeof *r.y);
-  r.scratch = alloc_array(m->nstates, sizeof *r.scratch);
-  r.row = alloc_array(m->nout + 1, sizeof *r.row);
-  int st = r.y && r.scratch && r.row ? 0 : nrt_fail(&r.in.err, NRT_ENOMEM, NAN, "out of memory");
-  if (!st && m->derive && (st = m->derive(&r.in))) callback_failed(&r.in, st, "derive");
-  if (!st && m->start && (st = m->start(&r.in, r.y))) callback_failed(&r.in, st, "start");
-  if (st) report_failure(&r, st, NULL);
-  else st = m->kind == NRT_TRANSIENT ? run_transient(&r) : m->sweep_param >= 0 ? run_sweep(&r) : run_static(&r);
-  if (st && !r.in.err.status) r.in.err.status = NRT_EUSER;
-  *in = r.in;
-  if (stats) *stats = r.ivp;
-  free(r.y);
-  free(r.scratch);
-  free(r.row);
-  return st ? in->err.status : 0;
 }
 
 static int optimise(Run *r, double started) {

@@ -411,7 +411,7 @@ typedef struct nrt_optim_args {
  * x) at every output point (x: t, the swept value, or NAN for a static
  * point) and no CSV, plot or progress bar.  Failures are returned with the
  * whole message in in->err.  stats (may be NULL) receives the integrator's
- * counts.  (driver.c) */
+ * counts.  (run.c) */
 typedef int (*nrt_samplefn)(void *ctx, nrt_inst *in, double x);
 int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nrt_samplefn sample,
                   void *ctx, nrt_ivp_stats *stats);
@@ -480,7 +480,7 @@ int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const 
                       nrt_err *err);
 
 /* ---- runtime internals ---------------------------------------------------
- * Shared between the runtime's own files (newton.c/kinsol.c, ode.c/cvode.c);
+ * Shared between the runtime's own files (newton.c/kinsol.c, ivp.c/ode.c/cvode.c);
  * generated code does not call these. */
 
 /* Forward-difference Jacobian of f at x, where r = f(x); J row-major n×n.
@@ -496,11 +496,15 @@ int nrt_fd_jacobian(nrt_resfn f, void *ctx, int n, const double *x, const double
  * different units comparable; r is the residual, for rows that are all zero. */
 void nrt_row_scale(int n, const double *J, const double *typ, const double *r, double *D);
 
-/* The NRT_CVODE branch of nrt_integrate (same contract; opts already
- * defaulted and checked by nrt_integrate). */
+/* The branches of nrt_integrate (integrate.c; the same contract, opts
+ * already defaulted and checked there): NRT_CVODE (cvode.c), NRT_RK4 and
+ * NRT_DOPRI5 (ode.c). */
 int nrt_cvode_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhs, nrt_outfn out,
                         void *ctx, int n, double *y, nrt_ivp_stats *stats, nrt_err *err);
+int nrt_ode_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhs, nrt_outfn out,
+                      void *ctx, int n, double *y, nrt_ivp_stats *stats, nrt_err *err);
 
+/* ---- shared by the integrators (ivp.c) ---- */
 /* The output grid t0, t0+dt, ..., t1 (last point exactly t1). */
 long nrt_grid_count(const nrt_ivp_opts *opts);          /* number of points */
 double nrt_grid_time(const nrt_ivp_opts *opts, long k); /* k-th point */
@@ -525,5 +529,7 @@ typedef struct nrt_progress {
 void nrt_progress_begin(nrt_progress *pb, int on, double t0, double t1);
 void nrt_progress_update(nrt_progress *pb, double t);
 void nrt_progress_end(nrt_progress *pb);
+/* The first i with y[i] not finite, -1 when all are. */
+int nrt_first_nonfinite(int n, const double *y);
 
 #endif

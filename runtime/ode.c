@@ -1,7 +1,8 @@
-/* ode.c — nrt_integrate: fixed-step RK4, Dormand–Prince 5(4) with dense
- * output, and the door to CVODE (cvode.c).
+/* ode.c — our own integrators: fixed-step RK4 and Dormand–Prince 5(4) with
+ * dense output (nrt_ode_integrate; nrt_integrate, integrate.c, chooses
+ * between them and CVODE, cvode.c).
  *
- * Common to both own integrators: outputs on the grid t0 + k*dt with the
+ * Common to both: outputs on the grid t0 + k*dt with the
  * last row exactly at t1; a stop exactly at every tstop (a known input
  * discontinuity) with a restart behind it; state events located in time and
  * the step ended exactly on the far side of the root; on_step after every
@@ -10,89 +11,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "nutrt.h"
-
-/* ---- output grid and stops ---------------------------------------------- */
-
-/* Number of intervals: t1 a hair (1e-6 dt) past a grid point does not make
- * an extra interval of rounding width. */
-static long grid_intervals(const nrt_ivp_opts *o) {
-  if (!(o->t1 > o->t0)) return 0;
-  double q = (o->t1 - o->t0) / o->dt;
-  long k = (long)ceil(q - 1e-6);
-  return k < 1 ? 1 : k;
-}
-
-long nrt_grid_count(const nrt_ivp_opts *opts) { return grid_intervals(opts) + 1; }
-
-double nrt_grid_time(const nrt_ivp_opts *opts, long k) {
-  if (k >= grid_intervals(opts)) return opts->t1;
-  return opts->t0 + (double)k * opts->dt;   /* not accumulated: no drift */
-}
-
-int nrt_event_seen(nrt_chatter *c, const nrt_ivp_opts *o, double t, int root, nrt_err *err) {
-  double window = 1e-4 * fmax(o->t1 - o->t0, 1e-300);
-  if (c->n == 0 || t - c->t0 > window) { c->t0 = t; c->n = 0; }
-  if (++c->n < NRT_CHATTER) return NRT_OK;
-  char name[32];
-  snprintf(name, sizeof name, "event function %d", root);
-  return nrt_fail(err, NRT_ESTEP, t,
-                  "chattering: the switch %s changed %d times within %.3g s up to t = %.17g; the model "
-                  "slides along it.  Smooth it (docs/simulation.md, \"Smoothing instead\") or give it "
-                  "hysteresis", o->root_names && root >= 0 ? o->root_names[root] : name, c->n, t - c->t0, t);
-}
-
-double nrt_next_stop(const nrt_ivp_opts *opts, double t) {
-  double next = opts->t1;
-  for (int i = 0; i < opts->ntstops; i++) {
-    double s = opts->tstops[i];
-    if (s > t && s < next) next = s;
-  }
-  return next;
-}
-
-/* ---- progress bar --------------------------------------------------------- */
-
-static double wall_seconds(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-enum { BAR_WIDTH = 30 };
-
-void nrt_progress_begin(nrt_progress *pb, int on, double t0, double t1) {
-  pb->on = on;
-  pb->drawn = 0;
-  pb->t0 = t0;
-  pb->t1 = t1;
-  pb->start = pb->last = on ? wall_seconds() : 0;
-}
-
-void nrt_progress_update(nrt_progress *pb, double t) {
-  if (!pb->on) return;
-  double now = wall_seconds();
-  if (now - pb->last < 0.1) return;   /* at most ~10 redraws a second */
-  pb->last = now;
-  double frac = pb->t1 > pb->t0 ? (t - pb->t0) / (pb->t1 - pb->t0) : 1;
-  frac = fmin(fmax(frac, 0), 1);
-  int filled = (int)(frac * BAR_WIDTH + 0.5);
-  char bar[BAR_WIDTH + 1];
-  for (int i = 0; i < BAR_WIDTH; i++) bar[i] = i < filled ? '#' : ' ';
-  bar[BAR_WIDTH] = 0;
-  fprintf(stderr, "\r[%s] %3d%%  t = %-12.6g", bar, (int)(frac * 100), t);
-  fflush(stderr);
-  pb->drawn = 1;
-}
-
-void nrt_progress_end(nrt_progress *pb) {
-  if (!pb->on || !pb->drawn) return;
-  fprintf(stderr, "\r%*s\r", BAR_WIDTH + 30, "");
-  fflush(stderr);
-  pb->drawn = 0;
-}
 
 /* ---- one run -------------------------------------------------------------- */
 
@@ -133,14 +53,8 @@ static int rhs(ivp *v, double t, const double *y, double *ydot) {
   return v->rhs(v->ctx, fmin(t, v->stage_cap), y, ydot);
 }
 
-static int first_nonfinite(int n, const double *y) {
-  for (int i = 0; i < n; i++)
-    if (!isfinite(y[i])) return i;
-  return -1;
-}
-
 static int check_state(ivp *v, double t, const double *y) {
-  int i = first_nonfinite(v->n, y);
+  int i = nrt_first_nonfinite(v->n, y);
   if (i < 0) return NRT_OK;
   return nrt_fail(v->err, NRT_ENAN, t, "state y[%d] became %g at t = %.17g", i, y[i], t);
 }
@@ -550,7 +464,7 @@ static int dp_restart(dopri *d, double t, const double *y, double *h) {
   set_stage_cap(v, t);
   int st = rhs(v, t, y, d->k[1]);
   if (st) return st;
-  int bad = first_nonfinite(v->n, d->k[1]);
+  int bad = nrt_first_nonfinite(v->n, d->k[1]);
   if (bad >= 0)
     return nrt_fail(v->err, NRT_ENAN, t, "the derivative of y[%d] is %g at t = %.17g", bad,
                     d->k[1][bad], t);
@@ -723,35 +637,6 @@ static int dp_run(ivp *v, double *y, double *work) {
 
 /* ---- front door ---------------------------------------------------------------- */
 
-static int check_opts(const nrt_ivp_opts *o, int n, const double *y, nrt_err *err) {
-  if (n < 0) return nrt_fail(err, NRT_EARG, NAN, "negative number of states %d", n);
-  if (!isfinite(o->t0) || !isfinite(o->t1) || o->t1 < o->t0)
-    return nrt_fail(err, NRT_EARG, NAN, "bad time span [%g, %g]", o->t0, o->t1);
-  if (!(o->dt > 0) || !isfinite(o->dt))
-    return nrt_fail(err, NRT_EARG, NAN, "the step / output interval dt = %g is not positive",
-                    o->dt);
-  if ((o->t1 - o->t0) / o->dt > 1e15)
-    return nrt_fail(err, NRT_EARG, NAN, "dt = %g gives too many output rows", o->dt);
-  if (o->nroots > 0 && !o->roots)
-    return nrt_fail(err, NRT_EARG, NAN, "%d event functions but no roots callback", o->nroots);
-  if (o->ntstops > 0 && !o->tstops)
-    return nrt_fail(err, NRT_EARG, NAN, "%d tstops but no array", o->ntstops);
-  int bad = first_nonfinite(n, y);
-  if (bad >= 0)
-    return nrt_fail(err, NRT_ENAN, o->t0, "initial state y[%d] is %g", bad, y[bad]);
-  return NRT_OK;
-}
-
-static nrt_ivp_opts with_defaults(const nrt_ivp_opts *opts) {
-  nrt_ivp_opts o = *opts;
-  if (!(o.rtol > 0)) o.rtol = 1e-6;
-  if (!(o.atol > 0)) o.atol = 1e-9;
-  if (o.max_steps <= 0) o.max_steps = 100000000L;
-  if (o.nroots < 0) o.nroots = 0;
-  if (o.ntstops < 0) o.ntstops = 0;
-  return o;
-}
-
 static void add_stats(nrt_ivp_stats *to, const nrt_ivp_stats *s) {
   if (!to) return;
   to->steps += s->steps;
@@ -782,26 +667,13 @@ static int own_run(ivp *v, double *y) {
   return st;
 }
 
-int nrt_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhsfn, nrt_outfn out, void *ctx, int n,
-                  double *y, nrt_ivp_stats *stats, nrt_err *err) {
-  ivp v = {.o = with_defaults(opts), .rhs = rhsfn, .out = out, .ctx = ctx, .n = n,
-           .err = err};
-  int st = check_opts(&v.o, n, y, err);
-  if (st) return st;
-  v.nintervals = grid_intervals(&v.o);
-  switch (v.o.method) {
-  case NRT_RK4:
-  case NRT_DOPRI5: break;
-  case NRT_CVODE:
-    if (n > 0) return nrt_cvode_integrate(&v.o, rhsfn, out, ctx, n, y, stats, err);
-    break;   /* nothing to integrate: the grid walk of rk4_run */
-  case NRT_TWOLEVEL:
-    return nrt_fail(err, NRT_EARG, NAN,
-                    "the two-level method runs subsystems (nrt_twolevel), not nrt_integrate");
-  default: return nrt_fail(err, NRT_EARG, NAN, "unknown integration method %d", v.o.method);
-  }
+/* The NRT_RK4 and NRT_DOPRI5 branch of nrt_integrate (integrate.c). */
+int nrt_ode_integrate(const nrt_ivp_opts *opts, nrt_rhsfn rhsfn, nrt_outfn out, void *ctx, int n,
+                      double *y, nrt_ivp_stats *stats, nrt_err *err) {
+  ivp v = {.o = *opts, .rhs = rhsfn, .out = out, .ctx = ctx, .n = n, .err = err};
+  v.nintervals = nrt_grid_count(&v.o) - 1;
   nrt_progress_begin(&v.pb, v.o.progress, v.o.t0, v.o.t1);
-  st = own_run(&v, y);
+  int st = own_run(&v, y);
   nrt_progress_end(&v.pb);
   add_stats(stats, &v.st);
   return st;

@@ -1,0 +1,235 @@
+/* run.c — one run of a model instance: the solve of a static or steady
+ * task, the sweep of one parameter, or the integration of a transient, with
+ * every output row into the CSV and the kept columns of the plot, or into a
+ * sample function (nrt_run_model: the optimiser's runs); failures worded as
+ * "TASK: error: MESSAGE".  Below the simulator's command line (driver.c)
+ * and the optimiser (optim.c), which both run the model through here. */
+#include "run.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* ---- failures ------------------------------------------------------------------------- */
+/* Whether a message already names a time: "t = 0.1", "t=0.1", "at t 0.1". */
+static int mentions_time(const char *msg) {
+  for (const char *s = msg; *s; s++) {
+    if (*s != 't' || (s > msg && (isalnum((unsigned char)s[-1]) || s[-1] == '_' || s[-1] == '.'))) continue;
+    const char *q = s + 1;
+    while (*q == ' ') q++;
+    if (*q == '=') return 1;
+  }
+  return 0;
+}
+
+/* "TASK: error: MESSAGE (at WHERE)"; where may be NULL.  A sampled run
+ * (nrt_run_model) keeps the whole message in in.err instead. */
+int nrt_report_failure(Run *r, int status, const char *where) {
+  nrt_err *e = &r->in.err;
+  const char *msg = e->msg[0] ? e->msg : nrt_status_name(status);
+  char at[80] = "", line[sizeof e->msg + 400];
+  if (!isnan(e->t) && !mentions_time(msg)) snprintf(at, sizeof at, " (at t = %.9g)", e->t);
+  snprintf(line, sizeof line, "%s%s%s%.300s%s", msg, at, where ? " (at " : "", where ? where : "", where ? ")" : "");
+  if (r->sample) {
+    size_t n = strlen(line);
+    if (n >= sizeof e->msg) n = sizeof e->msg - 1;
+    memcpy(e->msg, line, n);
+    e->msg[n] = '\0';
+    e->t = NAN;
+    if (!e->status) e->status = status;
+    return EXIT_FAILED;
+  }
+  fprintf(stderr, "%s: error: %s\n", r->m->task, line);
+  return EXIT_FAILED;
+}
+
+/* A callback that failed without a message still gets one. */
+int nrt_callback_failed(nrt_inst *in, int status, const char *what) {
+  if (!in->err.msg[0]) nrt_fail(&in->err, status, in->err.t, "%s failed: %s", what, nrt_status_name(status));
+  if (!in->err.status) in->err.status = status;
+  return status;
+}
+
+/* ---- output rows ---------------------------------------------------------------------------- */
+static int keep_row(Run *r, const double *row) {
+  Keep *k = &r->keep;
+  if (!k->ncols) return 0;
+  if (k->n == k->cap) {
+    long cap = k->cap ? 2 * k->cap : 1024;
+    for (int c = 0; c < k->ncols; c++) {
+      double *col = realloc(k->cols[c], (size_t)cap * sizeof *col);
+      if (!col) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory keeping rows for the plot");
+      k->cols[c] = col;
+    }
+    k->cap = cap;
+  }
+  k->cols[0][k->n] = row[0];
+  for (int s = 0; s < r->nplot; s++) k->cols[1 + s][k->n] = row[1 + r->plot_out[s]];
+  k->n++;
+  return 0;
+}
+
+/* row[0] is x (t or the swept value), row[1..] the outputs; a single static
+ * point writes no x column. */
+static int emit_row(Run *r, const double *row, int with_x, double t) {
+  if (r->sample) return r->sample(r->sample_ctx, &r->in, with_x ? row[0] : NAN);
+  if (nrt_csv_row(r->csv, with_x ? row : row + 1) != NRT_OK)
+    return nrt_fail(&r->in.err, NRT_EIO, t, "cannot write the results: the output is not writable");
+  return keep_row(r, row);
+}
+
+static int open_csv(Run *r, const char *xname) {
+  const nrt_model *m = r->m;
+  if (r->sample) return 0;
+  int n = m->nout + (xname ? 1 : 0);
+  const char **names = alloc_array(n, sizeof *names);
+  if (!names) return nrt_fail(&r->in.err, NRT_ENOMEM, NAN, "out of memory");
+  int c = 0;
+  if (xname) names[c++] = xname;
+  for (int i = 0; i < m->nout; i++) names[c++] = m->out_names[i];
+  r->csv = nrt_csv_open(r->o.out_path, n, names, &r->in.err);
+  free(names);
+  return r->csv ? 0 : r->in.err.status;
+}
+
+/* ---- static and steady tasks -------------------------------------------------------------------- */
+static int solve_point(Run *r) {
+  nrt_inst *in = &r->in;
+  const nrt_model *m = r->m;
+  int st = m->solve(in);
+  if (st) return nrt_callback_failed(in, st, "solve");
+  m->output(in, r->row + 1);
+  r->points++;
+  return 0;
+}
+
+static int run_static(Run *r) {
+  int st = open_csv(r, NULL);
+  if (!st) st = solve_point(r);
+  if (!st) st = emit_row(r, r->row, 0, NAN);
+  return st ? nrt_report_failure(r, st, NULL) : 0;
+}
+
+/* One row per value of the swept parameter; each solve starts from the
+ * previous point's solution (v is kept), which follows a characteristic
+ * curve far more robustly than cold starts. */
+static int run_sweep(Run *r) {
+  const nrt_model *m = r->m;
+  nrt_inst *in = &r->in;
+  int k = m->sweep_param, n = m->sweep_n;
+  const char *name = m->param_names[k];
+  if (n < 1) {
+    fprintf(stderr, "%s: error: sweep of %s has %d points\n", m->task, name, n);
+    return EXIT_FAILED;
+  }
+  int st = open_csv(r, name);
+  if (st) return nrt_report_failure(r, st, NULL);
+  for (int i = 0; i < n; i++) {
+    double x = n == 1 ? m->sweep_a : m->sweep_a + (m->sweep_b - m->sweep_a) * i / (n - 1);
+    in->p[k] = x;
+    in->pset[k] = 1;
+    r->row[0] = x;
+    in->err.msg[0] = '\0';   /* a failure must not inherit an earlier point's words */
+    in->err.t = NAN;
+    st = m->derive ? m->derive(in) : 0;
+    if (st) nrt_callback_failed(in, st, "derive");
+    if (!st) st = solve_point(r);
+    if (!st) st = emit_row(r, r->row, 1, NAN);
+    if (st) {
+      char where[300];
+      snprintf(where, sizeof where, "%s = %.9g, point %d of %d", name, x, i + 1, n);
+      return nrt_report_failure(r, st, where);
+    }
+  }
+  return 0;
+}
+
+/* ---- transient tasks ----------------------------------------------------------------------------- */
+/* The adapters: ctx is &run->in (first member of Run). */
+static int rhs_adapter(void *ctx, double t, const double *y, double *ydot) {
+  Run *r = ctx;
+  r->in.t = t;
+  int st = r->m->rhs(&r->in, t, y, ydot);
+  if (st && isnan(r->in.err.t)) r->in.err.t = t;
+  return st ? nrt_callback_failed(&r->in, st, "rhs") : 0;
+}
+
+/* The integrator's last rhs call may have been at another stage point: one
+ * more at (t, y) makes v consistent with the row written. */
+static int out_adapter(void *ctx, double t, const double *y) {
+  Run *r = ctx;
+  int st = rhs_adapter(ctx, t, y, r->scratch);
+  if (st) return st;
+  r->row[0] = t;
+  r->m->output(&r->in, r->row + 1);
+  return emit_row(r, r->row, 1, t);
+}
+
+static int step_adapter(void *ctx, double t, const double *y) {
+  Run *r = ctx;
+  r->in.t = t;
+  int st = r->m->step_done(&r->in, t, y);
+  if (st && isnan(r->in.err.t)) r->in.err.t = t;
+  return st ? nrt_callback_failed(&r->in, st, "step") : 0;
+}
+
+static int roots_adapter(void *ctx, double t, const double *y, double *g) {
+  Run *r = ctx;
+  r->in.t = t;
+  int st = r->m->roots(&r->in, t, y, g);
+  if (st && isnan(r->in.err.t)) r->in.err.t = t;
+  return st ? nrt_callback_failed(&r->in, st, "event function") : 0;
+}
+
+static int run_transient(Run *r) {
+  const nrt_model *m = r->m;
+  const Options *o = &r->o;
+  nrt_ivp_opts opts = {
+    .method = o->method, .t0 = o->t0, .t1 = o->t1, .dt = o->dt, .rtol = o->rtol, .atol = o->atol,
+    .tstops = m->tstops, .ntstops = m->ntstops,
+    .nroots = m->roots ? m->nroots : 0, .roots = m->roots ? roots_adapter : NULL,
+    .root_names = m->root_names,
+    .on_step = m->step_done ? step_adapter : NULL,
+    .progress = isatty(2) && !r->sample,
+    .band = m->band, .band_ml = m->band_ml, .band_mu = m->band_mu,
+    .jac = m->jac, .linsol = o->linsol,
+  };
+  int st = open_csv(r, "t");
+  if (!st && o->method == NRT_TWOLEVEL)
+    st = nrt_twolevel(m, &r->in, &opts, 1, out_adapter, r, r->y, &r->ivp, &r->tl, &r->in.err);
+  else if (!st)
+    st = nrt_integrate(&opts, rhs_adapter, out_adapter, &r->in, m->nstates, r->y, &r->ivp, &r->in.err);
+  return st ? nrt_report_failure(r, st, NULL) : 0;
+}
+
+int nrt_run_task(Run *r) {
+  const nrt_model *m = r->m;
+  return m->kind == NRT_TRANSIENT ? run_transient(r) : m->sweep_param >= 0 ? run_sweep(r) : run_static(r);
+}
+
+/* ---- a run for the optimiser ------------------------------------------------------------------------ */
+int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nrt_samplefn sample,
+                  void *ctx, nrt_ivp_stats *stats) {
+  Run r = {.m = m, .in = *in, .sample = sample, .sample_ctx = ctx};
+  r.o = (Options){.method = base->method, .t0 = base->t0, .t1 = base->t1, .dt = base->dt,
+                  .rtol = base->rtol, .atol = base->atol, .linsol = base->linsol};
+  r.in.err = (nrt_err){.t = NAN};
+  r.in.t = r.o.t0;
+  r.y = alloc_array(m->nstates, sizeof *r.y);
+  r.scratch = alloc_array(m->nstates, sizeof *r.scratch);
+  r.row = alloc_array(m->nout + 1, sizeof *r.row);
+  int st = r.y && r.scratch && r.row ? 0 : nrt_fail(&r.in.err, NRT_ENOMEM, NAN, "out of memory");
+  if (!st && m->derive && (st = m->derive(&r.in))) nrt_callback_failed(&r.in, st, "derive");
+  if (!st && m->start && (st = m->start(&r.in, r.y))) nrt_callback_failed(&r.in, st, "start");
+  if (st) nrt_report_failure(&r, st, NULL);
+  else st = nrt_run_task(&r);
+  if (st && !r.in.err.status) r.in.err.status = NRT_EUSER;
+  *in = r.in;
+  if (stats) *stats = r.ivp;
+  free(r.y);
+  free(r.scratch);
+  free(r.row);
+  return st ? in->err.status : 0;
+}
