@@ -1392,7 +1392,7 @@ static void apply_settings(Flat *F, Inst *root) {
   Pos dt_pos = task->kind_pos;
   for (int i = 0; i < task->nsettings; i++)
     if (strcmp(task->settings[i].name, "dt") == 0) dt_pos = task->settings[i].value->pos;
-  if (m->dt > 0 && (m->t1 - m->t0) / m->dt > 1e15)   /* the runtime's limit (ode.c) */
+  if (m->dt > 0 && (m->t1 - m->t0) / m->dt > 1e15)   /* the runtime's limit (integrate.c) */
     error_at(dt_pos, "dt = %g gives %g output rows; the limit is 1e15", m->dt, (m->t1 - m->t0) / m->dt);
   if (m->dt == 0) m->dt = (m->t1 - m->t0) / 100;
   m->output = task->output;

@@ -1,7 +1,7 @@
 /* optim.c — optimisation and identification with NLopt.
  *
  * The generated simulator optimises itself: one evaluation of the objective
- * is one run of the model (nrt_run_model, driver.c) with the varied
+ * is one run of the model (nrt_run_model, run.c) with the varied
  * parameters set; the model's sample() gives the aggregates' arguments at
  * every output point, they are aggregated here, and finish() gives the
  * objective and the constraints.  A fit's objective is computed here: the
