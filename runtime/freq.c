@@ -197,7 +197,7 @@ static int bode_plot(const nrt_model *m, const nrt_lin *L, const char *path, int
   double *fm = sine && fine ? fine + nfine : NULL, *fp = fm ? fm + (size_t)nfine * npair : NULL;
   double *H = fp ? fp + (size_t)nfine * npair : NULL;
   for (int j = 0; sine && j < nfine && !st; j++) {
-    fine[j] = lin->f1 * pow(lin->f2 / lin->f1, (double)j / (nfine - 1));
+    fine[j] = pow(10, log10(lin->f1) + (log10(lin->f2) - log10(lin->f1)) * j / (nfine - 1));
     st = nrt_lin_response(L, fine[j], H, NULL, err);
     for (int c = 0; c < npair && !st; c++) {
       size_t at = (size_t)c * nfine + j;
@@ -265,7 +265,9 @@ int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const 
   double *row = calloc(1 + 2 * (size_t)npair, sizeof *row);
   if (!row && !st) st = nrt_fail(err, NRT_ENOMEM, NAN, "out of memory");
   for (int j = 0; j < nf && !st; j++) {
-    f[j] = nf == 1 ? lin->f1 : lin->f1 * pow(lin->f2 / lin->f1, (double)j / (nf - 1));
+    /* by powers of ten, so that decades fall on round numbers; the ends exact */
+    f[j] = j == 0 || nf == 1 ? lin->f1 : j == nf - 1 ? lin->f2
+         : pow(10, log10(lin->f1) + (log10(lin->f2) - log10(lin->f1)) * j / (nf - 1));
     st = nrt_lin_response(L, f[j], Hl, NULL, err);
     if (!st && method == NRT_FR_SINE) {
       if (!maxp) maxp = max_periods(L, lin->f1);

@@ -1,0 +1,46 @@
+#!/bin/sh
+# bench/linear/run.sh — the cost of linear analysis (docs/performance.md,
+# "Linear analysis and frequency response"):
+#   * the aileron (examples/aileron/linear.nut, 20 states, 2 inputs): the
+#     operating point and the differences (task poles), and a 200-point
+#     Bode of both inputs by the linear model;
+#   * the RC ladder of bench/gen.sh (N states, 1 input, 2 outputs) for N in
+#     $SIZES: the same two, and the frequencies per second of zgesv.
+# Each figure is the best of $REPEAT runs of the built simulator (wall time,
+# --stats), the build not counted.  Usage: sh bench/linear/run.sh [SIZES]
+set -e
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+NUTC=${NUTC:-$ROOT/build/nutc}
+SIZES=${1:-10 100 300 1000}
+REPEAT=${REPEAT:-3}
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+best() {  # best CMD...: the smallest "wall time" of REPEAT runs
+  for i in $(seq "$REPEAT"); do "$@" --stats -o /dev/null 2>&1 | sed -n 's/^  wall time *//p' | sed 's/ s$//'; done |
+    sort -g | head -1
+}
+cat >"$TMP/ail.nut" <<EOF2
+use "$ROOT/examples/aileron/linear.nut";
+task bode200 on Ehpcs {
+  given Uin = 0, T = 0, pp = 21e6, pt = 0.3e6;
+  find fi;
+  frequency(f1 = 0.05, f2 = 200, n = 200, inputs = (Uin, T));
+}
+EOF2
+"$NUTC" build "$TMP/ail.nut" -t poles -o "$TMP/ail_poles"
+"$NUTC" build "$TMP/ail.nut" -t bode200 -o "$TMP/ail_bode"
+printf '%-14s %8s %18s %14s %16s\n' model states "lin. + 1 freq [s]" "+ poles [s]" "200-pt Bode [s]"
+lin=$("$TMP/ail_bode" --stats -o /dev/null 2>&1 | sed -n 's/^  rhs evaluations *\([0-9]*\).*/\1/p')
+printf '%-14s %8s %18s %14s %16s   (%s rhs)\n' aileron 20 - "$(best "$TMP/ail_poles")" "$(best "$TMP/ail_bode")" "$lin"
+for n in $SIZES; do
+  sh "$ROOT/bench/gen.sh" rcladder "$n" | sed 's/^task sim on Ladder {/task bode on Ladder {/;
+    s/  transient(t1 = 1, dt = 0.01, method = cvode);/  frequency(f1 = 0.01, f2 = 1e4, n = 200);/' >"$TMP/rc$n.nut"
+  cat >>"$TMP/rc$n.nut" <<EOF2
+task poles on Ladder { given u = 1; find seg[1].i1; linear; }
+task point on Ladder { given u = 1; find seg[1].i1; frequency(f1 = 1, f2 = 1, n = 1); }
+EOF2
+  for t in bode poles point; do "$NUTC" build "$TMP/rc$n.nut" -t $t -o "$TMP/rc${n}_$t"; done
+  bode=-   # beyond 300 states, 200 dense complex LUs of O(n^3) take minutes (reference BLAS)
+  [ "$n" -le 300 ] && bode=$(best "$TMP/rc${n}_bode")
+  printf '%-14s %8s %18s %14s %16s\n' rcladder "$n" "$(best "$TMP/rc${n}_point")" "$(best "$TMP/rc${n}_poles")" "$bode"
+done
