@@ -25,6 +25,11 @@
 #                 a flattening Modelica tool hands it on
 #   rcconst N     the structure of rccircuit with constant coefficients
 #                 (R = C = 1, w(0) = 1): the build time rccircuit is held to
+#   rigidchain N  N masses joined by rigid links of length L (x[i+1] = x[i] + L),
+#                 pushed at the first: N - 1 position constraints between
+#                 states, each differentiated twice by index reduction; the
+#                 link forces one sparse loop.  a = F0/(N m), link i carries
+#                 F0 (N - i)/N
 #
 # Each file has one task, `sim`.  The number of equations is about N
 # (rcladder, heat, ring), N (cascade) and 3N (oscnet: der(x), der(v), node balance).
@@ -211,5 +216,26 @@ task sim on RCConst {
 }
 EOF
 ;;
-*) echo "gen.sh: unknown model '$model' (cascade flat rcladder heat ring oscnet rccircuit rcplain rcconst)" >&2; exit 2 ;;
+rigidchain) cat <<EOF
+// A rigid chain of N = $n masses, links of length L, pushed by F0 at mass 1.
+class Chain {
+  param N = $n, m = 1, L = 0.1, F0 = 1;
+  var x[N], v[N] = 0, f[N-1];
+  rel der(x[1]) = v[1];
+  rel m*der(v[1]) = F0 - f[1];
+  for i in 2 .. N-1 {
+    rel der(x[i]) = v[i];
+    rel m*der(v[i]) = f[i-1] - f[i];
+  }
+  rel der(x[N]) = v[N];
+  rel m*der(v[N]) = f[N-1];
+  for i in 1 .. N-1 { rel x[i+1] = x[i] + L; }
+}
+task sim on Chain {
+  find x[1], v[1], f[1], x[$n];
+  transient(t1 = 1, dt = 0.1, method = rk4);
+}
+EOF
+;;
+*) echo "gen.sh: unknown model '$model' (cascade flat rcladder heat ring oscnet rccircuit rcplain rcconst rigidchain)" >&2; exit 2 ;;
 esac

@@ -90,3 +90,12 @@ expect_grep index.why_new_derivative "'der(der(b.x))' is a derivative index redu
 # ratio, d/dt of both der() relations) and no other
 "$NUTC" graph $D/rigid.nut -t gear >"$TEST_OUT/gear.dot"
 expect_true index.graph_marks_derivatives "$(grep -c 'diagonals.*label="d' "$TEST_OUT/gear.dot") == 4 && $(grep -c diagonals "$TEST_OUT/gear.dot") == 4"
+
+# ---- a rigid chain of 50 masses (bench/gen.sh rigidchain): a = F0/(N m), link 1 carries F0 (N - 1)/N
+sh bench/gen.sh rigidchain 50 >"$TEST_OUT/chain.nut"
+run_task "$TEST_OUT/chain.nut" sim
+expect_near index.chain_v1 "$(get sim 'v[1]')" "$(calc 'print 1/50')" 1e-9
+expect_near index.chain_link_force "$(get sim 'f[1]')" "$(calc 'print 49/50')" 1e-9
+expect_near index.chain_last "$(get sim 'x[50]')" "$(calc 'print 1/50/2 + 49*0.1')" 1e-9
+"$NUTC" plan "$TEST_OUT/chain.nut" >"$TEST_OUT/chain.plan"
+expect_grep index.chain_one_state_pair "states:    2, starting at x\[1\] = 0, v\[1\] = 0" "$TEST_OUT/chain.plan"
