@@ -1,0 +1,114 @@
+// actuators.nut -- hydraulic cylinders (one element each, with end stops)
+// and the gas-charged accumulator.  Pressures gauge [Pa], flows [m3/s].
+//
+// A cylinder here is massless: its rod port (F, v) carries the force the
+// rod exerts on the load and the rod's velocity, and the piston's mass is
+// lumped with the load (a Mass of mechanics.nut at the rod port, m = piston
+// + load).  So the cylinder and its load never both hold the same velocity
+// as a state.  The chambers are compressible (the liquid's E at the chamber
+// pressure, dead volumes included); the end stops are stiff smooth springs
+// with damping in contact.
+use "ports.nut";
+use "liquids.nut";
+use "smooth.nut";
+
+/// Double-acting cylinder (differential, single rod): bore D, rod d, stroke
+/// s, piston position x (0: retracted, s: extended).  Chamber A (piston
+/// side, left port: flow QA enters) and chamber B (rod side, right port:
+/// flow QB leaves), internal leakage Cip across the piston:
+///   VA = VA0 + AA*x,  VB = VB0 + AB*(s - x),  AA = pi*D^2/4,  AB = pi*(D^2 - d^2)/4
+///   der(pA) = E(pA)/VA*(QA - AA*v - Cip*(pA - pB))
+///   der(pB) = E(pB)/VB*(AB*v + Cip*(pA - pB) - QB)
+///   F = AA*pA - AB*pB - bv*v - Fst,   der(x) = v
+///   Fst = kst*(sp(x - s, ex) - sp(-x, ex)) + dst*v*(sstep(x - s, ex) + sstep(-x, ex))
+/// F is the force on the load at the rod port (F, v).  The end stops are
+/// springs of stiffness kst (the contact damping dst can pull a little as
+/// the piston leaves a stop; away from a stop its smoothing leaves a tail
+/// kst*ex^2/(4*distance), 2.5e-4 N*m over the distance: 0.0025 N at 0.1 m).  Steady motion (v given, der(p) = 0): QA =
+/// AA*v + leakage; static (v = 0): F = AA*pA - AB*pB.  The hydraulic natural
+/// frequency with a load mass m: sqrt(E/m*(AA^2/VA + AB^2/VB)).
+class Cylinder super Element, Smooth {
+  param D = 50e-3 "bore [m]; generic placeholder (ISO 3320 series: 25, 32, 40, 50, 63, 80, 100 mm), set per instance";
+  param d = 28e-3 "rod diameter [m]; generic placeholder (ISO 3320: 28 mm for a 50 mm bore, area ratio ~1.46)";
+  param s = 0.2 "stroke [m]; generic placeholder, set per instance";
+  param AA = pi*D^2/4 "piston area [m2]; derived";
+  param AB = pi*(D^2 - d^2)/4 "annulus area [m2]; derived";
+  param VA0 = 0.05*AA*s + 2e-5 "dead volume of chamber A, hose to the valve included [m3]; assumption: 5 % of the swept volume + 20 cm3";
+  param VB0 = 0.05*AB*s + 2e-5 "dead volume of chamber B [m3]; as VA0";
+  param Cip = 1e-14 "internal leakage coefficient [m3/(s*Pa)]; assumption: 0.6 cm3/min at 1 MPa (good seals)";
+  param bv = 1000 "viscous friction [N*s/m]; assumption";
+  param kst = 1e9 "end stop stiffness [N/m]; assumption (a steel stop, ~1 um per kN)";
+  param dst = 1e5 "end stop damping in contact [N*s/m]; assumption";
+  param ex = 1e-6 "smoothing of the stop contact [m]; regularisation";
+  param x0 = 0 "start position [m]; start value, set per task";
+  param pA0 = 0 "start pressure in chamber A [Pa]; start value";
+  param pB0 = 0 "start pressure in chamber B [Pa]; start value";
+  var oil: Liquid;
+  var pA = pA0 "pressure, chamber A [Pa]", QA "flow entering chamber A [m3/s]";
+  var pB = pB0 "pressure, chamber B [Pa]", QB "flow leaving chamber B [m3/s]";
+  var F "force of the rod on the load [N]", v "rod velocity, extending [m/s]";
+  var x = x0 "piston position [m]", Fst "end stop force [N]";
+  alias left = (pA, QA) "chamber A, piston side";
+  alias right = (pB, QB) "chamber B, rod side";
+  alias rod = (F, v) "rod: force on the load, velocity";
+  rel der(x) = v;
+  rel der(pA) = (QA - AA*v - Cip*(pA - pB))/(oil.beta(pA)*(VA0 + AA*x));
+  rel der(pB) = (AB*v + Cip*(pA - pB) - QB)/(oil.beta(pB)*(VB0 + AB*(s - x)));
+  rel Fst = kst*(sp(x - s, ex) - sp(-x, ex)) + dst*v*(sstep(x - s, ex) + sstep(-x, ex));
+  rel F = AA*pA - AB*pB - bv*v - Fst;
+}
+
+/// Single-acting cylinder (plunger or spring return): chamber A only (the
+/// left port), a return spring of rate ks preloaded with Fs0 at x = 0, end
+/// stops as Cylinder:
+///   der(pA) = E(pA)/VA*(QA - AA*v),  F = AA*pA - Fs0 - ks*x - bv*v - Fst.
+class SingleActingCylinder super Element, Smooth {
+  param D = 40e-3 "bore (plunger diameter) [m]; generic placeholder, set per instance";
+  param s = 0.1 "stroke [m]; generic placeholder, set per instance";
+  param AA = pi*D^2/4 "piston area [m2]; derived";
+  param VA0 = 0.05*AA*s + 2e-5 "dead volume [m3]; assumption, as Cylinder";
+  param ks = 2e3 "return spring rate [N/m]; assumption";
+  param Fs0 = 200 "return spring preload at x = 0 [N]; assumption";
+  param bv = 500 "viscous friction [N*s/m]; assumption";
+  param kst = 1e9 "end stop stiffness [N/m]; as Cylinder";
+  param dst = 1e5 "end stop damping [N*s/m]; as Cylinder";
+  param ex = 1e-6 "smoothing of the stop contact [m]; regularisation";
+  param x0 = 0 "start position [m]; start value";
+  param pA0 = 0 "start pressure [Pa]; start value";
+  var oil: Liquid;
+  var pA = pA0 "chamber pressure [Pa]", QA "flow entering the chamber [m3/s]";
+  var F "force of the rod on the load [N]", v "rod velocity, extending [m/s]";
+  var x = x0 "position [m]", Fst "end stop force [N]";
+  alias left = (pA, QA) "chamber";
+  alias rod = (F, v) "rod: force on the load, velocity";
+  rel der(x) = v;
+  rel der(pA) = (QA - AA*v)/(oil.beta(pA)*(VA0 + AA*x));
+  rel Fst = kst*(sp(x - s, ex) - sp(-x, ex)) + dst*v*(sstep(x - s, ex) + sstep(-x, ex));
+  rel F = AA*pA - Fs0 - ks*x - bv*v - Fst;
+}
+
+/// Gas-charged (bladder or piston) accumulator: gas volume V0 at the
+/// pre-charge pressure p0 (gauge), polytropic exponent n (1: slow,
+/// isothermal; 1.4: fast, adiabatic for nitrogen at low pressure).  The oil
+/// volume Vo is the state; the flow Q1 enters at the port:
+///   der(Vo) = Q1,   p1 = (p0 + pa)*(V0/(V0 - Vo))^n - pa      (Vo >= 0)
+/// (pa: the atmosphere, the gas law is in absolute pressure).  Below the
+/// pre-charge (Vo < 0, the bladder at the poppet) the port pressure falls
+/// steeply as a stiff spring of rate p0/(Ve) [Pa/m3], joined smoothly
+/// (sp over eV): the accumulator cannot give more oil than it holds.
+/// The oil's own compressibility and the gas's heat exchange are not
+/// modelled.  Start: Vo0 from a start pressure pst by the same law.
+class Accumulator super HydTwoPort, Smooth {
+  param V0 = 1e-3 "gas volume at pre-charge (nominal size) [m3]; generic placeholder (1 L), set per instance";
+  param p0 = 9e6 "gas pre-charge pressure, gauge [Pa]; generic placeholder: 0.9 of the lowest working pressure (accumulator makers' rule)";
+  param n = 1.4 "polytropic exponent [-]; 1 isothermal (slow) ... 1.4 adiabatic (fast)";
+  param pa = 1.01325e5 "atmospheric pressure [Pa]; ISO 2533 standard atmosphere";
+  param eV = 1e-5*V0 "smoothing of the empty corner [m3]; regularisation (1e-5 of V0: the stiff branch adds p0*eV^2/(4*Ve*Vo) above it, 1e-7 of p0 at Vo = V0/4)";
+  param Ve = 1e-3*V0 "volume over which the empty accumulator's pressure falls by p0 [m3]; regularisation";
+  param pst = p0 "start pressure [Pa]; start value (p0: empty)";
+  param Vo0 = V0*(1 - ((p0 + pa)/(max(pst, p0) + pa))^(1/n)) "start oil volume [m3]; derived from pst";
+  var Vo = Vo0 "oil volume [m3]", pg "gas pressure, gauge [Pa]";
+  rel der(Vo) = Q1;
+  rel pg = (p0 + pa)*(V0/(V0 - sp(Vo, eV)))^n - pa;
+  rel p1 = (p0 + pa)*(V0/(V0 - sp(Vo, eV)))^n - pa + p0/Ve*(Vo - sp(Vo, eV));
+}
