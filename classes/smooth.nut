@@ -10,6 +10,9 @@
 //   sclamp(u, e) = (sqrt(u^2 + e^2) - sqrt((u - 1)^2 + e^2) + 1)/2   ~ min(max(u, 0), 1)
 //   smin(a, b, e) = (a + b - sqrt((a - b)^2 + e^2))/2 ~ min(a, b);  smax likewise
 //   sstep(x, e)  = (1 + x/sqrt(x^2 + e^2))/2         ~ 0 for x < 0, 1 for x > 0 (the slope of sp)
+//   softplus(x, e) = e*ln(1 + exp(x/e))              ~ max(x, 0) with an exponential tail e*exp(-|x|/e)
+//                  (where a tail e^2/(4|x|) is too much: a diode's reverse current), written
+//                  max(x, 0) + e*ln(1 + exp(-|x|/e)) so that exp never overflows
 use "ports.nut";
 
 /// The smooth functions above, inherited by the elements that need them
@@ -21,6 +24,7 @@ class Smooth {
   fun smin(a, b, e) = 0.5*(a + b - sqrt((a - b)^2 + e^2));
   fun smax(a, b, e) = 0.5*(a + b + sqrt((a - b)^2 + e^2));
   fun sstep(x, e) = 0.5*(1 + x/sqrt(x^2 + e^2));
+  fun softplus(x, e) = max(x, 0) + e*log(1 + exp(-abs(x)/e));
 }
 
 /// The turbulent orifice law of every valve edge, regularised through

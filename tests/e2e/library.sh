@@ -170,3 +170,105 @@ rows volume.fill_closed_form $TEST_OUT/fill.csv 'Bf/Af*(exp(Af*1e-6*$1/1e-4) - 1
 PRE='BEGIN { z = -0.5; R = 1 + z + z^2/2 + z^3/6 + z^4/24 }'
 rows sensor.rk4_recurrence $TEST_OUT/sensor_lag.csv '10e6*(1 - R^(NR - 2))' 1e-13 1e-6
 rows sensor.first_order_lag $TEST_OUT/sensor_lag.csv '10e6*(1 - exp(-$1/1e-3))' 0 3e4
+
+# ---- lines (lines.nut): a 10 m, 20 mm line at 10 MPa, HLP22 with 0.5 % air, closed at the right end, the left
+#      end raised by 0.02 MPa along a half sine of Tr = 14 ms (= 1/(2*f1): its spectrum is zero at 3*f1, 5*f1, ...,
+#      so the closed end rings at the first mode alone).  Wave speed c = sqrt(E/rho) at the mean pressure 10.02 MPa;
+#      the quarter-wave pipe f1 = c/(4*l); the chain of N segments (last volume halved) f1*(4N/pi)*sin(pi/(4N)).
+#      Measured: the mean period between the first and the last crossing of the mean pressure after Tr.
+M=$D/misc_tasks.nut
+for t in ring20 ring5 ring_lumped; do run_task $M $t; done
+freq() { calc 'FNR == 1 { next }
+  { t = $1; y = $2 - m
+    if (t > t0 && have && ((yp < 0 && y >= 0) || (yp > 0 && y <= 0))) { tc = tp + (t - tp)*yp/(yp - y); if (!n++) first = tc; last = tc }
+    tp = t; yp = y; have = 1 }
+  END { print (n - 1)/(2*(last - first)) }' m=10.02e6 t0="$2" "$TEST_OUT/$1.csv"; }
+LN='BEGIN { hlp22(40, 0.005); p = 10.02e6; c = sqrt(E(p)/rho(p)); f1 = c/(4*10) }
+    function fN(N) { return f1*(4*N/PI)*sin(PI/(4*N)) }'
+f20=$(freq ring20 0.014); f5=$(freq ring5 0.014)
+expect_near line.quarter_wave_N20 "$f20" "$(calc "$LN"' BEGIN { print f1 }')" 1e-3
+expect_near line.chain_N20 "$f20" "$(calc "$LN"' BEGIN { print fN(20) }')" 5e-5
+expect_near line.chain_N5 "$f5" "$(calc "$LN"' BEGIN { print fN(5) }')" 3e-4
+# the discretisation error falls as 1/N^2: (f1 - f(5))/(f1 - f(20)) = 16 within the measurement
+expect_near line.error_order "$(calc "$LN"' BEGIN { print (f1 - '"$f5"')/(f1 - '"$f20"') }')" 16 0.15
+# the lumped line (all its volume at the closed end): 1/(2*pi*sqrt(L*C)) = c/(2*pi*l)
+expect_near line.lumped_LC "$(freq ring_lumped 0)" "$(calc "$LN"' BEGIN { print c/(2*PI*10) }')" 2e-4
+
+# ---- mechanics (drives.nut)
+for t in mass_push lift lift_static lever gear gear_back rack; do run_task $M $t; done
+# pushed by 50 N from rest at 0.05 m (2 kg): x = 0.05 + 12.5*t^2 until the stop at 0.1 m (t = 63 ms), then held
+PRE=''
+# (within the stops' tails kst*ex^2/(4*distance): 1.25e-3 N at 2 cm)
+rows mass.free_motion "$TEST_OUT/mass_push.csv" '($1 <= 0.06 ? 0.05 + 12.5*$1^2 : $2)' 5e-6
+expect_near mass.held_by_stop "$(get mass_push Fst -1)" 50 1e-6
+expect_true mass.stop_position "$(get mass_push x -1) > 0.1 && $(get mass_push x -1) < 0.1 + 1e-6"
+# lifted at 150 N, 10 kg: a = 15 - g, x = a*t^2/2 (RK4 is exact on it)
+rows gravity.lift "$TEST_OUT/lift.csv" '(15 - 9.80665)*$1^2/2' 1e-13
+expect_near gravity.incline_static "$(get lift_static F1)" "$(calc 'BEGIN { print 10*9.80665*sin(0.5) }')" 1e-14
+expect_near lever.velocity "$(get lever v2)" 0.6 1e-14
+expect_near lever.force "$(get lever F1)" 300 1e-14
+expect_near gear.speed "$(get gear om2)" 25 1e-14
+expect_near gear.torque "$(get gear T2)" 8 1e-14
+expect_near gear.inverse "$(get gear_back T1)" 2 1e-14
+expect_near rack.velocity "$(get rack v2)" 1 1e-14
+expect_near rack.torque "$(get rack T1)" 10 1e-14
+
+# ---- electrics (circuits.nut)
+for t in rlc divider diode motor_static motor_start; do run_task $M $t; done
+# series RLC onto 10 V (R = 10, L = 10 mH, C = 10 uF): uc = U*(1 - exp(-a*t)*(cos(wd*t) + a/wd*sin(wd*t))),
+# a = R/(2L), wd = sqrt(1/(LC) - a^2); the current C*duc/dt = U*C*(a^2 + wd^2)/wd*exp(-a*t)*sin(wd*t)
+PRE='BEGIN { al = 10/(2*10e-3); wd = sqrt(1/(10e-3*10e-6) - al^2) }'
+rows rlc.capacitor_voltage "$TEST_OUT/rlc.csv" '10*(1 - exp(-al*$1)*(cos(wd*$1) + al/wd*sin(wd*$1)))' 1e-7 1e-9
+rows rlc.current "$TEST_OUT/rlc.csv" '10*10e-6*(al^2 + wd^2)/wd*exp(-al*$1)*sin(wd*$1)' 1e-7 1e-9 3
+# divider: 12 V over 1 k to 2 k || 3 k = 1.2 k
+expect_near divider.node "$(get divider n.U1)" "$(calc 'BEGIN { print 12*1.2/2.2 }')" 1e-14
+expect_near divider.kirchhoff "$(calc "BEGIN { print $(get divider r2.I) + $(get divider r3.I) }")" "$(calc 'BEGIN { print 12/2.2e3 }')" 1e-14
+PRE='function soft(x, e) { return (x > 0 ? x : 0) + e*log(1 + exp(-(x < 0 ? -x : x)/e)) }'
+rows diode.law "$TEST_OUT/diode.csv" 'soft($1 - 0.7, 0.02)/0.05 + 1e-9*$1' 1e-12 1e-20
+rows diode.reverse_blocks "$TEST_OUT/diode.csv" '($1 <= 0 ? 1e-9*$1 : $2)' 1e-6 1e-15
+rows diode.forward_on "$TEST_OUT/diode.csv" '($1 >= 1 ? ($1 - 0.7)/0.05 : $2)' 1e-6
+# DC motor (Ra = 1, k = 0.05, b = 1e-5, J = 1e-4): at 24 V and 0.2 N*m, om = (k*U - Ra*T)/(k^2 + Ra*b), I = (T + b*om)/k;
+# started unloaded (La = 1 uH): the second-order step response om = om_ss*(1 + (s2*exp(s1*t) - s1*exp(s2*t))/(s1 - s2)),
+# s1, s2 the roots of s^2 + (Ra/La + b/J)*s + (k^2 + Ra*b)/(La*J); nearly om_ss*(1 - exp(-t/tm)), tm = J*Ra/(k^2 + Ra*b)
+expect_near motor.steady_speed "$(get motor_static om)" "$(calc 'BEGIN { print (0.05*24 - 0.2)/(0.0025 + 1e-5) }')" 1e-13
+expect_near motor.steady_current "$(get motor_static I)" "$(calc 'BEGIN { om = (0.05*24 - 0.2)/(0.0025 + 1e-5); print (0.2 + 1e-5*om)/0.05 }')" 1e-13
+PRE='BEGIN { oms = 0.05*24/(0.0025 + 1e-5); tm = 1e-4/(0.0025 + 1e-5)
+           B = 1/1e-6 + 1e-5/1e-4; C = (0.0025 + 1e-5)/(1e-6*1e-4); s1 = (-B + sqrt(B^2 - 4*C))/2; s2 = (-B - sqrt(B^2 - 4*C))/2 }'
+rows motor.start_speed "$TEST_OUT/motor_start.csv" 'oms*(1 + (s2*exp(s1*$1) - s1*exp(s2*$1))/(s1 - s2))' 1e-7 1e-9
+rows motor.start_mechanical_lag "$TEST_OUT/motor_start.csv" 'oms*(1 - exp(-$1/tm))' 1.1e-3
+
+# ---- control blocks (control.nut)
+for t in lag1 lag2 leadlag integ limiter deadzone amp lookup piloop; do run_task $M $t; done
+PRE=''
+rows block.first_order_lag "$TEST_OUT/lag1.csv" '2*(1 - exp(-$1/0.5))' 1e-8 1e-12
+PRE='BEGIN { w = 10; z = 0.3; wd = w*sqrt(1 - z^2) }'
+rows block.second_order_lag "$TEST_OUT/lag2.csv" '1 - exp(-z*w*$1)*(cos(wd*$1) + z/sqrt(1 - z^2)*sin(wd*$1))' 1e-7 1e-10
+PRE=''
+rows block.lead_lag "$TEST_OUT/leadlag.csv" '1 + (0.2/0.05 - 1)*exp(-$1/0.05)' 1e-8 1e-12
+rows block.integrator "$TEST_OUT/integ.csv" '6*$1' 1e-14
+# limits and dead zone: the ideal corner laws away from the corners (within e^2/(4*distance)), at a corner
+# rounded by e/2 (sp(0, e) = e/2)
+rows block.limiter "$TEST_OUT/limiter.csv" '($1 < -1 ? -1 : ($1 > 2 ? 2 : $1))' 1e-6 5e-4
+rows block.limiter_corner "$TEST_OUT/limiter.csv" '($1 == -1 ? -1 + 5e-4 : ($1 == 2 ? 2 - 5e-4 : $2))' 1e-6
+rows block.dead_zone "$TEST_OUT/deadzone.csv" '($1 > 0.5 ? $1 - 0.5 : ($1 < -0.5 ? $1 + 0.5 : 0))' 1e-6 5e-4
+rows block.amplifier "$TEST_OUT/amp.csv" '($1*10 > 10 ? 10 : ($1*10 < -10 ? -10 : 10*$1))' 1e-6 5e-3
+# the lookup between its breakpoints (0 1 2 4 8 -> 0 2 3 3 -1): linear interpolation, clamped outside
+PRE='function lin(u) { if (u <= 0) return 0; if (u <= 1) return 2*u; if (u <= 2) return 2 + (u - 1); if (u <= 4) return 3; if (u <= 8) return 3 - (u - 4); return -1 }
+     function nearbp(u) { return u == 0 || u == 1 || u == 2 || u == 4 || u == 8 }'
+rows block.lookup_between "$TEST_OUT/lookup.csv" '(nearbp($1) ? $2 : lin($1))' 0 2e-5
+# at a breakpoint the rounding is e/2*(the step after - the step before): 1e-3 at 0, -5e-4 at 1 and 2, -2e-3 at 4, 2e-3 at 8
+PRE="$PRE"' function dev(u) { return u == 0 ? 1e-3 : (u == 1 || u == 2 ? -5e-4 : (u == 4 ? -2e-3 : 2e-3)) }'
+rows block.lookup_breakpoints "$TEST_OUT/lookup.csv" '(nearbp($1) ? lin($1) + dev($1) : $2)' 0 2e-6
+# PI with back-calculation (kp = 2, ki = 5, Tt = 0.1, limit 1) on an integrator plant, r = 3: while the output is
+# at its limit, p.y = t and xi obeys der(xi) = ki*(3 - t) + (1 - kp*(3 - t) - xi)/Tt, xi(0) = 0:
+# xi = -3.65 + 1.5*t + 3.65*exp(-10*t); the plant then settles on r without the windup's overshoot
+rows pi.antiwindup_integral "$TEST_OUT/piloop.csv" '($1 <= 2 ? -3.65 + 1.5*$1 + 3.65*exp(-10*$1) : $4)' 1e-4 1e-5 4
+rows pi.saturated_plant "$TEST_OUT/piloop.csv" '($1 <= 2 ? $1 : $2)' 1e-5 1e-6
+# without anti-windup (Tt = 1e9) the integral is ki*(3*t - t^2/2) while limited, and the plant overshoots
+# more than ten times as far
+run_task $M piloop_windup
+rows pi.windup_integral "$TEST_OUT/piloop_windup.csv" '($1 <= 2 ? 5*(3*$1 - $1^2/2) : $4)' 1e-5 1e-5 4
+ov=$(calc 'NR > 1 && $2 > m { m = $2 } END { print m - 3 }' $TEST_OUT/piloop.csv)
+ovw=$(calc 'NR > 1 && $2 > m { m = $2 } END { print m - 3 }' $TEST_OUT/piloop_windup.csv)
+expect_true pi.antiwindup_overshoot "$ov < 0.1*$ovw"
+expect_near pi.settles "$(get piloop p.y -1)" 3 0.005

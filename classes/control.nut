@@ -1,0 +1,136 @@
+// control.nut -- continuous control blocks: gain, sum, integrator, lags,
+// lead-lag, limiter, dead zone, amplifier with saturation, PI and PID with
+// anti-windup, a 1-D lookup table.  Input u (or u1, u2), output y, both of
+// the unit of the signal they carry.  The corners (limits, dead zone,
+// table breakpoints) are smooth (smooth.nut), of width e in the unit of u.
+use "ports.nut";
+use "smooth.nut";
+
+/// Gain: y = k*u.
+class Gain {
+  param k = 1 "gain [unit of y / unit of u]";
+  var u "input", y "output";
+  rel y = k*u;
+}
+
+/// Sum (difference with k2 = -1): y = k1*u1 + k2*u2.
+class Sum {
+  param k1 = 1 "weight of u1 [-]";
+  param k2 = -1 "weight of u2 [-]; -1: the error u1 - u2";
+  var u1 "first input", u2 "second input", y "output";
+  rel y = k1*u1 + k2*u2;
+}
+
+/// Integrator: der(y) = k*u, y(0) = y0.
+class Integrator {
+  param k = 1 "gain [1/s]";
+  param y0 = 0 "start value; start value";
+  var u "input", y = y0 "output";
+  rel der(y) = k*u;
+}
+
+/// First-order lag: T*der(y) + y = k*u.
+class FirstOrderLag {
+  param k = 1 "static gain [-]";
+  param T = 0.1 "time constant [s]; generic placeholder";
+  param y0 = 0 "start value";
+  var u "input", y = y0 "output";
+  rel T*der(y) = k*u - y;
+}
+
+/// Second-order lag: der(y) = yd, der(yd) = w^2*(k*u - y) - 2*z*w*yd.
+class SecondOrderLag {
+  param k = 1 "static gain [-]";
+  param w = 10 "natural frequency [rad/s]; generic placeholder";
+  param z = 0.7 "damping ratio [-]";
+  var u "input", y = 0 "output", yd = 0 "its rate";
+  rel der(y) = yd;
+  rel der(yd) = w^2*(k*u - y) - 2*z*w*yd;
+}
+
+/// Lead-lag: y/u = k*(T1*s + 1)/(T2*s + 1), state x with T2*der(x) = u - x:
+///   y = k*(x + T1/T2*(u - x))  (T1 > T2: lead, T1 < T2: lag).
+class LeadLag {
+  param k = 1 "gain [-]";
+  param T1 = 0.1 "numerator (lead) time constant [s]; generic placeholder";
+  param T2 = 0.01 "denominator (lag) time constant [s]; generic placeholder";
+  var u "input", x = 0 "state", y "output";
+  rel T2*der(x) = u - x;
+  rel y = k*(x + T1/T2*(u - x));
+}
+
+/// Limiter: y = u clamped to [lo, hi], corners rounded over e:
+///   y = smin(smax(u, lo, e), hi, e).
+class Limiter super Smooth {
+  param lo = -1 "lower limit";
+  param hi = 1 "upper limit";
+  param e = 1e-3 "corner smoothing [unit of u]; regularisation";
+  var u "input", y "output";
+  rel y = smin(smax(u, lo, e), hi, e);
+}
+
+/// Dead zone: no output while |u| <= b, u -+ b outside, corners over e:
+///   y = sp(u - b, e) - sp(-u - b, e).
+class DeadZone super Smooth {
+  param b = 0.1 "half width of the dead zone";
+  param e = 1e-3 "corner smoothing [unit of u]; regularisation";
+  var u "input", y "output";
+  rel y = sp(u - b, e) - sp(-u - b, e);
+}
+
+/// Amplifier with saturation: y = k*u limited to +-ysat (smooth corners):
+///   y = smin(smax(k*u, -ysat, e), ysat, e).
+class Amplifier super Smooth {
+  param k = 10 "gain [-]; generic placeholder";
+  param ysat = 10 "output limit; generic placeholder (a +-10 V amplifier)";
+  param e = 1e-3*ysat "corner smoothing; regularisation";
+  var u "input", y "output";
+  rel y = smin(smax(k*u, -ysat, e), ysat, e);
+}
+
+/// PID controller with a filtered derivative, output limits and
+/// anti-windup by back-calculation (Astrom & Hagglund, "Advanced PID
+/// control", 2006, sec. 3.5): the error e = r - ym,
+///   v = kp*e + xi + kd*(e - xd)/Tf,   Tf*der(xd) = e - xd,
+///   y = smin(smax(v, lo, ee), hi, ee),
+///   der(xi) = ki*e + (y - v)/Tt
+/// (while the output is limited, the integrator is pulled back at the rate
+/// (y - v)/Tt instead of winding up).  kd = 0 is a PI controller.
+class PID super Smooth {
+  param kp = 1 "proportional gain";
+  param ki = 1 "integral gain [1/s]";
+  param kd = 0 "derivative gain [s]; 0: PI";
+  param Tf = 1e-3 "derivative filter time constant [s]";
+  param Tt = 0.1 "anti-windup tracking time constant [s]; Astrom & Hagglund: ~sqrt(Ti*Td), Ti for a PI";
+  param lo = -10 "lower output limit";
+  param hi = 10 "upper output limit";
+  param ee = 1e-3*(hi - lo) "corner smoothing of the limits; regularisation";
+  var r "reference", ym "measurement", err "error r - ym", v "unlimited output", y "output";
+  var xi = 0 "integral state", xd = 0 "derivative filter state";
+  rel err = r - ym;
+  rel Tf*der(xd) = err - xd;
+  rel v = kp*err + xi + kd*(err - xd)/Tf;
+  rel y = smin(smax(v, lo, ee), hi, ee);
+  rel der(xi) = ki*err + (y - v)/Tt;
+}
+
+/// PI controller: PID with kd = 0.
+class PI super PID {
+  param kd = 0 "derivative gain [s]; 0";
+}
+
+/// 1-D lookup table of five points (x1 < ... < x5), linear between them and
+/// constant outside, the breakpoints rounded over e (a fraction of each
+/// interval):  y = y1 + sum_k (y(k+1) - yk)*sclamp((u - xk)/(x(k+1) - xk), e).
+/// At a breakpoint the rounding moves y by e/2 times (the step after it
+/// minus the step before it: y(k+1) - yk - (yk - y(k-1))); between them by
+/// a tail of order e^2.
+/// More points: a subclass with more terms.
+class Lookup5 super Smooth {
+  param x1 = 0, x2 = 1, x3 = 2, x4 = 3, x5 = 4 "breakpoints";
+  param y1 = 0, y2 = 1, y3 = 2, y4 = 3, y5 = 4 "values at the breakpoints";
+  param e = 1e-3 "corner smoothing, fraction of each interval [-]; regularisation";
+  var u "input", y "output";
+  fun seg(a, b, ya, yb) = (yb - ya)*sclamp((u - a)/(b - a), e);
+  rel y = y1 + seg(x1, x2, y1, y2) + seg(x2, x3, y2, y3) + seg(x3, x4, y3, y4) + seg(x4, x5, y4, y5);
+}
