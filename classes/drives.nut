@@ -30,12 +30,13 @@ class MassStops super TransFourPort, Smooth {
 /// Load with gravity at the end of a chain: a mass m moved along a path
 /// inclined at theta to the horizontal (pi/2: lifted vertically), with
 /// viscous friction b:  m*der(v) = F1 - m*g*sin(theta) - b*v,  v1 = v.
+/// Its position is the actuator's (a cylinder's x): a second position
+/// state here would make a static task over-determined (v = 0 twice).
 class GravityLoad super TransTwoPort {
   param m = 100 "mass [kg]; generic placeholder, set per instance";
   param theta = pi/2 "inclination of the path [rad]; pi/2: vertical lift";
   param b = 0 "viscous friction [N*s/m]; 0: none unless set";
-  var v = 0 "velocity, up the path [m/s]", x = 0 "position [m]";
-  rel der(x) = v;
+  var v = 0 "velocity, up the path [m/s]";
   rel m*der(v) = F1 - m*g*sin(theta) - b*v;
   rel v1 = v;
 }

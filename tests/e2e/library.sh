@@ -202,8 +202,8 @@ PRE=''
 rows mass.free_motion "$TEST_OUT/mass_push.csv" '($1 <= 0.06 ? 0.05 + 12.5*$1^2 : $2)' 5e-6
 expect_near mass.held_by_stop "$(get mass_push Fst -1)" 50 1e-6
 expect_true mass.stop_position "$(get mass_push x -1) > 0.1 && $(get mass_push x -1) < 0.1 + 1e-6"
-# lifted at 150 N, 10 kg: a = 15 - g, x = a*t^2/2 (RK4 is exact on it)
-rows gravity.lift "$TEST_OUT/lift.csv" '(15 - 9.80665)*$1^2/2' 1e-13
+# lifted at 150 N, 10 kg: v = (15 - g)*t (RK4 is exact on it)
+rows gravity.lift "$TEST_OUT/lift.csv" '(15 - 9.80665)*$1' 1e-13
 expect_near gravity.incline_static "$(get lift_static F1)" "$(calc 'BEGIN { print 10*9.80665*sin(0.5) }')" 1e-14
 expect_near lever.velocity "$(get lever v2)" 0.6 1e-14
 expect_near lever.force "$(get lever F1)" 300 1e-14

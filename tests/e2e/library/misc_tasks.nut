@@ -8,8 +8,8 @@ use "lines.nut";
 /// A mass with end stops pushed at 50 N from rest: free, x = F*t^2/(2m), until the stop at 0.1 m.
 task mass_push on MassStops(m = 2, x0 = 0.05) { given F1 = 50, F2 = 0; find x, v, Fst; transient(t1 = 0.2, dt = 0.01, method = dopri5, rtol = 1e-10, atol = 1e-12); }
 /// Lifted by a constant force: a = F/m - g.
-task lift on GravityLoad(m = 10) { given F1 = 150; find x, v; transient(t1 = 1, dt = 0.25, method = rk4); }
-task lift_static on GravityLoad(m = 10, theta = 0.5) { find F1; static; }
+task lift on GravityLoad(m = 10) { given F1 = 150; find v; transient(t1 = 1, dt = 0.25, method = rk4); }
+task lift_static on GravityLoad(m = 10, theta = 0.5) { given v = 0; find F1; static; }
 /// Lever and gear, statics and kinematics.
 task lever on Lever(a1 = 0.1, a2 = 0.3) { given v1 = 0.2, F2 = 100; find v2, F1; static; }
 task gear on Gear(i = 4) { given om1 = 100, T1 = 2; find om2, T2; static; }
