@@ -1327,10 +1327,47 @@ static void emit_consistent(Emit *E) {
   fputs("  return 0;\n}\n\n", out);
 }
 
+/* ---- sample(e, T): the memory of a pre() slot written only at t0 + k*T ----
+ * Slot npre + s counts the instants of sample s taken so far; instant k is
+ * at t0 + k*T, computed as the tstops are (emit_model), so that the step
+ * the integrator ends there compares equal.  The first instant is t0: the
+ * start evaluates the model once, with the start values held. */
+static int sample_of(Model *m, int var) {
+  for (int i = 0; i < m->samples.len; i++)
+    if (var_rep(m, m->samples.data[i].var) == var) return i;
+  return -1;
+}
+
+static void sample_start(Emit *E, Buf *b) {
+  Model *m = E->m;
+  buf_puts(b, "  {  /* sample(): the instant t0, from the model with the start values */\n"
+              "    double ydot_[NSTATES > 0 ? NSTATES : 1];\n    int s_ = rhs(in, t, y, ydot_);\n    if (s_) return s_;\n");
+  for (int i = 0; i < E->p->npre; i++) {
+    int s = sample_of(m, E->p->pre_vars[i]);
+    if (s >= 0) buf_printf(b, "    in->pre[%d] = V[%d];\n    in->pre[%d] = 1;\n", i, E->p->pre_vars[i], E->p->npre + s);
+  }
+  buf_puts(b, "  }\n");
+}
+
+/* In step_done: a sampled slot takes its value only when t has reached its
+ * next instant (all values were computed before any slot is written). */
+static void sample_update(Emit *E, StmtVec *st, int slot, int var, int s) {
+  Model *m = E->m;
+  Buf c = {0}, T = {0};
+  c_number(&c, m->t0);
+  c_number(&T, m->samples.data[s].period);
+  int k = E->p->npre + s;
+  push_line(st, NULL, "if (t >= %s + in->pre[%d]*%s - 1e-9*%s) { in->pre[%d] = V[%d]; in->pre[%d] += 1; taken++; }",
+            c.data, k, T.data, T.data, slot, var, k);
+  free(c.data); free(T.data);
+}
+
 static void emit_start(Emit *E) {
   Model *m = E->m;
   Buf b = {0};
   if (checks_start(E)) buf_puts(&b, "static int consistent_(nrt_inst *in, double t, const double *y);\n");
+  if (E->transient && m->samples.len)   /* the start samples the model once */
+    buf_puts(&b, "static int rhs(nrt_inst *in, double t, const double *y, double *ydot);\n");
   buf_puts(&b, "/* start values: initial states and first guesses of the iterations */\n"
                "static int start(nrt_inst *in, double *y) {\n  double t = ");
   c_number(&b, m->t0);
@@ -1355,6 +1392,7 @@ static void emit_start(Emit *E) {
   for (int i = 0; i < E->p->npre; i++) push_line(&st, NULL, "in->pre[%d] = V[%d];", i, E->p->pre_vars[i]);
   emit_stmts(E, &b, "  ", st.data, st.len);
   stmts_free(&st);
+  if (E->transient && m->samples.len) sample_start(E, &b);
   buf_puts(&b, checks_start(E) ? "  return consistent_(in, t, y);\n}\n\n" : "  return 0;\n}\n\n");
   fputs(b.data, E->out);
   free(b.data);
@@ -1433,14 +1471,33 @@ static void emit_transient_parts(Emit *E) {
                "    return s > 0 ? s : nrt_fail(&in->err, NRT_ENAN, t, \"a derivative is not a number\");\n  }\n"
                "  return 0;\n}\n\n", call);
   if (p->npre) {
+    StmtVec pre = {0};
+    Buf pb = {0};
+    bool sampled = false;
+    for (int i = 0; i < p->npre; i++) {
+      if (E->transient && sample_of(m, p->pre_vars[i]) >= 0) sampled = true;
+      else push_line(&pre, NULL, "in->pre[%d] = V[%d];", i, p->pre_vars[i]);
+    }
+    if (sampled) push_line(&pre, NULL, "sample_take(in, t);");
+    emit_stmts(E, &pb, "  ", pre.data, pre.len);
+    stmts_free(&pre);
+    if (sampled) {   /* before step_done: the driver takes a due instant before it writes the row */
+      StmtVec ss = {0};
+      Buf sb = {0};
+      for (int i = 0; i < p->npre; i++) {
+        int smp = sample_of(m, p->pre_vars[i]);
+        if (smp >= 0) sample_update(E, &ss, i, p->pre_vars[i], smp);
+      }
+      emit_stmts(E, &sb, "  ", ss.data, ss.len);
+      stmts_free(&ss);
+      fprintf(out, "/* sample(): the instants due at t, from the values computed at t (held ones\n"
+                   " * unchanged); the number taken */\n"
+                   "static int sample_take(nrt_inst *in, double t) {\n  int taken = 0;\n%s  return taken;\n}\n\n", sb.data);
+      free(sb.data);
+    }
     fputs("/* after each accepted step: the memory read by pre() */\n"
           "static int step_done(nrt_inst *in, double t, const double *y) {\n"
           "  double ydot[NSTATES > 0 ? NSTATES : 1];\n  int s = rhs(in, t, y, ydot);\n  if (s) return s;\n", out);
-    StmtVec pre = {0};
-    Buf pb = {0};
-    for (int i = 0; i < p->npre; i++) push_line(&pre, NULL, "in->pre[%d] = V[%d];", i, p->pre_vars[i]);
-    emit_stmts(E, &pb, "  ", pre.data, pre.len);
-    stmts_free(&pre);
     fputs(pb.data ? pb.data : "", out);
     free(pb.data);
     fputs("  return 0;\n}\n\n", out);
@@ -1608,6 +1665,12 @@ static void emit_model(Emit *E) {
   }
   DoubleVec stops = {0};
   if (E->transient) collect_plan_stops(m, p->steps.data, p->steps.len, &stops);
+  if (E->transient)   /* sample() instants after t0: every integrator stops there */
+    for (int i = 0; i < m->samples.len; i++) {
+      double T = m->samples.data[i].period;
+      if ((m->t1 - m->t0)/T > 1e6) error_at(m->vars.data[m->samples.data[i].var].pos, "more than 10^6 sample instants in the transient (the limit): a longer period or a shorter run");
+      for (long k = 1; m->t0 + (double)k*T < m->t1; k++) vec_push(&stops, m->t0 + (double)k*T);
+    }
   if (stops.len) {
     qsort(stops.data, (size_t)stops.len, sizeof(double), cmp_double);
     int u = 0;   /* each time once */
@@ -1635,7 +1698,8 @@ static void emit_model(Emit *E) {
   buf_puts(&b, ",\n  .where = ");
   c_string(&b, pos_str(m->task->pos));
   buf_printf(&b, ",\n  .kind = %s,\n  .nparams = %d, .ncache = %d, .nvars = %d, .nstates = %d, .npre = %d,\n",
-             kinds[m->kind], m->params.len, E->ncache, m->vars.len, p->nstates, p->npre);
+             kinds[m->kind], m->params.len, E->ncache, m->vars.len, p->nstates,
+             p->npre + (E->transient ? m->samples.len : 0));
   buf_printf(&b, "  .param_names = param_names, .param_defaults = param_defaults,\n"
                  "  .nout = %d, .out_names = out_names,\n  .sweep_param = %d, .sweep_a = ", m->nfinds, m->sweep_param);
   c_number(&b, m->sweep_a);
@@ -1663,9 +1727,10 @@ static void emit_model(Emit *E) {
   if (m->optim) buf_puts(&b, "  .optim = &optim,\n");
   if (m->analysis) buf_puts(&b, "  .linear = &linear,\n");
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
-                 "  .output = output,\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
+                 "  .output = output,%s\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
              p->npre ? "step_done" : "NULL", E->roots.len ? "roots" : "NULL",
+             E->transient && m->samples.len ? " .sample_take = sample_take," : "",
              E->startup.len ? " tables_init_();" : "");
   fputs(b.data, out);
   free(b.data);

@@ -844,6 +844,38 @@ static Pos call_pos(Expr *e) { return e->ref.segs[0].pos; }
 
 static FExpr *resolve_aggregate(Flat *F, Expr *call, const char *name);
 
+/* sample(e, T[, init]) (language.md, "Sampled relations"): a hidden variable
+ * h with the relation h = e, read as pre(h).  Its memory is pre()'s, but a
+ * transient writes it only at the sample instants t0 + k*T (emit.c), so that
+ * between them it holds e as it was at the last instant; everything e reads
+ * that is itself sampled is still the value held before the instant (a unit
+ * delay).  In a static or steady task pre(h) is h: sample(e, T) is e. */
+static FExpr *resolve_sample(Flat *F, Expr *e, Inst *scope, Env *env) {
+  if (e->nargs != 2 && e->nargs != 3)
+    error_at(call_pos(e), "sample() takes a value, a period and optionally a start value: sample(e, T[, init])");
+  double T = const_eval(F, resolve_expr(F, e->args[1], scope, env), e->args[1]->pos);
+  if (!(T > 0) || !isfinite(T)) error_at(e->args[1]->pos, "the sample period must be a positive constant, not %g", T);
+  FExpr *init = e->nargs == 3 ? fx_num(const_eval(F, resolve_expr(F, e->args[2], scope, env), e->args[2]->pos), e->pos)
+                              : fx_num(0, e->pos);
+  FExpr *value = resolve_expr(F, e->args[0], scope, env);
+  Model *m = F->m;
+  const char *name = xprintf("%s%ssample%d", scope && scope->path[0] ? scope->path : "",
+                             scope && scope->path[0] ? "." : "", m->samples.len + 1);
+  int h = new_var(F, name, e->pos, NULL);
+  m->vars.data[h].start = init;
+  m->vars.data[h].uses_pre = true;
+  FRel r = {0};
+  r.kind = REL_EQ; r.pos = e->pos; r.text = xprintf("%s = the value sample() holds", name);
+  r.owner = scope ? scope->path : "";
+  r.lhs = fx_var(h, e->pos); r.rhs = value; r.meth = &fmethod_none;
+  count_elem(F, e->pos);
+  vec_push(&m->rels, r);
+  vec_push(&m->samples, ((struct Sample){h, T}));
+  FExpr *p = fx_var(h, e->pos);
+  p->kind = FX_PRE;
+  return p;
+}
+
 static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
   const char *name = e->ref.segs[e->ref.nsegs - 1].name;
   bool local = false;
@@ -859,6 +891,7 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
     FExpr *a = resolve_aggregate(F, e, name);
     if (a) return a;
   }
+  if (strcmp(name, "sample") == 0) return resolve_sample(F, e, scope, env);
   if (strcmp(name, "der") == 0 || strcmp(name, "pre") == 0) {
     if (e->nargs != 1 || e->args[0]->kind != EX_REF)
       error_at(call_pos(e), "%s() takes one variable", name);

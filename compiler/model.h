@@ -155,6 +155,9 @@ typedef struct Model {
   const char *optim_c;         /* its tables and functions as C, for emit_c (optimize.c) */
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
   IndexInfo *index;            /* NULL: the task was planned as written */
+  /* sample(e, T) (flatten.c): each call a hidden variable h = e, read as pre(h), whose
+   * memory a transient updates only at t0 + k*T (emit.c); T > 0, a constant */
+  VEC(struct Sample { int var; double period; }) samples;
 } Model;
 
 int var_rep(Model *m, int v);          /* union-find representative */

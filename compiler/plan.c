@@ -872,6 +872,8 @@ static Plan *plan_task_as(Model *m, int mode) {
   }
   for (int i = 0; i < m->nfinds; i++) vec_push(&goals, var_rep(m, m->finds[i]));
   for (int i = 0; i < m->nextra_goals; i++) vec_push(&goals, var_rep(m, m->extra_goals[i]));
+  if (transient)   /* what sample() holds is computed at every evaluation (its memory reads it) */
+    for (int i = 0; i < m->samples.len; i++) vec_push(&goals, var_rep(m, m->samples.data[i].var));
   Plan *p = plan_with(m, g, known, -1, goals.data, goals.len, mode);
   if (!p) { graph_free(g); return NULL; }
   /* the values known from the start come first */

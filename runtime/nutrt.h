@@ -350,6 +350,11 @@ typedef struct nrt_model {
   int (*step_done)(nrt_inst *in, double t, const double *y);   /* may be NULL */
   int (*roots)(nrt_inst *in, double t, const double *y, double *g);  /* may be NULL */
   void (*output)(nrt_inst *in, double *row);   /* find values, after solve/rhs */
+  /* sample(): takes the instants due at t from v (after rhs at t) and returns how
+   * many it took; may be NULL.  The driver calls it before writing a row, so that
+   * a row at a sample instant shows the values held from it on; step_done calls
+   * it for the instants between rows. */
+  int (*sample_take)(nrt_inst *in, double t);
 
   /* the two-level method (the paper's section 4): subsystems, each with its
    * own integrator, coupled by Wegstein iteration on the variables that

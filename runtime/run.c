@@ -161,6 +161,8 @@ static int rhs_adapter(void *ctx, double t, const double *y, double *ydot) {
 static int out_adapter(void *ctx, double t, const double *y) {
   Run *r = ctx;
   int st = rhs_adapter(ctx, t, y, r->scratch);
+  /* a sample() instant due here is taken first: the row shows what it holds from now on */
+  if (!st && r->m->sample_take && r->m->sample_take(&r->in, t) > 0) st = rhs_adapter(ctx, t, y, r->scratch);
   if (st) return st;
   r->row[0] = t;
   r->m->output(&r->in, r->row + 1);
