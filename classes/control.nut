@@ -1,6 +1,6 @@
-// control.nut -- continuous control blocks: gain, sum, integrator, lags,
-// lead-lag, limiter, dead zone, amplifier with saturation, PI and PID with
-// anti-windup, a 1-D lookup table.  Input u (or u1, u2), output y, both of
+// control.nut -- control blocks: gain, sum, integrator, lags, lead-lag,
+// limiter, dead zone, amplifier with saturation, PI and PID with
+// anti-windup, a 1-D lookup table; a digital (sampled) PID.  Input u (or u1, u2), output y, both of
 // the unit of the signal they carry.  The corners (limits, dead zone,
 // table breakpoints) are smooth (smooth.nut), of width e in the unit of u.
 use "ports.nut";
@@ -133,4 +133,36 @@ class Lookup5 super Smooth {
   var u "input", y "output";
   fun seg(a, b, ya, yb) = (yb - ya)*sclamp((u - a)/(b - a), e);
   rel y = y1 + seg(x1, x2, y1, y2) + seg(x2, x3, y2, y3) + seg(x3, x4, y3, y4) + seg(x4, x5, y4, y5);
+}
+
+/// Digital PID controller of sample period T (a control computer's loop):
+/// at each instant t_k the error e_k = r - ym_k is sampled and
+///   d_k  = (Tf*d_(k-1) - kd*(ym_k - ym_(k-1)))/(Tf + T)        (filtered derivative of the
+///          measurement, backward Euler: no kick when the reference steps)
+///   xi_k = xi_(k-1) + T*(ki*e_k + (y_(k-1) - v_(k-1))/Tt)      (integral, back-calculation anti-windup)
+///   v_k  = kp*e_k + xi_k + d_k,   y = smin(smax(v, lo, ee), hi, ee)
+/// held until the next instant (sample(), language.md "Sampled relations").
+/// The first instant is t0, with ym_(-1) = d_(-1) = xi_(-1) = v_(-1) = 0.
+/// The smoothed limits leave y - v ~ ee^2/(4*(hi - v)) inside them, which
+/// the back-calculation turns into an offset of the error of about
+/// (v - y)/(Tt*ki): 1e-10 of the range at the default ee.
+class DigitalPID super Smooth {
+  param T = 1e-3 "sample period [s]; 1 kHz";
+  param kp = 1 "proportional gain";
+  param ki = 0 "integral gain [1/s]; 0: none";
+  param kd = 0 "derivative gain [s]; 0: none";
+  param Tf = 10*T "derivative filter time constant [s]; ten samples";
+  param Tt = 0.1 "anti-windup tracking time constant [s]";
+  param lo = -10 "lower output limit";
+  param hi = 10 "upper output limit";
+  param ee = 1e-5*(hi - lo) "corner smoothing of the limits; regularisation";
+  var r "reference", ym "measurement", err "error r - ym (continuous)";
+  var yh "measurement held since the last instant (ym_(k-1) inside a sample())", d "derivative part", xi "integral part";
+  var v "unlimited output, held", y "output, held";
+  rel err = r - ym;
+  rel yh = sample(ym, T);
+  rel d = sample((Tf*d - kd*(ym - yh))/(Tf + T), T);
+  rel xi = sample(xi + T*(ki*err + (y - v)/Tt), T);
+  rel v = sample(kp*err + xi + T*(ki*err + (y - v)/Tt) + (Tf*d - kd*(ym - yh))/(Tf + T), T);
+  rel y = smin(smax(v, lo, ee), hi, ee);
 }

@@ -40,3 +40,31 @@ expect_true lift.cycle_relief_shut_lifting "$(get cycle unit.relief.Q $R) < 1e-7
 # valve at the unit's override pressure
 expect_near lift.cycle_rest_override "$(get cycle unit.supply.p -1)" "$(calc "$U"' BEGIN { print punit(0) }')" 1e-5
 expect_true lift.cycle_on_bottom_stop "$(get cycle cyl.x -1) < 0 && $(get cycle cyl.x -1) > -1e-4"
+
+# ---- the DC-motor position servo (examples/dcservo): a digital PID at 1 kHz
+S=examples/dcservo/dcservo.nut
+for t in hold step step_cvode; do run_task $S $t; done
+# holding 0.3 rad against 0.5 N*m: the integral leaves no error, the motor carries Tl/i = 0.05 N*m: I = 0.05/k = 1 A, U = Ra*I
+expect_near servo.hold_angle "$(get hold phi)" 0.3 1e-8
+expect_near servo.hold_current "$(get hold motor.I)" 1 1e-9
+expect_near servo.hold_voltage "$(get hold pid.y)" 1 1e-8
+# the controller at every instant t_k = k ms: its difference equations (DigitalPID, written out here) from the
+# measured angles phi(t_k) of the rows; the output held by the rows is what they give
+PIDREC='BEGIN { T = 1e-3; kp = 40; ki = 200; kd = 1.2; Tf = 2e-3; Tt = 0.005; ee = 1e-5*48 }
+  NR > 1 { t = $1; k = t/T; if ((k - int(k + 0.5))^2 > 1e-12) next
+    r = (t >= 0.01) ? 1 : 0; ym = $2; e = r - ym
+    dn = (Tf*d - kd*(ym - yh))/(Tf + T); xin = xi + T*(ki*e + (y - v)/Tt); vn = kp*e + xin + dn
+    d = dn; xi = xin; v = vn; yh = ym; y = smin(smax(v, -24, ee), 24, ee)
+    dd = $3 - y; if (dd < 0) dd = -dd; if (dd > 1e-9*24) bad = bad sprintf(" [t=%s: %s/%.17g]", t, $3, y); n++ }
+  END { print (bad == "" && n == 1001) ? "ok" : n " instants," bad }'
+r=$(calc "$PIDREC" $TEST_OUT/step.csv); if [ "$r" = ok ]; then echo "PASS servo.pid_difference_equations"; else echo "FAIL servo.pid_difference_equations: $r"; fi
+r=$(calc "$PIDREC" $TEST_OUT/step_cvode.csv); if [ "$r" = ok ]; then echo "PASS servo.pid_difference_equations_cvode"; else echo "FAIL servo.pid_difference_equations_cvode: $r"; fi
+# two integrators, the same sampled loop: the angle at the instants within their tolerances
+calc 'FNR == 1 { next } NR == FNR { a[$1] = $2; next } { d = $2 - a[$1]; if (d < 0) d = -d; if (d > m) m = d }
+  END { if (m < 1e-5) print "PASS servo.dopri5_vs_cvode (largest difference " m " rad)"; else print "FAIL servo.dopri5_vs_cvode: " m " rad" }' \
+  $TEST_OUT/step.csv $TEST_OUT/step_cvode.csv
+# it reaches the reference without overshoot and holds it against the load torque: at 1 s within 0.5 %, the
+# motor carrying the load (1 A)
+expect_near servo.step_final "$(get step phi -1)" 1 0.005
+expect_true servo.step_no_overshoot "$(calc 'NR > 1 && $2 > m { m = $2 } END { print m }' $TEST_OUT/step.csv) < 1.001"
+expect_near servo.step_load_current "$(get step motor.I -1)" 1 0.01

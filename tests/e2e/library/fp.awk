@@ -10,3 +10,4 @@ function tanh(x,   e) { if (x < 0) return -tanh(-x); e = exp(-2*x); return (1 - 
 # q(dp, A, rho): the edge law, Cd = 0.62, pcr = 5e4 Pa (EdgeLaw's defaults)
 function q(dp, A, r) { return 0.62*A*sqrt(2/r)*dp/(dp*dp + 5e4*5e4)^0.25 }
 function qm(pa, pb, A) { return q(pa - pb, A, rho(0.5*(pa + pb))) }
+function smax(a, b, e) { return 0.5*(a + b + sqrt((a - b)^2 + e*e)) }
