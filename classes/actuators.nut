@@ -27,6 +27,9 @@ use "smooth.nut";
 /// kst*ex^2/(4*distance), 2.5e-4 N*m over the distance: 0.0025 N at 0.1 m).  Steady motion (v given, der(p) = 0): QA =
 /// AA*v + leakage; static (v = 0): F = AA*pA - AB*pB.  The hydraulic natural
 /// frequency with a load mass m: sqrt(E/m*(AA^2/VA + AB^2/VB)).
+/// Forms (tests/e2e/library.sh): YD/ in steady motion (pressures and
+/// velocity given: flows and force); in a circuit the chambers' pressures
+/// are states (out at both ports).
 class Cylinder super Element, Smooth {
   param D = 50e-3 "bore [m]; generic placeholder (ISO 3320 series: 25, 32, 40, 50, 63, 80, 100 mm), set per instance";
   param d = 28e-3 "rod diameter [m]; generic placeholder (ISO 3320: 28 mm for a 50 mm bore, area ratio ~1.46)";

@@ -17,6 +17,8 @@
 // slope.  The case drain (external leakage) is not modelled: all leakage
 // returns to port A.  Vg is the displacement per revolution (datasheets:
 // cm3/rev; 1 cm3 = 1e-6 m3).
+// Forms (tests/e2e/library.sh): a pump YD/ (pressures and speed given: flow
+// and torque), a motor HC/ (flow and load torque given: speed and inlet pressure).
 use "ports.nut";
 use "smooth.nut";
 

@@ -22,6 +22,8 @@ use "smooth.nut";
 /// Aleak + Amax at dp >= pcrack + dpo, linearly between:
 ///   A = Aleak + Amax*sclamp((dp - pcrack)/dpo, e),  Q = q(dp, A, rho).
 /// sclamp rounds the two corners over e*dpo (default 2 % of the opening band).
+/// Forms (tests/e2e/library.sh): Y (both pressures given: the flow), H (the
+/// flow and the outlet pressure given: the inlet pressure).
 class CheckValve super HydFourPort, EdgeLaw {
   param pcrack = 0.1e6 "cracking pressure [Pa]; typical 0.05-0.5 MPa (e.g. Bosch Rexroth S-type check valves, 0.05/0.15/0.3/0.5 MPa springs)";
   param dpo = 0.3e6 "pressure rise from cracking to full opening [Pa]; assumption";
@@ -47,6 +49,8 @@ class CheckValve super HydFourPort, EdgeLaw {
 /// x = As*(p1 - p2 - pset)/k while open, so the pressure override is
 /// k*x/As, the flow Q = Cd*pi*ds*x*sqrt(2*dp/rho).  Flow forces on the
 /// poppet and hysteresis are not modelled.  Natural frequency sqrt(k/m).
+/// Forms (tests/e2e/library.sh): Y (the flow at a pressure), H (the pressure
+/// at which it passes a flow: the override).
 class ReliefValve super HydFourPort, EdgeLaw {
   param pset = 20e6 "set (cracking) pressure [Pa]; generic placeholder, set per instance";
   param ds = 6e-3 "seat diameter [m]; generic placeholder, set per instance";
@@ -137,6 +141,8 @@ class FlowControlValve super HydFourPort, EdgeLaw {
 ///        QT = Q_BT + Q_AT + Q_PT  (so QP + QB = QA + QT: volume is kept).
 /// Nominal flow of one edge at opening x: Cd*w*x*sqrt(2*dp/rho); a
 /// datasheet's rated flow Qn at dpn per edge gives w = Qn/(Cd*xmax*sqrt(2*dpn/rho)).
+/// Forms (tests/e2e/library.sh): YC/D (every pressure given: the four
+/// flows), GD/- (work ports blocked, QA = QB = 0: their pressures).
 class DirectionalValve43 super Element, EdgeLaw {
   param w = 8e-3 "area gradient of each edge (port width) [m/m]; generic placeholder (NG6 size: ~25 L/min at 3.5 MPa per edge with xmax = 1 mm)";
   param xmax = 1e-3 "spool stroke to full opening [m]; documentation (the shift is an input)";

@@ -272,3 +272,18 @@ ov=$(calc 'NR > 1 && $2 > m { m = $2 } END { print m - 3 }' $TEST_OUT/piloop.csv
 ovw=$(calc 'NR > 1 && $2 > m { m = $2 } END { print m - 3 }' $TEST_OUT/piloop_windup.csv)
 expect_true pi.antiwindup_overshoot "$ov < 0.1*$ovw"
 expect_near pi.settles "$(get piloop p.y -1)" 3 0.005
+
+# ---- the multi-port forms the plan gives the elements (language.md, "Multi-port forms"): one class, several forms
+form() {   # NAME NUT TASK LETTER
+  "$NUTC" plan "$2" -t "$3" >"$TEST_OUT/$3.plan" 2>&1
+  if grep -q "^  (root): $4 " "$TEST_OUT/$3.plan"; then echo "PASS $1"; else echo "FAIL $1: '(root): $4' not in the plan of $3"; sed -n '/multi-port/,$p' "$TEST_OUT/$3.plan"; fi
+}
+form forms.check_Y $V check_open Y
+form forms.check_H $V check_inverse H
+form forms.relief_Y $V relief_sweep Y
+form forms.relief_H $V relief_inverse H
+form forms.dcv_pressures_in $V dcv_plus YC/D
+form forms.dcv_work_ports_blocked $V dcv_blocked GD/-
+form forms.pump_YD $U pump_point YD/
+form forms.motor_HC $U motor_inverse HC/
+form forms.cylinder_YD $U cyl_steady YD/
