@@ -190,3 +190,34 @@ class ProportionalValve43 super DirectionalValve43 {
   rel der(vs) = wv^2*(xmax*u - xs) - 2*zv*wv*vs;
   rel xv = xmax*(2*sclamp((xs/xmax + 1)/2, 0.01) - 1);
 }
+
+/// Unloading valve (pilot-operated, 2-way) with its switching hysteresis:
+/// a pilot pressure pp (the accumulator's, through a pilot line that takes
+/// no flow) opens the pump's outlet (left port) to the tank (right port)
+/// at the cut-out pressure pset and lets it close again only at the cut-in
+/// pressure pin < pset.  The hysteresis is the differential pilot piston's
+/// feedback, written as a smooth bistable lag of the spool's opening s in
+/// [0, 1] (switching time tau):
+///   tau*der(s) = sclamp((pp - pset + (pset - pin + dpb)*s)/dpb, e) - s,
+///   A = Aleak + Amax*s,  Q = q(p1 - p2, A, rho).
+/// Closed (s = 0) it opens once pp > pset; open (s = 1) it stays open while
+/// pp > pin; between the two pressures both are steady.
+/// With the pump's outlet unloaded the check valve behind it closes and the
+/// accumulator feeds the circuit until its pressure has fallen to pin.
+class UnloadingValve super HydFourPort, EdgeLaw {
+  param pset = 18e6 "cut-out pressure [Pa]; generic placeholder, set per instance";
+  param pin = 15e6 "cut-in pressure [Pa]; generic placeholder (a 17 % differential; typical 10-20 %)";
+  param dpb = 0.5e6 "opening band of the pilot [Pa]; assumption";
+  param tau = 0.01 "switching time of the spool [s]; assumption";
+  param Amax = 20e-6 "full flow area [m2]; generic placeholder, set per instance";
+  param Aleak = 1e-12 "leakage area when closed [m2]; regularisation";
+  param e = 0.02 "corner smoothing, fraction of the band [-]; regularisation";
+  param s0 = 0 "start opening [-]; start value (0: closed)";
+  var oil: Liquid;
+  var pp "pilot pressure [Pa]", s = s0 "spool opening [-]", Q "flow from the pump's outlet to the tank [m3/s]", A "flow area [m2]";
+  rel tau*der(s) = sclamp((pp - pset + (pset - pin + dpb)*s)/dpb, e) - s;
+  rel A = Aleak + Amax*s;
+  rel Q = q(p1 - p2, Aleak + Amax*s, oil.rho(0.5*(p1 + p2)));
+  rel Q1 = Q;
+  rel Q2 = Q;
+}

@@ -68,3 +68,33 @@ calc 'FNR == 1 { next } NR == FNR { a[$1] = $2; next } { d = $2 - a[$1]; if (d <
 expect_near servo.step_final "$(get step phi -1)" 1 0.005
 expect_true servo.step_no_overshoot "$(calc 'NR > 1 && $2 > m { m = $2 } END { print m }' $TEST_OUT/step.csv) < 1.001"
 expect_near servo.step_load_current "$(get step motor.I -1)" 1 0.01
+
+# ---- the accumulator charging circuit (examples/accumulator): pump 8 cm3/rev at 1500 rpm, 4 L accumulator
+#      pre-charged to 9 MPa (n = 1.4), unloading valve cut-out 18 MPa / cut-in 15 MPa, consumer 1.1 mm2 at 0.8 MPa
+A=examples/accumulator/accumulator.nut
+run_task $A charge
+AC='BEGIN { hlp46(50, 0.005); pa = 1.01325e5; V0 = 4e-3; p0 = 9e6; n = 1.4; om = 1500*2*PI/60 }
+    function vo(p) { return V0*(1 - ((p0 + pa)/(p + pa))^(1/n)) }'
+# the gas law at every row: p = (p0 + pa)*(V0/(V0 - Vo))^n - pa (within the stiff branch's tail p0*eV^2/(4*Ve*Vo):
+# 3e-6 at the start), and the class's law with its smoothing (eV = 1e-5*V0, Ve = 1e-3*V0) to 1e-12
+calc "$AC"' FNR == 1 { next } { p = (p0 + pa)*(V0/(V0 - $3))^n - pa; d = ($2 - p)/p; if (d < 0) d = -d; if (d > m) m = d
+    v = sp($3, 4e-8); p = (p0 + pa)*(V0/(V0 - v))^n - pa + p0/4e-6*($3 - v); d = ($2 - p)/p; if (d < 0) d = -d; if (d > m2) m2 = d; k++ }
+  END { if (m < 5e-6 && m2 < 1e-12 && k == 1201) print "PASS acc.circuit_gas_law"; else print "FAIL acc.circuit_gas_law: " m ", " m2 " over " k " rows" }' $TEST_OUT/charge.csv
+# the duty cycle: the valve opens (s through 1/2) at the cut-out and closes at the cut-in pressure; between, the
+# accumulator gives or takes dV = vo(pset) - vo(pin): unloaded it drains at the consumer's flow Qc = q(dpc, Am, rho),
+# loading it fills at the pump's flow less its leakage and the consumer's: dV/Qc + dV/(Qp - Qc)
+calc "$AC"' FNR == 1 { next } { if ($5 > 0.5 && !o) { o = 1; no++; to[no] = $1; po[no] = $2 } else if ($5 < 0.5 && o) { o = 0; nc++; tc[nc] = $1; pc_[nc] = $2 } }
+  END { dV = vo(18e6) - vo(15e6); qc = 0.62*1.1e-6*sqrt(2*0.8e6/rho(8.25e6)); qp = 8e-6*om/(2*PI) - 1e-12*(16.5e6 + 0.25e6)
+        drain = tc[2] - to[2]; period = to[3] - to[2]
+        e1 = (drain - dV/qc)/(dV/qc); e2 = (period - dV/qc - dV/(qp - qc))/period
+        if (no >= 4 && po[2] > 17.9e6 && po[2] < 18.1e6 && pc_[2] > 14.9e6 && pc_[2] < 15.1e6 && e1^2 < 0.02^2 && e2^2 < 0.02^2)
+          print "PASS acc.circuit_duty_cycle (drain " drain " s, period " period " s; closed form " dV/qc " s, " dV/qc + dV/(qp - qc) " s)"
+        else print "FAIL acc.circuit_duty_cycle: " no " openings, at " po[2] " / " pc_[2] " Pa, drain " drain " vs " dV/qc ", period " period " vs " dV/qc + dV/(qp - qc) }' $TEST_OUT/charge.csv
+# unloaded, the pump works against the open valve alone: its outlet where q(p, 0, Amax*s) takes the pump's flow,
+# its torque the Wilson law there (Tc = 0.5, Cf = 0.04, Cv = 2e-3): a few percent of the loaded torque
+R=$(calc 'FNR > 1 && $1 == 15 { print FNR - 1 }' $TEST_OUT/charge.csv)
+# (the pump's flow less the check valve's reverse leakage, the outlet volume at rest)
+expect_near acc.circuit_unloaded_pressure "$(get charge outlet.p $R)" "$(calc "$AC"' BEGIN { s = '"$(get charge unload.s $R)"'; qk = '"$(get charge check.Q $R)"'; a = 0; b = 5e6
+  for (i = 0; i < 200; i++) { m = (a + b)/2; if (qm(m, 0, 1e-12 + 20e-6*s) < 8e-6*om/(2*PI) - 1e-12*m - qk) a = m; else b = m }; print m }')" 1e-6
+expect_near acc.circuit_unloaded_torque "$(get charge pump.T $R)" "$(calc "$AC"' BEGIN { p = '"$(get charge outlet.p $R)"'; tt = 8e-6*p/(2*PI)
+  print tt + (0.5 + 0.04*sqrt(tt^2 + 1e-6))*tanh(om) + 2e-3*om }')" 1e-9
