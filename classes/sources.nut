@@ -56,6 +56,25 @@ class Volume3 super HydFourPort {
   rel der(p) = (Q1 - Q2 - Q3)/(oil.beta(p)*V);
 }
 
+/// Volume node where two flows enter (ports in1, in3: left) and two leave
+/// (out2, out4: right), as a low-pressure side gathering a motor's return
+/// and a charge flow: der(p) = E(p)/V*(Q1 + Q3 - Q2 - Q4).  A port left
+/// unused takes `rel n.Q4 = 0;`.
+class Volume4 super HydFourPort {
+  param V = 1e-4 "volume [m3]; generic placeholder, set per instance";
+  param p0 = 0 "start pressure [Pa]; start value, set per task";
+  var oil: Liquid;
+  var p = p0 "pressure [Pa]", p3 "pressure at in3 [Pa]", Q3 "flow entering at in3 [m3/s]";
+  var p4 "pressure at out4 [Pa]", Q4 "flow leaving at out4 [m3/s]";
+  alias in3 = (p3, Q3) "second inflow port";
+  alias out4 = (p4, Q4) "second outflow port";
+  rel p1 = p;
+  rel p2 = p;
+  rel p3 = p;
+  rel p4 = p;
+  rel der(p) = (Q1 + Q3 - Q2 - Q4)/(oil.beta(p)*V);
+}
+
 /// Pressure sensor (transducer) at a port that takes no flow: y = p1, with
 /// a first-order lag of time constant tau.
 class PressureSensor super HydTwoPort {

@@ -98,3 +98,24 @@ expect_near acc.circuit_unloaded_pressure "$(get charge outlet.p $R)" "$(calc "$
   for (i = 0; i < 200; i++) { m = (a + b)/2; if (qm(m, 0, 1e-12 + 20e-6*s) < 8e-6*om/(2*PI) - 1e-12*m - qk) a = m; else b = m }; print m }')" 1e-6
 expect_near acc.circuit_unloaded_torque "$(get charge pump.T $R)" "$(calc "$AC"' BEGIN { p = '"$(get charge outlet.p $R)"'; tt = 8e-6*p/(2*PI)
   print tt + (0.5 + 0.04*sqrt(tt^2 + 1e-6))*tanh(om) + 2e-3*om }')" 1e-9
+
+# ---- the hydrostatic transmission (examples/hst): pump 28 cm3/rev at 1500 rpm, motor 40 cm3/rev (Cl = 2e-12 both,
+#      Wilson's losses Tc = 0.5, Cf = 0.04, Cv = 2e-3), load inertia with a load torque
+H=examples/hst/hst.nut
+for t in point point_full drive; do run_task $H $t; done
+# the operating point at eps = 0.5, 100 N*m, from the low side's pressure: the motor's torque balance gives the
+# high side's (bisection), the loop's flow balance the speed (pump flow = motor flow + the seated relief's leak)
+HS='BEGIN { wp = 1500*2*PI/60; Vp = 28e-6; Vm = 40e-6; Cl = 2e-12 }
+    function tm(dp, om,   tt) { tt = Vm*dp/(2*PI); return tt - (0.5 + 0.04*sqrt(tt^2 + 1e-6))*tanh(om) - 2e-3*om }
+    function solve(eps, TL, pl, qr,   a, b, m, i, om, dp) { om = eps*Vp*wp/Vm
+      for (j = 0; j < 50; j++) { a = 0; b = 50e6; for (i = 0; i < 200; i++) { m = (a + b)/2; if (tm(m, om) < TL) a = m; else b = m }
+        dp = m; om = (eps*Vp*wp/(2*PI) - 2*Cl*dp - qr)*2*PI/Vm }
+      P = pl + dp; return om }'
+expect_near hst.point_speed "$(get point load.om)" "$(calc "$HS"' BEGIN { print solve(0.5, 100, '"$(get point lp.p), $(get point hprelief.Q)"') }')" 1e-6
+expect_near hst.point_pressure "$(get point hp.p)" "$(calc "$HS"' BEGIN { solve(0.5, 100, '"$(get point lp.p), $(get point hprelief.Q)"'); print P }')" 1e-6
+expect_near hst.point_loop_flow "$(calc "BEGIN { print $(get point motor.Q) + $(get point hprelief.Q) }")" "$(get point pump.Q)" 1e-9
+# the start-up ends (t = 4 s, a second after the load step) at the static point of full displacement and 150 N*m:
+# the transient's integration and the static Newton solve agree
+expect_near hst.drive_ends_at_point_speed "$(get drive load.om -1)" "$(get point_full load.om)" 1e-3
+expect_near hst.drive_ends_at_point_pressure "$(get drive hp.p -1)" "$(get point_full hp.p)" 1e-3
+expect_near hst.point_full_speed "$(get point_full load.om)" "$(calc "$HS"' BEGIN { print solve(1, 150, '"$(get point_full lp.p), $(get point_full hprelief.Q)"') }')" 1e-6
