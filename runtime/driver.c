@@ -280,7 +280,7 @@ static void print_help(const Run *r) {
   char num[40];
   printf("usage: %s [options]\n\n", m->task);
   printf("Simulator of task '%s'%s%s, %s.\n", m->task, m->where ? " at " : "", m->where ? m->where : "",
-         kind_name(m->kind));
+         !m->linear ? kind_name(m->kind) : m->linear->kind == NRT_AN_LINEAR ? "linear" : "frequency");
   if (m->optim) {   /* the result is the optimum; the outputs are its --response */
     printf("Optimises (CSV columns):");
     for (int i = 0; i < m->optim->nvary; i++) printf(" %s", m->param_names[m->optim->vary_param[i]]);

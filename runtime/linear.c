@@ -307,14 +307,16 @@ static void subsystem(const char *name, char *buf, size_t size) {
  * summed per subsystem, the ones above 10 % named, largest first. */
 static void participation(const nrt_lin *L, const nrt_linear *lin, const double *re, const double *im,
                           const double *vl, const double *vr, int k, char *buf, size_t size) {
-  int n = L->n, kk = k, conj = 0;
-  if (im[k] != 0 && k > 0 && im[k - 1] == -im[k] && re[k - 1] == re[k] && im[k] < 0) { kk = k - 1; conj = 1; }
-  (void)conj;   /* |w_i v_i| is the same for a conjugate pair */
+  /* dgeev: a pair's positive imaginary part first, its vectors in columns
+   * k (real part) and k + 1 (imaginary); |w_i v_i| is the same for both */
+  int n = L->n, kk = im[k] < 0 && k > 0 ? k - 1 : k;
+  int pair = im[kk] != 0 && kk + 1 < n;
+  (void)re;
   double *p = calloc((size_t)n + 1, sizeof *p), sum = 0;
   if (!p) { snprintf(buf, size, "?"); return; }
   for (int i = 0; i < n; i++) {
-    double vr_ = vr[(size_t)kk * n + i], vi = im[kk] != 0 ? vr[(size_t)(kk + 1) * n + i] : 0;
-    double wr = vl[(size_t)kk * n + i], wi = im[kk] != 0 ? vl[(size_t)(kk + 1) * n + i] : 0;
+    double vr_ = vr[(size_t)kk * n + i], vi = pair ? vr[(size_t)(kk + 1) * n + i] : 0;
+    double wr = vl[(size_t)kk * n + i], wi = pair ? vl[(size_t)(kk + 1) * n + i] : 0;
     p[i] = hypot(wr * vr_ + wi * vi, wr * vi - wi * vr_);   /* |conj(w) v| */
     sum += p[i];
   }
