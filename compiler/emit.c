@@ -63,6 +63,9 @@ typedef struct Emit {
   bool relax_used;    /* it has such a function */
 } Emit;
 
+/* Up to this many states, the simulator names them (start values, start = static). */
+enum { STATE_NAMED = 4096 };
+
 /* ---- C text helpers ----------------------------------------------------------------- */
 static void c_string(Buf *b, const char *s) {
   buf_putc(b, '"');
@@ -1368,6 +1371,18 @@ static void emit_start(Emit *E) {
   if (checks_start(E)) buf_puts(&b, "static int consistent_(nrt_inst *in, double t, const double *y);\n");
   if (E->transient && m->samples.len)   /* the start samples the model once */
     buf_puts(&b, "static int rhs(nrt_inst *in, double t, const double *y, double *ydot);\n");
+  if (E->transient && E->p->nstates && E->p->nstates <= STATE_NAMED) {
+    buf_printf(&b, "/* the states, as messages name them, and where their start values are */\nstatic const char *const state_names[%d] = {", E->p->nstates);
+    for (int i = 0; i < E->p->nstates; i++) { buf_puts(&b, i ? ",\n  " : "\n  "); c_string(&b, m->vars.data[E->p->states[i]].name); }
+    buf_printf(&b, "};\nstatic const char *const state_where[%d] = {", E->p->nstates);
+    for (int i = 0; i < E->p->nstates; i++) {
+      const FVar *fv = &m->vars.data[E->p->states[i]];
+      buf_puts(&b, i ? ",\n  " : "\n  ");
+      Pos at = fv->start && fv->start->pos.file ? fv->start->pos : fv->pos;
+      c_string(&b, at.file ? xprintf("%s:%d", at.file->path, at.line) : "no start value: 0");
+    }
+    buf_puts(&b, "};\n\n");
+  }
   buf_puts(&b, "/* start values: initial states and first guesses of the iterations */\n"
                "static int start(nrt_inst *in, double *y) {\n  double t = ");
   c_number(&b, m->t0);
@@ -1389,6 +1404,13 @@ static void emit_start(Emit *E) {
     free(x);
   }
   for (int i = 0; i < E->p->nstates; i++) push_line(&st, NULL, "y[%d] = V[%d];", i, E->p->states[i]);
+  if (E->transient && E->p->nstates && E->p->nstates <= STATE_NAMED) {   /* a start value that is no number, in words */
+    emit_stmts(E, &b, "  ", st.data, st.len);
+    st.len = 0;
+    buf_printf(&b, "  for (int i = 0; i < %d; i++)\n    if (!isfinite(y[i]))\n"
+                   "      return nrt_fail(&in->err, NRT_ENAN, t, \"start value of %%s is not a number (%%s)\", state_names[i], state_where[i]);\n",
+               E->p->nstates);
+  }
   for (int i = 0; i < E->p->npre; i++) push_line(&st, NULL, "in->pre[%d] = V[%d];", i, E->p->pre_vars[i]);
   emit_stmts(E, &b, "  ", st.data, st.len);
   stmts_free(&st);
@@ -1726,6 +1748,9 @@ static void emit_model(Emit *E) {
                    "  .coup_names = coup_names, .sub_rhs = sub_rhs,\n", E->nsub, E->coup.len);
   if (m->optim) buf_puts(&b, "  .optim = &optim,\n");
   if (m->analysis) buf_puts(&b, "  .linear = &linear,\n");
+  if (E->transient && strcmp(m->start, "values") != 0)
+    buf_printf(&b, "  .start_kind = %s,\n", strcmp(m->start, "static") == 0 ? "NRT_START_STATIC" : "NRT_START_STEADY");
+  if (E->transient && p->nstates && p->nstates <= STATE_NAMED) buf_puts(&b, "  .state_names = state_names,\n");
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
                  "  .output = output,%s\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",

@@ -1383,7 +1383,7 @@ static void apply_settings(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
   m->kind = task->kind;
-  m->method = "rk4"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
+  m->method = "rk4"; m->start = "values"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
   if (task->analysis) { m->dt = 0.01; return; }   /* apply_analysis, after the givens */
   for (int i = 0; task->kind != TASK_TRANSIENT && i < task->nsettings; i++)
     if (strcmp(task->settings[i].name, "loops") != 0)
@@ -1400,6 +1400,13 @@ static void apply_settings(Flat *F, Inst *root) {
       m->method = v;
       continue;
     }
+    if (strcmp(s->name, "start") == 0) {
+      const char *v = setting_ident(s);
+      if (strcmp(v, "values") && strcmp(v, "static") && strcmp(v, "steady"))
+        error_at(s->value->pos, "unknown start '%s' (values, static, steady)", v);
+      m->start = v;
+      continue;
+    }
     if (strcmp(s->name, "loops") == 0) {
       const char *v = setting_ident(s);
       if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol") && strcmp(v, "sparse"))
@@ -1413,7 +1420,7 @@ static void apply_settings(Flat *F, Inst *root) {
     else if (strcmp(s->name, "dt") == 0) m->dt = v;
     else if (strcmp(s->name, "rtol") == 0) m->rtol = v;
     else if (strcmp(s->name, "atol") == 0) m->atol = v;
-    else error_at(s->pos, "unknown transient setting '%s' (t0, t1, dt, method, rtol, atol, loops)", s->name);
+    else error_at(s->pos, "unknown transient setting '%s' (t0, t1, dt, method, rtol, atol, start, loops)", s->name);
     if (!isfinite(v)) error_at(s->value->pos, "'%s' must be a finite number", s->name);
     if ((strcmp(s->name, "dt") == 0 || strcmp(s->name, "rtol") == 0 || strcmp(s->name, "atol") == 0) && v <= 0)
       error_at(s->value->pos, "'%s' must be positive, not %g", s->name, v);

@@ -141,6 +141,7 @@ typedef struct Model {
   int sweep_param;             /* -1 if none */
   double sweep_a, sweep_b; int sweep_n;
   const char *method;          /* rk4 dopri5 cvode twolevel */
+  const char *start;           /* transient: values | static | steady (where the states start) */
   double t0, t1, dt, rtol, atol;
   const char *output;
   const char *loop_solver;     /* newton | wegstein | kinsol | NULL (auto) */

@@ -954,6 +954,14 @@ static Setting setting(Parser *P) {
   if (!equal(&name, TOK_ALGORITHM)) name = expect_name(P, "setting name");
   else advance(P);
   expect(P, TOK_EQ, "after the setting name");
+  if (equal(&P->tok, TOK_STATIC) || equal(&P->tok, TOK_STEADY)) {   /* start = static: a kind as a name */
+    Token kind = advance(P);
+    RefSeg *seg = xalloc(sizeof *seg);
+    *seg = (RefSeg){intern(equal(&kind, TOK_STATIC) ? "static" : "steady", 6), NULL, kind.pos};
+    Expr *e = new_expr(EX_REF, kind.pos);
+    e->ref = (Ref){seg, 1};
+    return (Setting){name.text, e, name.pos};
+  }
   return (Setting){name.text, expr(P), name.pos};
 }
 

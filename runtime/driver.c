@@ -137,7 +137,7 @@ static int set_param(Run *r, const char *arg) {
 /* ---- options ------------------------------------------------------------------ */
 enum { OPT_P, OPT_T0, OPT_T1, OPT_DT, OPT_METHOD, OPT_RTOL, OPT_ATOL, OPT_OUT, OPT_PLOT,
        OPT_TRACE, OPT_RESPONSE, OPT_DATA, OPT_ALGORITHM, OPT_MAXEVAL, OPT_JACOBIAN, OPT_MATRICES,
-       OPT_AMPLITUDE };
+       OPT_AMPLITUDE, OPT_START };
 
 static const struct {
   const char *name;
@@ -148,7 +148,7 @@ static const struct {
   {"--atol", OPT_ATOL, 1},   {"-o", OPT_OUT, 0},      {"--plot", OPT_PLOT, 0},
   {"--trace", OPT_TRACE, 2}, {"--response", OPT_RESPONSE, 2}, {"--data", OPT_DATA, 2},
   {"--algorithm", OPT_ALGORITHM, 2}, {"--maxeval", OPT_MAXEVAL, 2},
-  {"--jacobian", OPT_JACOBIAN, 1},
+  {"--jacobian", OPT_JACOBIAN, 1}, {"--start", OPT_START, 1},
   {"--matrices", OPT_MATRICES, 3}, {"--amplitude", OPT_AMPLITUDE, 3},
 };
 enum { NVALUE_OPTIONS = sizeof value_options / sizeof value_options[0] };
@@ -197,6 +197,12 @@ static int apply_option(Run *r, int id, const char *opt, const char *val) {
     return 0;
   case OPT_MATRICES: o->linear.matrices = val; return 0;
   case OPT_AMPLITUDE: return positive(m, opt, val, &o->linear.amplitude);
+  case OPT_START:
+    if (strcmp(val, "values") == 0) o->start = NRT_START_VALUES;
+    else if (strcmp(val, "static") == 0) o->start = NRT_START_STATIC;
+    else if (strcmp(val, "steady") == 0) o->start = NRT_START_STEADY;
+    else return usage_error(m, "--start: unknown start '%s' (values, static, steady)", val);
+    return 0;
   case OPT_OUT: o->out_path = val; return 0;
   case OPT_PLOT: o->plot_path = val; return 0;
   case OPT_TRACE: o->optim.trace = val; return 0;
@@ -305,6 +311,9 @@ static void print_help(const Run *r) {
            show_number(num, sizeof num, m->atol > 0 ? m->atol : 1e-9));
     printf("  --jacobian K     cvode's Jacobian: auto | dense | band | sparse (auto: %s)\n",
            m->jac ? "sparse" : m->band ? "band" : "dense");
+    printf("  --start S        the states start at their start values, or at the static or steady\n"
+           "                   point at t0: values | static | steady (%s)\n",
+           m->start_kind == NRT_START_STATIC ? "static" : m->start_kind == NRT_START_STEADY ? "steady" : "values");
   }
   printf("  -o FILE.csv      the results (default: %s; - is standard output)\n",
          m->output_path ? m->output_path : "standard output");
@@ -364,7 +373,7 @@ static int alloc_run(Run *r) {
   in->solver.rtol = 1e-10;
   in->solver.atol = 1e-12;
   r->o = (Options){.method = m->method, .t0 = m->t0, .t1 = m->t1, .dt = m->dt, .rtol = m->rtol,
-                   .atol = m->atol, .out_path = m->output_path};
+                   .atol = m->atol, .out_path = m->output_path, .start = m->start_kind};
   return 0;
 }
 

@@ -338,6 +338,8 @@ typedef struct nrt_model {
   const char *const *root_names;   /* per event function: "file:line: a < b" */
   int band, band_ml, band_mu;  /* band = 1: d(ydot)/dy is banded, by the plan's structure */
   const nrt_sparsity *jac;     /* non-NULL: the sparse structure of d(ydot)/dy, by the plan */
+  int start_kind;            /* NRT_START_*: where the states start */
+  const char *const *state_names;   /* per state (may be NULL) */
   /* output settings */
   const char *output_path;   /* NULL: stdout */
   int nplot; const int *plot_out;   /* indices into the outputs */
@@ -374,6 +376,18 @@ typedef struct nrt_model {
   const nrt_optim *optim;      /* NULL: the task does not optimise */
   const struct nrt_linear *linear;   /* NULL: not a linear or frequency task (linear.c) */
 } nrt_model;
+
+/* ---- equilibrium --------------------------------------------------------- */
+/* A transient's states start from their start values (NRT_START_VALUES), or
+ * at the static or steady point at t0 (transient(..., start = static)). */
+enum { NRT_START_VALUES = 0, NRT_START_STATIC = 1, NRT_START_STEADY = 2 };
+/* The states y where every derivative of m is zero at time t (the inputs
+ * at t), from y as the first guess, solved by nrt_solve_loop; a state that
+ * no derivative depends on, or whose derivative no state changes (steady
+ * motion at a given rate), keeps its value.  On success in->v holds the
+ * model's values at that point.  (equilib.c) */
+int nrt_equilibrium(const nrt_model *m, nrt_inst *in, double t, double *y, nrt_solver_stats *stats,
+                    nrt_err *err);
 
 /* ---- the two-level method ----------------------------------------------- */
 typedef struct nrt_twolevel_stats {

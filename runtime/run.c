@@ -199,6 +199,10 @@ static int run_transient(Run *r) {
     .jac = m->jac, .linsol = o->linsol,
   };
   int st = open_csv(r, "t");
+  if (!st && o->start != NRT_START_VALUES) {   /* every state at rest at t0 */
+    st = nrt_equilibrium(m, &r->in, o->t0, r->y, &r->in.newton, &r->in.err);
+    r->in.t = o->t0;
+  }
   if (!st && o->method == NRT_TWOLEVEL)
     st = nrt_twolevel(m, &r->in, &opts, 1, out_adapter, r, r->y, &r->ivp, &r->tl, &r->in.err);
   else if (!st)
@@ -216,7 +220,7 @@ int nrt_run_model(const nrt_model *m, nrt_inst *in, const nrt_ivp_opts *base, nr
                   void *ctx, nrt_ivp_stats *stats) {
   Run r = {.m = m, .in = *in, .sample = sample, .sample_ctx = ctx};
   r.o = (Options){.method = base->method, .t0 = base->t0, .t1 = base->t1, .dt = base->dt,
-                  .rtol = base->rtol, .atol = base->atol, .linsol = base->linsol};
+                  .rtol = base->rtol, .atol = base->atol, .linsol = base->linsol, .start = m->start_kind};
   r.in.err = (nrt_err){.t = NAN};
   r.in.t = r.o.t0;
   r.y = alloc_array(m->nstates, sizeof *r.y);

@@ -13,6 +13,7 @@ enum { EXIT_FAILED = 1, EXIT_USAGE = 2, DONE = -1 /* --help, --params: stop, sta
 typedef struct Options {
   int method;
   int linsol;                /* --jacobian: NRT_LS_AUTO or the one asked for */
+  int start;                 /* --start: NRT_START_* (the task's by default) */
   double t0, t1, dt, rtol, atol;
   const char *out_path;      /* NULL or "-": standard output */
   const char *plot_path;     /* --plot; NULL: the model decides */

@@ -420,7 +420,7 @@ task steady_sweep on Ehpcs {
 task step_fi on Ehpcs {
   given T = 0, Uin = step(0, 1, 0.01), pp = 21e6, pt = 0.3e6;
   find fi, Iin, Qp, Qt;
-  transient(t1 = 0.5, dt = 1e-5, method = rk4);
+  transient(t1 = 0.5, dt = 1e-5, method = rk4, start = static);
   output "step_fi.csv";
   plot fi, Iin, Qp, Qt;
 }
@@ -429,7 +429,7 @@ task step_fi on Ehpcs {
 task step_om on Ehpcs {
   given T = 0, Uin = step(0, 1, 0.01), pp = 21e6, pt = 0.3e6;
   find om, Iin, Qp, Qt;
-  transient(t1 = 0.5, dt = 1e-5, method = rk4);
+  transient(t1 = 0.5, dt = 1e-5, method = rk4, start = static);
   output "step_om.csv";
   plot om, Iin, Qp, Qt;
 }
@@ -453,7 +453,7 @@ task torque_om on Ehpcs {
 task torque_fi on Ehpcs {
   given fi = sine(1.5915e-3, 2, 0, 0), Uin = 0, pp = 21e6, pt = 0.3e6;
   find T, Iin, Qp, Qt;
-  transient(t1 = 0.5, dt = 1e-5, method = rk4);
+  transient(t1 = 0.5, dt = 1e-5, method = rk4, start = static);
   output "torque_fi.csv";
   plot T, Iin, Qp, Qt;
 }

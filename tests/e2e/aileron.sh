@@ -121,6 +121,26 @@ expect_near aileron.steady_vs_transient.p1ch "$(csv_get $R p1ch -1)" "$(csv_get 
 expect_near aileron.steady_vs_transient.Qp "$(csv_get $R Qp -1)" "$(csv_get $St Qp -1)" 5e-3
 echo "aileron: at fi = $FI1, Uin = $U1, om = 0.05: transient T = $(csv_get $R T -1), steady T = $(csv_get $St T -1) N*m; Q1ch - Q5 = $(awk -v q="$(csv_get $St Q1ch -1)" -v q5="$(csv_get $St pis.Q5 -1)" 'BEGIN { printf "%.10g", q - q5 }'), A1*vrel = $(awk -v v="$(csv_get $St pis.vrel -1)" 'BEGIN { printf "%.10g", 5.71e-3*v }') m3/s"
 
+# ---- transients that start at equilibrium (start = static) ---------------
+# hold with no load and Uin = 0, 0.5 s by RK4 at dt = 1e-5 from the static
+# point at t = 0 (--start static, as the aileron's transients start): nothing
+# moves, fi stays within 1e-9 rad of where it starts, and the pump's flow is
+# the tank's.  From the start values instead fi sags by more than 1 mrad.
+# Where it starts is the static point by a second method: static_point at
+# that fi (the static plan, not the ODE's equilibrium) needs no torque
+# (|T| below 1e-9 of the holding torque TS at fi = 0.02).
+sim hold still -p T=0 --start static --t1 0.5 --method rk4 --dt 1e-5
+moved=$(awk -F, 'NR == 2 { f = $2 } NR > 1 { d = $2 - f; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.3g", m }' $B/still.csv)
+within aileron.start_static.fi_holds "$moved" -1 1e-9
+expect_near aileron.start_static.Qp_is_Qt "$(csv_get $B/still.csv Qp 1)" "$(csv_get $B/still.csv Qt 1)" 1e-9
+sim hold sag -p T=0 --t1 0.5 --method rk4 --dt 1e-5
+sagged=$(awk -F, 'NR == 2 { f = $2 } NR > 1 { d = $2 - f; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.3g", m }' $B/sag.csv)
+within aileron.start_values.fi_sags "$sagged" 1e-3 1
+FI0=$(csv_get $B/still.csv fi 1)
+sim static_point static_at_rest -p fi="$FI0"
+within aileron.start_static.is_static_point "$(awk -v t="$(csv_get $B/static_at_rest.csv T)" -v ts="$TS" 'BEGIN { printf "%.3g", (t < 0 ? -t : t)/(ts < 0 ? -ts : ts) }')" -1 1e-9
+echo "aileron: start = static: fi = $FI0 rad moves by $moved rad over 0.5 s (from the start values: $sagged); static T there $(csv_get $B/static_at_rest.csv T) N*m"
+
 # ---- the position step (Table 1, row 3): two-level, and halving dt --------
 # step_fi with RK4 at dt = 1e-5 (the task) and 5e-6, over the first 0.25 s
 # (rise and overshoot); RK4's error is O(dt^4): halving dt changes fi by
@@ -143,6 +163,16 @@ within aileron.twolevel_vs_monolithic.Qp "$(maxrel $B/mono.csv $B/twolevel.csv Q
 mean=$(sed -n 's/.*mean \([0-9.]*\) iterations.*/\1/p' $B/twolevel.err)
 within aileron.twolevel.at_most_two_iterations "$mean" 0.999 2.001
 echo "aileron: two-level vs monolithic: fi $(maxrel $B/mono.csv $B/twolevel.csv fi), Qp $(maxrel $B/mono.csv $B/twolevel.csv Qp); mean $mean iterations per step"
+# Before the command step (the first 0.01 s) the two-level coupling has
+# nothing to follow when the states start at equilibrium; from the start
+# values the servo first settles (measured: 6.03 against 1.88 iterations
+# per step at dt = 1e-5).
+sim step_fi tl_values --t1 0.01 --method twolevel --start values --stats
+sim step_fi tl_static --t1 0.01 --method twolevel --stats
+mv_=$(sed -n 's/.*mean \([0-9.]*\) iterations.*/\1/p' $B/tl_values.err)
+ms_=$(sed -n 's/.*mean \([0-9.]*\) iterations.*/\1/p' $B/tl_static.err)
+expect_true aileron.twolevel.fewer_iterations_from_static "$ms_ < 0.5 * $mv_"
+echo "aileron: two-level over the first 0.01 s: mean $mv_ iterations per step from the start values, $ms_ from the static point"
 for f in mono half twolevel; do expect_grep aileron.finite.$f '^ok' "$(finite $B/$f.csv >$B/$f.fin; echo $B/$f.fin)"; done
 
 # ---- the hydraulic resonance ------------------------------------------------

@@ -59,3 +59,20 @@ expect_grep nosolution.names "none: error: loop 1 over x ($D/nosolution.nut:5): 
 expect_grep nosolution.iterate "last iterate: x = " $TEST_OUT/none.err
 expect_grep nosolution.relation "residual of $D/nosolution.nut:5: y + x + 1 = 0 is " $TEST_OUT/none.err
 expect_grep nosolution.advice "try: give a start value near the answer: var x = \.\.\." $TEST_OUT/none.err
+
+# transient(..., start = static): the cart at rest under F = 2: x = F/k = 0.4,
+# v = 0 from the first row to the last; from its start value it moves
+run_task $D/cart.nut rest
+expect_near cart.rest.x0 "$(csv_get $TEST_OUT/rest.csv x 1)" 0.4 1e-12
+expect_near cart.rest.x_end "$(csv_get $TEST_OUT/rest.csv x -1)" 0.4 1e-12
+expect_near cart.rest.v_end "$(csv_get $TEST_OUT/rest.csv v -1)" 0 0 1e-12
+run_task $D/cart.nut free
+expect_near cart.free.x0 "$(csv_get $TEST_OUT/free.csv x 1)" 0.1 1e-15
+run_task $D/cart.nut free --start static
+expect_near cart.option.x_end "$(csv_get $TEST_OUT/free.csv x -1)" 0.4 1e-12
+expect_status cart.option_unknown 2 "$NUTC" run $D/cart.nut -t free --start rest
+expect_grep cart.option_unknown.words "free: error: --start: unknown start 'rest' (values, static, steady)" $TEST_OUT/last.err
+
+# a start value that is not a number, named with where it is written
+expect_status badstart.status 1 "$NUTC" run $D/badstart.nut -t drain
+expect_grep badstart.words "drain: error: start value of y is not a number ($D/badstart.nut:4)" $TEST_OUT/last.err
