@@ -64,7 +64,7 @@ typedef struct Emit {
 } Emit;
 
 /* Up to this many states, the simulator names them (start values, start = static). */
-enum { STATE_NAMED = 4096 };
+enum { STATE_NAMED = 512 };
 
 /* ---- C text helpers ----------------------------------------------------------------- */
 static void c_string(Buf *b, const char *s) {
