@@ -1372,9 +1372,9 @@ static void emit_start(Emit *E) {
   if (E->transient && m->samples.len)   /* the start samples the model once */
     buf_puts(&b, "static int rhs(nrt_inst *in, double t, const double *y, double *ydot);\n");
   if (E->transient && E->p->nstates && E->p->nstates <= STATE_NAMED) {
-    buf_printf(&b, "/* the states, as messages name them, and where their start values are */\nstatic const char *const state_names[%d] = {", E->p->nstates);
+    buf_printf(&b, "/* the states, as messages name them, and where their start values are */\nstatic const char *const start_names[%d] = {", E->p->nstates);
     for (int i = 0; i < E->p->nstates; i++) { buf_puts(&b, i ? ",\n  " : "\n  "); c_string(&b, m->vars.data[E->p->states[i]].name); }
-    buf_printf(&b, "};\nstatic const char *const state_where[%d] = {", E->p->nstates);
+    buf_printf(&b, "};\nstatic const char *const start_where[%d] = {", E->p->nstates);
     for (int i = 0; i < E->p->nstates; i++) {
       const FVar *fv = &m->vars.data[E->p->states[i]];
       buf_puts(&b, i ? ",\n  " : "\n  ");
@@ -1408,7 +1408,7 @@ static void emit_start(Emit *E) {
     emit_stmts(E, &b, "  ", st.data, st.len);
     st.len = 0;
     buf_printf(&b, "  for (int i = 0; i < %d; i++)\n    if (!isfinite(y[i]))\n"
-                   "      return nrt_fail(&in->err, NRT_ENAN, t, \"start value of %%s is not a number (%%s)\", state_names[i], state_where[i]);\n",
+                   "      return nrt_fail(&in->err, NRT_ENAN, t, \"start value of %%s is not a number (%%s)\", start_names[i], start_where[i]);\n",
                E->p->nstates);
   }
   for (int i = 0; i < E->p->npre; i++) push_line(&st, NULL, "in->pre[%d] = V[%d];", i, E->p->pre_vars[i]);
@@ -1750,7 +1750,7 @@ static void emit_model(Emit *E) {
   if (m->analysis) buf_puts(&b, "  .linear = &linear,\n");
   if (E->transient && strcmp(m->start, "values") != 0)
     buf_printf(&b, "  .start_kind = %s,\n", strcmp(m->start, "static") == 0 ? "NRT_START_STATIC" : "NRT_START_STEADY");
-  if (E->transient && p->nstates && p->nstates <= STATE_NAMED) buf_puts(&b, "  .state_names = state_names,\n");
+  if (E->transient && p->nstates && p->nstates <= STATE_NAMED) buf_puts(&b, "  .state_names = start_names,\n");
   buf_printf(&b, "  .derive = derive, .start = start,\n  .solve = %s, .rhs = %s,\n  .step_done = %s, .roots = %s,\n"
                  "  .output = output,%s\n};\n\nint main(int argc, char **argv) {%s return nrt_main(&model, argc, argv); }\n",
              E->transient ? "NULL" : "solve", E->transient ? "rhs" : "NULL",
