@@ -36,6 +36,9 @@
 #define HOM_MAXSTEPS 400
 /* Corrector iterations per homotopy step. */
 #define HOM_MAXIT 12
+/* Up to this many unknowns, the fallbacks use the dense Newton whatever the
+ * loop's own solver (the sparse ones give up sooner at a square root's kink). */
+#define DENSE_FALLBACK 400
 /* Spread starts tried after the start values. */
 #define SPREAD_STARTS 3
 
@@ -49,6 +52,8 @@ typedef struct Solve {
   const nrt_solver_opts *opts;
   nrt_solver_stats st;   /* everything spent, over the stages */
   nrt_err *err;
+  int dense;             /* the fallbacks by the dense Newton (its differences step
+                            back from a domain's edge column by column) */
   char first[400];       /* the solver's own words from the start values */
   double *xlast;         /* and where it ended */
 } Solve;
@@ -65,7 +70,7 @@ static int numeric(int st) { return st == NRT_ENOCONV || st == NRT_ESINGULAR || 
 /* One run of the loop's own solver on f from x. */
 static int base(Solve *S, nrt_resfn f, void *ctx, double *x, const nrt_solver_opts *o) {
   const nrt_loop *L = S->L;
-  switch (L->solver) {
+  switch (S->dense ? NRT_LOOP_NEWTON : L->solver) {
   case NRT_LOOP_KINSOL: return nrt_kinsol(f, ctx, S->n, x, o, &S->st, S->err);
   case NRT_LOOP_SPARSE: return nrt_sparse_newton(f, ctx, S->n, x, L->S, (nrt_sparse **)L->ws, o, &S->st, S->err);
   case NRT_LOOP_KINSOL_KLU: return nrt_kinsol_klu(f, ctx, S->n, x, L->S, (nrt_kinsol_ws **)L->ws, o, &S->st, S->err);
@@ -328,6 +333,7 @@ static int stages(Solve *S, double *x, const double *x0, double *xh, double *rea
   if (!st || !numeric(st)) return st;
   snprintf(S->first, sizeof S->first, "%.399s", S->err->msg);
   memcpy(S->xlast, x, sizeof *x * (size_t)n);   /* where the solver itself ended */
+  S->dense = n <= DENSE_FALLBACK;
   if (n == 1) {
     memcpy(x, x0, sizeof *x);
     if (!solve_bracketed(S, x) && !polish(S, x, xh)) return 0;
