@@ -319,6 +319,16 @@ static bool reaches_state(Ix *X) {
   return false;
 }
 
+/* A relation differentiated more than three times (mechanics needs two:
+ * positions to accelerations) is taken for a redundancy that no number of
+ * derivatives resolves (a constraint its own derivatives imply already):
+ * the planner reports it, before the expressions grow without end. */
+static bool too_deep(Ix *X) {
+  for (int i = 0; i < X->cslots.len; i++)
+    if (X->rel_order.data[X->slots.data[X->cslots.data[i]].rel] >= 3) return true;
+  return false;
+}
+
 /* Pantelides: 1 when something was differentiated, 0 when nothing needed
  * it, -1 when a constraint is over-determined for good. */
 static int pantelides(Ix *X) {
@@ -331,7 +341,7 @@ static int pantelides(Ix *X) {
     if (s < 0 || X->slot_var.data[s] >= 0) continue;
     X->start_rel = r;
     while (!augment(X, s)) {
-      if (!reaches_state(X) || X->m->rels.len - X->nrels0 > limit) return -1;
+      if (!reaches_state(X) || X->m->rels.len - X->nrels0 > limit || too_deep(X)) return -1;
       IntVec cv = {0}, cs = {0};
       for (int i = 0; i < X->cvars.len; i++) vec_push(&cv, X->cvars.data[i]);
       for (int i = 0; i < X->cslots.len; i++) vec_push(&cs, X->cslots.data[i]);

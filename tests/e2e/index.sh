@@ -99,3 +99,7 @@ expect_near index.chain_link_force "$(get sim 'f[1]')" "$(calc 'print 49/50')" 1
 expect_near index.chain_last "$(get sim 'x[50]')" "$(calc 'print 1/50/2 + 49*0.1')" 1e-9
 "$NUTC" plan "$TEST_OUT/chain.nut" >"$TEST_OUT/chain.plan"
 expect_grep index.chain_one_state_pair "states:    2, starting at x\[1\] = 0, v\[1\] = 0" "$TEST_OUT/chain.plan"
+
+# ---- a tie its own derivatives imply already (a redundancy): diagnosed at once, not differentiated without end
+expect_status index.redundant_diagnosed 1 timeout 60 "$NUTC" plan $D/springcyl.nut
+expect_grep index.redundant_names_it "over-determined: spr.dx = x - x0 cannot hold as well" "$TEST_OUT/last.err"
