@@ -13,7 +13,11 @@
 # bench/hand/rcladder_plain.c is plain C (1/R and 1/C hoisted, one fused
 # loop): the row rcladder_plain is the generated ladder against the latter.
 #
-# Writes bench/out/rhs.csv: model,n,generated_ns,hand_ns,ratio.
+#   IR=1 sh bench/rhs.sh "1000"     # instructions per rhs (callgrind) instead
+#                                    # of ns: the same on a busy machine
+#
+# Writes bench/out/rhs.csv: model,n,generated_ns,hand_ns,ratio (IR=1:
+# instructions instead of ns).
 set -eu
 cd "$(dirname "$0")/.."
 OUT=${OUT:-bench/out}
@@ -26,11 +30,20 @@ mkdir -p "$OUT"
 csv=$OUT/rhs.csv
 echo "model,n,generated_ns,hand_ns,ratio" >"$csv"
 
+# instructions per rhs: callgrind's count at 1000 evaluations less at 0
+ir() {
+  a=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$1" 1000 ${2:-} 2>&1 >/dev/null | sed -n 's/.*Collected : *\([0-9]*\).*/\1/p')
+  b=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$1" 0 ${2:-} 2>&1 >/dev/null | sed -n 's/.*Collected : *\([0-9]*\).*/\1/p')
+  awk -v a="$a" -v b="$b" 'BEGIN { printf "%.0f", (a - b) / 1000 }'
+}
+
 # min over ROUNDS of the "ns per rhs" figure a bench binary prints
 best() {
+  if [ "${IR:-0}" != 0 ]; then shift; ir "$@"; return; fi
+  reps=$1; shift
   r=0 min=
   while [ $r -lt "$ROUNDS" ]; do
-    ns=$("$@" | sed -n 's/.* \([0-9.]*\) ns per rhs.*/\1/p')
+    ns=$("$1" "$reps" ${2:-} | sed -n 's/.* \([0-9.]*\) ns per rhs.*/\1/p')
     min=$(awk -v a="$ns" -v b="${min:-}" 'BEGIN { print (b == "" || a + 0 < b + 0) ? a : b }')
     r=$((r + 1))
   done
@@ -52,8 +65,8 @@ for m in ${MODELS:-cascade rcladder rcladder_plain}; do
     printf '%s\n#include "%s"\n' "$setup" "$PWD/bench/hand/rhsbench_hand.c" >"$base.hand.c"
     $CC $FLAGS -DHAND="\"$PWD/bench/hand/$m.c\"" "$base.hand.c" $LIBS -o "$base.hand"
     reps=$((200000000 / n))   # ~0.2 s at ~1 ns per state
-    g=$(best "$base.gen" "$reps")
-    h=$(best "$base.hand" "$reps" "$n")
+    g=$(best "$reps" "$base.gen")
+    h=$(best "$reps" "$base.hand" "$n")
     echo "$m,$n,$g,$h,$(awk -v g="$g" -v h="$h" 'BEGIN { printf "%.3f", g / h }')" | tee -a "$csv"
     rm -f "$base.gen" "$base.hand"
   done

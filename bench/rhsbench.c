@@ -3,7 +3,8 @@
  * main renamed), an instance is set up as the runtime's driver does, and
  * rhs(t, y) is called REPS times at the start values.
  *   cc -O2 -std=c11 -Iruntime -DGENERATED='"sim.c"' bench/rhsbench.c build/libnutrt.a LIBS
- *   ./a.out REPS   → "ns per rhs evaluation" and the state count */
+ *   ./a.out REPS   → "ns per rhs evaluation" and the state count
+ * (CHECKED=1: with the test of the derivatives for NaN/Inf, as CVODE calls it) */
 #define _POSIX_C_SOURCE 200809L
 #include <time.h>
 
@@ -28,6 +29,9 @@ int main(int argc, char **argv) {
   double *y = calloc((size_t)m->nstates + 1, sizeof *y), *ydot = calloc((size_t)m->nstates + 1, sizeof *ydot);
   for (int i = 0; i < m->nparams; i++) in.p[i] = m->param_defaults[i];
   in.err.t = NAN;
+  /* as RK4 calls it: the derivatives' test left to the integrator (once a
+   * step, on the new state); CHECKED=1: as CVODE and dopri5 call it */
+  in.unchecked = !(getenv("CHECKED") && atoi(getenv("CHECKED")));
   if ((m->derive && m->derive(&in)) || (m->start && m->start(&in, y))) { fprintf(stderr, "%s\n", in.err.msg); return 1; }
   if (m->rhs(&in, m->t0, y, ydot)) { fprintf(stderr, "%s\n", in.err.msg); return 1; }
   struct timespec a, b;

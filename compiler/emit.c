@@ -1032,11 +1032,11 @@ static Stmt assign_stmt(Emit *E, Step *s) {
   Buf code = {0};
   E->recip = s->rel >= 0 && E->copies && E->copies[s->rel] >= RUN_MIN;
   if (E->direct && E->ydot_of[s->var] >= 0) {
-    /* a derivative, with its finiteness test in the same statement (free
-     * beside the arithmetic; a separate pass over ydot is not) */
-    buf_printf(&code, "bad_ |= !(fabs(ydot[%d] = ", E->ydot_of[s->var]);
+    /* a derivative: rhs() tests them all after the steps, unless the
+     * integrator tests the new state instead (in->unchecked) */
+    buf_printf(&code, "ydot[%d] = ", E->ydot_of[s->var]);
     expr(E, &code, s->expr);
-    buf_puts(&code, ") <= 1.79769313486231571e308);\n");
+    buf_puts(&code, ";\n");
   } else {
     buf_printf(&code, "V[%d] = ", s->var);
     expr(E, &code, s->expr);
@@ -1484,10 +1484,12 @@ static void emit_transient_parts(Emit *E) {
   stmts_free(&st);
   fputs(b.data, out);
   free(b.data);
-  /* a test of every derivative (direct: steps() made it, s < 0) */
-  if (E->rhs_direct) fputs("  int bad = s < 0;\n", out);
-  else fprintf(out, "  int bad = 0;\n  for (int i = 0; i < %d; i++) bad |= !(fabs(ydot[i]) <= 1.79769313486231571e308);\n",
-               p->nstates);
+  /* a test of every derivative, apart from the steps (in a loop of its own
+   * it costs as much as the ladder's arithmetic: RK4 tests the new state
+   * once a step instead, in->unchecked) */
+  fprintf(out, "  int bad = 0;\n  if (!in->unchecked)\n"
+               "    for (int i = 0; i < %d; i++) bad |= !(fabs(ydot[i]) <= 1.79769313486231571e308);\n",
+          p->nstates);
   fprintf(out, "  if (bad) {  /* find the relation that made it */\n"
                "    in->diagnose = 1;\n    s = %s;\n    in->diagnose = 0;\n"
                "    return s > 0 ? s : nrt_fail(&in->err, NRT_ENAN, t, \"a derivative is not a number\");\n  }\n"
@@ -1979,9 +1981,9 @@ void emit_c(Plan *p, FILE *out) {
   /* direct: -1 when a derivative is not finite (rhs then diagnoses) */
   fprintf(E.out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t%s) {\n"
                  "  const double *restrict const P_ = in->p;\n#undef P\n#define P P_\n  in->t = t;\n%s",
-          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "", E.rhs_direct ? "  int bad_ = 0;\n" : "");
+          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "", "");
   if (body.data) fwrite(body.data, 1, body.len, E.out);
-  fprintf(E.out, "  return %s;\n}\n#undef P\n#define P (in->p)\n\n", E.rhs_direct ? "bad_ ? -1 : 0" : "0");
+  fputs("  return 0;\n}\n#undef P\n#define P (in->p)\n\n", E.out);
   free(body.data);
   free(E.funcs.data);
   if (E.transient) emit_transient_parts(&E);

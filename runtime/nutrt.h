@@ -197,6 +197,10 @@ typedef struct nrt_ivp_opts {
                                           derivatives state j enters (CVODE: KLU) */
   int linsol;                          /* CVODE's linear solver: NRT_LS_AUTO (the first of
                                           sparse, band, dense the model allows) or one of them */
+  void (*check_rhs)(void *ctx, int on);/* non-NULL: RK4 asks rhs not to test its derivatives
+                                          (on = 0; the new state is tested once a step) and
+                                          takes a step that went non-finite again with the
+                                          tests (on = 1), for rhs's message naming the relation */
 } nrt_ivp_opts;
 
 enum { NRT_LS_AUTO = 0, NRT_LS_DENSE = 1, NRT_LS_BAND = 2, NRT_LS_SPARSE = 3 };
@@ -272,6 +276,8 @@ typedef struct nrt_inst {
   double t;             /* current time */
   int diagnose;         /* set: generated code checks every computed value for
                            NaN/Inf and fails naming the relation */
+  int unchecked;        /* set: rhs leaves the test of its derivatives for NaN/Inf
+                           to the integrator (RK4: once a step, on the new state) */
   int relax;            /* set by nrt_solve_loop: loop residuals with their
                            domain extended (nrt_xsqrt, ...) */
   nrt_solver_stats newton;  /* loops solved inside the model */

@@ -311,6 +311,12 @@ static int rk4_run(ivp *v, double *y, double *work) {
       r.y = y;
       int hit, touched;
       st = rk4_step(&r, t, y, tnew - t, ynew, &touched);
+      if (!st && v->o.check_rhs && first_nonfinite(n, ynew) >= 0) {
+        /* again with rhs's tests: its message names the relation */
+        v->o.check_rhs(v->ctx, 1);
+        st = rk4_step(&r, t, y, tnew - t, ynew, &touched);
+        v->o.check_rhs(v->ctx, 0);
+      }
       if (!st && touched) memcpy(v->touch_end, v->touch, v->o.nroots * sizeof *v->touch);
       if (!st) st = step_events(v, t, y, &tnew, ynew, rk4_at, &r, touched, &hit);
       if (!st) st = check_state(v, tnew, ynew);
@@ -661,8 +667,12 @@ static int own_run(ivp *v, double *y) {
   v->kout = 0;
   int st = write_outputs(v, v->o.t0, y, NULL, NULL);
   if (!st && m > 0) st = v->o.roots(v->ctx, v->o.t0, y, v->ga);
-  if (!st && v->nintervals > 0)
-    st = v->o.method == NRT_DOPRI5 && n > 0 ? dp_run(v, y, work) : rk4_run(v, y, work);
+  if (!st && v->nintervals > 0 && v->o.method == NRT_DOPRI5 && n > 0) st = dp_run(v, y, work);
+  else if (!st && v->nintervals > 0) {
+    if (v->o.check_rhs) v->o.check_rhs(v->ctx, 0);   /* rk4_run tests each new state */
+    st = rk4_run(v, y, work);
+    if (v->o.check_rhs) v->o.check_rhs(v->ctx, 1);
+  }
   free(work);
   return st;
 }

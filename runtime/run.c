@@ -185,6 +185,9 @@ static int roots_adapter(void *ctx, double t, const double *y, double *g) {
   return st ? nrt_callback_failed(&r->in, st, "event function") : 0;
 }
 
+/* RK4's hot path: the derivatives' test off, the new state tested instead */
+static void check_rhs_adapter(void *ctx, int on) { ((Run *)ctx)->in.unchecked = !on; }
+
 static int run_transient(Run *r) {
   const nrt_model *m = r->m;
   const Options *o = &r->o;
@@ -196,7 +199,7 @@ static int run_transient(Run *r) {
     .on_step = m->step_done ? step_adapter : NULL,
     .progress = isatty(2) && !r->sample,
     .band = m->band, .band_ml = m->band_ml, .band_mu = m->band_mu,
-    .jac = m->jac, .linsol = o->linsol,
+    .jac = m->jac, .linsol = o->linsol, .check_rhs = check_rhs_adapter,
   };
   int st = open_csv(r, "t");
   if (!st && o->start != NRT_START_VALUES) {   /* every state at rest at t0 */
