@@ -311,7 +311,7 @@ static int rk4_run(ivp *v, double *y, double *work) {
       r.y = y;
       int hit, touched;
       st = rk4_step(&r, t, y, tnew - t, ynew, &touched);
-      if (!st && v->o.check_rhs && first_nonfinite(n, ynew) >= 0) {
+      if (!st && v->o.check_rhs && nrt_first_nonfinite(n, ynew) >= 0) {
         /* again with rhs's tests: its message names the relation */
         v->o.check_rhs(v->ctx, 1);
         st = rk4_step(&r, t, y, tnew - t, ynew, &touched);
