@@ -3,6 +3,7 @@
  */
 #include "build.h"
 #include "explain.h"
+#include "unitcheck.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -28,6 +29,7 @@ static const char usage[] =
   "  nutc emit  FILE [-t TASK] [-o X.c]  the generated C\n"
   "  nutc build FILE [-t TASK] -o X      a standalone simulator\n"
   "  nutc run   FILE [-t TASK] [simulator options]   build and run it; CSV on stdout\n"
+  "  any command: --units=strict (warn of what declares no unit), --units=off (no unit check)\n"
   "\n"
   "simulator options: -p name=value, --t1 T, --dt DT, --method rk4|dopri5|cvode|twolevel,\n"
   "  --rtol R, --atol A, --jacobian auto|dense|band|sparse, -o FILE.csv, --plot FILE.svg,\n"
@@ -95,10 +97,17 @@ static void phase(const char *name) {
   phase_cpu = c;
 }
 
+/* The flat model of a task whose relations are checked in units. */
+static Model *flatten_checked(Program *prog, Task *t) {
+  Model *m = flatten_task(prog, t);
+  units_check_task(prog, t);
+  return m;
+}
+
 static Plan *plan_for(Args *a, Program *prog) {
   phase("parse");
   Task *t = find_task(prog, a->task, main_file(prog));
-  Model *m = flatten_task(prog, t);
+  Model *m = flatten_checked(prog, t);
   check_methods(m);
   phase("flatten");
   Plan *p = plan_task(m);
@@ -115,6 +124,7 @@ static int cmd_check(Args *a) {
     plan_task(m);
     emit_check_params(m);
   }
+  units_check_program(prog);
   printf("%s: %d classes, %d tasks: ok\n", a->files[0], prog->classes.len, prog->tasks.len);
   return 0;
 }
@@ -122,7 +132,7 @@ static int cmd_check(Args *a) {
 static int cmd_plan(Args *a) {
   if (a->why) {
     Program *prog = load(a);
-    Model *m = flatten_task(prog, find_task(prog, a->task, main_file(prog)));
+    Model *m = flatten_checked(prog, find_task(prog, a->task, main_file(prog)));
     plan_why(m, a->why, stdout);
     return out_commit(stdout, NULL);
   }
@@ -148,7 +158,7 @@ static const char *in_path(const char *name) {
 static int cmd_graph(Args *a) {
   Program *prog = load(a);
   Task *t = find_task(prog, a->task, main_file(prog));
-  Model *m = flatten_task(prog, t);
+  Model *m = flatten_checked(prog, t);
   const char *dot = NULL;
   if (a->svg && !(dot = in_path("dot")))
     error_plain("--svg renders the graph with Graphviz, but 'dot' is not installed (Debian: apt-get install graphviz);\n"
@@ -203,6 +213,8 @@ static Args parse_args(int argc, char **argv) {
     const char *s = argv[i];
     bool has_next = i + 1 < argc;
     if (strcmp(s, "-t") == 0 && has_next) { a.task = argv[++i]; continue; }
+    if (strcmp(s, "--units=strict") == 0) { units_strict = true; continue; }
+    if (strcmp(s, "--units=off") == 0) { units_off = true; continue; }
     if (strcmp(s, "--all") == 0 && !run) { a.all = true; continue; }
     if (strcmp(s, "--svg") == 0 && !run) { a.svg = true; continue; }
     if (strcmp(s, "--why") == 0 && has_next && !run) { a.why = argv[++i]; continue; }

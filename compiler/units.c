@@ -14,6 +14,7 @@
 #include <string.h>
 #include <udunits2.h>
 
+bool units_declared;
 static ut_system *units_system;
 static HashMap units_by_text;
 
@@ -127,6 +128,7 @@ static const Unit *read_unit(const char *text, Pos pos) {
 }
 
 const Unit *unit_parse(const char *text, Pos pos) {
+  units_declared = true;
   const Unit *u = hashmap_get(&units_by_text, text);
   if (!u) {
     u = read_unit(intern_str(text), pos);

@@ -35,6 +35,7 @@ typedef struct Unit {
  * An unknown or unusable unit (a logarithmic one, a bare number) is an
  * error at pos. */
 const Unit *unit_parse(const char *text, Pos pos);
+extern bool units_declared;     /* some unit was read: the check has work */
 double unit_to_si(const Unit *u, double x);
 double unit_from_si(const Unit *u, double si);
 

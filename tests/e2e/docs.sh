@@ -149,7 +149,7 @@ fi
 
 # cli.md and the man page name every command and option nutc --help names
 "$NUTC" --help >"$DIR/help.txt"
-for word in check plan graph emit build run --why --all --svg -o -t -p --t1 --dt --method --rtol --atol --plot --stats --params \
+for word in check plan graph emit build run --why --all --svg --units=strict --units=off -o -t -p --t1 --dt --method --rtol --atol --plot --stats --params \
             NUTPATH NUTC_HOME CC NUTC_SIM_CFLAGS; do
   grep -q -- "$word" "$DIR/help.txt" || { echo "FAIL docs.help_names_$word: nutc --help does not mention it"; continue; }
   for doc in docs/cli.md docs/nutc.1; do
