@@ -23,11 +23,11 @@ use "mechanics.nut";
 /// an equation with fewer auxiliary unknowns leaves the planner no
 /// ill-conditioned inversion (e.g. the law solved for dh) to choose.
 class OrificeLaw super HydFourPort {
-  param Cd = 0.62 "discharge coefficient [-]; sharp edge, turbulent";
-  param Re_cr = 10 "critical Reynolds number [-]; Merritt: sharp-edged orifices are turbulent above ~10";
+  param Cd = 0.62 [-] "discharge coefficient [-]; sharp edge, turbulent";
+  param Re_cr = 10 [-] "critical Reynolds number [-]; Merritt: sharp-edged orifices are turbulent above ~10";
   var oil: Liquid;
-  var A "flow area [m2]", dh "hydraulic diameter [m]", Q "flow [m3/s]";
-  var rho "density at the mean pressure [kg/m3]", pcr "laminar/turbulent transition pressure drop [Pa]";
+  var A [m2] "flow area [m2]", dh [m] "hydraulic diameter [m]", Q [m3/s] "flow [m3/s]";
+  var rho [kg/m3] "density at the mean pressure [kg/m3]", pcr [Pa] "laminar/turbulent transition pressure drop [Pa]";
   fun rhom(pa, pb) = oil.rho(0.5*(pa + pb));
   fun pcrit(pa, pb, Af, df) = 0.5*rhom(pa, pb)*(Re_cr*oil.nu(0.5*(pa + pb))*pi*df/(4*Cd*Af))^2;
   fun q(pa, pb, Af, df) = Cd*Af*sqrt(2/rhom(pa, pb))*(pa - pb)/((pa - pb)^2 + pcrit(pa, pb, Af, df)^2)^0.25;
@@ -39,8 +39,8 @@ class OrificeLaw super HydFourPort {
 
 /// Variable orifice: flow area A is an input variable (kept >= Amin smoothly).
 class VariableOrifice super OrificeLaw {
-  param Amin = 1e-14 "smallest area [m2]; keeps pcr finite";
-  var Av "commanded area [m2]";
+  param Amin = 1e-14 [m2] "smallest area [m2]; keeps pcr finite";
+  var Av [m2] "commanded area [m2]";
   fun Ae(a) = sqrt(a^2 + Amin^2);
   rel Q = q(p1, p2, Ae(Av), sqrt(4*Ae(Av)/pi));
   rel A = Ae(Av);
@@ -49,7 +49,7 @@ class VariableOrifice super OrificeLaw {
 
 /// Sharp-edged orifice of diameter d.
 class SharpOrifice super OrificeLaw {
-  param d = 1e-3 "orifice diameter [m]; generic placeholder, set per instance";
+  param d = 1e-3 [m] "orifice diameter [m]; generic placeholder, set per instance";
   rel Q = q(p1, p2, pi*d^2/4, d);
   rel A = pi*d^2/4;
   rel dh = d;
@@ -58,10 +58,10 @@ class SharpOrifice super OrificeLaw {
 /// Laminar resistance (capillary, Hagen-Poiseuille): Q = (p1 - p2)/RL,
 /// RL = 128*mu*l/(pi*d^4) with mu at the mean pressure.
 class LaminarResistance super HydFourPort {
-  param l = 0.01 "length [m]; generic placeholder (a 10 mm capillary), set per instance";
-  param d = 0.5e-3 "diameter [m]; generic placeholder, set per instance";
+  param l = 0.01 [m] "length [m]; generic placeholder (a 10 mm capillary), set per instance";
+  param d = 0.5e-3 [m] "diameter [m]; generic placeholder, set per instance";
   var oil: Liquid;
-  var Q "flow [m3/s]", RL "laminar resistance [Pa*s/m3]";
+  var Q [m3/s] "flow [m3/s]", RL [Pa*s/m3] "laminar resistance [Pa*s/m3]";
   fun rl(pa, pb) = 128*oil.mu(0.5*(pa + pb))*l/(pi*d^4);
   rel p1 - p2 = rl(p1, p2)*Q;
   rel RL = rl(p1, p2);
@@ -77,13 +77,13 @@ class LaminarResistance super HydFourPort {
 ///   L = 4*rho*l/(pi*d^2).
 /// Incompressible: add an Elastance for the line's capacity.
 class Line super HydFourPort {
-  param l = 1 "length [m]; generic placeholder, set per instance";
-  param d = 8e-3 "inner diameter [m]; generic placeholder (8 mm: a 10 x 1 tube), set per instance";
-  param zeta = 1.5 "local loss coefficient (inlet + outlet) [-]; sharp inlet 0.5 + outlet 1.0 (Idelchik)";
-  param lambda = 0.04 "friction factor [-]; PHYSICS.md";
-  param Q0 = 0 "start flow [m3/s]; start value, set per task";
+  param l = 1 [m] "length [m]; generic placeholder, set per instance";
+  param d = 8e-3 [m] "inner diameter [m]; generic placeholder (8 mm: a 10 x 1 tube), set per instance";
+  param zeta = 1.5 [-] "local loss coefficient (inlet + outlet) [-]; sharp inlet 0.5 + outlet 1.0 (Idelchik)";
+  param lambda = 0.04 [-] "friction factor [-]; PHYSICS.md";
+  param Q0 = 0 [m3/s] "start flow [m3/s]; start value, set per task";
   var oil: Liquid;
-  var Q = Q0 "flow [m3/s]", rho "density [kg/m3]", RL "[Pa*s/m3]", RT "[Pa*s2/m6]", L "inertance [kg/m4]";
+  var Q = Q0 [m3/s] "flow [m3/s]", rho [kg/m3] "density [kg/m3]", RL [Pa*s/m3] "[Pa*s/m3]", RT [Pa*s2/m6] "[Pa*s2/m6]", L [kg/m4] "inertance [kg/m4]";
   fun rhom(pa, pb) = oil.rho(0.5*(pa + pb));
   fun rl(pa, pb) = 150*l*oil.nu(0.5*(pa + pb))*rhom(pa, pb)/(pi*d^4);
   fun rt(pa, pb) = 8*rhom(pa, pb)*(zeta + lambda*l/d)/(pi^2*d^4);
@@ -100,7 +100,7 @@ class Line super HydFourPort {
 /// Tee coupling IE: one pressure, Q1 enters at the left, Q2 leaves at the
 /// right and Q3 leaves at the branch.
 class Tee super HydFourPort {
-  var p3 "branch pressure [Pa]", Q3 "flow leaving at the branch [m3/s]";
+  var p3 [Pa] "branch pressure [Pa]", Q3 [m3/s] "flow leaving at the branch [m3/s]";
   alias branch = (p3, Q3) "branch port";
   rel p2 = p1;
   rel p3 = p1;
@@ -111,10 +111,10 @@ class Tee super HydFourPort {
 
 /// Volume elastance (fixed volume V): der(p) = E(p)/V*(Q1 - Q2).
 class Elastance super HydFourPort {
-  param V = 1e-4 "volume [m3]; generic placeholder, set per instance";
-  param p0 = 0 "start pressure [Pa]; start value, set per task";
+  param V = 1e-4 [m3] "volume [m3]; generic placeholder, set per instance";
+  param p0 = 0 [Pa] "start pressure [Pa]; start value, set per task";
   var oil: Liquid;
-  var p = p0 "pressure [Pa]";
+  var p = p0 [Pa] "pressure [Pa]";
   rel p1 = p;
   rel p2 = p;
   rel der(p) = oil.E(p)/V*(Q1 - Q2);
@@ -126,15 +126,15 @@ class Elastance super HydFourPort {
 /// (written with the compressibility beta(p) = 1/E(p): one division).
 /// sgn = +1 when xw > 0 enlarges the chamber.  The paper's velZ/verZ.
 class Chamber super HydFourPort {
-  param V0 = 1e-4 "volume at xw = 0 [m3], dead volume included; generic placeholder, set per instance";
-  param Aw = 0 "area of the moving wall [m2]; 0: a fixed volume until set";
+  param V0 = 1e-4 [m3] "volume at xw = 0 [m3], dead volume included; generic placeholder, set per instance";
+  param Aw = 0 [m2] "area of the moving wall [m2]; 0: a fixed volume until set";
   param sgn = 1 "+1: xw > 0 enlarges the chamber; -1: shrinks it";
-  param Ewall = 1e15 "wall modulus [Pa]: dV/V = dp/Ewall; thin tube ~ t*E_steel/D";
-  param Vmin = 0.02*V0 "smallest volume [m3]; guards a piston at its end stop";
-  param p0 = 0 "start pressure [Pa]; start value, set per task";
+  param Ewall = 1e15 [Pa] "wall modulus [Pa]: dV/V = dp/Ewall; thin tube ~ t*E_steel/D";
+  param Vmin = 0.02*V0 [m3] "smallest volume [m3]; guards a piston at its end stop";
+  param p0 = 0 [Pa] "start pressure [Pa]; start value, set per task";
   var oil: Liquid;
-  var p = p0 "pressure [Pa]", V "volume [m3]", xw "wall position [m]", vw "wall velocity [m/s]";
-  var Qw "flow displaced by the wall, leaving the liquid [m3/s]";
+  var p = p0 [Pa] "pressure [Pa]", V [m3] "volume [m3]", xw [m] "wall position [m]", vw [m/s] "wall velocity [m/s]";
+  var Qw [m3/s] "flow displaced by the wall, leaving the liquid [m3/s]";
   rel p1 = p;
   rel p2 = p;
   rel V = max(V0 + sgn*Aw*xw, Vmin);
@@ -162,22 +162,22 @@ class Chamber super HydFourPort {
 ///   Fz = -dir*rho*Q^2*cos(theta)/(Cc*w*a),  Cc = Cd/Cv
 /// (= -dir*2*Cd*Cv*w*a*dp*cos(theta) for an open slit, ~0.43*w*x*dp).
 class ServoSlit super HydFourPort {
-  param d = 4.15e-3 "spool diameter [m]; PHYSICS.md (end area 1.35e-5 m2)";
-  param k = 0.716 "slit length coefficient (fraction of the circumference) [-]; w = 9.33 mm, PHYSICS.md";
-  param w = k*pi*d "slit (port) width [m]; derived";
-  param z0 = -3e-6 "initial slit width [m]; overlap negative (the paper's z1...z4)";
+  param d = 4.15e-3 [m] "spool diameter [m]; PHYSICS.md (end area 1.35e-5 m2)";
+  param k = 0.716 [-] "slit length coefficient (fraction of the circumference) [-]; w = 9.33 mm, PHYSICS.md";
+  param w = k*pi*d [m] "slit (port) width [m]; derived";
+  param z0 = -3e-6 [m] "initial slit width [m]; overlap negative (the paper's z1...z4)";
   param dir = 1 "+1: the slit opens for z > 0; -1: it closes";
-  param cr = 6e-6 "radial clearance [m]; PHYSICS.md";
-  param re = 1e-6 "edge rounding radius [m]; PHYSICS.md";
-  param ecc = 0 "relative eccentricity of the spool [-]; 0: concentric, the smallest leakage (fully eccentric: 1, 2.5x)";
-  param Cd = 0.62 "discharge coefficient (the paper's mu) [-]; sharp-edged metering edge, Merritt (1967)";
-  param Cv = 0.98 "velocity coefficient [-]; Merritt (1967)";
-  param theta = 69*pi/180 "jet angle [rad]; von Mises 69 deg";
-  param Re_cr = 10 "critical Reynolds number of the metering edge [-]; as OrificeLaw (Merritt: turbulent above ~10)";
+  param cr = 6e-6 [m] "radial clearance [m]; PHYSICS.md";
+  param re = 1e-6 [m] "edge rounding radius [m]; PHYSICS.md";
+  param ecc = 0 [-] "relative eccentricity of the spool [-]; 0: concentric, the smallest leakage (fully eccentric: 1, 2.5x)";
+  param Cd = 0.62 [-] "discharge coefficient (the paper's mu) [-]; sharp-edged metering edge, Merritt (1967)";
+  param Cv = 0.98 [-] "velocity coefficient [-]; Merritt (1967)";
+  param theta = 69*pi/180 [rad] "jet angle [rad]; von Mises 69 deg";
+  param Re_cr = 10 [-] "critical Reynolds number of the metering edge [-]; as OrificeLaw (Merritt: turbulent above ~10)";
   var oil: Liquid;
-  var z "spool shift [m]", x "signed slit width [m]", xo "slit opening [m]", L "overlap length [m]";
-  var a "metering gap (FzQ) [m]", Q "flow from left to right [m3/s]", Fz "flow force on the spool, +z [N]";
-  var rho "density [kg/m3]", RT "turbulent resistance [Pa*s2/m6]", RL "laminar resistance [Pa*s/m3]";
+  var z [m] "spool shift [m]", x [m] "signed slit width [m]", xo [m] "slit opening [m]", L [m] "overlap length [m]";
+  var a [m] "metering gap (FzQ) [m]", Q [m3/s] "flow from left to right [m3/s]", Fz [N] "flow force on the spool, +z [N]";
+  var rho [kg/m3] "density [kg/m3]", RT [Pa*s2/m6] "turbulent resistance [Pa*s2/m6]", RL [Pa*s/m3] "laminar resistance [Pa*s/m3]";
   fun xf(zz) = z0 + dir*zz;
   fun xof(zz) = 0.5*(xf(zz) + sqrt(xf(zz)^2 + re^2));
   fun Lf(zz) = xof(zz) - xf(zz);
@@ -204,21 +204,21 @@ class ServoSlit super HydFourPort {
 /// slit from the tee to the right port (return), the tee's branch goes to the
 /// cylinder chamber.  Fz = summed flow force of both slits (Fz13, Fz24).
 class SlitPair super HydFourPort {
-  param d = 4.15e-3 "spool diameter [m]; as ServoSlit (PHYSICS.md)";
-  param k = 0.716 "slit length coefficient [-]; as ServoSlit (PHYSICS.md)";
-  param cr = 6e-6 "radial clearance [m]; as ServoSlit (PHYSICS.md)";
-  param re = 1e-6 "edge rounding radius [m]; as ServoSlit (PHYSICS.md)";
-  param Cd = 0.62 "discharge coefficient [-]; as ServoSlit";
-  param zs0 = -3e-6 "initial width of the supply slit [m] (overlap negative); as ServoSlit: 3 um overlap, aileron choice";
-  param dirs = 1 "+1: the supply slit opens for z > 0 [-]; convention";
-  param zr0 = -3e-6 "initial width of the return slit [m] (overlap negative); as ServoSlit: 3 um overlap, aileron choice";
-  param dirr = -1 "+1: the return slit opens for z > 0 [-]; convention: -1, it closes as the supply slit opens";
+  param d = 4.15e-3 [m] "spool diameter [m]; as ServoSlit (PHYSICS.md)";
+  param k = 0.716 [-] "slit length coefficient [-]; as ServoSlit (PHYSICS.md)";
+  param cr = 6e-6 [m] "radial clearance [m]; as ServoSlit (PHYSICS.md)";
+  param re = 1e-6 [m] "edge rounding radius [m]; as ServoSlit (PHYSICS.md)";
+  param Cd = 0.62 [-] "discharge coefficient [-]; as ServoSlit";
+  param zs0 = -3e-6 [m] "initial width of the supply slit [m] (overlap negative); as ServoSlit: 3 um overlap, aileron choice";
+  param dirs = 1 [-] "+1: the supply slit opens for z > 0 [-]; convention";
+  param zr0 = -3e-6 [m] "initial width of the return slit [m] (overlap negative); as ServoSlit: 3 um overlap, aileron choice";
+  param dirr = -1 [-] "+1: the return slit opens for z > 0 [-]; convention: -1, it closes as the supply slit opens";
   var oil: Liquid;
   var ss: ServoSlit(oil = oil, d = d, k = k, cr = cr, re = re, Cd = Cd, z0 = zs0, dir = dirs) "supply slit";
   var sr: ServoSlit(oil = oil, d = d, k = k, cr = cr, re = re, Cd = Cd, z0 = zr0, dir = dirr) "return slit";
   var ie: Tee "tee coupling IE to the chamber";
-  var z "spool shift [m]", Fz "flow force of the pair on the spool, +z [N]";
-  var pc "chamber pressure [Pa]", Qc "flow from the valve into the chamber [m3/s]";
+  var z [m] "spool shift [m]", Fz [N] "flow force of the pair on the spool, +z [N]";
+  var pc [Pa] "chamber pressure [Pa]", Qc [m3/s] "flow from the valve into the chamber [m3/s]";
   alias branch = (pc, Qc) "chamber port";
   rel ss.left = left;
   rel ss.right = ie.left;
@@ -239,12 +239,12 @@ class SlitPair super HydFourPort {
 /// the jet on the flapper in +h: Fh = -dir*AN*(p1 - p2), AN = pi*DN^2/4
 /// (PHYSICS.md).  The curtain area stays below the bore area while xg < DN/4.
 class NozzleFlapper super OrificeLaw {
-  param DN = 0.4e-3 "nozzle diameter [m]; assumption (Moog 30 class)";
-  param xf0 = 50.7e-6 "nozzle-flapper gap at null [m]; PHYSICS.md 'nozzle 50.7 um'";
-  param dir = 1 "+1: h > 0 closes this nozzle [-]; convention";
-  param eg = 0.2e-6 "smoothing of the gap near contact [m]; numerical, 0.4 % of the null gap";
-  param AN = pi*DN^2/4 "nozzle area [m2]; derived";
-  var h "flapper shift from the centre [m]", xg "nozzle-flapper gap [m]", Fh "jet force on the flapper, +h [N]";
+  param DN = 0.4e-3 [m] "nozzle diameter [m]; assumption (Moog 30 class)";
+  param xf0 = 50.7e-6 [m] "nozzle-flapper gap at null [m]; PHYSICS.md 'nozzle 50.7 um'";
+  param dir = 1 [-] "+1: h > 0 closes this nozzle [-]; convention";
+  param eg = 0.2e-6 [m] "smoothing of the gap near contact [m]; numerical, 0.4 % of the null gap";
+  param AN = pi*DN^2/4 [m2] "nozzle area [m2]; derived";
+  var h [m] "flapper shift from the centre [m]", xg [m] "nozzle-flapper gap [m]", Fh [N] "jet force on the flapper, +h [N]";
   fun xgf(hh) = 0.5*(xf0 - dir*hh + sqrt((xf0 - dir*hh)^2 + eg^2));
   rel Q = q(p1, p2, pi*DN*xgf(h), 2*xgf(h));
   rel xg = xgf(h);
@@ -262,14 +262,14 @@ class NozzleFlapper super OrificeLaw {
 /// spool shift z and velocity vz; outputs: pa, pb, Fhd = AN*(pa - pb) (jet
 /// force on the flapper, +h), supply flow Q1 and return flow Q2.
 class NozzleFlapperValve super HydFourPort {
-  param DN = 0.4e-3 "nozzle diameter [m]; assumption";
-  param xf0 = 50.7e-6 "nozzle-flapper gap at null [m]; PHYSICS.md";
-  param Cdf = 0.6 "nozzle (curtain) discharge coefficient [-]; aileron choice (docs/aileron.md)";
-  param Cdo = 0.8 "inlet orifice discharge coefficient [-]; aileron choice: short tube (docs/aileron.md)";
-  param d0 = sqrt(4*Cdf*DN*xf0/Cdo) "inlet orifice diameter [m]; derived: null pressure = (supply + return)/2";
-  param As = 1.35e-5 "spool end area [m2]; PHYSICS.md";
-  param Vc = 1e-7 "spool end chamber volume at null [m3]; assumption";
-  param p0 = 10.65e6 "start pressure of the end chambers [Pa]; start value: (21 + 0.3)/2 MPa, PHYSICS.md supply and return";
+  param DN = 0.4e-3 [m] "nozzle diameter [m]; assumption";
+  param xf0 = 50.7e-6 [m] "nozzle-flapper gap at null [m]; PHYSICS.md";
+  param Cdf = 0.6 [-] "nozzle (curtain) discharge coefficient [-]; aileron choice (docs/aileron.md)";
+  param Cdo = 0.8 [-] "inlet orifice discharge coefficient [-]; aileron choice: short tube (docs/aileron.md)";
+  param d0 = sqrt(4*Cdf*DN*xf0/Cdo) [m] "inlet orifice diameter [m]; derived: null pressure = (supply + return)/2";
+  param As = 1.35e-5 [m2] "spool end area [m2]; PHYSICS.md";
+  param Vc = 1e-7 [m3] "spool end chamber volume at null [m3]; assumption";
+  param p0 = 10.65e6 [Pa] "start pressure of the end chambers [Pa]; start value: (21 + 0.3)/2 MPa, PHYSICS.md supply and return";
   var oil: Liquid;
   var ora: SharpOrifice(oil = oil, d = d0, Cd = Cdo) "inlet orifice R_a";
   var orb: SharpOrifice(oil = oil, d = d0, Cd = Cdo) "inlet orifice R_b";
@@ -277,8 +277,8 @@ class NozzleFlapperValve super HydFourPort {
   var chb: Chamber(oil = oil, V0 = Vc, Aw = As, sgn = 1, p0 = p0) "spool end chamber b (-z end)";
   var nza: NozzleFlapper(oil = oil, DN = DN, xf0 = xf0, Cd = Cdf, dir = -1) "nozzle N_a";
   var nzb: NozzleFlapper(oil = oil, DN = DN, xf0 = xf0, Cd = Cdf, dir = 1) "nozzle N_b";
-  var h "flapper shift [m]", z "spool shift [m]", vz "spool velocity [m/s]";
-  var pa "pressure in chamber a [Pa]", pb "pressure in chamber b [Pa]", Fhd "jet force on the flapper, +h [N]";
+  var h [m] "flapper shift [m]", z [m] "spool shift [m]", vz [m/s] "spool velocity [m/s]";
+  var pa [Pa] "pressure in chamber a [Pa]", pb [Pa] "pressure in chamber b [Pa]", Fhd [N] "jet force on the flapper, +h [N]";
   // supply tee (IE1): both inlet orifices at the supply pressure
   rel ora.p1 = p1;
   rel orb.p1 = p1;
@@ -308,12 +308,12 @@ class NozzleFlapperValve super HydFourPort {
 /// The stroke stops (+-1.25 mm, PHYSICS.md) are not modelled: with the
 /// current saturation of the flight control computer the spool stays inside.
 class Spool super Element {
-  param ms = 5e-3 "spool mass [kg]; PHYSICS.md";
-  param As = 1.35e-5 "end area [m2]; PHYSICS.md";
-  param bs = 0.5 "viscous damping [N*s/m]; annulus: mu*pi*d*l/cr";
-  var z = 0 "spool shift from hydraulic null (the paper's zsp) [m]", v = 0 "spool velocity [m/s]";
-  var pa "pressure at the +z end [Pa]", pb "pressure at the -z end [Pa]";
-  var Fz "flow force of the slits, +z [N]", Fw "feedback spring force on the spool, acting in -z [N]";
+  param ms = 5e-3 [kg] "spool mass [kg]; PHYSICS.md";
+  param As = 1.35e-5 [m2] "end area [m2]; PHYSICS.md";
+  param bs = 0.5 [N*s/m] "viscous damping [N*s/m]; annulus: mu*pi*d*l/cr";
+  var z = 0 [m] "spool shift from hydraulic null (the paper's zsp) [m]", v = 0 [m/s] "spool velocity [m/s]";
+  var pa [Pa] "pressure at the +z end [Pa]", pb [Pa] "pressure at the -z end [Pa]";
+  var Fz [N] "flow force of the slits, +z [N]", Fw [N] "feedback spring force on the spool, acting in -z [N]";
   rel der(z) = v;
   rel ms*der(v) = As*(pb - pa) + Fz - Fw - bs*v;
 }
@@ -323,14 +323,14 @@ class Spool super Element {
 /// Seal friction (O-ring, smooth Stribeck), Coulomb level growing with the
 /// pressures it seals: Fc = Fc0 + kp*(pa+ + pb+), Fbrk = fbr*Fc.
 class SealFriction super Element {
-  param Fc0 = 100 "Coulomb friction at zero pressure [N]; generic placeholder (an O-ring of ~50 mm), set per instance";
-  param kp = 1e-5 "pressure coefficient [N/Pa] (= m2); generic placeholder, set per instance";
-  param fbr = 1.3 "breakaway / Coulomb ratio [-]; typical elastomer seal 1.2-1.5 (assumption)";
-  param vbrk = 5e-3 "breakaway velocity [m/s]; typical 1-10 mm/s (assumption)";
-  param f = 0 "viscous coefficient [N*s/m]; 0: none unless set";
+  param Fc0 = 100 [N] "Coulomb friction at zero pressure [N]; generic placeholder (an O-ring of ~50 mm), set per instance";
+  param kp = 1e-5 [N/Pa] "pressure coefficient [N/Pa] (= m2); generic placeholder, set per instance";
+  param fbr = 1.3 [-] "breakaway / Coulomb ratio [-]; typical elastomer seal 1.2-1.5 (assumption)";
+  param vbrk = 5e-3 [m/s] "breakaway velocity [m/s]; typical 1-10 mm/s (assumption)";
+  param f = 0 [N*s/m] "viscous coefficient [N*s/m]; 0: none unless set";
   var law: StribeckLaw(vbrk = vbrk, f = f);
-  var v "sliding velocity [m/s]", pa "sealed pressure a [Pa]", pb "sealed pressure b [Pa]";
-  var Fc "Coulomb level [N]", F "friction force, opposing v [N]";
+  var v [m/s] "sliding velocity [m/s]", pa [Pa] "sealed pressure a [Pa]", pb [Pa] "sealed pressure b [Pa]";
+  var Fc [N] "Coulomb level [N]", F [N] "friction force, opposing v [N]";
   rel Fc = Fc0 + kp*(max(pa, 0) + max(pb, 0));
   rel F = law.F(v, Fc, fbr*Fc);
 }
@@ -348,24 +348,24 @@ class SealFriction super Element {
 /// StribeckLaw and its two shapes of vrel (sSt, sC): the same forces as
 /// three SealFriction elements, with one exp and one tanh instead of three.
 class Piston super Element {
-  param A1 = 5.71e-3 "active area, chamber 1 [m2]; PHYSICS.md";
-  param A2 = 5.71e-3 "active area, chamber 2 [m2]; PHYSICS.md";
-  param mpi = 8 "mass of piston with rod [kg]; aileron choice: piston + 0.5 m steel rod (docs/aileron.md)";
-  param cv = 1.7e4 "viscous friction [N*s/m]; PHYSICS.md";
-  param Fcp = 200 "piston seal Coulomb friction at zero pressure [N]; aileron choice (docs/aileron.md)";
-  param kpp = 2e-5 "piston seal pressure coefficient [m2]; aileron choice (docs/aileron.md)";
-  param Fcr = 150 "rod seal Coulomb friction at zero pressure [N]; aileron choice (docs/aileron.md)";
-  param kpr = 1e-5 "rod seal pressure coefficient [m2]; aileron choice (docs/aileron.md)";
-  param fbr = 1.3 "breakaway / Coulomb ratio of the seals [-]; as SealFriction";
-  param vbrk = 5e-3 "breakaway velocity [m/s]; as SealFriction (the aileron model sets 0.025)";
+  param A1 = 5.71e-3 [m2] "active area, chamber 1 [m2]; PHYSICS.md";
+  param A2 = 5.71e-3 [m2] "active area, chamber 2 [m2]; PHYSICS.md";
+  param mpi = 8 [kg] "mass of piston with rod [kg]; aileron choice: piston + 0.5 m steel rod (docs/aileron.md)";
+  param cv = 1.7e4 [N*s/m] "viscous friction [N*s/m]; PHYSICS.md";
+  param Fcp = 200 [N] "piston seal Coulomb friction at zero pressure [N]; aileron choice (docs/aileron.md)";
+  param kpp = 2e-5 [m2] "piston seal pressure coefficient [m2]; aileron choice (docs/aileron.md)";
+  param Fcr = 150 [N] "rod seal Coulomb friction at zero pressure [N]; aileron choice (docs/aileron.md)";
+  param kpr = 1e-5 [m2] "rod seal pressure coefficient [m2]; aileron choice (docs/aileron.md)";
+  param fbr = 1.3 [-] "breakaway / Coulomb ratio of the seals [-]; as SealFriction";
+  param vbrk = 5e-3 [m/s] "breakaway velocity [m/s]; as SealFriction (the aileron model sets 0.025)";
   var law: StribeckLaw(vbrk = vbrk) "friction law of the three seals";
-  var p1ch "pressure, chamber 1 [Pa]", p2ch "pressure, chamber 2 [Pa]";
-  var vpi = 0 "piston velocity [m/s]", vcy "cylinder body velocity [m/s]", vrel "piston velocity relative to the body [m/s]";
-  var Fpir "force from the piston to the rod [N]", Fb "force on the cylinder body [N]";
-  var Ffpi "piston seal friction [N]", Ffr "rod seal friction [N]";
-  var Fcpi "Coulomb level of the piston seal [N]", Fcr1 "of the rod seal at chamber 1 [N]", Fcr2 "of the rod seal at chamber 2 [N]";
-  var sSt "Stribeck shape of vrel [-]", sC "Coulomb shape of vrel [-]";
-  var Q1pf "flow absorbed by chamber 1's growth [m3/s]", Q2pf "flow expelled by chamber 2's shrinking [m3/s]";
+  var p1ch [Pa] "pressure, chamber 1 [Pa]", p2ch [Pa] "pressure, chamber 2 [Pa]";
+  var vpi = 0 [m/s] "piston velocity [m/s]", vcy [m/s] "cylinder body velocity [m/s]", vrel [m/s] "piston velocity relative to the body [m/s]";
+  var Fpir [N] "force from the piston to the rod [N]", Fb [N] "force on the cylinder body [N]";
+  var Ffpi [N] "piston seal friction [N]", Ffr [N] "rod seal friction [N]";
+  var Fcpi [N] "Coulomb level of the piston seal [N]", Fcr1 [N] "of the rod seal at chamber 1 [N]", Fcr2 [N] "of the rod seal at chamber 2 [N]";
+  var sSt [-] "Stribeck shape of vrel [-]", sC [-] "Coulomb shape of vrel [-]";
+  var Q1pf [m3/s] "flow absorbed by chamber 1's growth [m3/s]", Q2pf [m3/s] "flow expelled by chamber 2's shrinking [m3/s]";
   rel vrel = vpi - vcy;
   rel Fcpi = Fcp + kpp*(max(p1ch, 0) + max(p2ch, 0));
   rel Fcr1 = Fcr + kpr*max(p1ch, 0);
@@ -384,14 +384,14 @@ class Piston super Element {
 /// (left port) to chamber 2 (right port), a deliberate leak that damps the
 /// load resonance (the paper's piston with Q5).
 class PistonOrifice super SharpOrifice {
-  param d = 0.1e-3 "orifice diameter [m]; aileron choice: ~0.05 L/min at 10 MPa (docs/aileron.md)";
+  param d = 0.1e-3 [m] "orifice diameter [m]; aileron choice: ~0.05 L/min at 10 MPa (docs/aileron.md)";
 }
 
 /// Piston rod elasticity er (with the linkage up to the crank pin), spring
 /// and damper; left = piston side, right = rod end.
 class RodElasticity super SpringDamper {
-  param c = 1.87e7 "stiffness [N/m]; PHYSICS.md linkage stiffness";
-  param d = 1.48e4 "damping [N*s/m]; 2 % of critical with the reflected aileron inertia";
+  param c = 1.87e7 [N/m] "stiffness [N/m]; PHYSICS.md linkage stiffness";
+  param d = 1.48e4 [N*s/m] "damping [N*s/m]; 2 % of critical with the reflected aileron inertia";
 }
 
 /// Cylinder without piston (the paper's CY: fixing FI with backlash BL,
@@ -399,13 +399,13 @@ class RodElasticity super SpringDamper {
 /// Fb: force on the body from inside; Ffix: force into the fixing.
 /// Flange and lid deformation are lumped into the chambers' wall modulus.
 class CylinderFixing super Element {
-  param mcy = 12 "mass of the cylinder body [kg]; assumption";
-  param kfix = 1.25e7 "fixing (mount) stiffness [N/m]; PHYSICS.md";
-  param bfix = 5e-5 "fixing backlash, total [m]; assumption (bearing play)";
-  param dfix = 1.2e4 "fixing damping [N*s/m]; 2 % of critical with the reflected aileron inertia";
+  param mcy = 12 [kg] "mass of the cylinder body [kg]; assumption";
+  param kfix = 1.25e7 [N/m] "fixing (mount) stiffness [N/m]; PHYSICS.md";
+  param bfix = 5e-5 [m] "fixing backlash, total [m]; assumption (bearing play)";
+  param dfix = 1.2e4 [N*s/m] "fixing damping [N*s/m]; 2 % of critical with the reflected aileron inertia";
   var law: BacklashLaw(b = bfix, c = kfix, d = dfix);
-  var xcy = 0 "body displacement [m]", vcy = 0 "body velocity [m/s]";
-  var Fb "force on the body from inside [N]", Ffix "force from the body into the fixing [N]";
+  var xcy = 0 [m] "body displacement [m]", vcy = 0 [m/s] "body velocity [m/s]";
+  var Fb [N] "force on the body from inside [N]", Ffix [N] "force from the body into the fixing [N]";
   rel der(xcy) = vcy;
   rel mcy*der(vcy) = Fb - Ffix;
   rel Ffix = law.F(xcy, vcy);

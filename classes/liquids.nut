@@ -29,24 +29,29 @@ use "ports.nut";
 /// defaults are those of HLP22).  Functions of pressure p [Pa, gauge]:
 /// beta(p) [1/Pa], E(p) = 1/beta(p) [Pa], rho(p) [kg/m3], nu(p) [m2/s], mu(p) [Pa*s].
 class Liquid {
+  // The correlations take numbers: T, Ta, Tb are the numbers of degC and
+  // nu_a, nu_b those of cSt, so they declare no unit (and are not checked);
+  // a unit written on them (T = 60 [degC]) draws a warning, as it would be
+  // converted to SI (333.15).
+  param patm = 1e5 [Pa] "atmospheric pressure [Pa]; the reference of the air content";
   param T = 40 "temperature [degC]; PHYSICS.md: oil at 40 degC";
-  param air = 0.005 "undissolved air, volume fraction at atmospheric pressure [-]; PHYSICS.md: 0 ... 0.05";
-  param kappa = 1.0 "polytropic exponent of the air [-]; 1 isothermal (slow) ... 1.4 adiabatic (fast)";
-  param rho15 = 870 "density at 15 degC, atmospheric [kg/m3]; PHYSICS.md: 863-881 for HLP";
-  param alfa = (4 + 0.1*T)*1e-4 "volumetric thermal expansion [1/K]; PHYSICS.md";
-  param Af = 14 - 0.1*(T - 20) "pressure slope of the liquid bulk modulus [-]; PHYSICS.md (HLP22 and heavier)";
-  param Bf = (18.4 - 0.10*(T - 20))*1e8 "liquid bulk modulus at p = 0 [Pa]; PHYSICS.md (HLP22 and heavier)";
+  param air = 0.005 [-] "undissolved air, volume fraction at atmospheric pressure [-]; PHYSICS.md: 0 ... 0.05";
+  param kappa = 1.0 [-] "polytropic exponent of the air [-]; 1 isothermal (slow) ... 1.4 adiabatic (fast)";
+  param rho15 = 870 [kg/m3] "density at 15 degC, atmospheric [kg/m3]; PHYSICS.md: 863-881 for HLP";
+  param alfa = (4 + 0.1*T)*1e-4 [1/K] "volumetric thermal expansion [1/K]; PHYSICS.md";
+  param Af = 14 - 0.1*(T - 20) [-] "pressure slope of the liquid bulk modulus [-]; PHYSICS.md (HLP22 and heavier)";
+  param Bf = (18.4 - 0.10*(T - 20))*1e8 [Pa] "liquid bulk modulus at p = 0 [Pa]; PHYSICS.md (HLP22 and heavier)";
   param nu_a = 22 "viscosity point a [cSt]; ISO VG 22: 22 cSt at 40 degC (ISO 3448)";
   param Ta = 40 "temperature of point a [degC]; ISO 3448 reference temperature";
   param nu_b = 4.3 "viscosity point b [cSt]; typical HLP22 (VI ~ 100) datasheet value at 100 degC";
   param Tb = 100 "temperature of point b [degC]; the datasheet (ASTM D445) second point";
-  param WB = (log10(log10(nu_a + 0.7)) - log10(log10(nu_b + 0.7)))/(log10(Tb + 273.15) - log10(Ta + 273.15)) "Walther slope B [-]; derived: the line through both points (ASTM D341)";
-  param WA = log10(log10(nu_a + 0.7)) + WB*log10(Ta + 273.15) "Walther constant A [-]; derived (ASTM D341)";
-  param nuT = (pow(10, pow(10, WA - WB*log10(T + 273.15))) - 0.7)*1e-6 "kinematic viscosity at T, atmospheric, no air [m2/s]; derived: Walther at T";
-  param nucap = 2.5*nuT "upper limit of nu(p) [m2/s]; PHYSICS.md";
+  param WB = (log10(log10(nu_a + 0.7)) - log10(log10(nu_b + 0.7)))/(log10(Tb + 273.15) - log10(Ta + 273.15)) [-] "Walther slope B [-]; derived: the line through both points (ASTM D341)";
+  param WA = log10(log10(nu_a + 0.7)) + WB*log10(Ta + 273.15) [-] "Walther constant A [-]; derived (ASTM D341)";
+  param nuT = (pow(10, pow(10, WA - WB*log10(T + 273.15))) - 0.7)*1e-6 [m2/s] "kinematic viscosity at T, atmospheric, no air [m2/s]; derived: Walther at T";
+  param nucap = 2.5*nuT [m2/s] "upper limit of nu(p) [m2/s]; PHYSICS.md";
   fun pc(p) = max(p, -0.9e5);
   fun betaf(p) = 1/(Af*pc(p) + Bf);
-  fun betaa(p) = air/kappa*1e5/(pc(p) + 1e5)^2;
+  fun betaa(p) = air/kappa*patm/(pc(p) + patm)^2;
   fun beta(p) = betaf(p) + betaa(p);
   fun E(p) = 1/beta(p);
   fun rho(p) = rho15/(1 + alfa*(T - 15))*(1 + p*beta(p));
@@ -58,14 +63,14 @@ class Liquid {
 class HLP22 super Liquid {
   param nu_a = 22 "[cSt] at 40 degC; ISO 3448 VG 22 mid-point";
   param nu_b = 4.3 "[cSt] at 100 degC; typical HLP22 datasheet (VI ~ 100)";
-  param rho15 = 870 "[kg/m3]; typical HLP22 datasheet";
+  param rho15 = 870 [kg/m3] "[kg/m3]; typical HLP22 datasheet";
 }
 
 /// HLP46: mineral hydraulic oil DIN 51524-2 HLP, ISO VG 46.
 class HLP46 super Liquid {
   param nu_a = 46 "[cSt] at 40 degC; ISO 3448 VG 46 mid-point";
   param nu_b = 6.8 "[cSt] at 100 degC; typical HLP46 datasheet (VI ~ 100)";
-  param rho15 = 875 "[kg/m3]; typical HLP46 datasheet";
+  param rho15 = 875 [kg/m3] "[kg/m3]; typical HLP46 datasheet";
 }
 
 /// MIL5606: aviation mineral hydraulic fluid of the MIL-PRF-5606 class (red oil).
@@ -79,9 +84,9 @@ class HLP46 super Liquid {
 class MIL5606 super Liquid {
   param nu_a = 14.1 "[cSt] at 40 degC; typical MIL-PRF-5606H (limit >= 13.2)";
   param nu_b = 5.3 "[cSt] at 100 degC; typical MIL-PRF-5606H (limit >= 4.9)";
-  param rho15 = 872 "[kg/m3]; typical MIL-PRF-5606H datasheet (0.86-0.88)";
-  param Af = 11 - 0.1*(T - 20) "[-]; assumption: light oil, smaller slope than HLP";
-  param Bf = (16.5 - 0.10*(T - 20))*1e8 "[Pa]; assumption: ~10 % below HLP";
+  param rho15 = 872 [kg/m3] "[kg/m3]; typical MIL-PRF-5606H datasheet (0.86-0.88)";
+  param Af = 11 - 0.1*(T - 20) [-] "[-]; assumption: light oil, smaller slope than HLP";
+  param Bf = (16.5 - 0.10*(T - 20))*1e8 [Pa] "[Pa]; assumption: ~10 % below HLP";
 }
 
 /// Skydrol: fire-resistant phosphate-ester aviation fluid, SAE AS1241 type IV
@@ -95,14 +100,14 @@ class Skydrol super Liquid {
   param Ta = 37.8 "[degC] (100 F); the datasheet point";
   param nu_b = 3.9 "[cSt] at 98.9 degC; typical SAE AS1241 type IV datasheet";
   param Tb = 98.9 "[degC] (210 F); the datasheet point";
-  param rho15 = 1010 "[kg/m3]; ~1.00 g/cm3 at 25 degC, extrapolated to 15 degC";
-  param alfa = (5 + 0.1*T)*1e-4 "[1/K]; assumption";
+  param rho15 = 1010 [kg/m3] "[kg/m3]; ~1.00 g/cm3 at 25 degC, extrapolated to 15 degC";
+  param alfa = (5 + 0.1*T)*1e-4 [1/K] "[1/K]; assumption";
 }
 
 /// Small checks of the liquid laws (run with `nutc run liquids.nut -t NAME`).
 class LiquidProbe {
   var oil: Liquid;
-  var p = 10e6 "pressure [Pa]", E "bulk modulus [Pa]", rho "density [kg/m3]", nu "kinematic viscosity [m2/s]";
+  var p = 10e6 [Pa] "pressure [Pa]", E [Pa] "bulk modulus [Pa]", rho [kg/m3] "density [kg/m3]", nu [m2/s] "kinematic viscosity [m2/s]";
   rel E = oil.E(p);
   rel rho = oil.rho(p);
   rel nu = oil.nu(p);

@@ -54,8 +54,8 @@ class BacklashLaw {
 
 /// Mass: m*der(v) = F1 - F2; both ports move with v.
 class Mass super TransFourPort {
-  param m = 1 "mass [kg]; generic placeholder, set per instance";
-  var v = 0 "velocity [m/s]";
+  param m = 1 [kg] "mass [kg]; generic placeholder, set per instance";
+  var v = 0 [m/s] "velocity [m/s]";
   rel m*der(v) = F1 - F2;
   rel v1 = v;
   rel v2 = v;
@@ -63,8 +63,8 @@ class Mass super TransFourPort {
 
 /// Linear spring, deflection state dx (compression for v1 > v2).
 class Spring super TransFourPort {
-  param c = 1e6 "stiffness [N/m]; generic placeholder, set per instance";
-  var dx = 0 "deflection [m]";
+  param c = 1e6 [N/m] "stiffness [N/m]; generic placeholder, set per instance";
+  var dx = 0 [m] "deflection [m]";
   rel der(dx) = v1 - v2;
   rel F1 = c*dx;
   rel F2 = F1;
@@ -72,16 +72,16 @@ class Spring super TransFourPort {
 
 /// Linear damper.
 class Damper super TransFourPort {
-  param d = 1e3 "damping [N*s/m]; generic placeholder, set per instance";
+  param d = 1e3 [N*s/m] "damping [N*s/m]; generic placeholder, set per instance";
   rel F1 = d*(v1 - v2);
   rel F2 = F1;
 }
 
 /// Spring and damper in parallel (Kelvin-Voigt), deflection state dx.
 class SpringDamper super TransFourPort {
-  param c = 1e6 "stiffness [N/m]; generic placeholder, set per instance";
-  param d = 0 "damping [N*s/m]; 0: none unless set";
-  var dx = 0 "deflection [m]";
+  param c = 1e6 [N/m] "stiffness [N/m]; generic placeholder, set per instance";
+  param d = 0 [N*s/m] "damping [N*s/m]; 0: none unless set";
+  var dx = 0 [m] "deflection [m]";
   rel der(dx) = v1 - v2;
   rel F1 = c*dx + d*(v1 - v2);
   rel F2 = F1;
@@ -89,10 +89,10 @@ class SpringDamper super TransFourPort {
 
 /// Smooth Stribeck friction between the two ports (relative velocity v1 - v2).
 class Friction super TransFourPort {
-  param Fc = 100 "Coulomb force [N]; generic placeholder, set per instance";
-  param Fbrk = 1.3*Fc "breakaway force [N]; typical 1.2-1.5 Fc (assumption)";
-  param vbrk = 0.01 "breakaway velocity [m/s]; generic placeholder, set per instance";
-  param f = 0 "viscous coefficient [N*s/m]; 0: none unless set";
+  param Fc = 100 [N] "Coulomb force [N]; generic placeholder, set per instance";
+  param Fbrk = 1.3*Fc [N] "breakaway force [N]; typical 1.2-1.5 Fc (assumption)";
+  param vbrk = 0.01 [m/s] "breakaway velocity [m/s]; generic placeholder, set per instance";
+  param f = 0 [N*s/m] "viscous coefficient [N*s/m]; 0: none unless set";
   var law: StribeckLaw(vbrk = vbrk, f = f);
   rel F1 = law.F(v1 - v2, Fc, Fbrk);
   rel F2 = F1;
@@ -100,11 +100,11 @@ class Friction super TransFourPort {
 
 /// Backlash with elastic contact between the two ports, deflection state dx.
 class Backlash super TransFourPort {
-  param b = 1e-4 "total play [m]; generic placeholder, set per instance";
-  param c = 1e7 "contact stiffness [N/m]; generic placeholder, set per instance";
-  param d = 0 "contact damping [N*s/m]; 0: none unless set";
+  param b = 1e-4 [m] "total play [m]; generic placeholder, set per instance";
+  param c = 1e7 [N/m] "contact stiffness [N/m]; generic placeholder, set per instance";
+  param d = 0 [N*s/m] "contact damping [N*s/m]; 0: none unless set";
   var law: BacklashLaw(b = b, c = c, d = d);
-  var dx = 0 "relative displacement [m]";
+  var dx = 0 [m] "relative displacement [m]";
   rel der(dx) = v1 - v2;
   rel F1 = law.F(dx, v1 - v2);
   rel F2 = F1;
@@ -114,8 +114,8 @@ class Backlash super TransFourPort {
 
 /// Rotational inertia: J*der(om) = T1 - T2.
 class Inertia super RotFourPort {
-  param J = 1 "moment of inertia [kg*m2]; generic placeholder, set per instance";
-  var om = 0 "angular velocity [rad/s]";
+  param J = 1 [kg*m2] "moment of inertia [kg*m2]; generic placeholder, set per instance";
+  var om = 0 [rad/s] "angular velocity [rad/s]";
   rel J*der(om) = T1 - T2;
   rel om1 = om;
   rel om2 = om;
@@ -123,9 +123,9 @@ class Inertia super RotFourPort {
 
 /// Torsion spring and damper, twist state dfi.
 class TorsionSpring super RotFourPort {
-  param c = 1e5 "torsional stiffness [N*m/rad]; generic placeholder, set per instance";
-  param d = 0 "torsional damping [N*m*s/rad]; 0: none unless set";
-  var dfi = 0 "twist [rad]";
+  param c = 1e5 [N*m/rad] "torsional stiffness [N*m/rad]; generic placeholder, set per instance";
+  param d = 0 [N*m*s/rad] "torsional damping [N*m*s/rad]; 0: none unless set";
+  var dfi = 0 [rad] "twist [rad]";
   rel der(dfi) = om1 - om2;
   rel T1 = c*dfi + d*(om1 - om2);
   rel T2 = T1;
@@ -133,17 +133,17 @@ class TorsionSpring super RotFourPort {
 
 /// Rotational damper.
 class RotDamper super RotFourPort {
-  param d = 1 "damping [N*m*s/rad]; generic placeholder, set per instance";
+  param d = 1 [N*m*s/rad] "damping [N*m*s/rad]; generic placeholder, set per instance";
   rel T1 = d*(om1 - om2);
   rel T2 = T1;
 }
 
 /// Smooth Stribeck friction torque (relative angular velocity om1 - om2).
 class RotFriction super RotFourPort {
-  param Tc = 10 "Coulomb torque [N*m]; generic placeholder, set per instance";
-  param Tbrk = 1.3*Tc "breakaway torque [N*m]; typical 1.2-1.5 Tc (assumption)";
-  param ombrk = 0.01 "breakaway angular velocity [rad/s]; generic placeholder, set per instance";
-  param f = 0 "viscous coefficient [N*m*s/rad]; 0: none unless set";
+  param Tc = 10 [N*m] "Coulomb torque [N*m]; generic placeholder, set per instance";
+  param Tbrk = 1.3*Tc [N*m] "breakaway torque [N*m]; typical 1.2-1.5 Tc (assumption)";
+  param ombrk = 0.01 [rad/s] "breakaway angular velocity [rad/s]; generic placeholder, set per instance";
+  param f = 0 [N*m*s/rad] "viscous coefficient [N*m*s/rad]; 0: none unless set";
   var law: StribeckLaw(vbrk = ombrk, f = f);
   rel T1 = law.F(om1 - om2, Tc, Tbrk);
   rel T2 = T1;
@@ -152,11 +152,11 @@ class RotFriction super RotFourPort {
 /// Torsion elasticity with backlash (elastic contact): the play b in series
 /// with the torsional stiffness c; twist state fibl.
 class RotBacklash super RotFourPort {
-  param b = 1e-4 "total angular play [rad]; generic placeholder, set per instance";
-  param c = 1e6 "torsional stiffness in contact [N*m/rad]; generic placeholder, set per instance";
-  param d = 0 "torsional damping in contact [N*m*s/rad]; 0: none unless set";
+  param b = 1e-4 [rad] "total angular play [rad]; generic placeholder, set per instance";
+  param c = 1e6 [N*m/rad] "torsional stiffness in contact [N*m/rad]; generic placeholder, set per instance";
+  param d = 0 [N*m*s/rad] "torsional damping in contact [N*m*s/rad]; 0: none unless set";
   var law: BacklashLaw(b = b, c = c, d = d);
-  var fibl = 0 "twist including the play [rad]";
+  var fibl = 0 [rad] "twist including the play [rad]";
   rel der(fibl) = om1 - om2;
   rel T1 = law.F(fibl, om1 - om2);
   rel T2 = T1;
@@ -173,11 +173,11 @@ class RotBacklash super RotFourPort {
 ///   kFr(fic) = kvr(fic)  (virtual work; friction is a separate element).
 /// Left port (Fr, vr): translational, rod side; right port (TFr, omc): shaft.
 class Crank super Element {
-  param r = 0.155 "crank radius (lever arm) [m]; PHYSICS.md lever arm";
-  param L0 = 0.45 "actuator eye-to-pin length at mid stroke [m]; aileron choice (docs/aileron.md)";
-  var Fr "rod force on the crank pin, along the actuator [N]", vr "rod end velocity [m/s]";
-  var TFr "crank torque from the rod force [N*m]", omc "crank angular velocity [rad/s]";
-  var fic "crank angle [rad]", xr "rod end displacement [m]";
+  param r = 0.155 [m] "crank radius (lever arm) [m]; PHYSICS.md lever arm";
+  param L0 = 0.45 [m] "actuator eye-to-pin length at mid stroke [m]; aileron choice (docs/aileron.md)";
+  var Fr [N] "rod force on the crank pin, along the actuator [N]", vr [m/s] "rod end velocity [m/s]";
+  var TFr [N*m] "crank torque from the rod force [N*m]", omc [rad/s] "crank angular velocity [rad/s]";
+  var fic [rad] "crank angle [rad]", xr [m] "rod end displacement [m]";
   alias left = (Fr, vr) "translational port (rod)";
   alias right = (TFr, omc) "rotational port (shaft)";
   fun l(f) = sqrt((L0 + r*sin(f))^2 + (r*cos(f) - r)^2);
@@ -193,13 +193,13 @@ class Crank super Element {
 /// convention: fi > 0 trailing edge down; a positive torque turns the surface
 /// trailing edge down.  Tp = q*S*c*(Ch0 + Cha*alpha + Chd*fi).
 class HingeAero {
-  param q = 10e3 "dynamic pressure [Pa]; ~128 m/s at sea level";
-  param S = 2.5 "aileron area [m2]; assumption (large transport outboard aileron)";
-  param c = 0.5 "aileron mean chord aft of the hinge [m]; assumption";
-  param Ch0 = 0 "hinge moment coefficient at zero [-]; 0: symmetric section (assumption)";
-  param Cha = -0.25 "dCh/dalpha [1/rad]; typical plain flap, aerodynamic balance";
-  param Chd = -0.55 "dCh/ddelta [1/rad]; typical plain flap, aerodynamic balance";
-  param alpha = 0.05 "wing angle of attack at the aileron [rad]; assumption (cruise, ~3 deg)";
+  param q = 10e3 [Pa] "dynamic pressure [Pa]; ~128 m/s at sea level";
+  param S = 2.5 [m2] "aileron area [m2]; assumption (large transport outboard aileron)";
+  param c = 0.5 [m] "aileron mean chord aft of the hinge [m]; assumption";
+  param Ch0 = 0 [-] "hinge moment coefficient at zero [-]; 0: symmetric section (assumption)";
+  param Cha = -0.25 [1/rad] "dCh/dalpha [1/rad]; typical plain flap, aerodynamic balance";
+  param Chd = -0.55 [1/rad] "dCh/ddelta [1/rad]; typical plain flap, aerodynamic balance";
+  param alpha = 0.05 [rad] "wing angle of attack at the aileron [rad]; assumption (cruise, ~3 deg)";
   fun Tp(fi) = q*S*c*(Ch0 + Cha*alpha + Chd*fi);
 }
 
@@ -211,25 +211,25 @@ class HingeAero {
 /// inertia and damping (the paper's Ta).
 ///   I*der(om) = Tsh + Tp + Tm - Tf - T,   der(fi) = om,   fic = fi + fit.
 class Aileron super Element {
-  param I = 177 "moment of inertia of surface and crank about the hinge [kg*m2]; PHYSICS.md";
-  param ca = 5e6 "torsional stiffness between crank and surface [N*m/rad]; assumption (torque tube)";
-  param da = 0 "torsional damping [N*m*s/rad]; 0 unless set (the aileron model: 2 % of critical, PHYSICS.md)";
-  param bl = 1e-4 "crank mechanism backlash (total) [rad]; aileron choice (docs/aileron.md)";
-  param ma = 60 "surface mass [kg]; assumption";
-  param rcg = 0.05 "centre of gravity behind the hinge [m]; assumption (mass balanced)";
-  param fim = 0 "wing dihedral/attitude angle added in the dead weight [rad]; 0: level wing";
-  param Tfc = 20 "bearing Coulomb friction [N*m]; assumption";
-  param Tfbrk = 30 "bearing breakaway friction [N*m]; assumption";
-  param ombrk = 0.01 "breakaway angular velocity [rad/s]; assumption";
-  param Tfv = 50 "bearing viscous friction [N*m*s/rad]; assumption";
+  param I = 177 [kg*m2] "moment of inertia of surface and crank about the hinge [kg*m2]; PHYSICS.md";
+  param ca = 5e6 [N*m/rad] "torsional stiffness between crank and surface [N*m/rad]; assumption (torque tube)";
+  param da = 0 [N*m*s/rad] "torsional damping [N*m*s/rad]; 0 unless set (the aileron model: 2 % of critical, PHYSICS.md)";
+  param bl = 1e-4 [rad] "crank mechanism backlash (total) [rad]; aileron choice (docs/aileron.md)";
+  param ma = 60 [kg] "surface mass [kg]; assumption";
+  param rcg = 0.05 [m] "centre of gravity behind the hinge [m]; assumption (mass balanced)";
+  param fim = 0 [rad] "wing dihedral/attitude angle added in the dead weight [rad]; 0: level wing";
+  param Tfc = 20 [N*m] "bearing Coulomb friction [N*m]; assumption";
+  param Tfbrk = 30 [N*m] "bearing breakaway friction [N*m]; assumption";
+  param ombrk = 0.01 [rad/s] "breakaway angular velocity [rad/s]; assumption";
+  param Tfv = 50 [N*m*s/rad] "bearing viscous friction [N*m*s/rad]; assumption";
   var aero: HingeAero;
   var tor: RotBacklash(b = bl, c = ca, d = da);
   var fr: StribeckLaw(vbrk = ombrk, f = Tfv);
-  var fi = 0 "aileron position angle [rad]", om = 0 "aileron angular velocity [rad/s]";
-  var fic "crank angle [rad]", omc "crank angular velocity [rad/s]";
-  var Tsh "shaft torque from the crank through the torsion [N*m]", T "torque delivered to an external load [N*m]";
-  var Tp "aerodynamic hinge torque [N*m]", Tm "dead-weight torque [N*m]", Tf "bearing friction torque [N*m]";
-  var Ta "total torque except inertia and damping [N*m]";
+  var fi = 0 [rad] "aileron position angle [rad]", om = 0 [rad/s] "aileron angular velocity [rad/s]";
+  var fic [rad] "crank angle [rad]", omc [rad/s] "crank angular velocity [rad/s]";
+  var Tsh [N*m] "shaft torque from the crank through the torsion [N*m]", T [N*m] "torque delivered to an external load [N*m]";
+  var Tp [N*m] "aerodynamic hinge torque [N*m]", Tm [N*m] "dead-weight torque [N*m]", Tf [N*m] "bearing friction torque [N*m]";
+  var Ta [N*m] "total torque except inertia and damping [N*m]";
   alias left = (Tsh, omc) "crank side";
   alias right = (T, om) "external load";
   rel tor.left = left;

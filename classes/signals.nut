@@ -33,7 +33,7 @@ class Constant super Signal {
 class Step super Signal {
   param v0 = 0 "value before the step [unit of y]";
   param v1 = 1 "value from the step on [unit of y]";
-  param at = 0 "time of the step [s]";
+  param at = 0 [s] "time of the step [s]";
   rel y = if time < at then v0 else v1;
 }
 
@@ -41,8 +41,8 @@ class Step super Signal {
 /// ramp(t0, t1, v0, v1)); t1 <= t0 is a step at t0.  Defaults: 0 to 1
 /// over the first second.
 class Ramp super Signal {
-  param t0 = 0 "start of the ramp [s]";
-  param t1 = 1 "end of the ramp [s]";
+  param t0 = 0 [s] "start of the ramp [s]";
+  param t1 = 1 [s] "end of the ramp [s]";
   param v0 = 0 "value up to t0 [unit of y]";
   param v1 = 1 "value from t1 on [unit of y]";
   rel y = if time < t0 then v0 else (if time < t1 then v0 + (v1 - v0)*(time - t0)/(t1 - t0) else v1);
@@ -52,8 +52,8 @@ class Ramp super Signal {
 /// sine(amp, f, phase, offset)).  Defaults: the unit sine at 1 Hz.
 class Sine super Signal {
   param amp = 1 "amplitude [unit of y]";
-  param f = 1 "frequency [Hz]";
-  param phase = 0 "phase at t = 0 [rad]";
+  param f = 1 [Hz] "frequency [Hz]";
+  param phase = 0 [rad] "phase at t = 0 [rad]";
   param offset = 0 "mean value [unit of y]";
   rel y = offset + amp*sin(2*pi*f*time + phase);
 }
@@ -67,9 +67,9 @@ class Sine super Signal {
 class Pulse super Signal {
   param low = 0 "value outside the pulses [unit of y]";
   param high = 1 "value during a pulse [unit of y]";
-  param t_on = 0 "start of the first pulse [s]";
-  param width = 0.1 "pulse width [s]";
-  param period = 0 "repetition period [s]; <= 0: a single pulse";
+  param t_on = 0 [s] "start of the first pulse [s]";
+  param width = 0.1 [s] "pulse width [s]";
+  param period = 0 [s] "repetition period [s]; <= 0: a single pulse";
   fun k0(t) = floor((t - t_on)/period);
   fun k(t) = if t_on + (k0(t) + 1)*period - t <= 1e-12*period then k0(t) + 1 else k0(t);
   fun fall(t) = if period > 0 then t_on + k(t)*period + width else t_on + width;

@@ -44,6 +44,12 @@ function take_desc(d,    m) {
   }
   return ""
 }
+# a declared unit at the end of s ("1e-6 [m2]"): into UNIT, removed from s
+function take_unit(s) {
+  UNIT = ""
+  if (match(s, /[ \t]\[[^]]*\]$/)) { UNIT = substr(s, RSTART + 2, RLENGTH - 3); s = strip(substr(s, 1, RSTART - 1)) }
+  return s
+}
 function statement(s, doc,    kw, rest, n, parts, i, d, desc, name, val, typ) {
   s = strip(s)
   if (s == "") return
@@ -59,17 +65,20 @@ function statement(s, doc,    kw, rest, n, parts, i, d, desc, name, val, typ) {
       if (kw == "param") {
         name = d; val = ""
         if (index(d, "=")) { name = strip(substr(d, 1, index(d, "=") - 1)); val = strip(substr(d, index(d, "=") + 1)) }
-        np[cls]++; pn[cls, np[cls]] = name; pv[cls, np[cls]] = val; pd[cls, np[cls]] = desc
+        name = take_unit(name); u = UNIT; val = take_unit(val); if (u == "") u = UNIT
+        np[cls]++; pn[cls, np[cls]] = name; pv[cls, np[cls]] = val; pd[cls, np[cls]] = desc; pu[cls, np[cls]] = u
       } else if (kw == "alias") {
         name = strip(substr(d, 1, index(d, "=") - 1)); val = strip(substr(d, index(d, "=") + 1))
         na[cls]++; an[cls, na[cls]] = name; av[cls, na[cls]] = val; ad[cls, na[cls]] = desc
       } else {
         typ = ""; val = ""; name = d; rest2 = ""
         if (match(name, /^[A-Za-z_][A-Za-z0-9_]*(\[[^]]*\])?/)) { rest2 = strip(substr(name, RLENGTH + 1)); name = substr(name, 1, RLENGTH) }
+        u = ""
+        if (match(rest2, /^\[[^]]*\]/)) { u = substr(rest2, 2, RLENGTH - 2); rest2 = strip(substr(rest2, RLENGTH + 1)) }
         if (substr(rest2, 1, 1) == ":") typ = strip(substr(rest2, 2))   # a component: Type(modifications)
-        else if (substr(rest2, 1, 1) == "=") val = strip(substr(rest2, 2))
+        else if (substr(rest2, 1, 1) == "=") { val = take_unit(strip(substr(rest2, 2))); if (u == "") u = UNIT }
         if (typ != "") { nc[cls]++; cn[cls, nc[cls]] = name; ct[cls, nc[cls]] = typ; cd[cls, nc[cls]] = desc }
-        else { nv[cls]++; vn[cls, nv[cls]] = name; vv[cls, nv[cls]] = val; vd[cls, nv[cls]] = desc }
+        else { nv[cls]++; vn[cls, nv[cls]] = name; vv[cls, nv[cls]] = val; vd[cls, nv[cls]] = desc; vu[cls, nv[cls]] = u }
       }
     }
     return
@@ -136,6 +145,7 @@ head && /^\/\// && !/^\/\/\// { line = $0; sub(/^\/\/ ?/, "", line); fhead[file]
 # ---- output
 function esc(s) { gsub(/\|/, "\\|", s); return s }
 function code(s) { return s == "" ? "" : "`" esc(s) "`" }
+function unit(s) { return s == "" ? "–" : "`" esc(s) "`" }
 function para(s) { gsub(/\n/, " ", s); return s }
 # every port of class c, its own and inherited (supers first, in order), once each
 function ports(c,    list, n, i, s, sp, k) {
@@ -160,8 +170,10 @@ END {
   print "Classes of functional elements (FEs), liquids and signals, each written once"
   print "as equations: the planner gives every instance the multi-port form its task"
   print "needs (`nutc plan` names it).  Units are SI, pressures gauge [Pa], flows"
-  print "[m³/s]; every parameter states its unit and the source of its default value"
-  print "in its description, shown here as written.  Ports: left ports odd, right ports"
+  print "[m³/s]; every parameter and variable declares its unit (`[Pa]`, which nutc"
+  print "checks in every relation; none where a law serves several domains) and states"
+  print "the source of its default value in its description, shown here as written."
+  print "Ports: left ports odd, right ports"
   print "even, potential first (A), then flow (B); B1 enters at the left, B2 leaves at"
   print "the right.  Use a file with `use \"hydraulics.nut\";` (it is found in the"
   print "installation'"'"'s `classes/`); `tests/e2e/classes.sh` checks the elements"
@@ -185,16 +197,16 @@ END {
       delete seenp; pl = ports(c)
       if (pl != "") { sub(/; $/, "", pl); print "Ports: " pl "."; print "" }
       if (np[c]) {
-        print "| parameter | default | unit; source |"; print "|---|---|---|"
+        print "| parameter | default | unit | description; source |"; print "|---|---|---|---|"
         for (i = 1; i <= np[c]; i++) {
           a = anc_params(c, pn[c, i])
-          printf "| `%s` | %s | %s%s |\n", pn[c, i], code(pv[c, i]), esc(pd[c, i]), a != "" ? " (new default for " a "'"'"'s)" : ""
+          printf "| `%s` | %s | %s | %s%s |\n", pn[c, i], code(pv[c, i]), unit(pu[c, i]), esc(pd[c, i]), a != "" ? " (new default for " a "'"'"'s)" : ""
         }
         print ""
       }
       if (nv[c]) {
-        print "| variable | start | unit, meaning |"; print "|---|---|---|"
-        for (i = 1; i <= nv[c]; i++) printf "| `%s` | %s | %s |\n", vn[c, i], code(vv[c, i]), esc(vd[c, i])
+        print "| variable | start | unit | meaning |"; print "|---|---|---|---|"
+        for (i = 1; i <= nv[c]; i++) printf "| `%s` | %s | %s | %s |\n", vn[c, i], code(vv[c, i]), unit(vu[c, i]), esc(vd[c, i])
         print ""
       }
       if (nc[c]) {

@@ -57,7 +57,7 @@ task line_dp on Line(l = 0.3, d = 8e-3) {
 /// Backlash law: force against deflection (weak stiffness inside the play).
 class BacklashProbe {
   var bl: BacklashLaw(b = 1e-4, c = 1e7, d = 1e4);
-  var x "deflection [m]", v "deflection rate [m/s]", F "force [N]";
+  var x [m] "deflection [m]", v [m/s] "deflection rate [m/s]", F [N] "force [N]";
   rel F = bl.F(x, v);
 }
 task backlash_x on BacklashProbe {

@@ -25,3 +25,26 @@ if cmp -s $TEST_OUT/bar.csv $TEST_OUT/pa.csv; then echo "PASS units.bar_equals_p
 # a flow in L/min, an area in mm2 through a modification: the orifice law by hand
 run_task $D/convert.nut mix
 expect_near units.mix_p2 "$(csv_get $TEST_OUT/mix.csv p2)" "$(awk -v OFMT=%.17g 'BEGIN{k=0.62*1e-6*sqrt(2/870); q=1e-4; print 20e6-(q/k)^2}')" 1e-12
+
+# the knowledge base and the aileron declare their units and check clean
+for f in classes/*.nut examples/aileron/*.nut; do
+  if "$NUTC" check "$f" >$TEST_OUT/units.check 2>&1 && ! grep -q 'error' $TEST_OUT/units.check; then echo "PASS units.clean.$(basename $f)"
+  else echo "FAIL units.clean.$(basename $f)"; head -5 $TEST_OUT/units.check; fi
+done
+n=$(grep -c '^ *\(var\|param\) .*\[[^]]*\] "' classes/hydraulics.nut)
+expect_true units.kb_declared "$n > 40"
+# a unit mistake in a knowledge-base class is found where it is written: the
+# orifice law with its density where its pressure should be
+sed 's|rel rho = rhom(p1, p2);|rel rho = p1;|' classes/hydraulics.nut >$TEST_OUT/hydraulics.nut
+cp classes/ports.nut classes/liquids.nut classes/mechanics.nut $TEST_OUT/
+line=$(grep -n 'rel rho = p1;' $TEST_OUT/hydraulics.nut | cut -d: -f1)
+"$NUTC" check $TEST_OUT/hydraulics.nut >/dev/null 2>$TEST_OUT/units.kb.err
+expect_grep units.kb_mistake_located "hydraulics.nut:$line:3: error: left side is kg/m3 (kg·m⁻³), right side Pa (kg·m⁻¹·s⁻²)" $TEST_OUT/units.kb.err
+
+# --units=strict: what declares no unit is named (and not checked)
+printf 'class S { param k = 2; var x [m], y; rel y = k*x; }\n' >$TEST_OUT/strict.nut
+"$NUTC" check --units=strict $TEST_OUT/strict.nut >/dev/null 2>$TEST_OUT/strict.err
+expect_grep units.strict_param "strict.nut:1:17: warning: 'k' has no declared unit" $TEST_OUT/strict.err
+expect_grep units.strict_var "strict.nut:1:35: warning: 'y' has no declared unit" $TEST_OUT/strict.err
+"$NUTC" check $TEST_OUT/strict.nut >$TEST_OUT/nostrict.out 2>&1
+expect_true units.quiet_without_strict "$(grep -c warning $TEST_OUT/nostrict.out) == 0"
