@@ -549,6 +549,13 @@ void units_check_task(Program *prog, Task *task) {
   finish(&C);
 }
 
+void units_check_class(Program *prog, Class *cls) {
+  if (units_off || (!units_declared && !units_strict)) return;
+  Checker C = {.prog = prog};
+  reach(&C, cls, 0);
+  finish(&C);
+}
+
 void units_check_program(Program *prog) {
   if (units_off || (!units_declared && !units_strict)) return;
   Checker C = {.prog = prog};

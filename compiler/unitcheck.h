@@ -17,6 +17,8 @@ extern bool units_off;           /* --units=off: no check (values are converted 
  * class choices) and the task itself; reports every mismatch, then unwinds
  * if there was one. */
 void units_check_task(Program *prog, Task *task);
+/* One class and what it reaches (the fuzzer's harness). */
+void units_check_class(Program *prog, Class *cls);
 /* Every class of the program (nutc check). */
 void units_check_program(Program *prog);
 

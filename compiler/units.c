@@ -16,7 +16,10 @@
 
 bool units_declared;
 static ut_system *units_system;
-static HashMap units_by_text;
+/* The units read so far, on the C heap: they outlive the arena, which the
+ * fuzzer and the tests free after every input (a model uses a few dozen). */
+typedef struct Known { Unit unit; struct Known *next; } Known;
+static Known *known_units;
 
 /* The database is read on the first unit, so that a file without units
  * costs nothing. */
@@ -112,29 +115,30 @@ static const Unit *read_unit(const char *text, Pos pos) {
   Walk w = {0};
   if (ut_accept_visitor(u, &walker, &w) != UT_SUCCESS || (!w.bad && !w.si)) w.bad = "UDUNITS-2 cannot take it apart";
   if (w.bad) error_at(pos, "unit '%s': %s", text, w.bad);
-  Unit *unit = xalloc(sizeof *unit);
-  unit->text = text;
-  unit->dim = w.dim;
-  unit->identity = !w.scaled;
-  unit->scale = 1;
-  if (unit->identity) return unit;
-  cv_converter *to = ut_get_converter(u, (ut_unit *)w.si), *back = ut_get_converter((ut_unit *)w.si, u);
-  if (!to || !back) error_at(pos, "unit '%s': UDUNITS-2 gives no conversion to SI", text);
-  unit->conv = to;
-  unit->inverse = back;
-  unit->offset = cv_convert_double(to, 0);
-  unit->scale = cv_convert_double(to, 1) - unit->offset;
-  return unit;
+  Unit unit = {.dim = w.dim, .identity = !w.scaled, .scale = 1};
+  if (!unit.identity) {
+    cv_converter *to = ut_get_converter(u, (ut_unit *)w.si), *back = ut_get_converter((ut_unit *)w.si, u);
+    if (!to || !back) error_at(pos, "unit '%s': UDUNITS-2 gives no conversion to SI", text);
+    unit.conv = to;
+    unit.inverse = back;
+    unit.offset = cv_convert_double(to, 0);
+    unit.scale = cv_convert_double(to, 1) - unit.offset;
+  }
+  Known *k = calloc(1, sizeof *k);
+  char *copy = strdup(text);
+  if (!k || !copy) error_at(pos, "out of memory");
+  k->unit = unit;
+  k->unit.text = copy;
+  k->next = known_units;
+  known_units = k;
+  return &k->unit;
 }
 
 const Unit *unit_parse(const char *text, Pos pos) {
   units_declared = true;
-  const Unit *u = hashmap_get(&units_by_text, text);
-  if (!u) {
-    u = read_unit(intern_str(text), pos);
-    hashmap_put(&units_by_text, u->text, (void *)u);
-  }
-  return u;
+  for (Known *k = known_units; k; k = k->next)
+    if (strcmp(k->unit.text, text) == 0) return &k->unit;
+  return read_unit(text, pos);
 }
 
 double unit_to_si(const Unit *u, double x) {

@@ -23,7 +23,7 @@ enum { DIM_KG, DIM_M, DIM_S, DIM_A, DIM_K, DIM_MOL, DIM_CD, DIM_RAD, DIM_COUNT, 
 typedef struct Dim { short e[DIM_COUNT]; } Dim;
 
 typedef struct Unit {
-  const char *text;     /* as written, blanks trimmed (interned) */
+  const char *text;     /* as written, blanks trimmed */
   Dim dim;
   double scale, offset; /* SI = scale*x + offset (offset: degC) */
   bool identity;        /* already SI: no conversion at all */

@@ -15,6 +15,7 @@
  */
 #define _GNU_SOURCE 1   /* memmem */
 #include "graph.h"
+#include "unitcheck.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,6 +37,7 @@ typedef struct ClassJob { Program *prog; Class *cls; } ClassJob;
 static void check_class(void *arg) {
   ClassJob *j = arg;
   flatten_check_class(j->prog, j->cls);
+  units_check_class(j->prog, j->cls);
 }
 
 /* One task: flatten, plan, explain, emit. */
@@ -43,6 +45,7 @@ typedef struct TaskJob { Program *prog; Task *task; } TaskJob;
 static void do_task(void *arg) {
   TaskJob *j = arg;
   Model *m = flatten_task(j->prog, j->task);
+  units_check_task(j->prog, j->task);
   Plan *p = plan_task(m);
   emit_check_params(m);
   plan_print(p, devnull);
