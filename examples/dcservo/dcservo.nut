@@ -19,6 +19,7 @@ class DCServo super Element {
   param ki = 200 "integral gain [V/(rad*s)]";
   param kd = 1.2 "derivative gain [V*s/rad]";
   param Usup = 24 "amplifier supply: the output limit [V]";
+  param bl = 0.02 [N*m*s/rad] "the load's viscous friction";
   var pid: DigitalPID(T = T, kp = kp, ki = ki, kd = kd, Tf = 2e-3, Tt = 0.005, lo = -Usup, hi = Usup);
   var motor: DCMotor(Ra = 1, La = 1e-3, k = 0.05, J = 1e-4 + 0.01/10^2, b = 1e-5) "rotor and reflected load";
   var gear: Gear(i = 10);
@@ -28,7 +29,7 @@ class DCServo super Element {
   rel motor.U1 = pid.y;
   rel motor.U2 = 0;
   rel motor.shaft = gear.left;
-  rel gear.T2 = 0.02*gear.om2 + Tl;   // the load's friction and torque
+  rel gear.T2 = bl*gear.om2 + Tl;   // the load's friction and torque
   rel der(phi) = gear.om2;
 }
 
