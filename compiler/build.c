@@ -70,7 +70,8 @@ static const char *cc_name(void) {
 
 /* ---- what a signal or an exit removes ---------------------------------------------------
  * Paths are made before they are needed, so that the handler only calls
- * unlink and rmdir (async-signal-safe). */
+ * unlink and rmdir (async-signal-safe); they are malloc'd, not in the
+ * arena, which main gives back before the exit handlers run. */
 static char *work_dir;                 /* the compiler's directory, or NULL */
 static char **work_files; static int nwork_files;
 static char *out_tmp, *out_target;     /* out_open's temporary file and where it goes */
@@ -87,11 +88,23 @@ static void remove_out_tmp(void) {
   if (out_tmp) unlink(out_tmp);
 }
 
+static void free_work(void) {
+  char *dir = work_dir;
+  work_dir = NULL;
+  for (int i = 0; i < nwork_files; i++) free(work_files[i]);
+  free(work_files);
+  work_files = NULL;
+  nwork_files = 0;
+  free(dir);
+}
+
 static void on_exit_remove(void) {
   remove_work();
-  work_dir = NULL;
+  free_work();
   remove_out_tmp();
-  out_tmp = NULL;
+  free(out_tmp);
+  free(out_target);
+  out_tmp = out_target = NULL;
 }
 
 /* A signal goes on to the child; unless the child is the simulator (which
@@ -221,6 +234,12 @@ static bool hash_file(const char *path, uint64_t *hash, long long *size) {
 /* ---- the work directory ------------------------------------------------------------------ */
 static const char *work_path(const char *name) { return xprintf("%s/%s", work_dir, name); }
 
+static char *kept_path(const char *name) {
+  char *p = strdup(work_path(name));
+  if (!p) error_plain("out of memory");
+  return p;
+}
+
 /* In `parent`, named PREFIX-PID-XXXXXX; the files it will hold, for the handler. */
 static void make_work_dir(const char *parent, const char *prefix, int ncfiles) {
   install_handlers();
@@ -228,13 +247,13 @@ static void make_work_dir(const char *parent, const char *prefix, int ncfiles) {
   if (!mkdtemp(dir)) error_plain("cannot make a directory in '%s': %s", parent, strerror(errno));
   static const char *names[] = {"sim.c", "sim.o", "sim.d", "sim.nm", "sim", "sim.sum", "cc.version"};
   int n = (int)(sizeof names / sizeof names[0]);
-  char **files = xalloc(sizeof(char *) * (size_t)(n + 3 * ncfiles));
-  work_dir = dir;
-  for (int i = 0; i < n; i++) files[i] = (char *)work_path(names[i]);
+  char **files = calloc((size_t)(n + 3 * ncfiles), sizeof(char *));
+  if (!files || !(work_dir = strdup(dir))) error_plain("out of memory");
+  for (int i = 0; i < n; i++) files[i] = kept_path(names[i]);
   for (int i = 0; i < ncfiles; i++) {
-    files[n + 3 * i] = (char *)work_path(xprintf("m%d.o", i));
-    files[n + 3 * i + 1] = (char *)work_path(xprintf("m%d.d", i));
-    files[n + 3 * i + 2] = (char *)work_path(xprintf("m%d.nm", i));
+    files[n + 3 * i] = kept_path(xprintf("m%d.o", i));
+    files[n + 3 * i + 1] = kept_path(xprintf("m%d.d", i));
+    files[n + 3 * i + 2] = kept_path(xprintf("m%d.nm", i));
   }
   work_files = files;
   nwork_files = n + 3 * ncfiles;
@@ -242,7 +261,7 @@ static void make_work_dir(const char *parent, const char *prefix, int ncfiles) {
 
 static void drop_work_dir(void) {
   remove_work();
-  work_dir = NULL;
+  free_work();
 }
 
 static bool pid_alive(long pid) { return pid > 0 && (kill((pid_t)pid, 0) == 0 || errno != ESRCH); }
@@ -714,8 +733,9 @@ FILE *out_open(const char *path) {
   mode_t mask = umask(0);
   umask(mask);
   fchmod(fd, 0666 & ~mask);
-  out_tmp = tmp;
-  out_target = (char *)target;
+  out_tmp = strdup(tmp);
+  out_target = strdup(target);
+  if (!out_tmp || !out_target) error_plain("out of memory");
   FILE *f = fdopen(fd, "w");
   if (!f) error_plain("cannot write '%s': %s", path, strerror(errno));
   return f;
@@ -733,7 +753,9 @@ int out_commit(FILE *f, const char *path) {
   if (fclose(f) != 0 || bad) error_plain("cannot write '%s': %s", path, strerror(errno ? errno : EIO));
   if (out_tmp) {
     if (rename(out_tmp, out_target) != 0) error_plain("cannot write '%s': %s", path, strerror(errno));
-    out_tmp = NULL;
+    free(out_tmp);
+    free(out_target);
+    out_tmp = out_target = NULL;
   }
   return 0;
 }

@@ -2,7 +2,9 @@
  * per output point, each printed as %.17g prints it (nrt_fmt_g17; round-trips
  * a double exactly)
  * and flushed within 20 ms, so that the rows computed before a failure
- * survive it. */
+ * survive it.  A file (not standard output) is written whole (outfile.c):
+ * to a temporary file renamed onto its name when closed, after a failure
+ * too, then holding the whole rows written before it. */
 #include "nutrt.h"
 
 #include <errno.h>
@@ -12,22 +14,32 @@
 #include <time.h>
 
 struct nrt_csv {
+  nrt_wfile w;
   FILE *f;
   int ncols;
   int owned;   /* 0 for stdout: flushed but not closed */
   double flushed;   /* wall-clock seconds of the last flush */
+  long rows;
+  char *path;
 };
 
 static int to_stdout(const char *path) { return !path || strcmp(path, "-") == 0; }
+
+long nrt_csv_rows(const nrt_csv *csv) { return csv ? csv->rows : 0; }
+const char *nrt_csv_path(const nrt_csv *csv) { return csv && csv->owned ? csv->path : NULL; }
 
 nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt_err *err) {
   nrt_csv *csv = calloc(1, sizeof *csv);
   if (!csv) { nrt_fail(err, NRT_ENOMEM, NAN, "out of memory"); return NULL; }
   csv->ncols = ncols;
   csv->owned = !to_stdout(path);
-  csv->f = csv->owned ? fopen(path, "w") : stdout;
-  if (!csv->f) {
-    nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(errno));
+  int e = nrt_wopen(&csv->w, path);
+  csv->f = csv->w.f;
+  csv->path = csv->owned ? strdup(path) : NULL;
+  if (e || (csv->owned && !csv->path)) {
+    nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(e ? e : ENOMEM));
+    nrt_wclose(&csv->w, 0);
+    free(csv->path);
     free(csv);
     return NULL;
   }
@@ -52,6 +64,8 @@ int nrt_csv_row(nrt_csv *csv, const double *vals) {
     fwrite(num, 1, (size_t)(p - num), csv->f);
   }
   fputc('\n', csv->f);
+  csv->rows++;
+  if (nrt_stopped()) return NRT_ESIGNAL;   /* after a whole row */
   /* flushed every 20 ms of wall time, not every row: a write per row was a
    * third of a fast simulation.  Failures close the file, which flushes. */
   struct timespec now;
@@ -66,7 +80,7 @@ int nrt_csv_row(nrt_csv *csv, const double *vals) {
 
 void nrt_csv_close(nrt_csv *csv) {
   if (!csv) return;
-  if (csv->owned) fclose(csv->f);
-  else fflush(csv->f);
+  nrt_wclose(&csv->w, 1);
+  free(csv->path);
   free(csv);
 }

@@ -536,11 +536,13 @@ static int optimise(Run *r, double started) {
 
 int nrt_main(const nrt_model *m, int argc, char **argv) {
   Run run = {.m = m};
+  nrt_stop_on_signals();   /* stop after a whole row, keeping the rows so far */
   int st = alloc_run(&run);
   if (!st) st = parse_options(&run, argc, argv);
   if (!st && run.o.help) { print_help(&run); st = DONE; }
   if (!st) st = check_options(&run);
   if (!st) st = simulate(&run);
   free_run(&run);
+  if (nrt_stopped()) return 128 + nrt_stopped();
   return st == DONE ? 0 : st;
 }

@@ -27,6 +27,7 @@ const char *nrt_status_name(int status) {
   case NRT_EARG: return "bad argument";
   case NRT_ESUNDIALS: return "SUNDIALS/NLopt failure";
   case NRT_ENOMEM: return "out of memory";
+  case NRT_ESIGNAL: return "stopped by a signal";
   }
   return "unknown status";
 }

@@ -28,7 +28,8 @@ enum {
   NRT_EIO = 6,        /* file could not be read or written */
   NRT_EARG = 7,       /* bad argument / option / malformed input */
   NRT_ESUNDIALS = 8,  /* a SUNDIALS or NLopt call failed */
-  NRT_ENOMEM = 9
+  NRT_ENOMEM = 9,
+  NRT_ESIGNAL = 10    /* stopped by SIGINT, SIGTERM or SIGHUP (nrt_stopped) */
 };
 
 /* A failure report: status, time (or NAN when not time related), message. */
@@ -236,6 +237,19 @@ double nrt_table_eval(const nrt_table *tab, double t);  /* linear, clamped at en
 void nrt_table_free(nrt_table *tab);
 
 /* ---- results ------------------------------------------------------------ */
+/* A result file written whole (outfile.c): to a temporary file beside path,
+ * renamed onto it by nrt_wclose; standard output ("-", NULL), devices and
+ * pipes directly.  nrt_wclose with keep renames even after a write error
+ * (cut after the last whole line), without keep it removes the temporary
+ * file then; both return 0 or an errno. */
+typedef struct nrt_wfile { FILE *f; char *tmp, *target; } nrt_wfile;
+int nrt_wopen(nrt_wfile *w, const char *path);
+int nrt_wclose(nrt_wfile *w, int keep);
+/* SIGINT, SIGTERM, SIGHUP stop a run after the row being written
+ * (nrt_csv_row returns NRT_ESIGNAL); nrt_stopped: the signal, or 0. */
+void nrt_stop_on_signals(void);
+int nrt_stopped(void);
+
 typedef struct nrt_csv nrt_csv;
 /* path NULL or "-" → stdout. Header row written at once. */
 nrt_csv *nrt_csv_open(const char *path, int ncols, const char *const *names, nrt_err *err);
@@ -247,6 +261,8 @@ int nrt_csv_row(nrt_csv *csv, const double *vals);   /* %.17g, flushed */
 #define NRT_FMT_MAX 32
 int nrt_fmt_g17(double x, char *buf);
 void nrt_csv_close(nrt_csv *csv);
+long nrt_csv_rows(const nrt_csv *csv);         /* data rows written */
+const char *nrt_csv_path(const nrt_csv *csv);  /* its name, NULL for standard output */
 
 /* One SVG plot: x against several series.  Series are grouped into panels
  * by magnitude when their scales differ; units are taken from the names

@@ -547,18 +547,18 @@ int nrt_plot_svg(const char *path, const char *title, const char *xname,
   int st = layout(&p, err);
   if (st != NRT_OK) { free_plot(&p); return st; }
   int to_stdout = !path || strcmp(path, "-") == 0;
-  p.f = to_stdout ? stdout : fopen(path, "w");
-  if (!p.f) {
-    st = nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(errno));
+  nrt_wfile w;   /* written whole: a temporary file renamed onto path */
+  int e = nrt_wopen(&w, path);
+  if (e) {
+    st = nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(e));
     free_plot(&p);
     return st;
   }
+  p.f = w.f;
   draw_plot(&p);
-  int bad = ferror(p.f);
-  bad |= to_stdout ? fflush(p.f) != 0 : fclose(p.f) != 0;
+  e = nrt_wclose(&w, 0);
   free_plot(&p);
-  if (bad) return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", to_stdout ? "standard output" : path,
-                           strerror(errno));
+  if (e) return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", to_stdout ? "standard output" : path, strerror(e));
   return NRT_OK;
 }
 
@@ -667,8 +667,10 @@ int nrt_plot_bode(const char *path, const char *title, int ncurves, const int *n
   double legend_x = b.left + PLOT_W + 18, width = legend_x + 40 + longest * char_w + 12;
   double height = b.top[1] + b.h + BOTTOM_H;
   int to_stdout = !path || strcmp(path, "-") == 0;
-  b.f = to_stdout ? stdout : fopen(path, "w");
-  if (!b.f) { free(db); return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(errno)); }
+  nrt_wfile w;   /* written whole: a temporary file renamed onto path */
+  int e = nrt_wopen(&w, path);
+  if (e) { free(db); return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", path, strerror(e)); }
+  b.f = w.f;
   fprintf(b.f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
           "font-family=\"sans-serif\" font-size=\"%d\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
           width, height, width, height, FONT);
@@ -689,7 +691,6 @@ int nrt_plot_bode(const char *path, const char *title, int ncurves, const int *n
   }
   fputs("</svg>\n", b.f);
   free(db);
-  int bad = ferror(b.f);
-  bad |= to_stdout ? fflush(b.f) != 0 : fclose(b.f) != 0;
-  return bad ? nrt_fail(err, NRT_EIO, NAN, "cannot write '%s'", to_stdout ? "standard output" : path) : NRT_OK;
+  e = nrt_wclose(&w, 0);
+  return e ? nrt_fail(err, NRT_EIO, NAN, "cannot write '%s': %s", to_stdout ? "standard output" : path, strerror(e)) : NRT_OK;
 }

@@ -42,6 +42,11 @@ int nrt_report_failure(Run *r, int status, const char *where) {
     return EXIT_FAILED;
   }
   fprintf(stderr, "%s: error: %s\n", r->m->task, line);
+  long rows = nrt_csv_rows(r->csv);
+  const char *kept = nrt_csv_path(r->csv);
+  if (rows > 0 && kept)
+    fprintf(stderr, "%s: note: the %ld row%s computed before it %s kept in %s\n", r->m->task, rows,
+            rows == 1 ? "" : "s", rows == 1 ? "is" : "are", kept);
   return EXIT_FAILED;
 }
 
@@ -75,8 +80,12 @@ static int keep_row(Run *r, const double *row) {
  * point writes no x column. */
 static int emit_row(Run *r, const double *row, int with_x, double t) {
   if (r->sample) return r->sample(r->sample_ctx, &r->in, with_x ? row[0] : NAN);
-  if (nrt_csv_row(r->csv, with_x ? row : row + 1) != NRT_OK)
-    return nrt_fail(&r->in.err, NRT_EIO, t, "cannot write the results: the output is not writable");
+  for (int i = 0; i < r->m->nout; i++)   /* what the steps did not check (a state, a given) */
+    if (!isfinite(row[1 + i]))
+      return nrt_fail(&r->in.err, NRT_ENAN, t, "%s is not a number (%g)", r->m->out_names[i], row[1 + i]);
+  int st = nrt_csv_row(r->csv, with_x ? row : row + 1);
+  if (st == NRT_ESIGNAL) return nrt_fail(&r->in.err, st, t, "stopped by signal %d", nrt_stopped());
+  if (st != NRT_OK) return nrt_fail(&r->in.err, NRT_EIO, t, "cannot write the results: the output is not writable");
   return keep_row(r, row);
 }
 
@@ -160,9 +169,11 @@ static int rhs_adapter(void *ctx, double t, const double *y, double *ydot) {
  * more at (t, y) makes v consistent with the row written. */
 static int out_adapter(void *ctx, double t, const double *y) {
   Run *r = ctx;
+  r->in.diagnose = 1;   /* at a row: every value checked, as for a static task */
   int st = rhs_adapter(ctx, t, y, r->scratch);
   /* a sample() instant due here is taken first: the row shows what it holds from now on */
   if (!st && r->m->sample_take && r->m->sample_take(&r->in, t) > 0) st = rhs_adapter(ctx, t, y, r->scratch);
+  r->in.diagnose = 0;
   if (st) return st;
   r->row[0] = t;
   r->m->output(&r->in, r->row + 1);

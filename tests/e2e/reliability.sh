@@ -169,3 +169,62 @@ expect_error method.use_own_output "$O/meth/useown.nut:1:5: error: 'own.c' was g
 if [ -w /dev/full ]; then
   expect_status output.plan_to_dev_full 1 sh -c "\"$N\" plan \"$O/lin.nut\" >/dev/full"
 fi
+
+# ---- result files: written whole ---------------------------------------------------------------
+# eight runs at once into one output file: one whole result (they interleaved: 40 056-40 154
+# lines for 40 002, rows of the wrong width, times out of order)
+mkdir -p "$O/shared"
+printf 'class D { var y = 1; rel der(y) = -y; }\ntask decay on D { find y; transient(t1 = 1, dt = 1e-4, method = rk4); output "shared.csv"; }\n' >"$O/shared/d.nut"
+cd "$O/shared" || exit 1   # the task's output is relative to where it runs
+"$N" run d.nut 2>"$O/shared0.err"   # built once, then from the cache
+for i in 1 2 3 4 5 6 7 8; do "$N" run d.nut 2>"$O/shared$i.err" & done
+wait
+cd "$OLDPWD" || exit 1
+S=$O/shared/shared.csv
+expect_true output.concurrent_line_count "$(wc -l <"$S") == 10002"
+expect_true output.concurrent_widths "$(awk -F, 'NF != 2' "$S" | wc -l) == 0"
+expect_true output.concurrent_times_in_order "$(awk -F, 'NR > 2 && $1 <= prev { bad++ } NR > 1 { prev = $1 } END { print bad + 0 }' "$S") == 0"
+expect_near output.concurrent_result "$(csv_get "$S" y -1)" "$(awk 'BEGIN { printf "%.17g", exp(-1) }')" 1e-12
+expect_true output.no_temporary_files "$(ls -A "$O/shared" | grep -c '^\.nutc-') == 0"
+
+# a value that is not finite in a transient: an error at its relation and time, the rows before kept
+nonfinite() {  # nonfinite NAME EXPR: y = EXPR of x = 1 - t, which leaves its domain after t = 1
+  printf 'class A {\n  var x = 1, y;\n  rel der(x) = -1;\n  rel y = %s;\n}\ntask t on A { find x, y; transient(t1 = 2, dt = 0.25, method = rk4); }\n' "$2" >"$O/$1.nut"
+  "$N" run "$O/$1.nut" -o "$O/$1.csv" >"$O/$1.out" 2>"$O/$1.err"; s=$?
+  expect_true nonfinite.$1.fails "$s == 1"
+  expect_grep nonfinite.$1.located "^t: error: $O/$1.nut:4 (y = $2) gave a value that is not a number (.*) (at t = $3)" "$O/$1.err"
+  expect_true nonfinite.$1.rows_kept "$(wc -l <"$O/$1.csv") == $4"
+  expect_grep nonfinite.$1.said_kept "^t: note: the $(($4 - 1)) rows computed before it are kept in $O/$1.csv" "$O/$1.err"
+  expect_true nonfinite.$1.rows_finite "$(awk -F, 'NR > 1 && ($2 !~ /^[-0-9.e+]+$/ || $3 !~ /^[-0-9.e+]+$/)' "$O/$1.csv" | wc -l) == 0"
+}
+nonfinite sqrt 'sqrt(x)' 1.25 6     # sqrt(0) = 0 at t = 1 is a row; t = 1.25 is not
+nonfinite log 'log(x)' 1 5          # log(0) = -inf at t = 1
+nonfinite div '1/x' 1 5
+# an output that is itself a state: x = 1/0 cannot come from steps; the row is checked
+printf 'class A { var x = 1; rel der(x) = x*x; }\ntask t on A { find x; transient(t1 = 2, dt = 0.01, method = rk4); }\n' >"$O/blowup.nut"
+"$N" run "$O/blowup.nut" -o "$O/blowup.csv" >"$O/blowup.out" 2>"$O/blowup.err"; s=$?
+expect_true nonfinite.blowup_fails "$s == 1"
+expect_true nonfinite.blowup_rows_finite "$(awk -F, 'NR > 1 && ($2 ~ /inf|nan/)' "$O/blowup.csv" | wc -l) == 0"
+
+# ---- nutc run's simulator dies with it --------------------------------------------------------
+printf 'class D { var y = 1; rel der(y) = -y; }\ntask long on D { find y; transient(t1 = 1e9, dt = 1e-3, method = rk4); }\n' >"$O/long_run.nut"
+"$N" build "$O/long_run.nut" -o "$O/long_run.sim" 2>/dev/null   # into the cache
+killed_run() {  # killed_run SIG: nutc run killed; its simulator must go too, its CSV whole
+  rm -f "$O/orphan_$1.csv"
+  perl -e '$SIG{INT} = "DEFAULT"; exec @ARGV' "$N" run "$O/long_run.nut" -o "$O/orphan_$1.csv" 2>"$O/orphan_$1.err" &
+  pid=$!
+  i=0; sim=; while [ -z "$sim" ] && [ $i -lt 100 ]; do sleep 0.05; sim=$(pgrep -P $pid); i=$((i + 1)); done
+  sleep 0.3
+  kill -"$1" $pid; wait $pid 2>/dev/null; st=$?
+  i=0; while kill -0 "$sim" 2>/dev/null && [ $i -lt 60 ]; do sleep 0.05; i=$((i + 1)); done
+  expect_true orphan.$1.simulator_gone "$([ -n "$sim" ] && ! kill -0 "$sim" 2>/dev/null && echo 1 || echo 0) == 1"
+  expect_true orphan.$1.csv_whole_lines "$(awk -F, 'NF != 2 || $2 !~ /^[-0-9.e+]+$/' "$O/orphan_$1.csv" | grep -vc '^t,y$') == 0 && $(wc -l <"$O/orphan_$1.csv") > 10"
+  expect_true orphan.$1.csv_ends_with_newline "$(tail -c 1 "$O/orphan_$1.csv" | od -An -c | grep -c '\\n') == 1"
+}
+for sig in TERM HUP INT; do
+  killed_run $sig
+  expect_grep orphan.$sig.said "^long: error: stopped by signal" "$O/orphan_$sig.err"
+done
+expect_true orphan.TERM.status "$st == 143 || $st == 128 + 1 || $st == 130"
+killed_run KILL
+expect_true output.no_temporary_files_after_kill "$(ls -A "$O" | grep -c '^\.nutc-') == 0"

@@ -5,10 +5,12 @@
 #include "check.h"
 #include "nutrt.h"
 
+#include <dirent.h>
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static char *read_all(const char *path) {
   FILE *f = fopen(path, "r");
@@ -39,12 +41,22 @@ static void test_csv_round_trip(void) {
   };
   const char *names[] = {"t", "drive.fi", "p[2]", "Q"};
   nrt_err err = {0};
+  remove("round.csv");
   nrt_csv *csv = nrt_csv_open("round.csv", 4, names, &err);
   if (!check_true("csv open", csv != NULL, err.msg)) return;
   nrt_csv_row(csv, rows[0]);
-  /* flushed after each row: another reader sees the row before close */
-  char *early = read_all("round.csv");
-  check_true("csv row flushed", early && count(early, "\n") == 2, "row not on disk before close");
+  /* written whole: no round.csv before close, the row already flushed to
+   * the temporary file beside it (.nutc-PID-XXXXXX) */
+  FILE *none = fopen("round.csv", "r");
+  check_true("csv not there before close", none == NULL, "round.csv exists half written");
+  if (none) fclose(none);
+  char *early = NULL, prefix[64];
+  snprintf(prefix, sizeof prefix, ".nutc-%d-", (int)getpid());
+  DIR *d = opendir(".");
+  for (struct dirent *e; d && (e = readdir(d));)
+    if (strncmp(e->d_name, prefix, strlen(prefix)) == 0) early = read_all(e->d_name);
+  if (d) closedir(d);
+  check_true("csv row flushed", early && count(early, "\n") == 2, "row not in the temporary file before close");
   free(early);
   nrt_csv_row(csv, rows[1]);
   nrt_csv_row(csv, rows[2]);
