@@ -228,3 +228,10 @@ done
 expect_true orphan.TERM.status "$st == 143 || $st == 128 + 1 || $st == 130"
 killed_run KILL
 expect_true output.no_temporary_files_after_kill "$(ls -A "$O" | grep -c '^\.nutc-') == 0"
+
+# nutc build without the cache exits 0 after writing the simulator (it once died at exit
+# cleaning its work directory from memory already given back), and the simulator is right
+expect_status build.nocache.status 0 env NUTC_CACHE=off "$N" build $D/orifice.nut -t flow -o "$O/orifice_sim"
+"$O/orifice_sim" >"$O/orifice.csv" 2>&1
+expect_near build.nocache.result "$(csv_get "$O/orifice.csv" p2)" \
+  "$(awk 'BEGIN { q = 1e-4/(0.62*1e-6); printf "%.17g", 21e6 - 870/2*q*q }')" 1e-12
