@@ -2,7 +2,9 @@
 // kinematic viscosity nu(p) and dynamic viscosity mu(p) at pressure p
 // (gauge [Pa]), temperature T [degC] and undissolved air content air.
 //
-// Model (shared/PHYSICS.md, Grossschmidt-Harf style):
+// Model (the Grossschmidt-Harf style of the aileron paper, "Computing the
+// statics and dynamics of airplane aileron position control using the NUT
+// language"; parameter values in docs/aileron.md):
 //   liquid compressibility  beta_f = 1/(Af*p + Bf)
 //   air compressibility     beta_a = (air/kappa)/(p + 1e5) * 1e5/(p + 1e5),
 //                           p clamped at -0.9e5 (near vacuum)
