@@ -184,7 +184,11 @@ struct Member {
       TypeRef *type;    /* component type, or NULL for a real */
       UnitSpec unit;    /* var p [Pa], param A = 1e-6 [m2] */
     };
-    struct { Ref *refs; int nrefs; };                 /* ALIAS elements */
+    struct {            /* ALIAS elements, and the port's domain if declared */
+      Ref *refs; int nrefs;
+      int domain;       /* PortDomain (units.h): alias left = (p1, Q1) [hydraulic] */
+      Pos domain_pos;
+    };
     struct { const char **fparams; int nfparams; };   /* FUN */
     struct {            /* EQ: lhs = rhs; FOR: lo (lhs) .. hi (rhs) { body } */
       Expr *lhs, *rhs;

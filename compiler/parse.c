@@ -627,7 +627,20 @@ static void var_decl(Parser *P, const char *doc, MemberVec *out) {
   expect(P, TOK_SEMI, "after declaration");
 }
 
-/* alias name = "(" ref {, ref} ")" | ref  ["descr"] {, ...} ; */
+/* [ "[" domain "]" ] after an alias: the port's domain, declared. */
+static void port_domain(Parser *P, Member *m) {
+  if (!at(P, TOK_LBRACKET) || P->has_next) return;
+  Token text;
+  lex_unit(&P->lex, &text);
+  m->domain = (int)port_domain_lookup(text.str);
+  m->domain_pos = text.pos;
+  if (!m->domain)
+    error_at(text.pos, "unknown port domain '%s' (hydraulic, translational, rotational, electrical, thermal or signal)",
+             text.str);
+  lex_next(&P->lex, &P->tok);
+}
+
+/* alias name = "(" ref {, ref} ")" | ref  [ "[" domain "]" ] ["descr"] {, ...} ; */
 static void alias_decl(Parser *P, const char *doc, MemberVec *out) {
   do {
     Token name = expect_name(P, "alias name");
@@ -638,10 +651,14 @@ static void alias_decl(Parser *P, const char *doc, MemberVec *out) {
       m->refs = ref_list(P, "variable name", &m->nrefs);
       expect(P, TOK_RPAREN, "after the elements of an alias");
     } else {
+      bool was = P->unit_may_follow;
+      P->unit_may_follow = true;
       m->refs = xalloc(sizeof *m->refs);
       m->refs[0] = ref(P, "variable name or '('");
       m->nrefs = 1;
+      P->unit_may_follow = was;
     }
+    port_domain(P, m);
     m->descr = descr(P);
     vec_push(out, m);
   } while (consume(P, TOK_COMMA));

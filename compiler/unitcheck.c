@@ -61,18 +61,20 @@ typedef struct Ctx { Checker *C; Scope *scope; Env *env; } Ctx;
 
 #define MAX_REPORTS 20
 
-static void report(Checker *C, Pos pos, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static void report(Checker *C, Pos pos, const char *fmt, ...) {
+/* true when it was printed (notes may follow) */
+static bool report(Checker *C, Pos pos, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static bool report(Checker *C, Pos pos, const char *fmt, ...) {
   const char *key = xprintf("%p:%d:%d", (void *)pos.file, pos.line, pos.col);
-  if (hashmap_get(&C->reported, key)) return;   /* a fun's body, called twice */
+  if (hashmap_get(&C->reported, key)) return false;   /* a fun's body, called twice */
   hashmap_put(&C->reported, key, (void *)key);
-  if (++C->errors > MAX_REPORTS) return;
+  if (++C->errors > MAX_REPORTS) return false;
   char msg[1024];
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   report_at(pos, "error", "%s", msg);
+  return true;
 }
 
 /* "Pa (kg·m⁻¹·s⁻²)", "kg·m⁻¹·s⁻²" when no unit was declared for it. */
@@ -402,8 +404,138 @@ static bool is_port(Ctx *x, Expr *e) {
   return false;
 }
 
+/* ---- ports and their domains ------------------------------------------------------ */
+
+/* A port's domain: declared (alias left = (p1, Q1) [hydraulic]) or deduced
+ * from the units of its potential and its flow. */
+static const char *const domain_what[] = {
+  [DOM_NONE] = "", [DOM_HYDRAULIC] = "pressure, volumetric flow", [DOM_TRANSLATIONAL] = "force, velocity",
+  [DOM_ROTATIONAL] = "torque, angular velocity", [DOM_ELECTRICAL] = "voltage, current",
+  [DOM_THERMAL] = "temperature, heat flow", [DOM_SIGNAL] = "signals",
+};
+
+/* (potential, flow) of each domain; a mechanical port may carry a position
+ * instead of a velocity. */
+static const struct { PortDomain dom; const char *a, *b; } domain_units[] = {
+  {DOM_HYDRAULIC, "Pa", "m3/s"}, {DOM_TRANSLATIONAL, "N", "m/s"}, {DOM_TRANSLATIONAL, "N", "m"},
+  {DOM_ROTATIONAL, "N*m", "rad/s"}, {DOM_ROTATIONAL, "N*m", "rad"}, {DOM_ELECTRICAL, "V", "A"},
+  {DOM_THERMAL, "K", "W"},
+};
+
+typedef struct Port {
+  int n;                /* elements; -1: not a port this pass follows */
+  Q q[8];
+  PortDomain dom;       /* DOM_NONE: unknown */
+  bool declared;        /* dom written on the alias */
+  bool swapped;         /* its units are (flow, potential) of dom */
+  Member *alias;        /* NULL for a tuple */
+  const char *name;     /* as written in the relation */
+} Port;
+
+static bool unit_is(Q q, const char *text) {
+  return q.kind == Q_KNOWN && dim_equal(q.dim, unit_parse(text, (Pos){0})->dim);
+}
+
+static void deduce_domain(Port *p) {
+  if (p->n != 2) return;
+  for (size_t i = 0; i < sizeof domain_units / sizeof *domain_units; i++) {
+    bool straight = unit_is(p->q[0], domain_units[i].a) && unit_is(p->q[1], domain_units[i].b);
+    bool crossed = unit_is(p->q[1], domain_units[i].a) && unit_is(p->q[0], domain_units[i].b);
+    if (!straight && !crossed) continue;
+    if (!p->declared) p->dom = domain_units[i].dom;
+    p->swapped = crossed && !straight;
+    return;
+  }
+}
+
+static const char *ref_text(const Ref *r) {
+  const char *s = "";
+  for (int i = 0; i < r->nsegs; i++) s = xprintf("%s%s%s%s", s, i ? "." : "", r->segs[i].name, r->segs[i].index ? "[…]" : "");
+  return s;
+}
+
+/* The port an expression of a connection stands for. */
+static Port port_of(Ctx *x, Expr *e) {
+  Port p = {.n = -1};
+  if (e->kind == EX_TUPLE) {
+    p.n = e->nargs < 8 ? e->nargs : 8;
+    for (int i = 0; i < p.n; i++) p.q[i] = expr_q(x, e->args[i]);
+    p.name = "the tuple";
+    deduce_domain(&p);
+    return p;
+  }
+  if (e->kind != EX_REF) return p;
+  p.name = ref_text(&e->ref);
+  Found f = lookup_ref(x->C, x->scope, &e->ref);
+  for (int depth = 0; f.m && f.m->kind == M_ALIAS && f.m->nrefs == 1 && depth < 50; depth++)
+    f = lookup_ref(x->C, f.scope, &f.m->refs[0]);
+  if (!f.m || f.m->kind != M_ALIAS) return p;
+  p.alias = f.m;
+  p.n = f.m->nrefs < 8 ? f.m->nrefs : 8;
+  for (int i = 0; i < p.n; i++) {
+    Found g = lookup_ref(x->C, f.scope, &f.m->refs[i]);
+    p.q[i] = g.m ? member_q(x->C, g, 0) : q_unknown();
+  }
+  p.dom = (PortDomain)f.m->domain;
+  p.declared = p.dom != DOM_NONE;
+  deduce_domain(&p);
+  return p;
+}
+
+static const char *port_desc(const Port *p) {
+  if (p->dom == DOM_NONE) return xprintf("'%s'", p->name);
+  if (p->dom == DOM_SIGNAL) return xprintf("'%s', a signal port", p->name);
+  return xprintf("'%s', a %s port (%s)", p->name, port_domain_name(p->dom), domain_what[p->dom]);
+}
+
+static void quote_port(const Port *p) {
+  if (!p->alias) return;
+  const char *elems = "";
+  for (int i = 0; i < p->n; i++) elems = xprintf("%s%s%s", elems, i ? ", " : "", show(p->q[i]));
+  note_at(p->alias->pos, "'%s' is declared here: (%s)", p->alias->name, elems);
+}
+
+/* rel a.right = b.left: the same domain, potential against potential. */
+static void check_join(Ctx *x, Member *rel) {
+  Port l = port_of(x, rel->lhs), r = port_of(x, rel->rhs);
+  if (l.n < 0 || r.n < 0 || l.n != r.n) return;   /* components, or flatten's error */
+  bool bad = false;
+  if (l.dom != DOM_NONE && r.dom != DOM_NONE && l.dom != r.dom)
+    bad = report(x->C, rel->pos, "joins %s to %s", port_desc(&l), port_desc(&r));
+  else if (l.dom != DOM_NONE && l.dom == r.dom && l.swapped != r.swapped)
+    bad = report(x->C, rel->pos, "joins %s to %s with potential and flow swapped", port_desc(&l), port_desc(&r));
+  else
+    for (int i = 0; i < l.n && !bad; i++)
+      if (l.q[i].kind == Q_KNOWN && r.q[i].kind == Q_KNOWN && !dim_equal(l.q[i].dim, r.q[i].dim))
+        bad = report(x->C, rel->pos, "joins %s to %s: element %d is %s on the left, %s on the right", port_desc(&l),
+                     port_desc(&r), i + 1, show(l.q[i]), show(r.q[i]));
+  if (bad) { quote_port(&l); quote_port(&r); }
+}
+
+/* An alias of two names: its declared domain against its variables, and
+ * the potential first. */
+static void check_alias(Ctx *x, Member *m) {
+  if (m->nrefs != 2) return;
+  Port p = {.n = 2, .alias = m, .name = m->name, .dom = (PortDomain)m->domain};
+  p.declared = p.dom != DOM_NONE;
+  for (int i = 0; i < 2; i++) {
+    Found g = lookup_ref(x->C, x->scope, &m->refs[i]);
+    p.q[i] = g.m ? member_q(x->C, g, 0) : q_unknown();
+  }
+  PortDomain declared = p.dom;
+  p.dom = DOM_NONE;
+  p.declared = false;
+  deduce_domain(&p);
+  if (p.swapped)
+    report(x->C, m->pos, "port '%s' has its flow first: (%s, %s); a %s port is (%s)", m->name, show(p.q[0]),
+           show(p.q[1]), port_domain_name(p.dom), domain_what[p.dom]);
+  else if (declared != DOM_NONE && declared != DOM_SIGNAL && p.dom != DOM_NONE && p.dom != declared)
+    report(x->C, m->domain_pos, "port '%s' is declared %s, but its variables are (%s, %s), a %s port", m->name,
+           port_domain_name(declared), show(p.q[0]), show(p.q[1]), port_domain_name(p.dom));
+}
+
 static void check_equation(Ctx *x, Member *m) {
-  if (is_port(x, m->lhs) || is_port(x, m->rhs)) return;   /* a connection */
+  if (is_port(x, m->lhs) || is_port(x, m->rhs)) { check_join(x, m); return; }   /* a connection */
   Q l = expr_q(x, m->lhs), r = expr_q(x, m->rhs);
   if (l.kind == Q_KNOWN && r.kind == Q_KNOWN && !dim_equal(l.dim, r.dim))
     report(x->C, m->pos, "left side is %s, right side %s", show(l), show(r));
@@ -457,6 +589,7 @@ static void check_members(Ctx *x, Member **mbs, int n) {
       else if (m->value) check_value(x, m);
       break;
     case M_EQ: check_equation(x, m); break;
+    case M_ALIAS: check_alias(x, m); break;
     case M_FOR: {
       expr_q(x, m->lhs);
       expr_q(x, m->rhs);

@@ -149,6 +149,20 @@ double unit_from_si(const Unit *u, double si) {
   return u->identity ? si : cv_convert_double(u->inverse, si);
 }
 
+/* ---- port domains ---------------------------------------------------------- */
+
+static const char *const domain_names[DOM_COUNT] = {
+  "", "hydraulic", "translational", "rotational", "electrical", "thermal", "signal",
+};
+
+const char *port_domain_name(PortDomain d) { return (unsigned)d < DOM_COUNT ? domain_names[d] : ""; }
+
+PortDomain port_domain_lookup(const char *name) {
+  for (int i = 1; i < DOM_COUNT; i++)
+    if (strcmp(name, domain_names[i]) == 0) return (PortDomain)i;
+  return DOM_NONE;
+}
+
 /* ---- dimensions ------------------------------------------------------------- */
 
 bool dim_equal(Dim a, Dim b) {

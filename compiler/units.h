@@ -39,6 +39,13 @@ extern bool units_declared;     /* some unit was read: the check has work */
 double unit_to_si(const Unit *u, double x);
 double unit_from_si(const Unit *u, double si);
 
+/* The domain of a port (an alias of a potential and a flow). */
+typedef enum {
+  DOM_NONE, DOM_HYDRAULIC, DOM_TRANSLATIONAL, DOM_ROTATIONAL, DOM_ELECTRICAL, DOM_THERMAL, DOM_SIGNAL, DOM_COUNT
+} PortDomain;
+const char *port_domain_name(PortDomain d);   /* "hydraulic" */
+PortDomain port_domain_lookup(const char *name);   /* DOM_NONE if it is none */
+
 static inline Dim dim_none(void) { return (Dim){{0}}; }
 bool dim_equal(Dim a, Dim b);           /* the radian not compared */
 bool dim_is_none(Dim a);

@@ -48,3 +48,10 @@ expect_grep units.strict_param "strict.nut:1:17: warning: 'k' has no declared un
 expect_grep units.strict_var "strict.nut:1:35: warning: 'y' has no declared unit" $TEST_OUT/strict.err
 "$NUTC" check $TEST_OUT/strict.nut >$TEST_OUT/nostrict.out 2>&1
 expect_true units.quiet_without_strict "$(grep -c warning $TEST_OUT/nostrict.out) == 0"
+
+# port domains: a knowledge-base mass joined to a hydraulic resistance is an
+# error at the joining relation, with both ports' declarations quoted
+"$NUTC" check $D/wrongjoin.nut >/dev/null 2>$TEST_OUT/wrongjoin.err
+expect_grep units.domain_join_line "wrongjoin.nut:7:3: error: joins 'mass.right', a translational port (force, velocity) to 'res.left', a hydraulic port (pressure, volumetric flow)" $TEST_OUT/wrongjoin.err
+expect_grep units.domain_join_quotes_mass "ports.nut:$(grep -n 'class TransFourPort' classes/ports.nut | cut -d: -f1 | awk '{print $1 + 4}'):[0-9]*: note: 'right' is declared here: (N (kg·m·s⁻²), m/s (m·s⁻¹))" $TEST_OUT/wrongjoin.err
+expect_grep units.domain_join_quotes_resistance "note: 'left' is declared here: (Pa (kg·m⁻¹·s⁻²), m3/s (m³·s⁻¹))" $TEST_OUT/wrongjoin.err
