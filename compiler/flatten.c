@@ -1298,6 +1298,19 @@ static const char *setting_ident(Setting *s) {
   return s->value->ref.segs[0].name;
 }
 
+/* A setting that names one of `choices` ("a, b, c"); anything else is an
+ * error listing them, as "unknown WHAT 'x' (a, b, c)". */
+static const char *setting_choice(Setting *s, const char *what, const char *choices) {
+  const char *v = setting_ident(s);
+  size_t n = strlen(v);
+  for (const char *c = choices; *c; c += strspn(c, ", ")) {
+    size_t len = strcspn(c, ",");
+    if (len == n && strncmp(c, v, n) == 0) return v;
+    c += len;
+  }
+  error_at(s->value->pos, "unknown %s '%s' (%s)", what, v, choices);
+}
+
 /* An input of a linear or frequency task: a variable the task gives a
  * number, or a parameter; its index into the parameters. */
 static int input_param(Flat *F, Inst *root, Ref *r) {
@@ -1334,16 +1347,12 @@ static void apply_analysis(Flat *F, Inst *root) {
       continue;
     }
     if (freq && strcmp(s->name, "method") == 0) {
-      const char *v = setting_ident(s);
-      if (strcmp(v, "linear") && strcmp(v, "sine")) error_at(s->value->pos, "unknown frequency method '%s' (linear, sine)", v);
+      const char *v = setting_choice(s, "frequency method", "linear, sine");
       m->sine = v[0] == 's';
       continue;
     }
     if (strcmp(s->name, "loops") == 0) {
-      const char *v = setting_ident(s);
-      if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol") && strcmp(v, "sparse"))
-        error_at(s->value->pos, "unknown loop solver '%s' (newton, wegstein, kinsol, sparse)", v);
-      m->loop_solver = v;
+      m->loop_solver = setting_choice(s, "loop solver", "newton, wegstein, kinsol, sparse");
       continue;
     }
     bool known = freq && (strcmp(s->name, "f1") == 0 || strcmp(s->name, "f2") == 0 || strcmp(s->name, "n") == 0 ||
@@ -1394,24 +1403,15 @@ static void apply_settings(Flat *F, Inst *root) {
   for (int i = 0; i < task->nsettings; i++) {
     Setting *s = &task->settings[i];
     if (strcmp(s->name, "method") == 0) {
-      const char *v = setting_ident(s);
-      if (strcmp(v, "rk4") && strcmp(v, "dopri5") && strcmp(v, "cvode") && strcmp(v, "twolevel"))
-        error_at(s->value->pos, "unknown method '%s' (rk4, dopri5, cvode, twolevel)", v);
-      m->method = v;
+      m->method = setting_choice(s, "method", "rk4, dopri5, cvode, twolevel");
       continue;
     }
     if (strcmp(s->name, "start") == 0) {
-      const char *v = setting_ident(s);
-      if (strcmp(v, "values") && strcmp(v, "static") && strcmp(v, "steady"))
-        error_at(s->value->pos, "unknown start '%s' (values, static, steady)", v);
-      m->start = v;
+      m->start = setting_choice(s, "start", "values, static, steady");
       continue;
     }
     if (strcmp(s->name, "loops") == 0) {
-      const char *v = setting_ident(s);
-      if (strcmp(v, "newton") && strcmp(v, "wegstein") && strcmp(v, "kinsol") && strcmp(v, "sparse"))
-        error_at(s->value->pos, "unknown loop solver '%s' (newton, wegstein, kinsol, sparse)", v);
-      m->loop_solver = v;
+      m->loop_solver = setting_choice(s, "loop solver", "newton, wegstein, kinsol, sparse");
       continue;
     }
     double v = const_eval(F, resolve_expr(F, s->value, root, NULL), s->value->pos);
