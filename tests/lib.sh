@@ -42,6 +42,15 @@ expect_status() {
   if [ "$s" -eq "$w" ]; then echo "PASS $n"; else echo "FAIL $n: status $s, want $w"; cat "$TEST_OUT/last.err"; fi
 }
 
+# expect_error NAME WANT-FIRST-LINE CMD...: status 1 and exactly that first line on stderr
+expect_error() {
+  n=$1; w=$2; shift 2
+  "$@" >"${O:-$TEST_OUT}/$n.out" 2>"${O:-$TEST_OUT}/$n.err"; s=$?
+  g=$(head -1 "${O:-$TEST_OUT}/$n.err")
+  if [ "$s" -eq 1 ] && [ "$g" = "$w" ]; then echo "PASS $n"
+  else echo "FAIL $n: status $s, got '$g', want '$w'"; fi
+}
+
 # expect_grep NAME PATTERN FILE
 expect_grep() {
   if grep -q -- "$2" "$3"; then echo "PASS $1"; else echo "FAIL $1: '$2' not in $3"; head -20 "$3"; fi

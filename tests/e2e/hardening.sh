@@ -6,15 +6,6 @@ D=tests/e2e/hardening
 O=$TEST_OUT/hardening
 mkdir -p "$O"
 
-# expect_error NAME WANT-FIRST-LINE CMD...: status 1 and exactly that first line on stderr
-expect_error() {
-  n=$1; w=$2; shift 2
-  "$@" >"$O/$n.out" 2>"$O/$n.err"; s=$?
-  g=$(head -1 "$O/$n.err")
-  if [ "$s" -eq 1 ] && [ "$g" = "$w" ]; then echo "PASS $n"
-  else echo "FAIL $n: status $s, got '$g', want '$w'"; fi
-}
-
 # ---- fuzzer finds --------------------------------------------------------------------------
 # each input of tests/fuzz/ through check and, task by task, emit: an answer or
 # an error message (status 0 or 1), no signal, no sanitizer report

@@ -9,14 +9,6 @@ case $NUTC in /*) N=$NUTC ;; *) N=$(pwd)/$NUTC ;; esac
 C=$O/cache
 export NUTC_CACHE="$C"
 
-# expect_error NAME WANT-FIRST-LINE CMD...: status 1 and exactly that first line on stderr
-expect_error() {
-  n=$1; w=$2; shift 2
-  "$@" >"$O/$n.out" 2>"$O/$n.err"; s=$?
-  g=$(head -1 "$O/$n.err")
-  if [ "$s" -eq 1 ] && [ "$g" = "$w" ]; then echo "PASS $n"
-  else echo "FAIL $n: status $s, got '$g', want '$w'"; fi
-}
 # leftovers DIR: files and directories in DIR other than cache entries (NAME, NAME.sum, cc-*.version)
 leftovers() { ls -A "$1" 2>/dev/null | grep -v -e '^cc-.*\.version$' -e '\.sum$' -e '^[A-Za-z_][A-Za-z0-9_]*-[0-9a-f]\{16\}$' | wc -l; }
 
