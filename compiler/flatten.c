@@ -259,13 +259,15 @@ static bool declares_name(Member *mb) {
   return mb->kind == M_PARAM || mb->kind == M_VAR || mb->kind == M_ALIAS || mb->kind == M_FUN;
 }
 
-/* While a class's names are collected (its first instance): the symbols by
- * name in a map of their own, turned into ClassSyms at the end. */
-typedef struct SymBuild { HashMap by_name; VEC(Sym *) list; Inst *in; } SymBuild;
+/* While a class's names are collected (its first instance): the symbols
+ * as declared, by value, and their index by name, which become the
+ * ClassSyms (one copy of each symbol, not a second map). */
+typedef struct SymBuild { HashMap index; VEC(Sym) list; Inst *in; } SymBuild;
 
 static Sym *add_sym(SymBuild *sb, Member *mb, SymKind kind) {
-  Sym *old = hashmap_get(&sb->by_name, mb->name);
-  if (old) {
+  intptr_t k = (intptr_t)hashmap_get(&sb->index, mb->name);
+  if (k) {
+    Sym *old = &sb->list.data[k - 1];
     /* a subclass may give an inherited parameter a new default */
     if (old->kind == SYM_PARAM && kind == SYM_PARAM && old->decl != mb) {
       old->decl = mb;   /* and so its value */
@@ -274,11 +276,9 @@ static Sym *add_sym(SymBuild *sb, Member *mb, SymKind kind) {
     report_at(mb->pos, "error", "duplicate declaration of '%s' in class '%s'", mb->name, class_of(sb->in));
     error_at(old->decl->pos, "previous declaration of '%s' is here", mb->name);
   }
-  Sym *s = xalloc(sizeof *s);
-  s->kind = kind; s->decl = mb;
-  hashmap_put(&sb->by_name, mb->name, s);
-  vec_push(&sb->list, s);
-  return s;
+  vec_push(&sb->list, ((Sym){.kind = kind, .decl = mb}));
+  hashmap_put(&sb->index, mb->name, (void *)(intptr_t)sb->list.len);
+  return &sb->list.data[sb->list.len - 1];
 }
 
 static int new_param(Flat *F, Inst *in, Sym *s) {
@@ -483,13 +483,11 @@ static ClassSyms *class_syms(Inst *in) {
     default: break;
     }
   }
-  ClassSyms *cs = xalloc(sizeof *cs);
+  ClassSyms *cs = scratch_alloc(sizeof *cs);   /* the pass's only: release_flat gives its tables back */
+  cs->index = sb.index;
   cs->n = sb.list.len;
-  cs->init = xalloc(sizeof(Sym) * (size_t)(cs->n + 1));
-  for (int i = 0; i < cs->n; i++) {
-    cs->init[i] = *sb.list.data[i];
-    hashmap_put(&cs->index, cs->init[i].decl->name, (void *)(intptr_t)(i + 1));
-  }
+  vec_push(&sb.list, ((Sym){0}));   /* init[n]: room for the copy's +1 below */
+  cs->init = sb.list.data;
   return cs;
 }
 
@@ -1302,6 +1300,15 @@ static Flat *new_flat(Program *prog, Task *task) {
 }
 
 static void release_flat(Flat *F) {
+  for (int i = 0; i < F->class_syms.cap; i++) {   /* the big tables' pages go back (xfree) */
+    ClassSyms *cs = F->class_syms.buckets[i].val;
+    if (cs) { xfree(cs->index.buckets); xfree(cs->init); }
+  }
+  xfree(F->class_syms.buckets);
+  for (int i = 0; i < F->insts.len; i++) {
+    Inst *in = F->insts.data[i];
+    if (in->members.cap * sizeof *in->members.data >= (1 << 16)) xfree(in->members.data);   /* small ones stay: xfree scans */
+  }
   xfree(F->insts.data); xfree(F->param_syms.data); xfree(F->var_starts.data);
   xfree(F->param_state.data); xfree(F->conn_l.data); xfree(F->conn_r.data); xfree(F->port_ids.data);
   scratch_release();

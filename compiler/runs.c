@@ -87,6 +87,10 @@ Stmt stmt_of(const char *code, Step *s, const char *note) {
   const char *shape = hashmap_get(&run_keys, key);
   if (!shape) { shape = xstrdup(key); hashmap_put(&run_keys, shape, (void *)shape); }
   if (key != small) free(key);
+  if (dtext.data && dtext.cap > dtext.len + 1) {   /* exact: emit holds a statement per variable at once */
+    char *d = realloc(dtext.data, dtext.len + 1);
+    if (d) dtext.data = d;
+  }
   return (Stmt){shape, slot, nslot, dslot, ndslot, dtext.data, s, note, NULL};
 }
 
