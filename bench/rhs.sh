@@ -2,7 +2,8 @@
 # bench/rhs.sh [SIZES] — the generated right-hand side against the hand-written
 # one (bench/hand/), same compiler and flags as nutc build uses for simulators
 # (-O2 -std=c11 -fno-math-errno): processor time of one rhs evaluation at the
-# start values, the minimum of ROUNDS runs, each REPS-scaled to ~0.2 s.
+# start values, the minimum of ROUNDS runs (generated and hand interleaved),
+# each REPS-scaled to ~0.2 s.
 #
 #   sh bench/rhs.sh                  # cascade and rcladder at 10^3 .. 10^5
 #   ROUNDS=9 sh bench/rhs.sh "1000"
@@ -15,6 +16,8 @@
 #
 #   IR=1 sh bench/rhs.sh "1000"     # instructions per rhs (callgrind) instead
 #                                    # of ns: the same on a busy machine
+#
+#   KEEP=1 sh bench/rhs.sh 1000     # keep the binaries (bench/out/rhs-M-N.gen, .hand)
 #
 # Writes bench/out/rhs.csv: model,n,generated_ns,hand_ns,ratio (IR=1:
 # instructions instead of ns).
@@ -37,17 +40,22 @@ ir() {
   awk -v a="$a" -v b="$b" 'BEGIN { printf "%.0f", (a - b) / 1000 }'
 }
 
-# min over ROUNDS of the "ns per rhs" figure a bench binary prints
-best() {
-  if [ "${IR:-0}" != 0 ]; then shift; ir "$@"; return; fi
-  reps=$1; shift
-  r=0 min=
+# "ns per rhs" of one run of a bench binary
+ns() { "$@" | sed -n 's/.* \([0-9.]*\) ns per rhs.*/\1/p'; }
+lower() { awk -v a="$1" -v b="${2:-}" 'BEGIN { print (b == "" || a + 0 < b + 0) ? a : b }'; }
+
+# the generated and the hand-written rhs, min over ROUNDS runs each,
+# interleaved (generated, hand, generated, ...: on a busy machine both see
+# the same load); prints "g h"
+both() {
+  if [ "${IR:-0}" != 0 ]; then echo "$(ir "$2") $(ir "$3" "$4")"; return; fi
+  r=0 g= h=
   while [ $r -lt "$ROUNDS" ]; do
-    ns=$("$1" "$reps" ${2:-} | sed -n 's/.* \([0-9.]*\) ns per rhs.*/\1/p')
-    min=$(awk -v a="$ns" -v b="${min:-}" 'BEGIN { print (b == "" || a + 0 < b + 0) ? a : b }')
+    g=$(lower "$(ns "$2" "$1")" "$g")
+    h=$(lower "$(ns "$3" "$1" "$4")" "$h")
     r=$((r + 1))
   done
-  echo "$min"
+  echo "$g $h"
 }
 
 for m in ${MODELS:-cascade rcladder rcladder_plain}; do
@@ -65,9 +73,9 @@ for m in ${MODELS:-cascade rcladder rcladder_plain}; do
     printf '%s\n#include "%s"\n' "$setup" "$PWD/bench/hand/rhsbench_hand.c" >"$base.hand.c"
     $CC $FLAGS -DHAND="\"$PWD/bench/hand/$m.c\"" "$base.hand.c" $LIBS -o "$base.hand"
     reps=$((200000000 / n))   # ~0.2 s at ~1 ns per state
-    g=$(best "$reps" "$base.gen")
-    h=$(best "$reps" "$base.hand" "$n")
+    set -- $(both "$reps" "$base.gen" "$base.hand" "$n")
+    g=$1 h=$2
     echo "$m,$n,$g,$h,$(awk -v g="$g" -v h="$h" 'BEGIN { printf "%.3f", g / h }')" | tee -a "$csv"
-    rm -f "$base.gen" "$base.hand"
+    [ "${KEEP:-0}" != 0 ] || rm -f "$base.gen" "$base.hand"
   done
 done

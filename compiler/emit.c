@@ -974,10 +974,15 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
     /* the first line of each statement in the loop; the others (the checks
      * of diagnosis mode) in a second loop, so that the first has no branch */
     Buf checks = {0};
-    buf_printf(b, "%s/* %d times: */\n%sfor (int k = 0; k < %d; k++) {\n", indent, best, indent, best);
+    RunForm forms[RUN_PERIOD];
+    for (int q = 0; q < period; q++) forms[q] = run_form(st, i, period, q, best);
+    buf_printf(b, "%s/* %d times: */\n", indent, best);
+    RunCarries carried = run_carries(b, indent, E->m, &st[i], period, best, forms);
+    buf_printf(b, "%sfor (int k = 0; k < %d; k++) {\n", indent, best);
+    run_carries_begin(b, inner, &carried);
     for (int q = 0; q < period; q++) {
       Stmt *a = &st[i + q], *z = &st[i + (best - 1) * period + q];
-      RunForm form = run_form(st, i, period, q, best);
+      RunForm form = forms[q];
       if (a->step) step_comment(E, b, inner, a->step);
       else if (a->comment) buf_printf(b, "%s/* %s */\n", inner, a->comment);
       const char *note = a->note && z->note ? xprintf("%s .. %s", a->note, z->note) : NULL;
@@ -987,8 +992,9 @@ static void emit_stmts(Emit *E, Buf *b, const char *indent, Stmt *st, int n) {
       if (nl && nl[1]) { buf_puts(&checks, nl + 1); nl[1] = 0; }
       buf_puts(b, code.data);
       free(code.data);
-      run_form_free(&form);
     }
+    run_carries_end(b, inner, &carried);
+    for (int q = 0; q < period; q++) run_form_free(&forms[q]);
     buf_printf(b, "%s}\n", indent);
     if (checks.data) {
       buf_printf(b, "%sif (in->diagnose)\n%s  for (int k = 0; k < %d; k++) {\n", indent, indent, best);

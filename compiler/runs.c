@@ -18,8 +18,9 @@
 #include <string.h>
 
 static HashMap run_keys;   /* shapes of the current file */
+static int carries;        /* locals carryN of the current file (run_carries) */
 
-void runs_reset(void) { run_keys = (HashMap){0}; }
+void runs_reset(void) { run_keys = (HashMap){0}; carries = 0; }
 
 static bool ident_char(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 
@@ -192,7 +193,7 @@ int run_count(const Stmt *st, int i, int n, int p) {
 
 RunForm run_form(const Stmt *st, int i, int p, int q, int count) {
   const Stmt *a = &st[i + q], *b = &st[i + p + q];
-  RunForm f = {malloc(sizeof *f.stride * (size_t)(a->nslot + 1)), malloc(sizeof *f.d * (size_t)(a->ndslot + 1))};
+  RunForm f = {malloc(sizeof *f.stride * (size_t)(a->nslot + 1)), malloc(sizeof *f.d * (size_t)(a->ndslot + 1)), NULL, 0, false};
   if (!f.stride || !f.d) error_plain("out of memory");
   for (int j = 0; j < a->nslot; j++) f.stride[j] = (long long)b->slot[j] - a->slot[j];
   for (int j = 0; j < a->ndslot; j++) {
@@ -210,7 +211,7 @@ RunForm run_form(const Stmt *st, int i, int p, int q, int count) {
   return f;
 }
 
-void run_form_free(RunForm *f) { free(f->stride); free(f->d); f->stride = NULL; f->d = NULL; }
+void run_form_free(RunForm *f) { free(f->stride); free(f->d); free(f->carry); *f = (RunForm){0}; }
 
 /* k-th value of a slot: base + stride*k, as C text */
 static void run_index(Buf *b, long long base, long long stride) {
@@ -233,12 +234,21 @@ static void fam_code(Buf *b, int fam, long long a, long long s) {
   free(i.data);
 }
 
+static bool carry_slot(const char *key, const char *c);
+
 void stmt_code(Buf *b, const char *indent, const Stmt *st, const RunForm *f, const char *note) {
   int j = 0, d = 0;
   const char *text = st->dtext;
   bool first = true;
   buf_puts(b, indent);
+  if (f && f->next) buf_printf(b, "double next%d = ", f->next);
   for (const char *c = st->key; *c; c++) {
+    if (f && f->carry && carry_slot(st->key, c) && f->carry[j]) {   /* V[..], y[..], P[..] in a local */
+      buf_printf(b, "%s%d", f->carry[j] > 0 ? "carry" : "next", abs(f->carry[j]));
+      j++;
+      c += 3;
+      continue;
+    }
     if (*c == RUN_HOLE) { run_index(b, st->slot[j], f ? f->stride[j] : 0); j++; continue; }
     if (*c == RUN_DHOLE) {
       if (f && f->d[d].fam != RUN_CONST) fam_code(b, f->d[d].fam, f->d[d].a, f->d[d].b);
@@ -256,6 +266,155 @@ void stmt_code(Buf *b, const char *indent, const Stmt *st, const RunForm *f, con
     }
     buf_putc(b, *c);
   }
+}
+
+/* ---- values carried from one k to the next ----
+ * In a ladder's loop iteration k stores the current of its resistor,
+ * V[8 + 4*k], and iteration k+1 reads it back as the current coming in,
+ * V[4 + 4*(k+1)]; it reads the states y[1 + k] and y[2 + k], and k+1 reads
+ * y[2 + k] again.  cc keeps such values in memory (the stores to V and ydot
+ * between them might alias y and V) and loads them again.  Held in locals
+ * instead (scalar replacement: carryN, the value of the k before, nextN,
+ * this k's), the loop loads two values fewer a segment: the ladder's rhs
+ * went from 1.6x to about 1.0x the plain hand-written C (docs/performance.md).
+ * V is still stored: the outputs, the checks of diagnosis and the messages
+ * read it there.  Only V, y and P are carried, and a read only where the
+ * loop writes nothing to its array (a store through another name, or an
+ * address taken, and the loop carries nothing). */
+
+/* Is c the start of "A[<int>]", A one of V, y, P (not the end of a longer name)? */
+static bool carry_slot(const char *key, const char *c) {
+  return (c[0] == 'V' || c[0] == 'y' || c[0] == 'P') && c[1] == '[' && c[2] == RUN_HOLE && c[3] == ']' &&
+         (c == key || (!ident_char(c[-1]) && c[-1] != '&'));
+}
+
+/* Is c (just after a ']') the start of an assignment to what is before? */
+static bool assigns(const char *c) {
+  while (*c == ' ') c++;
+  if (c[0] == '=') return c[1] != '=';
+  return (strchr("+-*/", c[0]) && c[0] && c[1] == '=') || (c[0] == '+' && c[1] == '+') || (c[0] == '-' && c[1] == '-');
+}
+
+/* An index read or written in a statement's first line. */
+typedef struct RunRef { int r, slot; char array; bool store; long long x, s; } RunRef;
+
+/* The first lines' V, y and P indices (false: the run must carry nothing) */
+static bool run_refs(const Stmt *st, int p, const RunForm *forms, RunRef *refs, int *n, int cap, bool written[128]) {
+  *n = 0;
+  for (int r = 0; r < p; r++) {
+    const char *key = st[r].key;
+    int j = 0;
+    for (const char *c = key; *c && *c != '\n'; c++) {
+      if (*c == '&' || (c[0] == '-' && c[1] == '>' && (c[2] == 'v' || c[2] == 'p' || c[2] == 'y'))) return false;
+      if (ident_char(*c) && c[1] == '[' && (c == key || !ident_char(c[-1]))) {   /* A[..]: written? */
+        const char *e = strchr(c, ']');
+        if (e && assigns(e + 1)) written[(unsigned char)*c & 127] = true;
+      }
+      if (*c == RUN_DHOLE) continue;
+      bool ref = carry_slot(key, c);
+      if (*c != RUN_HOLE && !ref) continue;
+      int slot = j++;
+      if (!ref) continue;
+      if (*n == cap) return false;
+      refs[(*n)++] = (RunRef){r, slot, c[0], c == key && assigns(c + 4), st[r].slot[slot], forms[r].stride[slot]};
+      c += 3;
+    }
+  }
+  return true;
+}
+
+/* Does a store of the run write V[x] at some k? */
+static bool run_writes(const RunRef *refs, int n, int count, long long x) {
+  for (int i = 0; i < n; i++) {
+    if (!refs[i].store) continue;
+    long long w = refs[i].x, s = refs[i].s;
+    if (s == 0 ? x == w : (x - w) % s == 0 && (x - w) / s >= 0 && (x - w) / s < count) return true;
+  }
+  return false;
+}
+
+static bool has_ref(const RunRef *refs, int n, char array, long long x, long long s) {
+  for (int i = 0; i < n; i++)
+    if (!refs[i].store && refs[i].array == array && refs[i].x == x && refs[i].s == s) return true;
+  return false;
+}
+
+static void mark(RunForm *f, const Stmt *st, int slot, int v) {
+  if (!f->carry && !(f->carry = calloc((size_t)st->nslot + 1, sizeof(int)))) error_plain("out of memory");
+  f->carry[slot] = v;
+}
+
+static int add_carry(RunCarries *rc, char array, bool load, long long x, long long s) {
+  if (rc->n == RUN_CARRIES) return 0;
+  rc->c[rc->n] = (struct RunCarry){++carries, array, load, x, s};
+  return rc->c[rc->n++].id;
+}
+
+RunCarries run_carries(Buf *b, const char *indent, const Model *m, const Stmt *st, int p, int count, RunForm *forms) {
+  RunCarries rc = {0};
+  enum { CAP = 256 };
+  RunRef refs[CAP];
+  int n;
+  bool written[128] = {0};
+  if (!run_refs(st, p, forms, refs, &n, CAP, written)) return rc;
+  for (int i = 0; i < n; i++) {   /* a V a store of the run wrote at k-1, or before it at k */
+    RunRef *u = &refs[i];
+    if (u->array != 'V' || u->store || !u->s) continue;
+    for (int w = 0; w < n; w++) {
+      RunRef *v = &refs[w];
+      if (!v->store || v->array != 'V' || v->slot || v->s != u->s) continue;
+      bool before = u->x == v->x - v->s, now = u->x == v->x && v->r < u->r;
+      if (!before && !now) continue;
+      if (before && (u->x < 0 || run_writes(refs, n, count, u->x))) break;
+      RunForm *f = &forms[v->r];
+      if (!f->next) f->next = ++carries;
+      if (before && !f->carried) {
+        if (rc.n == RUN_CARRIES) break;
+        f->carried = true;
+        rc.c[rc.n++] = (struct RunCarry){f->next, 'V', false, u->x, u->s};
+      }
+      mark(&forms[u->r], &st[u->r], u->slot, before ? f->next : -f->next);
+      break;
+    }
+  }
+  for (int i = 0; i < n; i++) {   /* a read of what the k before read: y[1 + k] of y[2 + k] */
+    RunRef *u = &refs[i];
+    if (u->store || !u->s || written[(unsigned char)u->array] || (forms[u->r].carry && forms[u->r].carry[u->slot]))
+      continue;
+    long long x = u->x + u->s;   /* the next k's read, this k */
+    if (!has_ref(refs, n, u->array, x, u->s) || has_ref(refs, n, u->array, x + u->s, u->s)) continue;
+    int id = 0;
+    for (int c = 0; c < rc.n && !id; c++)
+      if (rc.c[c].load && rc.c[c].array == u->array && rc.c[c].x == u->x && rc.c[c].s == u->s) id = rc.c[c].id;
+    if (!id && !(id = add_carry(&rc, u->array, true, u->x, u->s))) continue;
+    for (int w = 0; w < n; w++)   /* the reads of the next value */
+      if (!refs[w].store && refs[w].array == u->array && refs[w].x == x && refs[w].s == u->s)
+        mark(&forms[refs[w].r], &st[refs[w].r], refs[w].slot, -id);
+    mark(&forms[u->r], &st[u->r], u->slot, id);
+  }
+  for (int c = 0; c < rc.n; c++) {   /* the values before k = 0 */
+    struct RunCarry *k = &rc.c[c];
+    buf_printf(b, "%sdouble carry%d = %c[%lld];  /* ", indent, k->id, k->array, k->x);
+    if (k->array == 'V' && k->x < m->vars.len) { c_comment_text(b, m->vars.data[k->x].name); buf_puts(b, ", then "); }
+    else buf_puts(b, "then ");
+    buf_printf(b, k->load ? "%c[" : "what the k before stored in %c[", k->array);
+    run_index(b, k->x + k->s, k->s);
+    buf_puts(b, k->load ? "] of the k before */\n" : "] */\n");
+  }
+  return rc;
+}
+
+void run_carries_begin(Buf *b, const char *indent, const RunCarries *rc) {
+  for (int c = 0; c < rc->n; c++) {
+    if (!rc->c[c].load) continue;
+    buf_printf(b, "%sdouble next%d = %c[", indent, rc->c[c].id, rc->c[c].array);
+    run_index(b, rc->c[c].x + rc->c[c].s, rc->c[c].s);
+    buf_puts(b, "];\n");
+  }
+}
+
+void run_carries_end(Buf *b, const char *indent, const RunCarries *rc) {
+  for (int c = 0; c < rc->n; c++) buf_printf(b, "%scarry%d = next%d;\n", indent, rc->c[c].id, rc->c[c].id);
 }
 
 /* The libc memcpy is vectorised; -O2 leaves such a loop scalar. */

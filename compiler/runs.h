@@ -37,7 +37,13 @@ typedef VEC(Stmt) StmtVec;
 /* How a slot of a loop's statement advances with k: an int, base + stride*k;
  * a double, its first literal (fam RUN_CONST) or fam(a + b*k). */
 enum { RUN_CONST, RUN_ID, RUN_REC, RUN_SQ, RUN_RECSQ, RUN_NFAM };
-typedef struct RunForm { long long *stride; struct { int fam; long long a, b; } *d; } RunForm;
+typedef struct RunForm {
+  long long *stride;
+  struct { int fam; long long a, b; } *d;
+  int *carry;   /* per int slot: a V read there is the local carryN or nextN (run_carries), or 0 */
+  int next;     /* its value is also kept in the local nextN, or 0 */
+  bool carried; /* and the next k reads it, as carryN */
+} RunForm;
 
 void c_comment_text(Buf *b, const char *s);   /* text safe inside a C comment */
 void runs_reset(void);     /* forget the shapes (once per generated file) */
@@ -55,6 +61,19 @@ void run_form_free(RunForm *f);
 /* The code of st, its slots by form f (NULL: as they are); every line
  * indented, the note after the first. */
 void stmt_code(Buf *b, const char *indent, const Stmt *st, const RunForm *f, const char *note);
+/* Values the loop's iteration k reads from what iteration k-1 wrote (a
+ * ladder's current) or read (its next state), kept in locals: run_carries
+ * marks forms[0..p-1] (a run of p statements st[0..p-1], count times) and
+ * writes the locals' declarations before the loop; run_carries_begin the
+ * loads at the start of its body, run_carries_end the updates at its end. */
+#define RUN_CARRIES 16
+typedef struct RunCarries {
+  int n;
+  struct RunCarry { int id; char array; bool load; long long x, s; } c[RUN_CARRIES];  /* carryN = array[x] before k = 0 */
+} RunCarries;
+RunCarries run_carries(Buf *b, const char *indent, const Model *m, const Stmt *st, int p, int count, RunForm *forms);
+void run_carries_begin(Buf *b, const char *indent, const RunCarries *rc);
+void run_carries_end(Buf *b, const char *indent, const RunCarries *rc);
 /* A run of "A[a + k] = B[b + k];" as one memcpy, if it is one. */
 bool copy_run(Buf *b, const char *indent, const Stmt *a, const Stmt *c, int n);
 

@@ -155,11 +155,44 @@ expect_near scale.params_set "$(awk '$1 == "seg[150].R" { print $3 }' $TEST_OUT/
 # seg[1].i1 = u/R1: 1/(1/300) by default, 1/2.5 with -p seg[1].R=2.5 (the
 # reciprocal recomputed from the new value).
 expect_grep scale.recip_hoisted "P\[605 + 2\*k\] = (1.0 / P\[5 + 2\*k\]);" $TEST_OUT/ladder300.c
-expect_grep scale.fused_loop "ydot\[1 + k\] = ((V\[4 + 4\*k\] - V\[8 + 4\*k\]) \* P\[608 + 2\*k\])" $TEST_OUT/ladder300.c
+expect_grep scale.fused_loop "ydot\[1 + k\] = ((carry1 - next1) \* P\[608 + 2\*k\])" $TEST_OUT/ladder300.c
+# the current a segment passes on is kept in a local (carry1) from one k to
+# the next, not read back from V; V still gets it (outputs, diagnosis); so is
+# the state the next k reads again (carry2: y[2 + k], then y[1 + k+1])
+expect_grep scale.carry_start "double carry1 = V\[4\];  /\* seg\[1\].i2, then what the k before stored in V\[8 + 4\*k\] \*/" $TEST_OUT/ladder300.c
+expect_grep scale.carry_load "double carry2 = y\[1\];  /\* then y\[2 + k\] of the k before \*/" $TEST_OUT/ladder300.c
+expect_grep scale.carry_stored "double next1 = V\[8 + 4\*k\] = ((carry2 - next2) \* P\[607 + 2\*k\]);" $TEST_OUT/ladder300.c
 $TEST_OUT/ladder300 -o $TEST_OUT/ladder300.csv
 expect_near scale.recip_default "$(csv_get $TEST_OUT/ladder300.csv 'seg[1].i1' 1)" 300 1e-12
 $TEST_OUT/ladder300 -p 'seg[1].R=2.5' -o $TEST_OUT/ladder300p.csv
 expect_near scale.recip_after_p "$(csv_get $TEST_OUT/ladder300p.csv 'seg[1].i1' 1)" 0.4 1e-15
+
+# The carried current against a second method: a ladder of 40 segments, two
+# of them changed (seg[7].R = 2.5/40, seg[13].C = 0.2), by RK4 through the
+# loop that keeps each current in a local, and by RK4 written in awk
+# (i_k = (v_k-1 - v_k)/R_k, v_0 = u = 1, i_41 = 0, C_k v_k' = i_k - i_k+1):
+# the voltages before, at and after the changed segments and the currents
+# the loop stores into V (seg[20].i1 = seg[19].i2) at t = 0.02.
+sed -e 's/N = 300/N = 40/' -e 's/seg\[300\]\.v2;/seg[6].v2, seg[7].v2, seg[13].v2, seg[14].v2, seg[20].i1, seg[40].v2;/' \
+  -e 's/t1 = 1, dt = 0.01, method = cvode/t1 = 0.02, dt = 0.0002, method = rk4/' $D/ladder300.nut >$TEST_OUT/ladder40.nut
+"$NUTC" run $TEST_OUT/ladder40.nut -p 'seg[7].R=0.0625' -p 'seg[13].C=0.2' -o $TEST_OUT/ladder40.csv 2>$TEST_OUT/ladder40.err
+ladder40() { awk -v want="$1" 'function f(v, d,   k, i, j) {
+    for (k = 1; k <= N; k++) { i[k] = ((k == 1 ? 1 : v[k - 1]) - v[k]) / R[k] }
+    for (k = 1; k <= N; k++) { j = k < N ? i[k + 1] : 0; d[k] = (i[k] - j) / C[k] }
+    I20 = i[20] }
+  BEGIN { N = 40; for (k = 1; k <= N; k++) { R[k] = 1/N; C[k] = 1/N; v[k] = 0 }
+    R[7] = 0.0625; C[13] = 0.2; h = 0.0002
+    for (s = 0; s < 100; s++) {
+      f(v, a); for (k = 1; k <= N; k++) w[k] = v[k] + h/2*a[k]
+      f(w, b); for (k = 1; k <= N; k++) w[k] = v[k] + h/2*b[k]
+      f(w, c); for (k = 1; k <= N; k++) w[k] = v[k] + h*c[k]
+      f(w, d); for (k = 1; k <= N; k++) v[k] += h/6*(a[k] + 2*b[k] + 2*c[k] + d[k]) }
+    f(v, a)
+    printf "%.17g", want == "i20" ? I20 : v[want] }'; }
+for k in 6 7 13 14 40; do
+  expect_near scale.carry_rk4_v$k "$(csv_get $TEST_OUT/ladder40.csv "seg[$k].v2" -1)" "$(ladder40 $k)" 1e-9 1e-12
+done
+expect_near scale.carry_rk4_i20 "$(csv_get $TEST_OUT/ladder40.csv 'seg[20].i1' -1)" "$(ladder40 i20)" 1e-9 1e-12
 
 # 600 scalar lags, each its own line and time constant: more than 512
 # messages, so the relations' names are written by C loops when a message
@@ -204,7 +237,7 @@ expect_near scale.rcplain_v20 "$(csv_get $TEST_OUT/rc.csv 'v20' -1)" "$(awk -v w
 expect_near scale.rcplain_v40 "$(csv_get $TEST_OUT/rc.csv 'v40' -1)" "$(awk -v w="$3" 'BEGIN { printf "%.17g", 40*w }')" 1e-9
 "$NUTC" emit $D/rccircuit.nut -o $TEST_OUT/rccircuit.c
 "$NUTC" emit $D/rcplain.nut -o $TEST_OUT/rcplain.c
-expect_grep scale.rccircuit_index_as_value "V\[42 + k\] = ((((double)(2 + k) \* y\[1 + k\]) - ((double)(3 + k) \* y\[2 + k\])) / (1.0 / (3 + k)));" $TEST_OUT/rccircuit.c
+expect_grep scale.rccircuit_index_as_value "V\[42 + k\] = ((((double)(2 + k) \* carry2) - ((double)(3 + k) \* next2)) / (1.0 / (3 + k)));" $TEST_OUT/rccircuit.c
 expect_grep scale.rcplain_start_loop "V\[1 + 2\*k\] = (double)(1 + k);" $TEST_OUT/rcplain.c
 for m in rccircuit rcplain; do
   steps=$(awk '/^static int steps/ { on = 1 } on { n++ } on && /^}/ { print n; exit }' $TEST_OUT/$m.c)
