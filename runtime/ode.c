@@ -167,9 +167,16 @@ static int any_set(int m, const double *flags) {
  * is clean and within 1e-10 of the surface in time (a touch comes O(h^3)
  * before the crossing), so an Euler step on the old branch carries it just
  * past the surface; the next step then starts on the new branch. */
-static int finish_touched(ivp *v, double *tnew, double *ynew) {
+/* tmax: the end of the step that found the surface, never past the next
+ * tstop or t1.  The Euler line may not pass it: where the state barely
+ * moves (a model at rest whose event function drifts by rounding), the
+ * line's rate puts the surface arbitrarily far ahead, and a line that long
+ * would step over an input's jump (the aileron's command step at 0.01 s,
+ * started at rest, was taken 6 ms late). */
+static int finish_touched(ivp *v, double *tnew, double *ynew, double tmax) {
   int m = v->o.nroots, n = v->n;
   double t = v->t_lo;
+  tmax = fmin(tmax, nrt_next_stop(&v->o, t));
   int st = rhs(v, t, v->y_lo, v->f_lo);
   if (st) return st;
   double d = fmax(*tnew - t, 1e-13 * fmax(1, fabs(t)));   /* probe for the rates */
@@ -185,6 +192,7 @@ static int finish_touched(ivp *v, double *tnew, double *ynew) {
   double over = 1e-12 * tau + 1e-15 * fmax(1, fabs(t));
   for (int k = 0; k < 12; k++, over *= 4) {
     double te = tau + over;
+    if (t + te >= tmax) te = tmax - t, k = 11;   /* the surface lies beyond the step */
     for (int i = 0; i < n; i++) v->ym[i] = v->y_lo[i] + te * v->f_lo[i];
     if ((st = v->o.roots(v->ctx, t + te, v->ym, v->gm))) return st;
     if (any_crossed(m, v->ga, v->gm) || k == 11) {
@@ -233,8 +241,9 @@ static int step_events(ivp *v, double t, const double *y, double *tnew, double *
     return NRT_OK;
   }
   if (!touched) memset(v->touch_end, 0, m * sizeof *v->touch_end);
+  double tend = *tnew;
   st = locate_root(v, t, y, *tnew, ynew, at, self, tnew);
-  if (!st && any_set(m, v->touch_end)) st = finish_touched(v, tnew, ynew);
+  if (!st && any_set(m, v->touch_end)) st = finish_touched(v, tnew, ynew, tend);
   if (st) return st;
   *hit = 1;
   return event_done(v, *tnew);
@@ -520,15 +529,18 @@ static int dp_accept(dopri *d, double t, double *tnew, double *y, int at_stop, i
  * trial where g first reaches zero (1: nothing crossed).  The trial's own
  * end is no guide (its mixed stages put it far off); g along the Euler line
  * y + tau·f(t, y) is, to first order. */
-static int dp_trial_crossing(dopri *d, double t, const double *y, double h, double *theta) {
+static int dp_trial_crossing(dopri *d, double t, const double *y, double h, double *theta,
+                             int *on_line) {
   ivp *v = d->v;
   int m = v->o.nroots;
   *theta = 1;
+  *on_line = 0;
   int st = v->o.roots(v->ctx, t + h, d->ynew, v->gb);
   if (st || !any_crossed(m, v->ga, v->gb)) return st;
   for (int i = 0; i < v->n; i++) d->tmp[i] = y[i] + h * d->k[1][i];
   if ((st = v->o.roots(v->ctx, t + h, d->tmp, v->gm))) return st;
-  const double *g = any_crossed(m, v->ga, v->gm) ? v->gm : v->gb;
+  *on_line = any_crossed(m, v->ga, v->gm);
+  const double *g = *on_line ? v->gm : v->gb;
   for (int i = 0; i < m; i++)
     if (crossed(v->ga[i], g[i])) *theta = fmin(*theta, v->ga[i] / (v->ga[i] - g[i]));
   return NRT_OK;
@@ -550,16 +562,16 @@ static int dp_euler_ok(dopri *d, double t, const double *y, double gap, int *ok)
 /* The surface is near enough for an Euler step on the old branch to carry
  * the state just past it, as for RK4's touched steps (finish_touched); the
  * run then restarts on the new branch.  gap: the estimated time to the
- * surface. */
-static int dp_cross(dopri *d, double t, double *y, double gap, double *tnew) {
+ * surface; h: the rejected trial's length, which the surface lies within. */
+static int dp_cross(dopri *d, double t, double *y, double gap, double h, double *tnew) {
   ivp *v = d->v;
   int m = v->o.nroots, n = v->n;
   v->t_lo = t;
   memcpy(v->y_lo, y, n * sizeof *y);
   memcpy(v->glo, v->ga, m * sizeof *v->ga);
   for (int i = 0; i < m; i++) v->touch_end[i] = crossed(v->ga[i], v->gb[i]);
-  *tnew = t + 2 * gap;   /* the probe for the rates */
-  int st = finish_touched(v, tnew, d->ynew);
+  *tnew = fmin(t + 2 * gap, nrt_next_stop(&v->o, t));   /* the probe for the rates */
+  int st = finish_touched(v, tnew, d->ynew, t + h);
   if (st) return st;
   v->st.events++;
   if ((st = event_done(v, *tnew))) return st;
@@ -606,13 +618,17 @@ static int dp_run(ivp *v, double *y, double *work) {
     if (!(err <= 1)) {   /* rejected, also when NaN */
       v->st.rejected++;
       double hnew = dp_next_h(&d, h, err, DP_REJECT), theta = 1;
-      if (v->o.nroots > 0 && (st = dp_trial_crossing(&d, t, y, h, &theta))) break;
+      int on_line = 0;
+      if (v->o.nroots > 0 && (st = dp_trial_crossing(&d, t, y, h, &theta, &on_line))) break;
       if (theta < 1) {
+        /* The Euler step carries the state onto the surface only if its
+         * line reaches it: where the state's rate is zero along the event
+         * function (a mass starting from rest), it never would. */
         int euler = 0;
-        if ((st = dp_euler_ok(&d, t, y, theta * h, &euler))) break;
+        if (on_line && (st = dp_euler_ok(&d, t, y, theta * h, &euler))) break;
         if (euler) {   /* onto the surface, and switch */
           double tnew;
-          if ((st = dp_cross(&d, t, y, theta * h, &tnew))) break;
+          if ((st = dp_cross(&d, t, y, theta * h, h, &tnew))) break;
           t = tnew;
           if (t < v->o.t1) st = dp_restart(&d, t, y, &h);
           rejected_last = 0;

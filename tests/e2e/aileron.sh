@@ -246,3 +246,8 @@ within aileron.valve.saturates "$(awk -F, 'NR > 1 && $1 > 19.9e-6 && $1 < 20.1e-
 within aileron.valve.saturates_fully "$(awk -F, 'NR > 1 && $1 > 49.9e-6 { print ($2 - $3)/(21e6 - 0.3e6) }' $P)" 0.98 1
 w=$(awk -F, 'NR > 1 { d = ($4 - $5)/$4; if (d < 0) d = -d; if (d > w) w = d } END { printf "%.3g", w }' $P)
 within aileron.valve.leakage_balance "$w" -1 1e-12
+# one point of the tolerance study (montecarlo.nut) by its Dormand-Prince and
+# by RK4 at a fiftieth of the output step: the same angle and flow at t1
+run_task $C mc_point; run_task $C mc_point_rk4
+expect_near aileron.mc_point.fi_two_methods "$(csv_get $TEST_OUT/mc_point.csv fi -1)" "$(csv_get $TEST_OUT/mc_point_rk4.csv fi -1)" 1e-6
+expect_near aileron.mc_point.Qp_two_methods "$(csv_get $TEST_OUT/mc_point.csv Qp -1)" "$(csv_get $TEST_OUT/mc_point_rk4.csv Qp -1)" 1e-6

@@ -111,3 +111,16 @@ for m in dopri5 cvode; do
 done
 expect_true failures.blowup_cvode_no_cvode_advice "$(grep -c 'try method = cvode' last.err) == 0"
 cd "$R"
+
+# an event surface met from rest just before a command step (creep.nut): the
+# step is honoured at its time whatever the event does, by both integrators
+for tn in "creep 100" "creep_rk4 1000"; do
+  set -- $tn
+  run_task $D/creep.nut $1
+  for tt in 0.06 0.07 0.09; do
+    row=$(awk -v t=$tt -v r=$2 'BEGIN { printf "%d", t*r + 1.5 }')
+    expect_near transient.$1_step_on_time_$tt "$(csv_get $TEST_OUT/$1.csv y $row)" \
+      "$(awk -v OFMT=%.17g -v t=$tt 'BEGIN { print 1 - exp(-(t - 0.05)/0.01) }')" 1e-5
+  done
+  expect_true transient.$1_switched "$(csv_get $TEST_OUT/$1.csv k -1) == 1"
+done

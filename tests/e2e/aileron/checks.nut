@@ -104,3 +104,29 @@ task valve_flow_null on ValveBench {
   find Q1ch, Q2ch, Qp, Qt, Fz;
   static;
 }
+
+/// Point 9171 of examples/aileron/montecarlo.nut's tolerance study, its
+/// drawn values as plain numbers, by the study's Dormand-Prince and by RK4
+/// at a step 50 times below the output step.  Started at rest, the run met
+/// a backlash surface along a motionless Euler line and carried the state
+/// past the command step: the surface moved 6 ms late and fi at t1 came out
+/// 9 % low (0.03511 against 0.03857 rad), in 8 of the study's 10^4 points.
+task mc_point on Ehpcs {
+  given T = 0, Uin = step(0, 1, 0.01), pp = 21e6, pt = 0.3e6;
+  given par.z1 = -4.1969730934940692 [um], par.z2 = -2.9964303401392272 [um],
+        par.z3 = -4.6136839890357892 [um], par.z4 = -2.7786225280739001 [um];
+  given par.Fcp = 256.13190487193083 [N], par.Tfc = 13.043300173429039 [N*m];
+  given oil.T = 24.829596816569136, oil.air = 0.0069375422428419719;
+  find fi, Qp;
+  transient(t1 = 0.15, dt = 1e-3, method = dopri5, start = static);
+}
+
+task mc_point_rk4 on Ehpcs {
+  given T = 0, Uin = step(0, 1, 0.01), pp = 21e6, pt = 0.3e6;
+  given par.z1 = -4.1969730934940692 [um], par.z2 = -2.9964303401392272 [um],
+        par.z3 = -4.6136839890357892 [um], par.z4 = -2.7786225280739001 [um];
+  given par.Fcp = 256.13190487193083 [N], par.Tfc = 13.043300173429039 [N*m];
+  given oil.T = 24.829596816569136, oil.air = 0.0069375422428419719;
+  find fi, Qp;
+  transient(t1 = 0.15, dt = 2e-5, method = rk4, start = static);
+}
