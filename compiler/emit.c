@@ -774,9 +774,7 @@ static void emit_sparsity(Emit *E, Loop *L, int k) {
   buf_printf(f, "/* loop %d: the structure of its Jacobian (%d unknowns, %d entries) */\n", L->id, n, nnz);
   int_table(E, f, xprintf("loop%d_colptr", k), colptr, n + 1);
   int_table(E, f, xprintf("loop%d_rowind", k), rowind, nnz);
-  buf_printf(f, "static const nrt_sparsity loop%d_S = {%d, %d, loop%d_colptr, loop%d_rowind};\n"
-                "static %s *loop%d_ws;\n\n", k, n, nnz, k, k,
-             strncmp(L->solver, "kinsol", 6) == 0 ? "nrt_kinsol_ws" : "nrt_sparse", k);
+  buf_printf(f, "static const nrt_sparsity loop%d_S = {%d, %d, loop%d_colptr, loop%d_rowind};\n\n", k, n, nnz, k, k);
 }
 
 /* The loop as nrt_solve_loop sees it: its solver and, up to LOOP_NAMED
@@ -842,7 +840,7 @@ static void emit_loop_desc(Emit *E, Loop *L, int k, const char *solver, bool spa
   buf_printf(f, "static const nrt_loop loop%d_L = {%d, %s, ", k, L->ntears, solver);
   if (named) buf_printf(f, "loop%d_tear, loop%d_resid, ", k, k);
   else buf_puts(f, "NULL, NULL, ");
-  if (sparse) buf_printf(f, "&loop%d_S, (void **)&loop%d_ws, ", k, k);
+  if (sparse) buf_printf(f, "&loop%d_S, NULL, ", k);   /* the workspace: the instance's own */
   else buf_puts(f, "NULL, NULL, ");
   if (nin) buf_printf(f, "loop%d_in, %d};\n\n", k, nin);
   else buf_puts(f, "NULL, 0};\n\n");
@@ -920,8 +918,10 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   buf_printf(b, "%s/* ", indent);
   c_comment_text(b, title.data);
   buf_printf(b, ", solved by %s */\n", solver + 4);
-  if (n > 64) buf_printf(b, "%s{ static double x[%d], r[%d];  /* big: not on the stack */\n", indent, n, n);
-  else buf_printf(b, "%s{ double x[%d], r[%d];\n", indent, n, n);
+  if (n > 64) {   /* big: not on the stack, and the instance's own (instances run on threads) */
+    buf_printf(b, "%s{ double *x = nrt_loop_buf(in, %d, %d), *r = x ? x + %d : NULL;\n", indent, k, n, n);
+    buf_printf(b, "%s  if (!x) return failed(in, NRT_ENOMEM, t, \"out of memory\");\n", indent);
+  } else buf_printf(b, "%s{ double x[%d], r[%d];\n", indent, n, n);
   char ind2[64];
   snprintf(ind2, sizeof ind2, "%s  ", indent);
   for (int i = 0; i < n; i++) push_line(&st, NULL, "x[%d] = V[%d];", i, L->tears[i]);
@@ -932,8 +932,14 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
     buf_printf(b, "%s  int s = nrt_wegstein(loop%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, k, n);
   } else {
     emit_loop_desc(E, L, k, sparse ? (kinsol ? "NRT_LOOP_KINSOL_KLU" : "NRT_LOOP_SPARSE") : kinsol ? "NRT_LOOP_KINSOL" : "NRT_LOOP_NEWTON", sparse);
-    buf_printf(b, "%s  int s = nrt_solve_loop(&loop%d_L, loop%d, in, %s, in->v, x, &in->solver, &in->newton, &in->err);\n", indent, k, k,
-               E->relax_used ? "&in->relax" : "NULL");
+    if (sparse) {
+      buf_printf(b, "%s  nrt_loop L = loop%d_L;\n%s  L.ws = nrt_loop_ws(in, %d, %s);\n", indent, k, indent, k,
+                 kinsol ? "NRT_LOOP_KINSOL_KLU" : "NRT_LOOP_SPARSE");
+      buf_printf(b, "%s  int s = nrt_solve_loop(&L, loop%d, in, %s, in->v, x, &in->solver, &in->newton, &in->err);\n", indent, k,
+                 E->relax_used ? "&in->relax" : "NULL");
+    } else
+      buf_printf(b, "%s  int s = nrt_solve_loop(&loop%d_L, loop%d, in, %s, in->v, x, &in->solver, &in->newton, &in->err);\n", indent, k, k,
+                 E->relax_used ? "&in->relax" : "NULL");
   }
   buf_printf(b, "%s  if (s) return failed(in, s, t, ", indent);
   buf_c_string(b, title.data);

@@ -216,11 +216,21 @@ void fx_print(Model *m, Buf *b, const FExpr *e) { print_in(m, b, e, 0); }
  * x^2 = r and sqrt: the non-negative root; x^n for odd integer n: the real
  * root with the sign of r; sin/cos/tan: the principal value (asin, acos,
  * atan); cosh: the non-negative acosh. */
+/* sqrt(u) = r  →  u = r*sqrt(r)^2: r² where r >= 0, as r*r; not a number
+ * where r < 0, for no u has a negative root (r*r there gave a spurious
+ * root: a flow Q = K*sqrt(dp) solved backwards as dp = (Q/K)^2 took a
+ * negative Q for a positive drop, and a loop "converged" to it); and with
+ * the domain extended (sqrt continued as -sqrt(-u) in a loop's residual),
+ * -r², the inverse of that continuation. */
+static FExpr *sqrt_inverse(FExpr *r, Pos p) {
+  return fx_bin(OP_MUL, r, fx_bin(OP_POW, call1(FN_SQRT, r, p), fx_num(2, p), p), p);
+}
+
 static FExpr *invert_call(const FExpr *e, FExpr *r, bool *branch) {
   Pos p = e->pos;
   if (e->id == FN_SIN || e->id == FN_COS || e->id == FN_TAN || e->id == FN_COSH) *branch = true;
   switch (e->id) {
-  case FN_SQRT: return fx_bin(OP_MUL, r, r, p);
+  case FN_SQRT: return sqrt_inverse(r, p);
   case FN_EXP: return call1(FN_LOG, r, p);
   case FN_LOG: return call1(FN_EXP, r, p);
   case FN_LOG10: return fx_bin(OP_POW, fx_num(10, p), r, p);
@@ -246,6 +256,7 @@ static FExpr *invert_power(FExpr *r, double n, Pos p, bool *branch) {
   if (n == 2) return call1(FN_SQRT, r, p);
   if (n == -1) return fx_bin(OP_DIV, fx_num(1, p), r, p);
   double k = 1 / n;
+  if (k == 2) return sqrt_inverse(r, p);   /* x^0.5 = r: as sqrt */
   bool odd_int = n == floor(n) && fmod(fabs(n), 2) == 1;
   if (!odd_int) return fx_bin(OP_POW, r, fx_num(k, p), p);
   /* real odd root keeps the sign: sign(r)*abs(r)^(1/n) */

@@ -462,6 +462,7 @@ static void free_run(Run *r) {
   }
   free(r->in.v);
   free(r->in.pre);
+  nrt_loops_free(&r->in);
   free(r->y);
   free(r->scratch);
   free(r->row);
@@ -562,6 +563,7 @@ static void print_stats(const Run *r, double seconds) {
     fprintf(f, "  points             %ld\n", r->points);
     fprintf(f, "  Newton iterations  %ld (loops in the model, %ld solves, %ld Jacobians)\n",
             r->in.newton.iterations, r->in.newton.calls, r->in.newton.jacobians);
+    fprintf(f, "  loop residuals     %ld evaluations\n", r->in.newton.fevals);
   }
   fprintf(f, "  wall time          %.3g s\n", seconds);
 }

@@ -160,6 +160,7 @@ static void defaults(Fmu *f) {
 static void free_fmu(Fmu *f) {
   if (!f) return;
   free(f->in.p); free(f->in.pset); free(f->in.v); free(f->in.pre);
+  nrt_loops_free(&f->in);
   free(f->y); free(f->ydot); free(f->g); free(f->ystart); free(f->yset);
   free(f->name);
   free(f);

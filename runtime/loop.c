@@ -39,6 +39,9 @@
 /* Up to this many unknowns, the fallbacks use the dense Newton whatever the
  * loop's own solver (the sparse ones give up sooner at a square root's kink). */
 #define DENSE_FALLBACK 400
+/* Newton iterations on the extended residual (finite everywhere, but with
+ * a square root's kink at 0 to cross: damped steps make slow progress). */
+#define EXT_MAXIT 300
 /* Spread starts tried after the start values. */
 #define SPREAD_STARTS 3
 
@@ -279,8 +282,16 @@ static int fail_named(Solve *S, const double *x, const double *x0, const double 
     put(msg, size, &len, "; residual of %s is %.6g", L->resid_names ? L->resid_names[worst] : "equation", r[worst]);
   }
   const char *name0 = tear_name(L, 0, tmp, sizeof tmp);
-  if (hint) put(msg, size, &len, "; try: a start value near the answer, e.g. var %s = %.6g", name0, hint[0]);
-  else put(msg, size, &len, "; try: give a start value near the answer: var %s = ...", name0);
+  /* the extended problem's solution: a hint when the true residual is
+   * defined there, else a sign that there is no solution in the domain */
+  double *rh = hint ? malloc(sizeof *rh * (size_t)n) : NULL;
+  int inside = rh && eval(S, hint, rh) == 0 && finite_all(n, rh);
+  free(rh);
+  if (hint && !inside)
+    put(msg, size, &len, "; with sqrt and powers continued beyond their domain the solution is %s = %.6g, outside it: "
+        "the equations may have no solution", name0, hint[0]);
+  if (hint && inside) put(msg, size, &len, "; try: a start value near the answer, e.g. var %s = %.6g", name0, hint[0]);
+  if (!hint || !inside) put(msg, size, &len, "; try: give a start value near the answer: var %s = ...", name0);
   put(msg, size, &len, ", or set the parameter it starts from with -p");
   free(r);
   return nrt_fail(S->err, S->err->status ? S->err->status : NRT_ENOCONV, NAN, "%s", msg);
@@ -344,7 +355,12 @@ static int stages(Solve *S, double *x, const double *x0, double *xh, double *rea
     for (int k = ext ? 0 : 1; start_point(S, k, x0, x); k++) {
       relaxed(S, ext);
       int s = n == 1 && ext ? solve_bracketed(S, x) : NRT_ENOCONV;
-      if (s) { start_point(S, k, x0, x); s = base(S, S->f, S->ctx, x, S->opts); }
+      if (s) {
+        start_point(S, k, x0, x);
+        nrt_solver_opts o = S->opts ? *S->opts : (nrt_solver_opts){0};
+        if (ext && o.maxit < EXT_MAXIT) o.maxit = EXT_MAXIT;
+        s = base(S, S->f, S->ctx, x, &o);
+      }
       relaxed(S, 0);
       if (!s && (!ext || !polish(S, x, xh))) return 0;
       if (s && !numeric(s)) return s;
@@ -381,6 +397,8 @@ int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const 
                    double *x, const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err) {
   int n = L->n;
   if (n <= 0) return 0;
+  if ((L->solver == NRT_LOOP_SPARSE || L->solver == NRT_LOOP_KINSOL_KLU) && !L->ws)
+    return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for the workspace of a loop of %d unknowns", n);
   Guard g = {.f = f, .ctx = ctx, .n = n, .err = err};
   nrt_err before;
   if (err) before = *err;
@@ -421,4 +439,57 @@ int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const 
     if (st) stats->failures++;
   }
   return st;
+}
+
+/* ---- per-instance loop storage --------------------------------------------- */
+
+typedef struct Slot { void *ws; int solver; double *buf; int nbuf; } Slot;
+typedef struct Slots { int n; Slot *s; } Slots;
+
+static Slot *slot(nrt_inst *in, int k) {
+  if (k < 0) return NULL;
+  Slots *t = in->loops;
+  if (!t && !(t = in->loops = calloc(1, sizeof *t))) return NULL;
+  if (k >= t->n) {
+    int n = k + 8;
+    Slot *s = realloc(t->s, sizeof *s * (size_t)n);
+    if (!s) return NULL;
+    memset(s + t->n, 0, sizeof *s * (size_t)(n - t->n));
+    t->s = s;
+    t->n = n;
+  }
+  return &t->s[k];
+}
+
+void **nrt_loop_ws(nrt_inst *in, int k, int solver) {
+  Slot *s = slot(in, k);
+  if (!s) return NULL;
+  s->solver = solver;
+  return &s->ws;
+}
+
+double *nrt_loop_buf(nrt_inst *in, int k, int n) {
+  Slot *s = slot(in, k);
+  if (!s) return NULL;
+  if (s->nbuf < n) {
+    double *b = realloc(s->buf, sizeof *b * 2 * (size_t)n);
+    if (!b) return NULL;
+    s->buf = b;
+    s->nbuf = n;
+  }
+  return s->buf;
+}
+
+void nrt_loops_free(nrt_inst *in) {
+  Slots *t = in->loops;
+  if (!t) return;
+  for (int k = 0; k < t->n; k++) {
+    Slot *s = &t->s[k];
+    if (s->ws && s->solver == NRT_LOOP_KINSOL_KLU) nrt_kinsol_free(s->ws);
+    else if (s->ws) nrt_sparse_free(s->ws);
+    free(s->buf);
+  }
+  free(t->s);
+  free(t);
+  in->loops = NULL;
 }

@@ -208,9 +208,15 @@ static double scaled_max(int n, const double *D, const double *r, int *row) {
   return m;
 }
 
+/* The step is within tolerance: |dx_i| <= rtol*|x_i| + atol_i, where the
+ * absolute part is atol only for an unknown whose scale (typ, from the
+ * Jacobian's probes) is above atol/rtol: a flow of 2e-10 m³/s judged
+ * against 1e-12 would stop at a relative error of 0.5 %. */
 static int step_within_tol(const newton *nw, const double *x) {
-  for (int i = 0; i < nw->n; i++)
-    if (!(fabs(nw->dx[i]) <= nw->rtol * fabs(x[i]) + nw->atol)) return 0;
+  for (int i = 0; i < nw->n; i++) {
+    double a = fmin(nw->atol, nw->rtol * nw->typ[i]);
+    if (!(fabs(nw->dx[i]) <= nw->rtol * fabs(x[i]) + a)) return 0;
+  }
   return 1;
 }
 

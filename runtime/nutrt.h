@@ -317,7 +317,17 @@ typedef struct nrt_inst {
   nrt_solver_opts solver;
   nrt_err err;
   void *user;
+  void *loops;          /* the loops' workspaces and big buffers, this instance's own
+                           (nrt_loop_ws, nrt_loop_buf); nrt_loops_free releases them */
 } nrt_inst;
+
+/* Generated code's per-instance loop storage, so that instances on threads
+ * (a study's workers, FMU instances) never share it: the workspace slot of
+ * loop k for its sparse solver (kept between solves), and 2n doubles for a
+ * loop too big for the stack (x and r).  NULL when out of memory. */
+void **nrt_loop_ws(nrt_inst *in, int k, int solver);
+double *nrt_loop_buf(nrt_inst *in, int k, int n);
+void nrt_loops_free(nrt_inst *in);
 
 /* ---- optimisation and identification (optim.c, NLopt) --------------------
  * A task with `vary` describes its optimisation with an nrt_optim.  One

@@ -252,9 +252,15 @@ again:
       if (tnorm <= (1 - 1e-4 * lambda) * norm || tnorm <= RES_ZERO) { accepted = 1; break; }
     }
     if (!accepted) goto refresh;
+    /* within tolerance: |dx_i| <= rtol*|x_i| + atol_i, the absolute part no
+     * more than rtol times the unknown's scale (its size, floored at 1e-6 of
+     * the largest it has had): a flow of 2e-10 m³/s against atol = 1e-12
+     * would stop at 0.5 % */
     int converged = 1;
-    for (int i = 0; i < n && converged; i++)
-      converged = fabs(lambda * w->dx[i]) <= rtol * fabs(w->xt[i]) + atol;
+    for (int i = 0; i < n && converged; i++) {
+      double a = fmin(atol, rtol * fmax(fabs(w->xt[i]), 1e-6 * w->typ[i]));
+      converged = fabs(lambda * w->dx[i]) <= rtol * fabs(w->xt[i]) + (a > 0 ? a : atol);
+    }
     memcpy(x, w->xt, sizeof(double) * (size_t)n);
     memcpy(w->r, w->rt, sizeof(double) * (size_t)n);
     double before = norm;

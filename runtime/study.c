@@ -105,6 +105,7 @@ void nrt_worker_free(Worker *w) {
   free(w->in.pset);
   free(w->in.v);
   free(w->in.pre);
+  nrt_loops_free(&w->in);
   if (w->s->m->ntables && w->in.user) {   /* the tables start() loaded */
     nrt_table **tab = w->in.user;
     for (int i = 0; i < w->s->m->ntables; i++) nrt_table_free(tab[i]);
@@ -153,7 +154,7 @@ static void fresh(Worker *w) {
   memset(in->pre, 0, sizeof *in->pre * (size_t)(m->npre > 0 ? m->npre : 1));
   memset(w->y, 0, sizeof *w->y * (size_t)(m->nstates > 0 ? m->nstates : 1));
   *in = (nrt_inst){.p = in->p, .pset = in->pset, .v = in->v, .pre = in->pre, .t = w->s->ivp.t0,
-                   .solver = in->solver, .user = in->user, .err = {.t = NAN}};
+                   .solver = in->solver, .user = in->user, .loops = in->loops, .err = {.t = NAN}};
 }
 
 /* A static or steady point, from the start values (cold) or from the last
@@ -231,11 +232,13 @@ int nrt_study_compute(Worker *w, long u, Unit *U) {
     w->in.err = (nrt_err){.t = NAN};   /* a failure must not inherit an earlier point's words */
     int cold = !s->lines || i == 0 || U->status[i - 1] != 0;
     if (cold) fresh(w);
+    long fevals0 = w->in.newton.fevals;
     int st = m->kind == NRT_TRANSIENT ? transient_point(w) : static_point(w, cold);
     char words[sizeof w->in.err.msg + 64] = "";
     if (st) failure_words(w, st, words, sizeof words);
     else memcpy(x + s->ndims, w->row, sizeof *x * (size_t)s->nout);
     U->status[i] = st ? st : 0;
+    U->fevals += w->in.newton.fevals - fevals0;
     if (push_msg(U, &cap, words)) return NRT_ENOMEM;
   }
   return 0;
@@ -305,6 +308,7 @@ int nrt_study_write(Study *s, const Unit *U) {
     msg += strlen(msg) + 1;
   }
   s->written++;
+  s->fevals += U->fevals;
   if (ferror(f)) return nrt_fail(&s->err, NRT_EIO, NAN, "cannot write the results: the output is not writable");
   return 0;
 }
@@ -414,6 +418,9 @@ int nrt_study_close(Study *s, int stats, double seconds, int workers, const char
   if (stats) {
     fprintf(stderr, "%s: statistics\n  study              %s, %ld points in %ld units, %ld failed\n", task,
             is_mc(s) ? "Monte Carlo" : "grid", done, s->written, s->failed);
+    if (s->m->kind != NRT_TRANSIENT)
+      fprintf(stderr, "  loop residuals     %ld evaluations, %.1f per point\n", s->fevals,
+              done ? (double)s->fevals / (double)done : 0.0);
     fprintf(stderr, "  workers            %d %s\n  wall time          %.3g s\n  points per second  %.4g\n",
             workers, how, seconds, seconds > 0 ? (double)done / seconds : 0.0);
   }
@@ -425,11 +432,12 @@ int nrt_study_close(Study *s, int stats, double seconds, int workers, const char
 /* ---- units as bytes (MPI) ---------------------------------------------------------------------- */
 size_t nrt_unit_pack(const Study *s, const Unit *U, char **bytes) {
   size_t nv = (size_t)U->npts * (size_t)s->ncols;
-  size_t n = 2 * sizeof(long) + sizeof(int) + nv * sizeof(double) + (size_t)U->npts * sizeof(int) + U->msgs_len;
+  size_t n = 3 * sizeof(long) + sizeof(int) + nv * sizeof(double) + (size_t)U->npts * sizeof(int) + U->msgs_len;
   char *b = malloc(n), *p = b;
   if (!b) return 0;
   memcpy(p, &U->unit, sizeof(long)); p += sizeof(long);
   memcpy(p, &U->first, sizeof(long)); p += sizeof(long);
+  memcpy(p, &U->fevals, sizeof(long)); p += sizeof(long);
   memcpy(p, &U->npts, sizeof(int)); p += sizeof(int);
   memcpy(p, U->vals, nv * sizeof(double)); p += nv * sizeof(double);
   memcpy(p, U->status, (size_t)U->npts * sizeof(int)); p += (size_t)U->npts * sizeof(int);
@@ -440,11 +448,12 @@ size_t nrt_unit_pack(const Study *s, const Unit *U, char **bytes) {
 
 int nrt_unit_unpack(const Study *s, const char *b, size_t n, Unit *U) {
   *U = (Unit){0};
-  size_t head = 2 * sizeof(long) + sizeof(int);
+  size_t head = 3 * sizeof(long) + sizeof(int);
   if (n < head) return NRT_EARG;
   memcpy(&U->unit, b, sizeof(long));
   memcpy(&U->first, b + sizeof(long), sizeof(long));
-  memcpy(&U->npts, b + 2 * sizeof(long), sizeof(int));
+  memcpy(&U->fevals, b + 2 * sizeof(long), sizeof(long));
+  memcpy(&U->npts, b + 3 * sizeof(long), sizeof(int));
   if (U->npts < 0 || U->npts > s->per_unit) return NRT_EARG;
   size_t nv = (size_t)U->npts * (size_t)s->ncols, fixed = head + nv * sizeof(double) + (size_t)U->npts * sizeof(int);
   if (n < fixed) return NRT_EARG;

@@ -22,6 +22,7 @@ typedef struct Unit {
   int *status;               /* per point: 0 or NRT_E* */
   char *msgs;                /* per point a message ending in '\0' ("" when it succeeded) */
   size_t msgs_len;
+  long fevals;               /* the loops' residual evaluations over its points (--stats) */
 } Unit;
 
 typedef struct Study {
@@ -39,6 +40,7 @@ typedef struct Study {
   int writing;
   long written;              /* units written */
   long failed;
+  long fevals;               /* the loops' residual evaluations, over the units written */
   double *kept;              /* per successful point the summarised columns */
   long nkept, kept_cap;
   int nsum, sum_from;        /* summarised columns: vals[sum_from .. ncols) */

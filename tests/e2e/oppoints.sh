@@ -59,6 +59,28 @@ expect_grep nosolution.names "none: error: loop 1 over x ($D/nosolution.nut:5): 
 expect_grep nosolution.iterate "last iterate: x = " $TEST_OUT/none.err
 expect_grep nosolution.relation "residual of $D/nosolution.nut:5: y + x + 1 = 0 is " $TEST_OUT/none.err
 expect_grep nosolution.advice "try: give a start value near the answer: var x = \.\.\." $TEST_OUT/none.err
+# with sqrt continued beyond its domain, x*|x| + x + 1 = 0 has x = (1 - sqrt(5))/2 = -0.618034: outside it
+expect_grep nosolution.outside "the solution is x = -0.618034, outside it: the equations may have no solution" $TEST_OUT/none.err
+
+# sqrt solved backwards: p2 = p1 - (Q/K)^2 where Q >= 0 (1e7 - (1e-5/1e-8)^2);
+# a negative Q has no p2 (it used to give the same 9e6 silently)
+run_task $D/inverse.nut drop
+expect_near inverse.drop "$(csv_get $TEST_OUT/drop.csv p2)" 9e6 1e-15
+expect_status inverse.reverse 1 "$NUTC" run $D/inverse.nut -t reverse
+expect_grep inverse.reverse.words "reverse: error: $D/inverse.nut:6 (Q = K\*sqrt(p1 - p2)) gave a value that is not a number" $TEST_OUT/last.err
+
+# a Monte Carlo study of 80 orifices in series (one sparse loop of 80
+# unknowns) on 2 threads: every row against p[i] = ps - i*(ps - pt)/80,
+# Q = K*sqrt((ps - pt)/80), and the same bytes as on one thread (each
+# worker has its own loop workspace)
+run_task $D/chain.nut mc --jobs 2
+"$NUTC" run $D/chain.nut -t mc --jobs 1 >$TEST_OUT/mc1.csv 2>/dev/null
+expect_true chain.rows "$(grep -c . $TEST_OUT/mc.csv) == 41"
+expect_true chain.closed_form "$(awk -F, 'NR > 1 { ps = $2; K = $3; d = (ps - 1e5)/80
+    e[1] = ps - d; e[2] = ps - 40*d; e[3] = ps - 79*d; e[4] = K*sqrt(d)
+    for (c = 1; c <= 4; c++) { x = ($(3 + c) - e[c])/e[c]; if (x < 0) x = -x; if (!($(3 + c) ~ /^[-+0-9.eE]+$/)) x = 1; if (x > m) m = x } n++ }
+    END { if (n != 40) m = 1; printf "%.3g", m }' $TEST_OUT/mc.csv) <= 1e-10"
+if cmp -s $TEST_OUT/mc.csv $TEST_OUT/mc1.csv; then echo "PASS chain.threads_same"; else echo "FAIL chain.threads_same: 2 threads differ from 1"; fi
 
 # transient(..., start = static): the cart at rest under F = 2: x = F/k = 0.4,
 # v = 0 from the first row to the last; from its start value it moves
