@@ -161,6 +161,15 @@ static bool relaxable(Emit *E) {
   return true;
 }
 
+/* r*sqrt(r)^2 with the one r: sqrt(u) = r solved for u (expr.c), r^2 where
+ * r >= 0 and not a number below; nrt_xsqinv also inverts the continued and
+ * smoothed sqrt of a loop's residual exactly. */
+static bool sqrt_inverse(const FExpr *e) {
+  const FExpr *sq = e->op == OP_MUL ? e->b : NULL;
+  return sq && sq->kind == FX_BINARY && sq->op == OP_POW && sq->b->kind == FX_NUM && sq->b->num == 2 &&
+         sq->a->kind == FX_CALL && sq->a->id == FN_SQRT && sq->a->nargs == 1 && sq->a->args[0] == e->a;
+}
+
 /* x^n for a number n: multiplications for small whole n (pow is slow). */
 static bool power(Emit *E, Buf *b, const FExpr *e) {
   if (e->b->kind != FX_NUM) return false;
@@ -283,6 +292,12 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
     buf_putc(b, ')');
     return;
   case FX_BINARY:
+    if (sqrt_inverse(e)) {   /* sqrt solved backwards (expr.c): its own runtime function */
+      buf_puts(b, relaxable(E) ? "nrt_xsqinv(in->relax, " : "nrt_xsqinv(0, ");
+      expr(E, b, e->a);
+      buf_putc(b, ')');
+      return;
+    }
     if (e->op == OP_POW) {
       if (power(E, b, e)) return;
       buf_puts(b, relaxable(E) ? "nrt_xpow(in->relax, " : "pow(");

@@ -13,6 +13,7 @@
 #include "explain.h"
 #include "index.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -456,6 +457,31 @@ static Step *whole_loop(Planner *P, Loop *L, int *rels, int nrels, int *vars, in
   return s;
 }
 
+/* An expression holding a root (sqrt, a non-integer power): a function
+ * whose domain ends at 0. */
+static bool holds_root(const FExpr *e) {
+  if (!e) return false;
+  if (e->kind == FX_CALL && e->id == FN_SQRT) return true;
+  if (e->kind == FX_BINARY && e->op == OP_POW && !(e->b->kind == FX_NUM && e->b->num == floor(e->b->num))) return true;
+  if (holds_root(e->a) || holds_root(e->b) || holds_root(fx_cond(e))) return true;
+  for (int i = 0; i < e->nargs; i++)
+    if (holds_root(e->args[i])) return true;
+  return false;
+}
+
+/* A static or steady loop of several tears with roots along its chains (a
+ * network of orifices torn) is solved whole instead: the torn residual
+ * composes squares and roots node after node, and its Jacobian is
+ * ill-conditioned far from the answer (random networks: a torn 13-node
+ * mesh solved 13 of 20 draws, whole 20 of 20).  A transient's loops stay
+ * torn: they are solved at every step, from the last solution. */
+static bool rooted_chains(Planner *P, Loop *L) {
+  if (P->m->kind == TASK_TRANSIENT || L->ntears < 2) return false;
+  for (int i = 0; i < L->ninner; i++)
+    if (L->inner[i]->kind == ST_ASSIGN && holds_root(L->inner[i]->expr)) return true;
+  return false;
+}
+
 static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   Model *m = P->m;
   Loop *L = xalloc(sizeof *L);
@@ -540,6 +566,10 @@ static Step *make_loop(Planner *P, int *rels, int nrels, int *vars, int nvars) {
   L->tears = tears.data; L->ntears = tears.len;
   L->inner = inner.data; L->ninner = inner.len;
   L->resid = resid.data; L->resid_var = resid_var.data; L->nresid = resid.len;
+  if (!want && rooted_chains(P, L)) {
+    Step *whole = whole_loop(P, L, rels, nrels, vars, nvars, false);
+    if (whole) return whole;
+  }
   L->solver = want ? want : L->ntears > 40 ? "kinsol" : "newton";
   if (want && strcmp(want, "wegstein") == 0 && !pair_for_wegstein(m, L))
     L->solver = "newton";   /* no fixed-point form: explain.c says so */

@@ -447,6 +447,7 @@ static int alloc_run(Run *r) {
   in->solver.maxit = 50;
   in->solver.rtol = 1e-10;
   in->solver.atol = 1e-12;
+  in->solver.careful = m->kind != NRT_TRANSIENT;   /* static points to the last digit (nrt_solver_opts) */
   r->o = (Options){.method = m->method, .t0 = m->t0, .t1 = m->t1, .dt = m->dt, .rtol = m->rtol,
                    .atol = m->atol, .out_path = m->output_path, .start = m->start_kind};
   return 0;
@@ -549,6 +550,8 @@ static void print_stats(const Run *r, double seconds) {
               s->linsol == NRT_LS_BAND ? " (band LU)" : " (dense LU)");
     fprintf(f, "  Newton iterations  %ld (integrator), %ld (loops in the model)\n", s->newton_iters,
             r->in.newton.iterations);
+    fprintf(f, "  loop residuals     %ld evaluations, %ld solves, %ld failed\n", r->in.newton.fevals, r->in.newton.calls,
+            r->in.newton.failures);
     fprintf(f, "  events             %ld\n", s->events);
     if (r->o.method == NRT_TWOLEVEL) {
       const nrt_twolevel_stats *tl = &r->tl;

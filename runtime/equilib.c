@@ -43,9 +43,23 @@ static int eq_residual(void *ctx, const double *x, double *r) {
   return 0;
 }
 
+/* "x keeps its start value 0.1 (...)" for each state held, into note. */
+static void held_note(const Eq *q, int j, int rests, char *note, size_t size) {
+  if (!note || !size) return;
+  size_t len = strlen(note);
+  if (len + 1 >= size) return;
+  char fallback[32];
+  const char *name = q->m->state_names ? q->m->state_names[j] : fallback;
+  if (!q->m->state_names) snprintf(fallback, sizeof fallback, "state #%d", j + 1);
+  snprintf(note + len, size - len, "%s%s keeps its start value %.6g (%s)", len ? "; " : "", name, q->y[j],
+           rests ? "no derivative depends on it: nothing fixes its value at rest"
+                 : "its derivative depends on no state: it cannot come to rest");
+}
+
 /* The states that take part: some derivative depends on them, and their
- * own derivative depends on some state.  nfree = n at first. */
-static int choose_free(Eq *q, int n, nrt_err *err) {
+ * own derivative depends on some state.  nfree = n at first.  The others
+ * are named in note. */
+static int choose_free(Eq *q, int n, char *note, size_t size, nrt_err *err) {
   double *J = malloc(sizeof *J * ((size_t)n * n + 5 * (size_t)n));
   if (!J) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for the equilibrium of %d states", n);
   double *x = J + (size_t)n * n, *r = x + n, *work = r + n;
@@ -55,6 +69,8 @@ static int choose_free(Eq *q, int n, nrt_err *err) {
   if (!st) st = eq_residual(q, x, r);
   long fevals = 0;
   if (!st) st = nrt_fd_jacobian(eq_residual, q, n, x, r, 1e-12, J, typ, work, &fevals, err);
+  /* the differences left the last probed state moved: every state back */
+  for (int k = 0; k < n; k++) q->y[q->free[k]] = x[k];
   if (!st) {
     int k2 = 0;
     for (int j = 0; j < n; j++) {
@@ -64,6 +80,7 @@ static int choose_free(Eq *q, int n, nrt_err *err) {
         col |= J[i * n + j] != 0;
       }
       if (row && col) q->free[k2++] = q->free[j];
+      else held_note(q, q->free[j], row, note, size);
     }
     q->nfree = k2;
   }
@@ -73,7 +90,8 @@ static int choose_free(Eq *q, int n, nrt_err *err) {
 }
 
 int nrt_equilibrium(const nrt_model *m, nrt_inst *in, double t, double *y, nrt_solver_stats *stats,
-                    nrt_err *err) {
+                    char *note, size_t note_size, nrt_err *err) {
+  if (note && note_size) note[0] = '\0';
   int n = m->nstates;
   if (n <= 0 || !m->rhs) return 0;
   if (n > EQ_MAXSTATES)
@@ -95,7 +113,7 @@ int nrt_equilibrium(const nrt_model *m, nrt_inst *in, double t, double *y, nrt_s
   nrt_solver_opts inner = in->solver;
   in->solver.rtol = 1e-14;
   in->solver.atol = 1e-300;
-  int st = choose_free(&q, n, err);
+  int st = choose_free(&q, n, note, note_size, err);
   if (!st) {
     char (*fallback)[24] = NULL;
     if (!m->state_names) fallback = malloc(sizeof *fallback * (size_t)q.nfree);
@@ -117,7 +135,8 @@ int nrt_equilibrium(const nrt_model *m, nrt_inst *in, double t, double *y, nrt_s
     if (st) {
       char why[sizeof err->msg];
       snprintf(why, sizeof why, "%s", err->msg);
-      nrt_fail(err, st, t, "start = static: the states where every derivative is zero: %s", why);
+      nrt_fail(err, st, t, "start = static: no state where every derivative is zero was found: %s; "
+               "or start from the start values (--start values)", why);
     }
     free(fallback);
     free(dtext);

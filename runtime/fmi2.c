@@ -250,7 +250,7 @@ static fmi2Status initialize(Fmu *f, int at_rest) {
     if (f->yset[i]) f->y[i] = f->ystart[i];
   if (at_rest && m->start_kind != NRT_START_VALUES) {
     nrt_solver_stats stats = {0};
-    st = nrt_equilibrium(m, &f->in, f->t, f->y, &stats, &f->in.err);
+    st = nrt_equilibrium(m, &f->in, f->t, f->y, &stats, NULL, 0, &f->in.err);
     if (st) return failed(f, "the equilibrium the task starts at", st);
   }
   st = refresh(f);

@@ -331,7 +331,8 @@ static int klu_residual(void *data, const double *x, double *r) {
   return 0;
 }
 
-/* the steps' scales: the largest magnitude each unknown has had, floored */
+/* the steps' scales: the largest magnitude each unknown has had (floored
+ * only for one that has been 0 all along) */
 static void klu_scales(nrt_kinsol_ws *w, const double *x) {
   double big = 0;
   for (int j = 0; j < w->n; j++) {
@@ -341,7 +342,7 @@ static void klu_scales(nrt_kinsol_ws *w, const double *x) {
   double floor = big > 0 ? 1e-6 * big : 1;
   double *us = N_VGetArrayPointer(w->uscale);
   for (int j = 0; j < w->n; j++) {
-    w->scale[j] = fmax(w->typ[j], floor);
+    w->scale[j] = w->typ[j] > 0 ? w->typ[j] : floor;   /* own units: see sparse.c */
     us[j] = 1 / w->scale[j];
   }
 }

@@ -42,6 +42,8 @@
 /* Newton iterations on the extended residual (finite everywhere, but with
  * a square root's kink at 0 to cross: damped steps make slow progress). */
 #define EXT_MAXIT 300
+/* Newton iterations per problem of the smoothing continuation. */
+#define SMOOTH_MAXIT 50
 /* Spread starts tried after the start values. */
 #define SPREAD_STARTS 3
 
@@ -55,6 +57,7 @@ typedef struct Solve {
   const nrt_solver_opts *opts;
   nrt_solver_stats st;   /* everything spent, over the stages */
   nrt_err *err;
+  int fresh_jac;         /* the fallbacks: every solve with a Jacobian of its own */
   int dense;             /* the fallbacks by the dense Newton (its differences step
                             back from a domain's edge column by column) */
   char first[400];       /* the solver's own words from the start values */
@@ -73,9 +76,20 @@ static int numeric(int st) { return st == NRT_ENOCONV || st == NRT_ESINGULAR || 
 /* One run of the loop's own solver on f from x. */
 static int base(Solve *S, nrt_resfn f, void *ctx, double *x, const nrt_solver_opts *o) {
   const nrt_loop *L = S->L;
+  nrt_solver_opts careful;
+  if (S->fresh_jac) {   /* the fallbacks: judged carefully (nrt_solver_opts) */
+    careful = o ? *o : (nrt_solver_opts){0};
+    careful.careful = 1;
+    o = &careful;
+  }
   switch (S->dense ? NRT_LOOP_NEWTON : L->solver) {
   case NRT_LOOP_KINSOL: return nrt_kinsol(f, ctx, S->n, x, o, &S->st, S->err);
-  case NRT_LOOP_SPARSE: return nrt_sparse_newton(f, ctx, S->n, x, L->S, (nrt_sparse **)L->ws, o, &S->st, S->err);
+  case NRT_LOOP_SPARSE:
+    /* a Jacobian kept from another problem (a smoothed or extended one, or
+     * the first attempt's) would scale the residual wrongly: its "at the
+     * level of rounding" could be a relative error of 1e-7 */
+    if (S->fresh_jac) nrt_sparse_forget(*(nrt_sparse **)L->ws);
+    return nrt_sparse_newton(f, ctx, S->n, x, L->S, (nrt_sparse **)L->ws, o, &S->st, S->err);
   case NRT_LOOP_KINSOL_KLU: return nrt_kinsol_klu(f, ctx, S->n, x, L->S, (nrt_kinsol_ws **)L->ws, o, &S->st, S->err);
   default: return nrt_newton(f, ctx, S->n, x, o, &S->st, S->err);
   }
@@ -338,6 +352,65 @@ static int polish(Solve *S, double *x, double *xh) {
   return base(S, S->f, S->ctx, x, S->opts);
 }
 
+/* The loop's inputs' range (the pressures around a network), else the
+ * start values' largest magnitude, else 1: the width square roots are
+ * smoothed over at first. */
+static double input_range(const Solve *S, const double *x0) {
+  double lo = INFINITY, hi = -INFINITY, m = 0;
+  for (int i = 0; i < S->L->ninputs && S->known; i++) {
+    double v = S->known[S->L->inputs[i]];
+    if (isfinite(v)) { lo = fmin(lo, v); hi = fmax(hi, v); }
+  }
+  for (int j = 0; j < S->n; j++)
+    if (isfinite(x0[j])) m = fmax(m, fabs(x0[j]));
+  double r = hi > lo ? fmax(hi - lo, m) : m;
+  return r > 0 ? r : 1;
+}
+
+/* Smoothing continuation: sqrt and x^a continued beyond their domain and
+ * smoothed at 0 over a width d (nrt_xsqrt), from d = 100 times the inputs'
+ * range, where a network of orifices is nearly linear and Newton solves it
+ * from anywhere, down to 1e-14 of it, each problem solved from the last
+ * one's solution (d divided by 2^7 a step, by less where that fails), then
+ * the continued residual without smoothing, then the true one. */
+static int smoothing(Solve *S, const double *x0, double *x, double *xh) {
+  int n = S->n;
+  double range = input_range(S, x0);
+  int level = ilogb(range), last = ilogb(1e-14 * range), step = 7;
+  double *xs = malloc(sizeof *xs * (size_t)n);
+  if (!xs) return NRT_ENOMEM;
+  memcpy(x, x0, sizeof *x * (size_t)n);
+  nrt_solver_opts o = S->opts ? *S->opts : (nrt_solver_opts){0};
+  o.maxit = SMOOTH_MAXIT;
+  o.scale0 = range;
+  int st = 0, solved_once = 0;
+  while (level > last && step > 0) {
+    *S->relax = nrt_relax_smooth(ldexp(1.0, level));
+    memcpy(xs, x, sizeof *x * (size_t)n);
+    st = base(S, S->f, S->ctx, x, &o);
+    if (st && !numeric(st)) break;
+    if (st) {   /* too far from the last one: a smaller step, from where it was */
+      memcpy(x, xs, sizeof *x * (size_t)n);
+      if (!solved_once) break;   /* not even the smoothest problem */
+      level += step;
+      step /= 2;
+      level -= step;
+      continue;
+    }
+    solved_once = 1;
+    if (step < 7) step++;
+    level -= step;
+  }
+  if (!st && step > 0) {
+    *S->relax = 1;
+    st = base(S, S->f, S->ctx, x, &o);
+  } else if (!st) st = NRT_ENOCONV;
+  *S->relax = 0;
+  free(xs);
+  if (st) return st;
+  return polish(S, x, xh);
+}
+
 static int stages(Solve *S, double *x, const double *x0, double *xh, double *reached) {
   int n = S->n;
   int st = base(S, S->f, S->ctx, x, S->opts);
@@ -345,9 +418,15 @@ static int stages(Solve *S, double *x, const double *x0, double *xh, double *rea
   snprintf(S->first, sizeof S->first, "%.399s", S->err->msg);
   memcpy(S->xlast, x, sizeof *x * (size_t)n);   /* where the solver itself ended */
   S->dense = n <= DENSE_FALLBACK;
+  S->fresh_jac = 1;
   if (n == 1) {
     memcpy(x, x0, sizeof *x);
     if (!solve_bracketed(S, x) && !polish(S, x, xh)) return 0;
+  }
+  if (S->relax) {
+    int s = smoothing(S, x0, x, xh);
+    if (!s) return 0;
+    if (!numeric(s)) return s;
   }
   for (int ext = S->relax ? 1 : 0; ext >= 0; ext--) {
     /* Newton from each start, on the extended residual (then the true one

@@ -142,7 +142,7 @@ void nrt_row_scale(int n, const double *J, const double *typ, const double *r, d
 typedef struct newton {
   nrt_resfn f;
   void *ctx;
-  int n, maxit;
+  int n, maxit, careful;
   double rtol, atol;
   nrt_err *err;
   /* work arrays */
@@ -208,13 +208,15 @@ static double scaled_max(int n, const double *D, const double *r, int *row) {
   return m;
 }
 
-/* The step is within tolerance: |dx_i| <= rtol*|x_i| + atol_i, where the
- * absolute part is atol only for an unknown whose scale (typ, from the
- * Jacobian's probes) is above atol/rtol: a flow of 2e-10 m³/s judged
- * against 1e-12 would stop at a relative error of 0.5 %. */
+/* The step is within tolerance: |dx_i| <= rtol*|x_i| + atol_i; careful:
+ * the absolute part is atol only for an unknown whose scale (typ, from the
+ * Jacobian's probes) is above atol/rtol: a flow of 2e-10 m3/s judged
+ * against 1e-12 would stop at a relative error of 0.5 %.  (Not so in a
+ * transient's loops: a tolerance tighter than the one they were tuned with
+ * changed the load-holding circuit's trajectory by 3e-3.) */
 static int step_within_tol(const newton *nw, const double *x) {
   for (int i = 0; i < nw->n; i++) {
-    double a = fmin(nw->atol, nw->rtol * nw->typ[i]);
+    double a = nw->careful ? fmin(nw->atol, nw->rtol * nw->typ[i]) : nw->atol;
     if (!(fabs(nw->dx[i]) <= nw->rtol * fabs(x[i]) + a)) return 0;
   }
   return 1;
@@ -313,8 +315,11 @@ static int newton_iterate(newton *nw, double *x) {
     st = newton_direction(nw, x, it == 0);
     if (st) return st;
     if (it == 0) phi = merit(n, nw->D, nw->r);
-    if (scaled_max(n, nw->D, nw->r, &row) <= SCALED_RES_TINY) return NRT_OK;
     int small = step_within_tol(nw, x), accepted;
+    /* a tiny scaled residual is a root when the Newton step agrees: rows are
+     * scaled by their largest entry, which a square root's slope near its
+     * kink makes huge (careful only) */
+    if ((small || !nw->careful) && scaled_max(n, nw->D, nw->r, &row) <= SCALED_RES_TINY) return NRT_OK;
     double phi_new;
     st = line_search(nw, x, phi, small, &phi_new, &accepted);
     if (st) return st;
@@ -343,7 +348,7 @@ static void add_stats(nrt_solver_stats *s, long its, long fevals, long jacs, int
 
 int nrt_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_solver_opts *opts,
                nrt_solver_stats *stats, nrt_err *err) {
-  newton nw = {.f = f, .ctx = ctx, .n = n, .err = err};
+  newton nw = {.f = f, .ctx = ctx, .n = n, .err = err, .careful = opts && opts->careful};
   solver_defaults(opts, 50, &nw.maxit, &nw.rtol, &nw.atol);
   int st = NRT_OK;
   if (n < 0) st = nrt_fail(err, NRT_EARG, NAN, "Newton: negative system size %d", n);

@@ -85,6 +85,13 @@ typedef struct nrt_solver_opts {
   double rtol;      /* step test |dx_i| <= rtol*|x_i| + atol; 0 → 1e-10 */
   double atol;      /* 0 → 1e-12 */
   double qmin, qmax;/* Wegstein acceleration bounds; both 0 → [-5, 0] */
+  int careful;      /* Newton (static tasks, nrt_solve_loop's fallbacks): the absolute
+                       tolerance at most rtol times each unknown's scale (a flow of
+                       2e-10 m3/s against atol = 1e-12 would stop at 0.5 %), and a
+                       tiny scaled residual a root only when the step agrees */
+  double scale0;    /* the sparse solvers: the scale of unknowns that have been 0
+                       all along, when all have (0 → 1; nrt_solve_loop's fallbacks
+                       give the range of the loop's inputs) */
 } nrt_solver_opts;
 
 typedef struct nrt_solver_stats {
@@ -117,6 +124,9 @@ typedef struct nrt_sparse nrt_sparse;     /* one system's workspace, kept betwee
 int nrt_sparse_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity *S, nrt_sparse **ws,
                       const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
 void nrt_sparse_free(nrt_sparse *ws);
+/* Drops the kept Jacobian (and its row scaling): the next call makes one
+ * afresh, as after a change of the problem (nrt_solve_loop's fallbacks). */
+void nrt_sparse_forget(nrt_sparse *ws);
 /* The same contract by SUNDIALS KINSOL (line search) with a KLU linear
  * solver, the Jacobian by the same column-group differences and kept
  * between calls (the loop setting `loops = kinsol` for a big loop). */
@@ -147,13 +157,37 @@ typedef struct nrt_loop {
  * relax may be NULL (nothing in the loop has a restricted domain). */
 int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const double *known,
                    double *x, const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
-/* The domain-extended functions of generated loop residuals: with relax
- * set, continued beyond their domain (odd continuations of sqrt and x^a,
- * asin/acos clamped), the same inside it. */
+/* The domain-extended functions of generated loop residuals.  relax 0:
+ * the functions themselves; 1: continued beyond their domain (odd
+ * continuations of sqrt and x^a, asin/acos clamped), the same inside it;
+ * relax >= 2 (nrt_relax_smooth(d)): also smoothed at 0 over a width d,
+ * sqrt(x) as sign(x)*(sqrt(|x| + d) - sqrt(d)), linear for |x| << d and
+ * sqrt(|x|) for |x| >> d, so that a network of orifices is nearly linear
+ * for a large d (nrt_solve_loop follows d down to 0).  nrt_xsqinv is the
+ * inverse of nrt_xsqrt (sqrt solved backwards): r^2 for r >= 0, not a
+ * number for r < 0 unless relaxed. */
+#define NRT_RELAX_BIAS 1100
+static inline int nrt_relax_smooth(double d) { return NRT_RELAX_BIAS + __builtin_ilogb(d); }
+static inline double nrt_relax_width(int relax) {
+  return relax >= 2 ? __builtin_ldexp(1.0, relax - NRT_RELAX_BIAS) : 0;
+}
 static inline double nrt_xsqrt(int relax, double x) {
+  if (relax >= 2) {
+    double d = nrt_relax_width(relax);
+    return __builtin_copysign(__builtin_sqrt(__builtin_fabs(x) + d) - __builtin_sqrt(d), x);
+  }
   return relax && x < 0 ? -__builtin_sqrt(-x) : __builtin_sqrt(x);
 }
+static inline double nrt_xsqinv(int relax, double r) {
+  if (relax >= 2) return r * __builtin_fabs(r) + 2 * __builtin_sqrt(nrt_relax_width(relax)) * r;
+  if (relax) return r * __builtin_fabs(r);
+  return r >= 0 ? r * r : __builtin_nan("");
+}
 static inline double nrt_xpow(int relax, double x, double a) {
+  if (relax >= 2 && a != __builtin_floor(a)) {
+    double d = nrt_relax_width(relax);
+    return __builtin_copysign(__builtin_pow(__builtin_fabs(x) + d, a) - __builtin_pow(d, a), x);
+  }
   return relax && x < 0 && a != __builtin_floor(a) ? -__builtin_pow(-x, a) : __builtin_pow(x, a);
 }
 static inline double nrt_xclamp1(int relax, double x) {
@@ -482,10 +516,12 @@ enum { NRT_START_VALUES = 0, NRT_START_STATIC = 1, NRT_START_STEADY = 2 };
 /* The states y where every derivative of m is zero at time t (the inputs
  * at t), from y as the first guess, solved by nrt_solve_loop; a state that
  * no derivative depends on, or whose derivative no state changes (steady
- * motion at a given rate), keeps its value.  On success in->v holds the
- * model's values at that point.  (equilib.c) */
+ * motion at a given rate), keeps its value, and note (may be NULL) names
+ * it: "s keeps its start value 0 (its derivative depends on no state: it
+ * cannot come to rest)".  On success in->v holds the model's values at
+ * that point.  (equilib.c) */
 int nrt_equilibrium(const nrt_model *m, nrt_inst *in, double t, double *y, nrt_solver_stats *stats,
-                    nrt_err *err);
+                    char *note, size_t note_size, nrt_err *err);
 
 /* ---- the two-level method ----------------------------------------------- */
 typedef struct nrt_twolevel_stats {

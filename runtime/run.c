@@ -358,7 +358,9 @@ static int run_transient(Run *r) {
   };
   int st = open_csv(r, "t");
   if (!st && o->start != NRT_START_VALUES) {   /* every state at rest at t0 */
-    st = nrt_equilibrium(m, &r->in, o->t0, r->y, &r->in.newton, &r->in.err);
+    char note[600];
+    st = nrt_equilibrium(m, &r->in, o->t0, r->y, &r->in.newton, note, sizeof note, &r->in.err);
+    if (!st && note[0] && !r->sample) fprintf(stderr, "%s: note: start = static: %s\n", m->task, note);
     r->in.t = o->t0;
   }
   if (!st && o->method == NRT_TWOLEVEL)

@@ -30,6 +30,7 @@ struct nrt_sparse {
   klu_symbolic *sym;
   klu_numeric *num;
   int have_jac;             /* num holds a factorised Jacobian */
+  double scale0;            /* this call's opts->scale0 */
 };
 
 void nrt_sparse_free(nrt_sparse *w) {
@@ -40,6 +41,10 @@ void nrt_sparse_free(nrt_sparse *w) {
   free(w->Ax);
   free(w->r); free(w->rt); free(w->xt); free(w->dx); free(w->D); free(w->typ);
   free(w);
+}
+
+void nrt_sparse_forget(nrt_sparse *w) {
+  if (w) w->have_jac = 0;
 }
 
 /* Greedy coloring of the columns: two columns with a common row differ. */
@@ -181,8 +186,12 @@ static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_
     if (a > w->typ[j]) w->typ[j] = a;
     if (w->typ[j] > big) big = w->typ[j];
   }
-  double floor = big > 0 ? 1e-6 * big : 1;
-  for (int j = 0; j < n; j++) w->D[j] = fmax(w->typ[j], floor);   /* the steps' scales, for now */
+  /* an unknown's scale is its own largest magnitude; only one that has been
+   * 0 all along borrows 1e-6 of the largest (a flow of 1e-5 m3/s floored at
+   * 1e-6 of a pressure of 1e7 Pa was scaled as 10 m3/s: rows of flows looked
+   * converged by the scaling alone) */
+  double floor = big > 0 ? 1e-6 * big : w->scale0 > 0 ? w->scale0 : 1;
+  for (int j = 0; j < n; j++) w->D[j] = w->typ[j] > 0 ? w->typ[j] : floor;   /* the steps' scales, for now */
   FdCall call = {f, ctx, n, stats, err};
   nrt_sparsity S = {n, w->nnz, w->colptr, w->rowind};
   int s = nrt_colgroups_fd(&w->groups, &S, fd_eval, &call, x, w->r, w->D, w->xt, w->rt, w->dx, w->Ax);
@@ -191,7 +200,7 @@ static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_
   /* rows in comparable units: D_i = 1 / max_j |J_ij| typ_j */
   for (int i = 0; i < n; i++) w->D[i] = 0;
   for (int j = 0; j < n; j++) {
-    double t = fmax(w->typ[j], floor);
+    double t = w->typ[j] > 0 ? w->typ[j] : floor;
     for (int k = w->colptr[j]; k < w->colptr[j + 1]; k++) {
       double a = fabs(w->Ax[k]) * t;
       if (a > w->D[w->rowind[k]]) w->D[w->rowind[k]] = a;
@@ -225,18 +234,23 @@ int nrt_sparse_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsi
   nrt_sparse *w = *ws;
   int maxit = opts && opts->maxit > 0 ? opts->maxit : 50;
   double rtol = opts && opts->rtol > 0 ? opts->rtol : 1e-10, atol = opts && opts->atol > 0 ? opts->atol : 1e-12;
+  w->scale0 = opts ? opts->scale0 : 0;
   if (stats) stats->calls++;
   int s = eval(f, ctx, x, w->r, n, stats, err);
   if (s) { if (stats) stats->failures++; return s; }
   int fresh = 0;   /* the Jacobian was made during this call */
-again:
+again:;
+  int at_x = 0;    /* ... and at the current iterate: its step is a Newton step */
   if (!w->have_jac) {
     if ((s = jacobian(w, f, ctx, x, stats, err))) { if (stats) stats->failures++; return s; }
-    fresh = 1;
+    fresh = at_x = 1;
   }
-  double norm = rnorm(w, w->r);
+  double norm = rnorm(w, w->r), prev = -1;   /* prev: the last step against tolerance */
   for (int it = 0; it < maxit; it++) {
-    if (norm <= RES_ZERO) return 0;   /* the residual is at the level of rounding */
+    /* no return on a residual at the level of rounding by itself: rows are
+     * scaled by their largest entry, and a square root's slope near its
+     * kink makes any residual of its row look like rounding; the Newton
+     * step below tells (an exact zero gives a zero step) */
     if (stats) stats->iterations++;
     for (int i = 0; i < n; i++) w->dx[i] = -w->r[i];
     klu_solve(w->sym, w->num, n, 1, w->dx, &w->common);
@@ -254,13 +268,22 @@ again:
     if (!accepted) goto refresh;
     /* within tolerance: |dx_i| <= rtol*|x_i| + atol_i, the absolute part no
      * more than rtol times the unknown's scale (its size, floored at 1e-6 of
-     * the largest it has had): a flow of 2e-10 m³/s against atol = 1e-12
+     * the largest it has had): a flow of 2e-10 m3/s against atol = 1e-12
      * would stop at 0.5 % */
-    int converged = 1;
-    for (int i = 0; i < n && converged; i++) {
+    double ratio = 0;
+    for (int i = 0; i < n; i++) {
       double a = fmin(atol, rtol * fmax(fabs(w->xt[i]), 1e-6 * w->typ[i]));
-      converged = fabs(lambda * w->dx[i]) <= rtol * fabs(w->xt[i]) + (a > 0 ? a : atol);
+      ratio = fmax(ratio, fabs(lambda * w->dx[i]) / (rtol * fabs(w->xt[i]) + (a > 0 ? a : atol)));
     }
+    /* a Newton step within tolerance is convergence; a step of an older
+     * Jacobian (a chord step) only when the steps contract, by the error
+     * the contraction leaves: ratio*rho/(1 - rho) (as CVODE judges its
+     * iteration); a kept Jacobian of another problem makes tiny steps that
+     * do not contract */
+    double rho = prev > 0 ? ratio / prev : 1;
+    int converged = ratio <= 1 && (at_x || (rho < 1 && ratio * rho / (1 - rho) <= 1));
+    prev = ratio;
+    at_x = 0;
     memcpy(x, w->xt, sizeof(double) * (size_t)n);
     memcpy(w->r, w->rt, sizeof(double) * (size_t)n);
     double before = norm;

@@ -116,3 +116,27 @@ expect_grep sweep.low_method_words "a C method could not compute at some of the 
 # a method that refuses a trial point is a step too far, as a NaN is: the loop steps back
 run_task $D/valve.nut wide
 expect_near sweep.method_domain "$(csv_get $TEST_OUT/wide.csv pm)" 2000 1e-12
+
+# start = static without an equilibrium: a failure in the model's words,
+# not the start values kept silently
+expect_status rest.none.status 1 "$NUTC" run $D/rest.nut -t none
+expect_grep rest.none.words "none: error: start = static: no state where every derivative is zero was found: no solution found" $TEST_OUT/last.err
+expect_grep rest.none.relation "residual of der(x) is " $TEST_OUT/last.err
+expect_grep rest.none.advice "or start from the start values (--start values)" $TEST_OUT/last.err
+# a state that cannot come to rest keeps its start value, and a note says so
+run_task $D/rest.nut drift
+expect_near rest.drift.x0 "$(csv_get $TEST_OUT/drift.csv x 1)" 0.4 1e-12
+expect_near rest.drift.v0 "$(csv_get $TEST_OUT/drift.csv v 1)" 0 0 1e-12
+expect_near rest.drift.s0 "$(csv_get $TEST_OUT/drift.csv s 1)" 0 0 0
+expect_near rest.drift.s_end "$(csv_get $TEST_OUT/drift.csv s -1)" 0.5 1e-12
+expect_grep rest.drift.note "drift: note: start = static: s keeps its start value 0 (its derivative depends on no state: it cannot come to rest)" $TEST_OUT/drift.err
+
+# KINSOL (loops = kinsol) from a drop 100 times too big: the full Newton
+# step leaves the domain of sqrt, the line search comes back; KINSOL alone
+# (a few dozen residuals; the fallbacks would cost hundreds).
+# G*s^2 + K*s - Q = 0, s = sqrt(dp): p2 = p1 - s^2, Qo = K*s
+run_task $D/kinsol.nut far --stats
+KS='BEGIN { K = 2e-8; G = 1e-12; Q = 4.4e-5; s = (-K + sqrt(K*K + 4*G*Q))/(2*G) }'
+expect_near kinsol.domain.p2 "$(csv_get $TEST_OUT/far.csv p2)" "$(awk "$KS"' END { printf "%.17g", 1e7 - s*s }' /dev/null)" 1e-10
+expect_near kinsol.domain.Qo "$(csv_get $TEST_OUT/far.csv Qo)" "$(awk "$KS"' END { printf "%.17g", K*s }' /dev/null)" 1e-10
+expect_true kinsol.domain.alone "$(sed -n 's/^  loop residuals *\([0-9]*\) evaluations.*/\1/p' $TEST_OUT/far.err) <= 60"
