@@ -383,7 +383,7 @@ static int smoothing(Solve *S, const double *x0, double *x, double *xh) {
   nrt_solver_opts o = S->opts ? *S->opts : (nrt_solver_opts){0};
   o.maxit = SMOOTH_MAXIT;
   o.scale0 = range;
-  int st = 0, solved_once = 0;
+  int st = 0, solved_once = 0, ups = 0;
   while (level > last && step > 0) {
     *S->relax = nrt_relax_smooth(ldexp(1.0, level));
     memcpy(xs, x, sizeof *x * (size_t)n);
@@ -391,13 +391,32 @@ static int smoothing(Solve *S, const double *x0, double *x, double *xh) {
     if (st && !numeric(st)) break;
     if (st) {   /* too far from the last one: a smaller step, from where it was */
       memcpy(x, xs, sizeof *x * (size_t)n);
+      if (!solved_once && ups < 6 && st != NRT_ENAN) {   /* not smooth enough to begin with: wider */
+        ups++;
+        level += 10;
+        continue;
+      }
       if (!solved_once) break;   /* not even the smoothest problem */
       level += step;
       step /= 2;
       level -= step;
       continue;
     }
-    solved_once = 1;
+    if (!solved_once) {
+      /* the first solution tells the unknowns' scale when the inputs did not
+       * (a loop reading only parameters, from start values at 0): the width
+       * starts again at the largest unknown */
+      double m = 0;
+      for (int j = 0; j < n; j++) m = fmax(m, fabs(x[j]));
+      solved_once = 1;
+      if (m > 16 * range) {
+        range = m;
+        level = ilogb(m);
+        last = ilogb(1e-14 * m);
+        o.scale0 = m;
+        continue;
+      }
+    }
     if (step < 7) step++;
     level -= step;
   }

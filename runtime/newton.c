@@ -214,9 +214,9 @@ static double scaled_max(int n, const double *D, const double *r, int *row) {
  * against 1e-12 would stop at a relative error of 0.5 %.  (Not so in a
  * transient's loops: a tolerance tighter than the one they were tuned with
  * changed the load-holding circuit's trajectory by 3e-3.) */
-static int step_within_tol(const newton *nw, const double *x) {
+static int step_within_tol(const newton *nw, const double *x, int careful) {
   for (int i = 0; i < nw->n; i++) {
-    double a = nw->careful ? fmin(nw->atol, nw->rtol * nw->typ[i]) : nw->atol;
+    double a = careful ? fmin(nw->atol, nw->rtol * nw->typ[i]) : nw->atol;
     if (!(fabs(nw->dx[i]) <= nw->rtol * fabs(x[i]) + a)) return 0;
   }
   return 1;
@@ -315,11 +315,13 @@ static int newton_iterate(newton *nw, double *x) {
     st = newton_direction(nw, x, it == 0);
     if (st) return st;
     if (it == 0) phi = merit(n, nw->D, nw->r);
-    int small = step_within_tol(nw, x), accepted;
-    /* a tiny scaled residual is a root when the Newton step agrees: rows are
-     * scaled by their largest entry, which a square root's slope near its
-     * kink makes huge (careful only) */
-    if ((small || !nw->careful) && scaled_max(n, nw->D, nw->r, &row) <= SCALED_RES_TINY) return NRT_OK;
+    int small = step_within_tol(nw, x, nw->careful), accepted;
+    /* a tiny scaled residual is a root when the Newton step agrees, within
+     * the plain tolerance (an unknown at 0 by symmetry has steps of noise):
+     * rows are scaled by their largest entry, which a square root's slope
+     * near its kink makes huge (careful only) */
+    if ((!nw->careful || step_within_tol(nw, x, 0)) && scaled_max(n, nw->D, nw->r, &row) <= SCALED_RES_TINY)
+      return NRT_OK;
     double phi_new;
     st = line_search(nw, x, phi, small, &phi_new, &accepted);
     if (st) return st;

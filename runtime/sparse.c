@@ -270,10 +270,11 @@ again:;
      * more than rtol times the unknown's scale (its size, floored at 1e-6 of
      * the largest it has had): a flow of 2e-10 m3/s against atol = 1e-12
      * would stop at 0.5 % */
-    double ratio = 0;
+    double ratio = 0, plain = 0;   /* the step against tolerance, and against the plain one */
     for (int i = 0; i < n; i++) {
       double a = fmin(atol, rtol * fmax(fabs(w->xt[i]), 1e-6 * w->typ[i]));
       ratio = fmax(ratio, fabs(lambda * w->dx[i]) / (rtol * fabs(w->xt[i]) + (a > 0 ? a : atol)));
+      plain = fmax(plain, fabs(lambda * w->dx[i]) / (rtol * fabs(w->xt[i]) + atol));
     }
     /* a Newton step within tolerance is convergence; a step of an older
      * Jacobian (a chord step) only when the steps contract, by the error
@@ -282,6 +283,10 @@ again:;
      * do not contract */
     double rho = prev > 0 ? ratio / prev : 1;
     int converged = ratio <= 1 && (at_x || (rho < 1 && ratio * rho / (1 - rho) <= 1));
+    /* or a residual at the level of rounding, by the scaling of a Jacobian of
+     * this call, with the step within the plain tolerance (an unknown that is
+     * 0 by symmetry takes steps of noise) */
+    converged |= fresh && tnorm <= RES_ZERO && plain <= 1;
     prev = ratio;
     at_x = 0;
     memcpy(x, w->xt, sizeof(double) * (size_t)n);

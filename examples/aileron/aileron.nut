@@ -438,11 +438,13 @@ task step_om on Ehpcs {
 
 /// Transient response of the aileron torque: the surface is driven with a
 /// given angular velocity (2 Hz, 0.02 rad/s amplitude, fi amplitude 1.6 mrad)
-/// while the servo holds Uin = 0.  Uses der(om) of the given signal.
+/// while the servo holds Uin = 0.  Uses der(om) of the given signal.  From
+/// the static start: the servo at rest at t = 0 (fi, driven by the given
+/// om, keeps its start value 0).
 task torque_om on Ehpcs {
   given om = sine(0.02, 2, 0, 0), Uin = 0, pp = 21e6, pt = 0.3e6;
   find T, Iin, Qp, Qt;
-  transient(t1 = 0.5, dt = 1e-5, method = rk4);
+  transient(t1 = 0.5, dt = 1e-5, method = rk4, start = static);
   output "torque_om.csv";
   plot T, Iin, Qp, Qt;
 }

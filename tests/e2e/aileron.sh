@@ -52,7 +52,7 @@ function orifice(p1, p2, Cd, A, dh,   pm, r, pcr, dp) { pm = 0.5*(p1 + p2); r = 
 function kvr(f,   r, L0) { r = 0.155; L0 = 0.45; return r*(L0*cos(f) + r*sin(f))/sqrt((L0 + r*sin(f))^2 + (r*cos(f) - r)^2) }'
 
 for t in static_point hold steady_curve drive knock static_neg steady_neg valve_flow valve_pressure; do build $C $t; done
-for t in static_sweep steady_sweep step_fi; do build $M $t; done
+for t in static_sweep steady_sweep step_fi torque_om; do build $M $t; done
 
 # ---- static (Table 1, row 1) against a transient held at its inputs -------
 # static_point: fi = 0.02 rad held, Uin = 0 -> the holding torque TS.  hold:
@@ -140,6 +140,17 @@ FI0=$(csv_get $B/still.csv fi 1)
 sim static_point static_at_rest -p fi="$FI0"
 within aileron.start_static.is_static_point "$(awk -v t="$(csv_get $B/static_at_rest.csv T)" -v ts="$TS" 'BEGIN { printf "%.3g", (t < 0 ? -t : t)/(ts < 0 ? -ts : ts) }')" -1 1e-9
 echo "aileron: start = static: fi = $FI0 rad moves by $moved rad over 0.5 s (from the start values: $sagged); static T there $(csv_get $B/static_at_rest.csv T) N*m"
+# torque_om from its static start: om is given (0.02 rad/s * sin 4 pi t), so
+# fi (der(fi) = om) cannot come to rest and keeps its start value 0, which a
+# note says; the servo is at rest at t = 0: Qp = Qt, and the torque is the
+# static plan's at fi = 0 less the surface's inertia (I = 177 kg*m2) times
+# the given acceleration der(om)(0) = 0.02*2*pi*2 rad/s2 (Newton's second law)
+sim torque_om tom --t1 0.001
+expect_near aileron.torque_om.Qp_is_Qt "$(csv_get $B/tom.csv Qp 1)" "$(csv_get $B/tom.csv Qt 1)" 1e-9
+expect_grep aileron.torque_om.note "torque_om: note: start = static: fi keeps its start value 0 (its derivative depends on no state: it cannot come to rest)" $B/tom.err
+sim static_point static_fi0 -p fi=0
+expect_near aileron.torque_om.T0 "$(csv_get $B/tom.csv T 1)" "$(awk -v ts="$(csv_get $B/static_fi0.csv T)" 'BEGIN { printf "%.17g", ts - 177*0.02*2*3.14159265358979324*2 }')" 1e-8
+echo "aileron: torque_om at t = 0: T = $(csv_get $B/tom.csv T 1) N*m (static at fi = 0: $(csv_get $B/static_fi0.csv T)), Qp = $(csv_get $B/tom.csv Qp 1), Qt = $(csv_get $B/tom.csv Qt 1) m3/s"
 
 # ---- the position step (Table 1, row 3): two-level, and halving dt --------
 # step_fi with RK4 at dt = 1e-5 (the task) and 5e-6, over the first 0.25 s

@@ -25,6 +25,23 @@ expect_near supply.static_pressure "$(g pump.p2)" "$(calc "$PRE"' BEGIN { print 
 expect_true supply.static_accumulator_still "($(g acc.Q1))^2 < 1e-24"
 expect_true supply.static_line_drop "$(g pump.p2) > $(g e.pp) && $(g pump.p2) - $(g e.pp) < 0.05e6"
 
+# ---- a static task of the whole (tests/e2e/aileron/supplied.nut: its 86 unknowns solved together, not through the
+#      transient's equilibrium start): the same laws, Qp = Qt, the transient's static start by a second method, and
+#      the ideal supply's static plan at its pp, pt and fi needs no torque (|T| below 1e-9 of the holding torque TS)
+SS=$TEST_OUT/supplied_static.csv
+run_task tests/e2e/aileron/supplied.nut supplied_static || echo "FAIL supply.static_task.runs: $(head -3 $TEST_OUT/supplied_static.err)"
+h() { csv_get "$SS" "$1"; }
+expect_near supply.static_task.pump_flow "$(h pump.Q2)" "$(calc "$PRE"' BEGIN { print Qth - 2e-12*('"$(h pump.p2)"' - 0.3e6) }')" 1e-12
+expect_near supply.static_task.balance "$(h pump.Q2)" "$(calc "BEGIN { print $(h relief.Q) + $(h e.Qp) }")" 1e-9
+expect_near supply.static_task.pressure "$(h pump.p2)" "$(calc "$PRE"' BEGIN { print pop('"$(h e.Qp)"') }')" 1e-10
+expect_near supply.static_task.Qp_is_Qt "$(h e.Qp)" "$(h e.Qt)" 1e-9
+expect_true supply.static_task.accumulator_still "($(h acc.Q1))^2 < 1e-24"
+expect_near supply.static_task.fi_is_transient_start "$(h e.fi)" "$(g e.fi)" 1e-8
+"$NUTC" run tests/e2e/aileron/checks.nut -t static_point >$TEST_OUT/ts.csv 2>/dev/null
+"$NUTC" run tests/e2e/aileron/checks.nut -t static_point -p fi="$(h e.fi)" -p pp="$(h e.pp)" -p pt="$(h e.pt)" >$TEST_OUT/ideal_at.csv 2>$TEST_OUT/ideal_at.err
+expect_true supply.static_task.ideal_static_point "$(awk -v t="$(csv_get $TEST_OUT/ideal_at.csv T)" -v ts="$(csv_get $TEST_OUT/ts.csv T)" -v re="$NUM_RE" 'BEGIN { if (t !~ re || ts !~ re) print 1; else printf "%.3g", (t < 0 ? -t : t)/(ts < 0 ? -ts : ts) }') <= 1e-9"
+echo "supply: static task: fi = $(h e.fi) rad (the transient's start $(g e.fi)), pp = $(h e.pp), pt = $(h e.pt) Pa; the ideal supply's static plan there needs $(csv_get $TEST_OUT/ideal_at.csv T) N*m"
+
 # ---- the position step: the same 1 V command as step_fi, the supply in the loop.  The largest difference of fi
 #      from the ideal supply's, over 0.5 s, below 1.5 % of the final angle; at 0.5 s within 0.1 %
 cmp=$(calc 'FNR == 1 { next } FILENAME == ideal { f[FNR] = $2; next }
