@@ -349,7 +349,11 @@ static FExpr *dt_signal(const FExpr *e) {
 /* The differentiation at work: what d/dt of a variable is comes from the
  * caller (index.c: a state's der(), a given's signal derivative); without
  * one a variable cannot be differentiated. */
-typedef struct Dt { Model *m; FxDerVar dvar; void *ctx; } Dt;
+typedef struct Dt {
+  Model *m; FxDerVar dvar; void *ctx;
+  FxDerVar dparam;   /* fx_tangent: d of a parameter (NULL: parameters are constant) */
+  bool frozen;       /* fx_tangent: the time does not move */
+} Dt;
 static FExpr *dt(Dt *D, const FExpr *e);
 
 static FExpr *sq(FExpr *u, Pos p) { return fx_bin(OP_MUL, u, u, p); }
@@ -402,8 +406,19 @@ static FExpr *dt_minmax(Dt *D, const FExpr *e) {
   return dbest;
 }
 
+/* At a frozen time a signal moves only with its arguments: not
+ * differentiated there (NULL) unless none of them moves. */
+static FExpr *dt_frozen_signal(Dt *D, const FExpr *e) {
+  for (int i = 0; i < e->nargs; i++) {
+    FExpr *d = dt(D, e->args[i]);
+    if (!d || d->kind != FX_NUM || d->num != 0) return NULL;
+  }
+  return fx_num(0, e->pos);
+}
+
 static FExpr *dt_call(Dt *D, const FExpr *e) {
   Pos p = e->pos;
+  if (D->frozen && e->id >= FN_STEP) return dt_frozen_signal(D, e);
   if (e->id == FN_SINE || e->id == FN_RAMP) return dt_signal(e);
   if (e->id == FN_SIGN || e->id == FN_FLOOR || e->id == FN_STEP || e->id == FN_PULSE)
     return fx_num(0, p);   /* piecewise constant: zero between its jumps */
@@ -455,10 +470,12 @@ static FExpr *dt_binary(Dt *D, const FExpr *e) {
 static FExpr *dt(Dt *D, const FExpr *e) {
   Pos p = e->pos;
   switch (e->kind) {
-  case FX_NUM: case FX_PARAM: return fx_num(0, p);
-  case FX_TIME: return fx_num(1, p);
+  case FX_NUM: return fx_num(0, p);
+  case FX_PARAM: return D->dparam ? D->dparam(D->ctx, e->id, p) : fx_num(0, p);
+  case FX_TIME: return fx_num(D->frozen ? 0 : 1, p);
   case FX_VAR: return D->dvar ? D->dvar(D->ctx, var_rep(D->m, e->id), p) : NULL;
-  case FX_PRE: case FX_TABLE: return NULL;
+  case FX_TABLE: return D->frozen ? fx_num(0, p) : NULL;   /* a table of the time */
+  case FX_PRE: return NULL;
   case FX_UNARY: {
     if (e->op != OP_NEG) return fx_num(0, p);
     FExpr *d = dt(D, e->a);
@@ -479,11 +496,16 @@ static FExpr *dt(Dt *D, const FExpr *e) {
 }
 
 FExpr *fx_time_derivative(Model *m, const FExpr *e) {
-  Dt D = {m, NULL, NULL};
+  Dt D = {m, NULL, NULL, NULL, false};
   return dt(&D, e);
 }
 
 FExpr *fx_derivative(Model *m, const FExpr *e, FxDerVar dvar, void *ctx) {
-  Dt D = {m, dvar, ctx};
+  Dt D = {m, dvar, ctx, NULL, false};
+  return dt(&D, e);
+}
+
+FExpr *fx_tangent(Model *m, const FExpr *e, FxDerVar dvar, FxDerVar dparam, void *ctx) {
+  Dt D = {m, dvar, ctx, dparam, true};
   return dt(&D, e);
 }

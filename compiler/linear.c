@@ -3,7 +3,9 @@
  * (nrt_linear, runtime/linear.c): which parameters are the inputs, the
  * states' names (for the poles' participation and the matrices), the
  * frequencies and the method.  The plan itself is a transient's; the
- * runtime finds the operating point and differentiates the right-hand side.
+ * runtime finds the operating point and differentiates the right-hand side:
+ * exactly by the functions lindiff.c wrote into m->lin_c (copied here), and
+ * by differences where they cannot tell.
  */
 #include "model.h"
 
@@ -23,6 +25,7 @@ void linear_emit(Plan *p, Buf *b) {
   bool freq = m->analysis == AN_FREQUENCY;
   buf_printf(b, "/* %s task: linearised at its operating point (%s) by the runtime */\n",
              freq ? "frequency" : "linear", m->at_steady ? "steady" : "static");
+  if (m->lin_c) buf_puts(b, m->lin_c);
   buf_printf(b, "static const int input_param[%d] = {", m->ninputs);
   for (int i = 0; i < m->ninputs; i++) buf_printf(b, "%s%d", i ? ", " : "", m->input_params[i]);
   buf_puts(b, "};\n");
@@ -32,7 +35,8 @@ void linear_emit(Plan *p, Buf *b) {
   name_table(b, "state_names", states, p->nstates);
   buf_printf(b, "static const nrt_linear linear = {\n  .kind = %s, .at = %s,\n"
                 "  .ninputs = %d, .input_param = input_param, .input_names = input_names,\n"
-                "  .state_names = state_names,\n  .f1 = %.17g, .f2 = %.17g, .n = %d, .method = %s, .amplitude = %.17g,\n};\n\n",
+                "  .state_names = state_names,\n  .f1 = %.17g, .f2 = %.17g, .n = %d, .method = %s, .amplitude = %.17g,\n%s};\n\n",
              freq ? "NRT_AN_FREQUENCY" : "NRT_AN_LINEAR", m->at_steady ? "NRT_STEADY" : "NRT_STATIC", m->ninputs,
-             m->f1, m->f2, m->nfreq, m->sine ? "NRT_FR_SINE" : "NRT_FR_LINEAR", m->amplitude);
+             m->f1, m->f2, m->nfreq, m->sine ? "NRT_FR_SINE" : "NRT_FR_LINEAR", m->amplitude,
+             m->lin_c ? "  .tangent = &tangent,\n" : "");
 }

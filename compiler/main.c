@@ -125,6 +125,7 @@ static Plan *plan_for(Args *a, Program *prog) {
   check_methods(m);
   phase("flatten");
   Plan *p = plan_task(m);
+  lindiff_emit(p);   /* a linear or frequency task's exact derivatives (for emit_c) */
   phase("plan");
   return p;
 }
@@ -153,6 +154,7 @@ static int cmd_plan(Args *a) {
   }
   Plan *p = plan_for(a, load(a));
   plan_print(p, stdout);
+  lindiff_print(p, stdout);
   return out_commit(stdout, NULL);
 }
 

@@ -172,6 +172,8 @@ typedef struct Model {
   /* optimisation (optimize.c): NULL when the task does not optimise */
   struct Optim *optim;
   const char *optim_c;         /* its tables and functions as C, for emit_c (optimize.c) */
+  const char *lin_c;           /* linear/frequency: the exact derivatives as C, for linear_emit (lindiff.c) */
+  const char *lin_note;        /* ... and what of them falls back to differences, in words (NULL: nothing) */
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
   IndexInfo *index;            /* NULL: the task was planned as written */
   /* sample(e, T) (flatten.c): each call a hidden variable h = e, read as pre(h), whose
@@ -217,6 +219,11 @@ FExpr *fx_time_derivative(Model *m, const FExpr *e);
  * variable (its der(), a given's signal derivative), NULL if it has none */
 typedef FExpr *(*FxDerVar)(void *ctx, int var, Pos pos);
 FExpr *fx_derivative(Model *m, const FExpr *e, FxDerVar dvar, void *ctx);
+/* The directional derivative of e at a fixed time (forward mode): dvar and
+ * dparam give d of a variable and of a parameter (dparam NULL: parameters
+ * are constant); signals and tables do not move.  NULL where e cannot be
+ * differentiated (a signal whose arguments move, a variable dvar refuses). */
+FExpr *fx_tangent(Model *m, const FExpr *e, FxDerVar dvar, FxDerVar dparam, void *ctx);
 bool fx_has_time(const FExpr *e);
 
 /* ---- plan ------------------------------------------------------------------------- */
@@ -296,6 +303,9 @@ bool consistent_checks_start(const Model *m);
 void consistent_emit(Model *m, FILE *out);
 /* linear and frequency tasks: the runtime's nrt_linear table, named `linear` (linear.c) */
 void linear_emit(Plan *p, Buf *b);
+/* ... and their exact derivatives, into m->lin_c and m->lin_note, before emit_c (lindiff.c) */
+void lindiff_emit(Plan *p);
+void lindiff_print(Plan *p, FILE *out);   /* for nutc plan: how A, B, C, D are formed */
 /* declared units (unitemit.c): the nrt_unit tables into b, the model's fields naming
  * them into fields; output()'s row[i] = V[var], in find i's unit */
 void units_emit_tables(const Model *m, Buf *b, Buf *fields);

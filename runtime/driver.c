@@ -278,6 +278,7 @@ static int parse_flag(Run *r, const char *arg) {
   if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) o->help = 1;
   else if (strcmp(arg, "--params") == 0) o->list_params = 1;
   else if (strcmp(arg, "--stats") == 0) o->stats = 1;
+  else if (strcmp(arg, "--differences") == 0 && r->m->linear) o->linear.differences = 1;
   else return usage_error(r->m, "unknown option '%s' (--help lists the options)", arg);
   return 0;
 }
@@ -379,6 +380,7 @@ static void print_help(const Run *r) {
   printf("  --plot FILE.svg  an SVG plot of the outputs%s\n", m->linear ? " (frequency: a Bode plot)" : "");
   if (m->linear) {
     printf("  --matrices F.mtx the linear model [A B; C D] at the operating point (Matrix Market)\n");
+    printf("  --differences    A, B, C, D by differences only, not by the compiler's exact derivatives\n");
     if (m->linear->kind == NRT_AN_FREQUENCY && m->linear->method == NRT_FR_SINE)
       printf("  --amplitude X    the sine's amplitude on each input (%s)\n", show_number(num, sizeof num, m->linear->amplitude));
   }

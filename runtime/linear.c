@@ -227,31 +227,82 @@ static void set_a(nrt_lin *L, int i, int j, double v) {
   if (j - i >= -L->kl && j - i <= L->ku) L->Ab[(size_t)i * (L->kl + L->ku + 1) + (j - i + L->kl)] = v;
 }
 
-/* Every column of [A B; C D]. */
-static int differences(nrt_lin *L, Eval *e, nrt_err *err) {
+static void set_column(nrt_lin *L, int col, const double *d) {
+  int n = L->n, ny = L->ny, nu = L->nu;
+  for (int i = 0; i < n; i++) {
+    if (col < n) set_a(L, i, col, d[i]);
+    else L->B[(size_t)i * nu + col - n] = d[i];
+  }
+  for (int i = 0; i < ny; i++) {
+    if (col < n) L->C[(size_t)i * n + col] = d[n + i];
+    else L->D[(size_t)i * nu + col - n] = d[n + i];
+  }
+}
+
+/* The exact column col of [A B; C D] into d (the active states' rows, then
+ * the outputs'); 1 when some entry is not a number (the compiler could not
+ * tell it: a C method, a signal), 0 done, or a status. */
+typedef struct Exact {
+  const nrt_tangent *tan;
+  nrt_tangent_ws w;
+  double *dy, *du, *dydot, *dout;
+} Exact;
+
+static int exact_column(Exact *X, Eval *e, nrt_lin *L, int col, double *d) {
+  int nall = L->nall, n = L->n, nu = L->nu, ny = L->ny;
+  memset(X->dy, 0, sizeof *X->dy * (size_t)nall);
+  memset(X->du, 0, sizeof *X->du * (size_t)nu);
+  if (col < n) X->dy[e->state[col]] = 1; else X->du[col - n] = 1;
+  e->fevals++;
+  int st = X->tan->fn(e->in, &X->w, e->y, e->ydot, X->dy, X->du, X->dydot, X->dout);
+  if (st) return -st;
+  int bad = 0;
+  for (int i = 0; i < n; i++) bad |= !isfinite(d[i] = X->dydot[e->state[i]]);
+  for (int i = 0; i < ny; i++) bad |= !isfinite(d[n + i] = X->dout[i]);
+  return bad;
+}
+
+static int exact_open(Exact *X, const nrt_model *m, const nrt_lin *L) {
+  const nrt_tangent *t = m->linear->tangent;
+  X->tan = t;
+  X->w = (nrt_tangent_ws){calloc((size_t)t->nt + 1, sizeof(double)), calloc((size_t)t->nlu + 1, sizeof(double)),
+                          calloc((size_t)t->npiv + 1, sizeof(int)), 0};
+  X->dy = calloc((size_t)L->nall + 1, sizeof(double)); X->du = calloc((size_t)L->nu + 1, sizeof(double));
+  X->dydot = calloc((size_t)L->nall + 1, sizeof(double)); X->dout = calloc((size_t)L->ny + 1, sizeof(double));
+  return X->w.T && X->w.lu && X->w.piv && X->dy && X->du && X->dydot && X->dout ? 0 : NRT_ENOMEM;
+}
+
+static void exact_close(Exact *X) {
+  free(X->w.T); free(X->w.lu); free(X->w.piv); free(X->dy); free(X->du); free(X->dydot); free(X->dout);
+}
+
+/* Every column of [A B; C D]: exactly where the compiler formed the
+ * derivatives (exact), else by differences. */
+static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
   int n = L->n, ny = L->ny, nu = L->nu;
   Diff D = {.e = e, .u = L->u0, .ny = ny};
+  Exact X = {0};
   size_t m = (size_t)(n + ny) + 1;
   D.fp = malloc(sizeof(double) * m); D.fm = malloc(sizeof(double) * m);
   D.d1 = malloc(sizeof(double) * m); D.d2 = malloc(sizeof(double) * m);
   D.out = malloc(sizeof(double) * m);
   double *d = malloc(sizeof(double) * m);
   int st = D.fp && D.fm && D.d1 && D.d2 && D.out && d ? 0 : NRT_ENOMEM;
+  if (!st && exact) st = exact_open(&X, e->m, L);
   for (int col = 0; col < n + nu && !st; col++) {
+    if (exact) {
+      int r = exact_column(&X, e, L, col, d);
+      if (r < 0) { st = -r; break; }
+      if (r == 0) { L->nexact++; set_column(L, col, d); continue; }
+    }
     double x = col < n ? e->y[e->state[col]] : L->u0[col - n], rel;
     st = column(&D, col, x, d, &rel);
     if (st) break;
     L->fd_err = fmax(L->fd_err, rel);
-    for (int i = 0; i < n; i++) {
-      if (col < n) set_a(L, i, col, d[i]);
-      else L->B[(size_t)i * nu + col - n] = d[i];
-    }
-    for (int i = 0; i < ny; i++) {
-      if (col < n) L->C[(size_t)i * n + col] = d[n + i];
-      else L->D[(size_t)i * nu + col - n] = d[n + i];
-    }
+    set_column(L, col, d);
   }
   if (st == NRT_ENOMEM) nrt_fail(err, st, NAN, "out of memory (the linear model's columns)");
+  if (exact) exact_close(&X);
   free(D.fp); free(D.fm); free(D.d1); free(D.d2); free(D.out); free(d);
   return st;
 }
@@ -270,6 +321,10 @@ static void name_state(nrt_err *err, nrt_inst *in, const nrt_linear *lin, const 
 }
 
 int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err) {
+  return nrt_lin_form_by(m, in, L, 1, err);
+}
+
+int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt_err *err) {
   const nrt_linear *lin = m->linear;
   int nall = m->nstates;
   memset(L, 0, sizeof *L);
@@ -307,7 +362,7 @@ int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err) {
   if (st && !err->msg[0]) snprintf(err->msg, sizeof err->msg, "%s", in->err.msg);
   if (!st) {
     m->output(in, L->y0);
-    st = differences(L, &e, err);
+    st = differences(L, &e, exact && lin->tangent, err);
     if (st && !err->msg[0]) snprintf(err->msg, sizeof err->msg, "%s", in->err.msg);
   }
   if (!st) st = set_inputs(&e, L->u0);
@@ -404,6 +459,17 @@ static void participation(const nrt_lin *L, const nrt_linear *lin, const double 
   free(p);
 }
 
+/* How [A B; C D] was formed, in words. */
+static void formed_by(const nrt_model *m, const nrt_lin *L, char *buf, size_t size) {
+  int cols = L->n + L->nu;
+  const nrt_tangent *t = m->linear->tangent;
+  if (L->nexact == cols) snprintf(buf, size, "exact: the compiler's derivatives");
+  else if (L->nexact == 0) snprintf(buf, size, "by central differences, estimated relative error %.1e", L->fd_err);
+  else
+    snprintf(buf, size, "%d of %d columns exact, the others by central differences (estimated relative error %.1e): %.300s",
+             L->nexact, cols, L->fd_err, t && t->note ? t->note : "");
+}
+
 static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_args *args, nrt_err *err) {
   int n = L->n;
   if (!L->A)
@@ -433,8 +499,9 @@ static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_ar
   /* the table in words, on standard error */
   if (!st) {
     FILE *f = stderr;
-    fprintf(f, "%s: %d poles at the operating point (A by central differences, estimated relative error %.1e)\n",
-            m->task, n, L->fd_err);
+    char how[512];
+    formed_by(m, L, how, sizeof how);
+    fprintf(f, "%s: %d poles at the operating point (A, B, C, D %s)\n", m->task, n, how);
     fprintf(f, "  %-13s %-13s %-12s %-9s %s\n", "re [1/s]", "im [rad/s]", "fn [Hz]", "zeta", "participation");
     double slow = INFINITY, fastre = 0, fast = 0;
     int unstable = 0;
@@ -497,17 +564,21 @@ static int write_matrices(const nrt_model *m, const nrt_lin *L, const char *path
 int nrt_linear_run(const nrt_model *m, nrt_inst *in, const nrt_linear_args *args) {
   nrt_lin L;
   nrt_err err = {.t = NAN};
-  int st = nrt_lin_form(m, in, &L, &err);
+  int st = nrt_lin_form_by(m, in, &L, !args->differences, &err);
   if (!st && args->matrices) st = write_matrices(m, &L, args->matrices, &err);
   if (!st && m->linear->kind == NRT_AN_LINEAR) st = write_poles(m, &L, args, &err);
   /* many frequencies of a dense model: H once, then O(n^2) each (docs/performance.md) */
   if (!st && m->linear->kind == NRT_AN_FREQUENCY && L.A && L.n >= NRT_LIN_HESS && m->linear->n > 2)
     st = nrt_lin_hessenberg(&L, &err);
   if (!st && m->linear->kind == NRT_AN_FREQUENCY) st = nrt_frequency_run(m, in, &L, args, &err);
-  if (!st && args->stats)
+  if (!st && args->stats) {
+    char how[512];
+    formed_by(m, &L, how, sizeof how);
     fprintf(stderr, "%s: statistics\n  states             %d (of %d)\n  inputs, outputs    %d, %d\n"
-            "  rhs evaluations    %ld (operating point and differences)\n  difference error   %.2g (relative, estimated)\n",
-            m->task, L.n, L.nall, L.nu, L.ny, L.fevals, L.fd_err);
+            "  rhs evaluations    %ld (operating point, differences and exact columns)\n"
+            "  A, B, C, D         %s\n  difference error   %.2g (relative, estimated)\n",
+            m->task, L.n, L.nall, L.nu, L.ny, L.fevals, how, L.fd_err);
+  }
   if (st) fprintf(stderr, "%s: error: %s\n", m->task, err.msg[0] ? err.msg : nrt_status_name(st));
   if (L.A || L.Ab) nrt_lin_free(&L);
   return st ? 1 : 0;

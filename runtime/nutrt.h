@@ -589,6 +589,19 @@ int nrt_table_points(const nrt_table *tab, const double **t, const double **v);
  * given values; there A = d(ydot)/dy, B = d(ydot)/du, C = d(out)/dy,
  * D = d(out)/du, u being the parameters input_param. */
 enum { NRT_AN_LINEAR = 1, NRT_AN_FREQUENCY = 2 };
+/* The exact derivatives the compiler formed (compiler/lindiff.c): fn gives
+ * dydot = A dy + B du and dout = C dy + D du at the operating point (in->v
+ * and y, ydot there), NaN in an entry that only differences can tell (note
+ * says why, or NULL).  w: T of nt doubles, lu of nlu, piv of npiv, ready 0
+ * at the first call (which takes the point's values and factors the loops'
+ * Jacobians) and while the point stays. */
+typedef struct nrt_tangent_ws { double *T, *lu; int *piv; int ready; } nrt_tangent_ws;
+typedef struct nrt_tangent {
+  int (*fn)(nrt_inst *in, nrt_tangent_ws *w, const double *y, const double *ydot, const double *dy,
+            const double *du, double *dydot, double *dout);
+  int nt, nlu, npiv;
+  const char *note;
+} nrt_tangent;
 enum { NRT_FR_LINEAR = 0, NRT_FR_SINE = 1 };
 typedef struct nrt_linear {
   int kind;                    /* NRT_AN_LINEAR | NRT_AN_FREQUENCY */
@@ -601,6 +614,7 @@ typedef struct nrt_linear {
   int n;
   int method;                  /* NRT_FR_LINEAR | NRT_FR_SINE */
   double amplitude;            /* sine: the input's amplitude (model units) */
+  const nrt_tangent *tangent;  /* NULL: A, B, C, D by differences only */
 } nrt_linear;
 
 typedef struct nrt_linear_args {
@@ -610,6 +624,7 @@ typedef struct nrt_linear_args {
   int method;                  /* --sine / --linear: -1 the task's */
   double amplitude;            /* --amplitude: 0 the task's */
   int stats;
+  int differences;             /* --differences: no exact derivatives (m->linear->tangent unused) */
 } nrt_linear_args;
 
 /* The whole analysis of m->linear from the parameters in `in` (derived):
@@ -630,9 +645,12 @@ typedef struct nrt_lin {
   double *Hh, *Qh, *Bh, *Ch;   /* NULL, or A = Qh Hh Qh^T (Hessenberg, Hh column-major), Bh = Qh^T B, Ch = C Qh:
                                   a frequency costs O(n^2) instead of O(n^3) (nrt_lin_hessenberg) */
   double fd_err;               /* estimated relative error of the differences */
+  int nexact;                  /* columns of [A B; C D] by the exact derivatives; the others by differences */
   long fevals;                 /* right-hand sides evaluated */
 } nrt_lin;
 int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err);
+/* The same, with exact = 0: by differences only. */
+int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt_err *err);
 /* The Hessenberg form of a dense L, once, for the frequencies that follow. */
 int nrt_lin_hessenberg(nrt_lin *L, nrt_err *err);
 void nrt_lin_free(nrt_lin *L);

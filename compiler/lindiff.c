@@ -1,0 +1,286 @@
+/*
+ * lindiff.c — exact derivatives of a linear or frequency task's right-hand
+ * side, as C (the runtime's nrt_tangent, runtime/linear.c).
+ *
+ * Forward mode over the plan's straight-line steps: beside every variable v
+ * (V[v]) the generated code keeps its derivative along one direction
+ * (V[nv + v]), and beside every input k its seed (V[2 nv + k]).  Seeded
+ * with a unit vector in the states or the inputs, one pass gives one column
+ * of [A B; C D] exactly, at the cost of about one right-hand side:
+ *
+ *   v := f(args)          dv = sum df/darg * darg   (fx_tangent, symbolic)
+ *   solve F(v, args) = 0  dv = -(dF/dargs * dargs) / (dF/dv)
+ *   a loop r(z, x) = 0    dz = -J_z^-1 (dr/dx * dx)  (the implicit-function
+ *                         theorem), J_z formed by forward mode too, with the
+ *                         outside held still, and LU-factored once at the
+ *                         operating point for every column
+ *
+ * What cannot be differentiated here gives NaN (not a number): a C method
+ * whose inputs move, a signal whose arguments move, pre(), a loop with a
+ * method in it or more than LOOP_MAX tears.  The runtime takes such a column
+ * by differences instead, and lin_note says which relations caused it.
+ *
+ * The derivative expressions are written by emit.c's emit_fx_c over V, with
+ * V standing for the derivative's array; their variables nv.. are given a
+ * representative of their own (m->rep), since emit_fx_c asks for it.
+ */
+#include "model.h"
+#include "runs.h"
+#include "units.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { LOOP_MAX = 200,      /* tears of a loop differentiated exactly (dense LU of J_z) */
+       CHUNK = 1000 };      /* steps per generated function (a big model's C stays compilable) */
+
+typedef struct Lin {
+  Plan *p;
+  Model *m;
+  int nv;               /* variables: V[nv + v] is d v, V[2 nv + k] is input k's seed */
+  int *input_of;        /* per parameter: the input it is, or -1 */
+  bool *in_block;       /* writing a loop's own Jacobian: the block's variables */
+  bool own;             /* ... and what lies outside the block stands still */
+  int skip;             /* a SOLVE1's unknown: d of it is left out (-1: none) */
+  int unit;             /* a SOLVE1's partial: d of this variable is 1, all else 0 (-1: off) */
+  Buf funcs;            /* the loops' functions */
+  Buf note;             /* what falls back to differences, in words */
+  int nfall, nloops, nlu, npiv;
+} Lin;
+
+static FExpr *dvar(void *ctx, int v, Pos pos) {
+  Lin *L = ctx;
+  if (L->unit >= 0) return fx_num(v == L->unit ? 1 : 0, pos);
+  if (v == L->skip || (L->own && !L->in_block[v])) return fx_num(0, pos);
+  return fx_var(L->nv + v, pos);
+}
+
+/* An input's seed; a parameter computed from an input follows it (its value
+ * differentiated).  (A derived parameter set with -p no longer follows its
+ * input: the differences would say the same, derive() keeps what -p set.) */
+static FExpr *dparam(void *ctx, int id, Pos pos) {
+  Lin *L = ctx;
+  if (L->unit >= 0 || L->own) return fx_num(0, pos);
+  if (L->input_of[id] >= 0) return fx_var(2 * L->nv + L->input_of[id], pos);
+  FParam *fp = &L->m->params.data[id];
+  if (fp->is_num || !fp->value) return fx_num(0, pos);
+  FExpr *d = fx_tangent(L->m, fp->value, dvar, dparam, L);
+  return d ? d : fx_num(NAN, pos);
+}
+
+static FExpr *tangent(Lin *L, const FExpr *e) { return fx_tangent(L->m, e, dvar, dparam, L); }
+
+static const char *where(Model *m, int rel) {
+  return rel < 0 ? "task input" : pos_str(m->rels.data[rel].pos);
+}
+
+static void fall_back(Lin *L, int rel, const char *why) {
+  if (L->nfall++ < 6) buf_printf(&L->note, "%s%s (%s)", L->nfall > 1 ? "; " : "", why, where(L->m, rel));
+}
+
+/* V[nv + v] = e;  NaN where e is NULL */
+static void put(Lin *L, Buf *b, int v, const FExpr *e) {
+  buf_printf(b, "  V[%d] = ", L->nv + v);
+  if (e) emit_fx_c(L->m, b, e); else buf_puts(b, "NAN");
+  buf_puts(b, ";  /* d ");
+  c_comment_text(b, L->m->vars.data[v].name);
+  buf_puts(b, " */\n");
+}
+
+static FExpr *residual(Model *m, int rel) {
+  FRel *r = &m->rels.data[rel];
+  return fx_bin(OP_SUB, r->lhs, r->rhs, r->pos);
+}
+
+/* A method's outputs move when an input does: NaN then, 0 when none does. */
+static void method_tangent(Lin *L, Buf *b, Step *s) {
+  Model *m = L->m;
+  FMethod *f = m->rels.data[s->rel].meth;
+  Buf moves = {0};
+  bool unknown = false;
+  for (int i = 0; i < f->nins; i++) {
+    FExpr *d = tangent(L, f->ins[i]);
+    if (!d) { unknown = true; break; }
+    if (d->kind == FX_NUM && d->num == 0) continue;
+    buf_puts(&moves, moves.len ? " || " : "");
+    buf_puts(&moves, "(");
+    emit_fx_c(m, &moves, d);
+    buf_puts(&moves, ") != 0");
+  }
+  if (unknown || moves.len) fall_back(L, s->rel, xprintf("the C method %s", f->fn));
+  for (int k = 0; k < f->nouts; k++) {
+    int v = var_rep(m, f->outs[k]);
+    buf_printf(b, "  V[%d] = ", L->nv + v);
+    if (unknown) buf_puts(b, "NAN");
+    else if (moves.len) buf_printf(b, "(%s) ? NAN : 0.0", moves.data);
+    else buf_puts(b, "0.0");
+    buf_printf(b, ";  /* d %s: the C method %s */\n", emit_comment_safe(m->vars.data[v].name), emit_comment_safe(f->fn));
+  }
+  free(moves.data);
+}
+
+static void step_tangent(Lin *L, Buf *b, Step *s);
+
+/* The implicit function through loop s: two functions per loop (the block's
+ * own Jacobian, and the whole derivative), and the solve in b. */
+static void loop_tangent(Lin *L, Buf *b, Step *s) {
+  Model *m = L->m;
+  Loop *lp = s->loop;
+  int nt = lp->ntears, rel0 = lp->nresid ? lp->resid[0] : -1;
+  bool ok = nt > 0 && nt <= LOOP_MAX && lp->nresid == nt;
+  for (int i = 0; i < lp->ninner && ok; i++) ok = lp->inner[i]->kind == ST_ASSIGN;
+  for (int i = 0; i < lp->nresid && ok; i++) ok = lp->resid_var[i] < 0;
+  if (!ok) {
+    fall_back(L, rel0, xprintf("loop %d: %s", lp->id, nt > LOOP_MAX ? "too many tears" : "a C method in it"));
+    for (int i = 0; i < lp->nvars; i++) put(L, b, lp->vars[i], NULL);
+    return;
+  }
+  int k = ++L->nloops;
+  for (int i = 0; i < lp->nvars; i++) L->in_block[lp->vars[i]] = true;
+  for (int own = 1; own >= 0; own--) {
+    L->own = own;
+    Buf *f = &L->funcs;
+    buf_printf(f, "/* loop %d (%s), %s: dr for the tears' derivatives dz */\n"
+                  "static void tloop%d%s(nrt_inst *in, double *T_, const double *dz, double *dr) {\n"
+                  "  double t = in->t;\n  (void)t;\n",
+               lp->id, emit_comment_safe(where(m, rel0)), own ? "its own Jacobian (the outside stands still)" : "the whole derivative",
+               k, own ? "_own" : "");
+    for (int i = 0; i < nt; i++) buf_printf(f, "  V[%d] = dz[%d];  /* d %s */\n", L->nv + lp->tears[i], i,
+                                            emit_comment_safe(m->vars.data[lp->tears[i]].name));
+    for (int i = 0; i < lp->ninner; i++) step_tangent(L, f, lp->inner[i]);
+    for (int i = 0; i < nt; i++) {
+      FExpr *d = tangent(L, residual(m, lp->resid[i]));
+      buf_printf(f, "  dr[%d] = ", i);
+      if (d) emit_fx_c(m, f, d); else buf_puts(f, "NAN");
+      buf_printf(f, ";  /* %s */\n", emit_comment_safe(where(m, lp->resid[i])));
+    }
+    buf_puts(f, "}\n\n");
+  }
+  L->own = false;
+  for (int i = 0; i < lp->nvars; i++) L->in_block[lp->vars[i]] = false;
+  const char *w0 = emit_comment_safe(where(m, rel0));
+  Buf msg = {0};
+  buf_c_string(&msg, xprintf("loop %d (%s): its Jacobian is singular at the operating point", lp->id, where(m, rel0)));
+  buf_printf(b, "  { /* loop %d (%s): dz = -J^-1 dr, J the tears' Jacobian at the operating point */\n"
+                "    double dz[%d], dr[%d], *J = w->lu + %d;\n    int *piv = w->piv + %d;\n"
+                "    if (!w->ready) {\n      for (int j = 0; j < %d; j++) {\n"
+                "        memset(dz, 0, sizeof dz);\n        dz[j] = 1;\n        tloop%d_own(in, T_, dz, dr);\n"
+                "        for (int i = 0; i < %d; i++) J[i * %d + j] = dr[i];\n      }\n"
+                "      if (nrt_lu_factor(%d, J, piv)) return nrt_fail(&in->err, NRT_ESINGULAR, in->t, %s);\n    }\n"
+                "    memset(dz, 0, sizeof dz);\n    tloop%d(in, T_, dz, dr);\n"
+                "    for (int i = 0; i < %d; i++) dz[i] = -dr[i];\n    nrt_lu_solve(%d, J, piv, dz);\n"
+                "    tloop%d(in, T_, dz, dr);  /* the block's derivatives at dz */\n  }\n",
+             lp->id, w0, nt, nt, L->nlu, L->npiv, nt, k, nt, nt, nt, msg.data, k, nt, nt, k);
+  free(msg.data);
+  L->nlu += nt * nt;
+  L->npiv += nt;
+}
+
+static void step_tangent(Lin *L, Buf *b, Step *s) {
+  Model *m = L->m;
+  buf_printf(b, "  /* %s */\n", emit_comment_safe(where(m, s->rel)));
+  switch (s->kind) {
+  case ST_ASSIGN: {
+    FExpr *d = tangent(L, s->expr);
+    if (!d) fall_back(L, s->rel, xprintf("%s not differentiable", m->vars.data[s->var].name));
+    put(L, b, s->var, d);
+    return;
+  }
+  case ST_SOLVE1: {   /* F(v, args) = 0: dv = -(dF/dargs dargs)/(dF/dv) */
+    FExpr *F = residual(m, s->rel);
+    L->skip = s->var;
+    FExpr *dargs = tangent(L, F);
+    L->skip = -1;
+    L->unit = s->var;
+    FExpr *dv = tangent(L, F);
+    L->unit = -1;
+    FExpr *d = dargs && dv ? fx_un(OP_NEG, fx_bin(OP_DIV, dargs, dv, F->pos), F->pos) : NULL;
+    if (!d) fall_back(L, s->rel, xprintf("%s not differentiable", m->vars.data[s->var].name));
+    put(L, b, s->var, d);
+    return;
+  }
+  case ST_METHOD: method_tangent(L, b, s); return;
+  case ST_LOOP: loop_tangent(L, b, s); return;
+  }
+}
+
+static void int_table(Buf *b, const char *name, const int *v, int n) {
+  buf_printf(b, "static const int %s[%d] = {", name, n > 0 ? n : 1);
+  for (int i = 0; i < n; i++) buf_printf(b, "%s%d", i ? (i % 16 ? ", " : ",\n  ") : "", v[i]);
+  buf_puts(b, n > 0 ? "};\n" : "0};\n");
+}
+
+void lindiff_emit(Plan *p) {
+  Model *m = p->m;
+  if (!m->analysis) return;
+  Lin L = {.p = p, .m = m, .nv = m->vars.len, .skip = -1, .unit = -1};
+  L.input_of = xalloc(sizeof(int) * (size_t)(m->params.len + 1));
+  for (int i = 0; i < m->params.len; i++) L.input_of[i] = -1;
+  for (int k = 0; k < m->ninputs; k++) L.input_of[m->input_params[k]] = k;
+  L.in_block = xalloc((size_t)L.nv + 1);
+  for (int v = L.nv; v < 2 * L.nv + m->ninputs; v++) vec_push(&m->rep, v);   /* the derivatives' own */
+  Buf body = {0}, b = {0};
+  int nchunks = 0;
+  for (int i = 0; i < p->steps.len; i++) {
+    if (i % CHUNK == 0) {
+      if (i) buf_puts(&body, "  return 0;\n}\n\n");
+      buf_printf(&body, "static int tsteps%d(nrt_inst *in, nrt_tangent_ws *w, double *T_) {\n"
+                        "  double t = in->t;\n  (void)t; (void)w;\n", nchunks++);
+    }
+    step_tangent(&L, &body, p->steps.data[i]);
+  }
+  if (nchunks) buf_puts(&body, "  return 0;\n}\n\n");
+  int *der = xalloc(sizeof(int) * (size_t)(p->nstates + 1)), *out = xalloc(sizeof(int) * (size_t)(m->nfinds + 1));
+  for (int i = 0; i < p->nstates; i++) der[i] = var_rep(m, m->vars.data[p->states[i]].der);
+  for (int i = 0; i < m->nfinds; i++) out[i] = var_rep(m, m->finds[i]);
+  buf_printf(&b, "/* ---- exact derivatives (forward mode, compiler/lindiff.c): V[%d + v] is d V[v] along the\n"
+                 " * direction (dy, du), V[%d + k] input k's seed; NaN where only differences can tell */\n"
+                 "#undef V\n#define V T_\n", L.nv, 2 * L.nv);
+  buf_puts(&b, L.funcs.data ? L.funcs.data : "");
+  buf_puts(&b, body.data ? body.data : "");
+  int_table(&b, "tan_state", p->states, p->nstates);
+  int_table(&b, "tan_der", der, p->nstates);
+  int_table(&b, "tan_out", out, m->nfinds);
+  buf_printf(&b, "static const double tan_scale[%d] = {", m->nfinds > 0 ? m->nfinds : 1);
+  for (int i = 0; i < m->nfinds; i++) {
+    const Unit *u = m->find_units ? m->find_units[i] : NULL;
+    buf_puts(&b, i ? ", " : "");
+    buf_c_number(&b, u ? u->scale : 1);
+  }
+  buf_puts(&b, m->nfinds ? "};\n\n" : "1};\n\n");
+  buf_printf(&b, "static int tangent_(nrt_inst *in, nrt_tangent_ws *w, const double *y, const double *ydot,\n"
+                 "                    const double *dy, const double *du, double *dydot, double *dout) {\n"
+                 "  double *T_ = w->T;\n  int s;\n"
+                 "  if (!w->ready) {   /* the operating point's values */\n"
+                 "    memcpy(T_, in->v, sizeof(double) * %d);\n"
+                 "    for (int i = 0; i < %d; i++) { T_[tan_state[i]] = y[i]; T_[tan_der[i]] = ydot[i]; }\n  }\n"
+                 "  memset(T_ + %d, 0, sizeof(double) * %d);\n"
+                 "  for (int i = 0; i < %d; i++) T_[%d + tan_state[i]] = dy[i];\n"
+                 "  for (int k = 0; k < %d; k++) T_[%d + k] = du[k];\n",
+             L.nv, p->nstates, L.nv, L.nv, p->nstates, L.nv, m->ninputs, 2 * L.nv);
+  for (int c = 0; c < nchunks; c++) buf_printf(&b, "  if ((s = tsteps%d(in, w, T_))) return s;\n", c);
+  buf_printf(&b, "  for (int i = 0; i < %d; i++) dydot[i] = T_[%d + tan_der[i]];\n"
+                 "  for (int i = 0; i < %d; i++) dout[i] = T_[%d + tan_out[i]] / tan_scale[i];\n"
+                 "  w->ready = 1;\n  (void)s;\n  return 0;\n}\n#undef V\n#define V (in->v)\n\n",
+             p->nstates, L.nv, m->nfinds, L.nv);
+  buf_printf(&b, "static const nrt_tangent tangent = {tangent_, %d, %d, %d, ", 2 * L.nv + m->ninputs, L.nlu, L.npiv);
+  if (L.nfall) {
+    if (L.nfall > 6) buf_printf(&L.note, "; %d more", L.nfall - 6);
+    buf_c_string(&b, L.note.data);
+    m->lin_note = xstrdup(L.note.data);
+  } else {
+    buf_puts(&b, "NULL");
+  }
+  buf_puts(&b, "};\n\n");
+  m->lin_c = xstrdup(b.data);
+  free(b.data); free(body.data); free(L.funcs.data); free(L.note.data);
+}
+
+void lindiff_print(Plan *p, FILE *out) {
+  Model *m = p->m;
+  if (!m->analysis || !m->lin_c) return;
+  fprintf(out, "\nlinear model: A, B, C, D exact (forward mode through the steps, the implicit-function theorem "
+               "through loops)%s%s\n", m->lin_note ? "; by differences: " : "", m->lin_note ? m->lin_note : "");
+  if (m->lin_note) fprintf(out, "  (a column is taken by differences when the relations named move in it)\n");
+}
