@@ -33,6 +33,7 @@
 #include <string.h>
 
 enum { LOOP_MAX = 200,      /* tears of a loop differentiated exactly (dense LU of J_z) */
+       ORDER_MAX = 4,       /* the highest derivative of a given input followed */
        CHUNK = 1000 };      /* steps per generated function (a big model's C stays compilable) */
 
 typedef struct Lin {
@@ -44,6 +45,10 @@ typedef struct Lin {
   bool own;             /* ... and what lies outside the block stands still */
   int skip;             /* a SOLVE1's unknown: d of it is left out (-1: none) */
   int unit;             /* a SOLVE1's partial: d of this variable is 1, all else 0 (-1: off) */
+  int *order;           /* per variable: the r-th time derivative of an input (its signal's), or -1 */
+  int *order_of;        /* ... of which input */
+  int nord;             /* 1 + the highest order that a step computes */
+  Buf orders;           /* those variables, in words */
   Buf funcs;            /* the loops' functions */
   Buf note;             /* what falls back to differences, in words */
   int nfall, nloops, nlu, npiv;
@@ -182,6 +187,11 @@ static void step_tangent(Lin *L, Buf *b, Step *s) {
   buf_printf(b, "  /* %s */\n", emit_comment_safe(where(m, s->rel)));
   switch (s->kind) {
   case ST_ASSIGN: {
+    int r = L->order[s->var];
+    if (s->rel < 0 && r >= 1) {   /* d^r u/dt^r: (jw)^r du in the frequency domain, its own seed */
+      put(L, b, s->var, fx_var(2 * L->nv + r * m->ninputs + L->order_of[s->var], m->vars.data[s->var].pos));
+      return;
+    }
     FExpr *d = tangent(L, s->expr);
     if (!d) fall_back(L, s->rel, xprintf("%s not differentiable", m->vars.data[s->var].name));
     put(L, b, s->var, d);
@@ -205,6 +215,45 @@ static void step_tangent(Lin *L, Buf *b, Step *s) {
   }
 }
 
+/* The time derivatives of the inputs.  A given coordinate's der() (and
+ * what equals it, plan.c: derive_givens) is known to the plan as the time
+ * derivative of the given number: 0, a constant input.  In the frequency
+ * domain the r-th derivative of an input u is (jw)^r u: each gets a seed
+ * of its own, V[2 nv + r nu + k], so that the runtime forms B_r and D_r
+ * and H = C (jwI - A)^-1 sum (jw)^r B_r + sum (jw)^r D_r. */
+static void input_orders(Lin *L) {
+  Model *m = L->m;
+  int nv = L->nv;
+  L->order = xalloc(sizeof(int) * (size_t)(nv + 1));
+  L->order_of = xalloc(sizeof(int) * (size_t)(nv + 1));
+  for (int v = 0; v < nv; v++) {
+    L->order[v] = -1;
+    FExpr *g = var_rep(m, v) == v ? m->vars.data[v].given : NULL;
+    if (g && g->kind == FX_PARAM && L->input_of[g->id] >= 0) { L->order[v] = 0; L->order_of[v] = L->input_of[g->id]; }
+  }
+  for (int r = 1; r <= ORDER_MAX; r++) {
+    for (int v = 0; v < nv; v++) {
+      if (L->order[v] != r - 1 || m->vars.data[v].der < 0) continue;
+      int d = var_rep(m, m->vars.data[v].der);
+      if (L->order[d] < 0) { L->order[d] = r; L->order_of[d] = L->order_of[v]; }
+    }
+    for (int i = 0; i < m->rels.len; i++) {   /* der(x) = y, implied by x given */
+      FRel *rel = &m->rels.data[i];
+      if (!rel->implied || rel->lhs->kind != FX_VAR || rel->rhs->kind != FX_VAR) continue;
+      int a = var_rep(m, rel->lhs->id), b = var_rep(m, rel->rhs->id);
+      int d = m->vars.data[a].der_of >= 0 ? a : b, y = d == a ? b : a, x = var_rep(m, m->vars.data[d].der_of);
+      if (L->order[x] == r - 1 && L->order[y] < 0) { L->order[y] = r; L->order_of[y] = L->order_of[x]; }
+    }
+  }
+  for (int i = 0; i < L->p->steps.len; i++) {   /* the orders the plan computes */
+    Step *s = L->p->steps.data[i];
+    if (s->kind != ST_ASSIGN || s->rel >= 0 || L->order[s->var] < 1) continue;
+    if (L->order[s->var] + 1 > L->nord) L->nord = L->order[s->var] + 1;
+    buf_printf(&L->orders, "%s%s (d^%d %s/dt^%d)", L->orders.len ? ", " : "", m->vars.data[s->var].name,
+               L->order[s->var], m->input_names[L->order_of[s->var]], L->order[s->var]);
+  }
+}
+
 static void int_table(Buf *b, const char *name, const int *v, int n) {
   buf_printf(b, "static const int %s[%d] = {", name, n > 0 ? n : 1);
   for (int i = 0; i < n; i++) buf_printf(b, "%s%d", i ? (i % 16 ? ", " : ",\n  ") : "", v[i]);
@@ -219,7 +268,14 @@ void lindiff_emit(Plan *p) {
   for (int i = 0; i < m->params.len; i++) L.input_of[i] = -1;
   for (int k = 0; k < m->ninputs; k++) L.input_of[m->input_params[k]] = k;
   L.in_block = xalloc((size_t)L.nv + 1);
-  for (int v = L.nv; v < 2 * L.nv + m->ninputs; v++) vec_push(&m->rep, v);   /* the derivatives' own */
+  L.nord = 1;
+  input_orders(&L);
+  if (L.nord > 1 && m->sine)
+    error_at(m->task->kind_pos, "method = sine moves the inputs' values, but their time derivatives enter the model "
+             "(%s), which a given number holds at 0: use method = linear (it takes them as (jw)^r times the input)",
+             L.orders.data);
+  int nseed = m->ninputs * L.nord;
+  for (int v = L.nv; v < 2 * L.nv + nseed; v++) vec_push(&m->rep, v);   /* the derivatives' own */
   Buf body = {0}, b = {0};
   int nchunks = 0;
   for (int i = 0; i < p->steps.len; i++) {
@@ -235,7 +291,8 @@ void lindiff_emit(Plan *p) {
   for (int i = 0; i < p->nstates; i++) der[i] = var_rep(m, m->vars.data[p->states[i]].der);
   for (int i = 0; i < m->nfinds; i++) out[i] = var_rep(m, m->finds[i]);
   buf_printf(&b, "/* ---- exact derivatives (forward mode, compiler/lindiff.c): V[%d + v] is d V[v] along the\n"
-                 " * direction (dy, du), V[%d + k] input k's seed; NaN where only differences can tell */\n"
+                 " * direction (dy, du), V[%d + r nu + k] the seed of input k's r-th time derivative; NaN where only\n"
+                 " * differences can tell */\n"
                  "#undef V\n#define V T_\n", L.nv, 2 * L.nv);
   buf_puts(&b, L.funcs.data ? L.funcs.data : "");
   buf_puts(&b, body.data ? body.data : "");
@@ -258,13 +315,15 @@ void lindiff_emit(Plan *p) {
                  "  memset(T_ + %d, 0, sizeof(double) * %d);\n"
                  "  for (int i = 0; i < %d; i++) T_[%d + tan_state[i]] = dy[i];\n"
                  "  for (int k = 0; k < %d; k++) T_[%d + k] = du[k];\n",
-             L.nv, p->nstates, L.nv, L.nv, p->nstates, L.nv, m->ninputs, 2 * L.nv);
+             L.nv, p->nstates, L.nv, L.nv, p->nstates, L.nv, nseed, 2 * L.nv);
   for (int c = 0; c < nchunks; c++) buf_printf(&b, "  if ((s = tsteps%d(in, w, T_))) return s;\n", c);
   buf_printf(&b, "  for (int i = 0; i < %d; i++) dydot[i] = T_[%d + tan_der[i]];\n"
                  "  for (int i = 0; i < %d; i++) dout[i] = T_[%d + tan_out[i]] / tan_scale[i];\n"
                  "  w->ready = 1;\n  (void)s;\n  return 0;\n}\n#undef V\n#define V (in->v)\n\n",
              p->nstates, L.nv, m->nfinds, L.nv);
-  buf_printf(&b, "static const nrt_tangent tangent = {tangent_, %d, %d, %d, ", 2 * L.nv + m->ninputs, L.nlu, L.npiv);
+  buf_printf(&b, "static const nrt_tangent tangent = {tangent_, %d, %d, %d, %d, ", 2 * L.nv + nseed, L.nlu, L.npiv, L.nord);
+  if (L.orders.len) buf_c_string(&b, L.orders.data); else buf_puts(&b, "NULL");
+  buf_puts(&b, ", ");
   if (L.nfall) {
     if (L.nfall > 6) buf_printf(&L.note, "; %d more", L.nfall - 6);
     buf_c_string(&b, L.note.data);
@@ -274,7 +333,8 @@ void lindiff_emit(Plan *p) {
   }
   buf_puts(&b, "};\n\n");
   m->lin_c = xstrdup(b.data);
-  free(b.data); free(body.data); free(L.funcs.data); free(L.note.data);
+  if (L.orders.len) m->lin_orders = xstrdup(L.orders.data);
+  free(b.data); free(body.data); free(L.funcs.data); free(L.note.data); free(L.orders.data);
 }
 
 void lindiff_print(Plan *p, FILE *out) {
@@ -283,4 +343,5 @@ void lindiff_print(Plan *p, FILE *out) {
   fprintf(out, "\nlinear model: A, B, C, D exact (forward mode through the steps, the implicit-function theorem "
                "through loops)%s%s\n", m->lin_note ? "; by differences: " : "", m->lin_note ? m->lin_note : "");
   if (m->lin_note) fprintf(out, "  (a column is taken by differences when the relations named move in it)\n");
+  if (m->lin_orders) fprintf(out, "  the inputs' time derivatives enter (their own columns, times (jw)^r): %s\n", m->lin_orders);
 }

@@ -56,6 +56,42 @@ static double *shifted(const nrt_lin *L, double w, int *kl, int *ku) {
   return M;
 }
 
+/* (jw)^r = w^r j^r: its real and imaginary parts */
+static void jw_power(double w, int r, double *re, double *im) {
+  double m = pow(w, r);
+  static const double cr[4] = {1, 0, -1, 0}, ci[4] = {0, 1, 0, -1};
+  *re = m * cr[r % 4];
+  *im = m * ci[r % 4];
+}
+
+/* The inputs' time derivatives: R += sum_r (jw)^r B_r (in the Hessenberg
+ * coordinates when those are used). */
+static void derivative_terms(const nrt_lin *L, double w, double *R) {
+  int n = L->n, nu = L->nu, nd = (L->nord - 1) * nu;
+  const double *Bd = L->Hh ? L->Bdh : L->Bd;
+  for (int r = 1; r < L->nord; r++) {
+    double sr, si;
+    jw_power(w, r, &sr, &si);
+    for (int i = 0; i < n; i++)
+      for (int k = 0; k < nu; k++) {
+        double b = Bd[(size_t)i * nd + (r - 1) * nu + k];
+        R[2 * ((size_t)i * nu + k)] += sr * b;
+        R[2 * ((size_t)i * nu + k) + 1] += si * b;
+      }
+  }
+}
+
+/* ... and D's: H_ik += sum_r (jw)^r D_r,ik */
+static void derivative_feedthrough(const nrt_lin *L, double w, int i, int k, double *re, double *im) {
+  int nd = (L->nord - 1) * L->nu;
+  for (int r = 1; r < L->nord; r++) {
+    double sr, si, d = L->Dd[(size_t)i * nd + (r - 1) * L->nu + k];
+    jw_power(w, r, &sr, &si);
+    *re += sr * d;
+    *im += si * d;
+  }
+}
+
 int nrt_lin_response(const nrt_lin *L, double f, double *H, double *X, nrt_err *err) {
   int n = L->n, nu = L->nu, ny = L->ny;
   double w = 2 * M_PI * f;
@@ -65,10 +101,12 @@ int nrt_lin_response(const nrt_lin *L, double f, double *H, double *X, nrt_err *
   if (!M || !R) { free(M); free(R); return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (%d states)", n); }
   const double *B = L->Hh ? L->Bh : L->B, *C = L->Hh ? L->Ch : L->C;
   for (size_t i = 0; i < (size_t)n * nu; i++) { R[2 * i] = B[i]; R[2 * i + 1] = 0; }
+  if (L->nord > 1) derivative_terms(L, w, R);
   int st = L->A && !L->Hh ? nrt_zsolve(n, nu, M, R, NULL, err) : nrt_zsolve_band(n, kl, ku, nu, M, R, err);
   for (int i = 0; i < ny && !st; i++)
     for (int k = 0; k < nu; k++) {
       double re = L->D[(size_t)i * nu + k], im = 0;
+      if (L->nord > 1) derivative_feedthrough(L, w, i, k, &re, &im);
       for (int j = 0; j < n; j++) {
         re += C[(size_t)i * n + j] * R[2 * ((size_t)j * nu + k)];
         im += C[(size_t)i * n + j] * R[2 * ((size_t)j * nu + k) + 1];
@@ -278,6 +316,10 @@ int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const 
   double a = args->amplitude > 0 ? args->amplitude : lin->amplitude;
   if (nf < 1) return nrt_fail(err, NRT_EARG, NAN, "the frequency task has %d frequencies", nf);
   if (method == NRT_FR_SINE && !(a > 0)) return nrt_fail(err, NRT_EARG, NAN, "the sine method needs an amplitude > 0");
+  if (method == NRT_FR_SINE && L->nord > 1)   /* the sine would move u, but its derivatives would stay 0 */
+    return nrt_fail(err, NRT_EARG, NAN, "the sine method moves an input's parameter, but the input's time derivatives "
+                    "enter the model (%.300s) and the plan holds a given number's derivatives at 0: use method = "
+                    "linear, or give the input as a sine signal in a transient", lin->tangent->orders);
   size_t cells = (size_t)nf * npair;
   double *f = calloc((size_t)nf, sizeof *f), *mag = calloc(cells, sizeof *mag), *ph = calloc(cells, sizeof *ph);
   double *lmag = calloc(cells, sizeof *lmag), *lph = calloc(cells, sizeof *lph);

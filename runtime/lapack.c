@@ -15,6 +15,8 @@ void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const
             const int *lwork, int *info);
 void zgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
             const int *ldb, int *info);
+void dgebal_(const char *job, const int *n, double *a, const int *lda, int *ilo, int *ihi, double *scale,
+             int *info);
 void dgehrd_(const int *n, const int *ilo, const int *ihi, double *a, const int *lda, double *tau, double *work,
              const int *lwork, int *info);
 void dorghr_(const int *n, const int *ilo, const int *ihi, double *a, const int *lda, const double *tau,
@@ -117,13 +119,15 @@ int nrt_zsolve_band(int n, int kl, int ku, int nrhs, double *ab, double *b, nrt_
 
 /* A = Q H Q^T with H upper Hessenberg and Q orthogonal (dgehrd, dorghr);
  * a and q row-major, h column-major (the frequencies read it by columns). */
-int nrt_hessenberg(int n, const double *a, double *h, double *q, nrt_err *err) {
+int nrt_hessenberg(int n, const double *a, double *h, double *q, double *scale, nrt_err *err) {
   if (n <= 0) return NRT_OK;
   double *at = malloc(sizeof *at * (size_t)n * (size_t)n), *tau = malloc(sizeof *tau * (size_t)n);
   if (!at || !tau) { free(at); free(tau); return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (Hessenberg form of %d)", n); }
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) at[(size_t)j * n + i] = a[(size_t)i * n + j];
-  int one = 1, info = 0, lwork = -1;
+  int one = 1, info = 0, lwork = -1, ilo = 1, ihi = n;
+  if (scale) dgebal_("S", &n, at, &n, &ilo, &ihi, scale, &info);   /* D^-1 A D, powers of 2: exact */
+  if (info) { free(at); free(tau); return nrt_fail(err, NRT_EARG, NAN, "dgebal: argument %d is wrong", -info); }
   double query = 0;
   dgehrd_(&n, &one, &n, at, &n, tau, &query, &lwork, &info);
   lwork = info == 0 && query >= n ? (int)query : 64 * n;

@@ -155,7 +155,7 @@ static int column(Diff *D, int col, double x, double *d, double *relerr) {
 void nrt_lin_free(nrt_lin *L) {
   free(L->x0); free(L->u0); free(L->y0); free(L->state);
   free(L->A); free(L->B); free(L->C); free(L->D); free(L->Ab);
-  free(L->Hh); free(L->Qh); free(L->Bh); free(L->Ch);
+  free(L->Hh); free(L->Qh); free(L->Bh); free(L->Ch); free(L->Bd); free(L->Dd); free(L->Bdh);
   memset(L, 0, sizeof *L);
 }
 
@@ -219,6 +219,9 @@ static int alloc_lin(nrt_lin *L, int nall, const nrt_model *m) {
   L->B = calloc((size_t)n * nu + 1, sizeof *L->B);
   L->C = calloc((size_t)ny * n + 1, sizeof *L->C);
   L->D = calloc((size_t)ny * nu + 1, sizeof *L->D);
+  size_t nd = (size_t)(L->nord - 1) * nu;
+  if (nd) { L->Bd = calloc((size_t)n * nd + 1, sizeof *L->Bd); L->Dd = calloc((size_t)ny * nd + 1, sizeof *L->Dd); }
+  if (nd && (!L->Bd || !L->Dd)) return NRT_ENOMEM;
   return L->x0 && L->u0 && L->y0 && L->state && (L->A || L->Ab) && L->B && L->C && L->D ? 0 : NRT_ENOMEM;
 }
 
@@ -251,8 +254,8 @@ typedef struct Exact {
 static int exact_column(Exact *X, Eval *e, nrt_lin *L, int col, double *d) {
   int nall = L->nall, n = L->n, nu = L->nu, ny = L->ny;
   memset(X->dy, 0, sizeof *X->dy * (size_t)nall);
-  memset(X->du, 0, sizeof *X->du * (size_t)nu);
-  if (col < n) X->dy[e->state[col]] = 1; else X->du[col - n] = 1;
+  memset(X->du, 0, sizeof *X->du * (size_t)nu * (size_t)L->nord);
+  if (col < n) X->dy[e->state[col]] = 1; else X->du[col - n] = 1;   /* col - n >= nu: a derivative's seed */
   e->fevals++;
   int st = X->tan->fn(e->in, &X->w, e->y, e->ydot, X->dy, X->du, X->dydot, X->dout);
   if (st) return -st;
@@ -267,7 +270,8 @@ static int exact_open(Exact *X, const nrt_model *m, const nrt_lin *L) {
   X->tan = t;
   X->w = (nrt_tangent_ws){calloc((size_t)t->nt + 1, sizeof(double)), calloc((size_t)t->nlu + 1, sizeof(double)),
                           calloc((size_t)t->npiv + 1, sizeof(int)), 0};
-  X->dy = calloc((size_t)L->nall + 1, sizeof(double)); X->du = calloc((size_t)L->nu + 1, sizeof(double));
+  X->dy = calloc((size_t)L->nall + 1, sizeof(double));
+  X->du = calloc((size_t)L->nu * (size_t)L->nord + 1, sizeof(double));
   X->dydot = calloc((size_t)L->nall + 1, sizeof(double)); X->dout = calloc((size_t)L->ny + 1, sizeof(double));
   return X->w.T && X->w.lu && X->w.piv && X->dy && X->du && X->dydot && X->dout ? 0 : NRT_ENOMEM;
 }
@@ -301,6 +305,21 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
     L->fd_err = fmax(L->fd_err, rel);
     set_column(L, col, d);
   }
+  /* the inputs' time derivatives: exactly, or not at all (differences of
+   * the input's parameter cannot move them: the plan made them 0) */
+  int nd = (L->nord - 1) * nu;
+  for (int c = 0; c < nd && !st; c++) {
+    int r = exact_column(&X, e, L, n + nu + c, d);
+    if (r < 0) { st = -r; break; }
+    if (r > 0) {
+      st = nrt_fail(err, NRT_EARG, NAN, "the time derivatives of the input %s enter the model (%.300s), and the "
+                    "compiler could not differentiate what they move (%.300s): its response cannot be formed",
+                    e->lin->input_names[c % nu], e->lin->tangent->orders, e->lin->tangent->note ? e->lin->tangent->note : "");
+      break;
+    }
+    for (int i = 0; i < n; i++) L->Bd[(size_t)i * nd + c] = d[i];
+    for (int i = 0; i < ny; i++) L->Dd[(size_t)i * nd + c] = d[n + i];
+  }
   if (st == NRT_ENOMEM) nrt_fail(err, st, NAN, "out of memory (the linear model's columns)");
   if (exact) exact_close(&X);
   free(D.fp); free(D.fm); free(D.d1); free(D.d2); free(D.out); free(d);
@@ -330,6 +349,11 @@ int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt
   memset(L, 0, sizeof *L);
   L->nu = lin->ninputs; L->ny = m->nout; L->nall = nall;
   L->n = nall;   /* sized for all; fewer when some are held */
+  L->nord = lin->tangent ? lin->tangent->nord : 1;
+  if (L->nord > 1 && !exact)
+    return nrt_fail(err, NRT_EARG, NAN, "the inputs' time derivatives enter the model (%.300s): differences of the "
+                    "inputs cannot move them (the plan holds a given number's derivatives at 0); run without "
+                    "--differences", lin->tangent->orders);
   double *ydot = calloc((size_t)nall + 1, sizeof *ydot);
   int *held = calloc((size_t)nall + 1, sizeof *held);
   if (alloc_lin(L, nall, m) || !ydot || !held) {
@@ -374,20 +398,35 @@ int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt
   return st;
 }
 
+/* A balanced and reduced: D^-1 A D = Q H Q^T, so (jwI - A)^-1 B =
+ * D Q (jwI - H)^-1 Q^T D^-1 B: Bh = Q^T D^-1 B, Ch = C D Q, and Qh keeps
+ * D Q for the states' response. */
 int nrt_lin_hessenberg(nrt_lin *L, nrt_err *err) {
-  size_t n = (size_t)L->n, nu = (size_t)L->nu, ny = (size_t)L->ny;
+  size_t n = (size_t)L->n, nu = (size_t)L->nu, ny = (size_t)L->ny, nd = (size_t)(L->nord - 1) * nu;
   if (!L->A || L->Hh) return NRT_OK;
   L->Hh = malloc(sizeof *L->Hh * (n * n + 1)); L->Qh = malloc(sizeof *L->Qh * (n * n + 1));
   L->Bh = calloc(n * nu + 1, sizeof *L->Bh); L->Ch = calloc(ny * n + 1, sizeof *L->Ch);
-  int st = L->Hh && L->Qh && L->Bh && L->Ch ? nrt_hessenberg(L->n, L->A, L->Hh, L->Qh, err)
-                                           : nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (Hessenberg form)");
-  for (size_t i = 0; i < n && !st; i++)   /* Bh = Q^T B */
-    for (size_t k = 0; k < n; k++)
-      for (size_t c = 0; c < nu; c++) L->Bh[i * nu + c] += L->Qh[k * n + i] * L->B[k * nu + c];
-  for (size_t i = 0; i < ny && !st; i++)  /* Ch = C Q */
+  L->Bdh = nd ? calloc(n * nd + 1, sizeof *L->Bdh) : NULL;
+  double *d = malloc(sizeof *d * (n + 1));
+  int st = L->Hh && L->Qh && L->Bh && L->Ch && d && (!nd || L->Bdh)
+               ? nrt_hessenberg(L->n, L->A, L->Hh, L->Qh, d, err)
+               : nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (Hessenberg form)");
+  for (size_t i = 0; i < n && !st; i++)   /* Bh = Q^T D^-1 B, Bdh = Q^T D^-1 Bd */
+    for (size_t k = 0; k < n; k++) {
+      double q = L->Qh[k * n + i] / d[k];
+      for (size_t c = 0; c < nu; c++) L->Bh[i * nu + c] += q * L->B[k * nu + c];
+      for (size_t c = 0; c < nd; c++) L->Bdh[i * nd + c] += q * L->Bd[k * nd + c];
+    }
+  for (size_t k = 0; k < n && !st; k++)   /* Qh = D Q */
+    for (size_t j = 0; j < n; j++) L->Qh[k * n + j] *= d[k];
+  for (size_t i = 0; i < ny && !st; i++)  /* Ch = C D Q */
     for (size_t k = 0; k < n; k++)
       for (size_t j = 0; j < n; j++) L->Ch[i * n + j] += L->C[i * n + k] * L->Qh[k * n + j];
-  if (st) { free(L->Hh); free(L->Qh); free(L->Bh); free(L->Ch); L->Hh = L->Qh = L->Bh = L->Ch = NULL; }
+  free(d);
+  if (st) {
+    free(L->Hh); free(L->Qh); free(L->Bh); free(L->Ch); free(L->Bdh);
+    L->Hh = L->Qh = L->Bh = L->Ch = L->Bdh = NULL;
+  }
   return st;
 }
 
@@ -535,24 +574,29 @@ static int write_matrices(const nrt_model *m, const nrt_lin *L, const char *path
                     NRT_LIN_DENSE, L->n);
   FILE *f = fopen(path, "w");
   if (!f) return nrt_fail(err, NRT_EIO, NAN, "cannot write '%s'", path);
-  int n = L->n, nu = L->nu, ny = L->ny;
+  int n = L->n, nu = L->nu, ny = L->ny, nd = (L->nord - 1) * nu;
   fprintf(f, "%%%%MatrixMarket matrix array real general\n");
   fprintf(f, "%% nutc %s: the linear model dx = A x + B u, y = C x + D u at the operating point,\n", m->task);
   fprintf(f, "%% as one matrix [A B; C D]: rows %d states then %d outputs, columns %d states then %d inputs\n", n, ny, n, nu);
+  if (nd)
+    fprintf(f, "%% then %d columns [B_r; D_r] of the inputs' time derivatives (r = 1 .. %d): dx = A x + B u + sum B_r "
+               "d^r u/dt^r, the same for y\n", nd, L->nord - 1);
   fprintf(f, "%% states:");
   for (int i = 0; i < n; i++) fprintf(f, " %s", m->linear->state_names[L->state[i]]);
   fprintf(f, "\n%% inputs:");
   for (int k = 0; k < nu; k++) fprintf(f, " %s", m->linear->input_names[k]);
+  for (int c = 0; c < nd; c++) fprintf(f, " d^%d(%s)/dt^%d", c / nu + 1, m->linear->input_names[c % nu], c / nu + 1);
   fprintf(f, "\n%% outputs:");
   for (int i = 0; i < ny; i++) fprintf(f, " %s", m->out_names[i]);
   fprintf(f, "\n%% operating point x0:");
   char num[NRT_FMT_MAX];
   for (int i = 0; i < n; i++) { nrt_fmt_g17(L->x0[L->state[i]], num); fprintf(f, " %s", num); }
-  fprintf(f, "\n%d %d\n", n + ny, n + nu);
-  for (int j = 0; j < n + nu; j++)
+  fprintf(f, "\n%d %d\n", n + ny, n + nu + nd);
+  for (int j = 0; j < n + nu + nd; j++)
     for (int i = 0; i < n + ny; i++) {
-      double v = i < n ? (j < n ? L->A[(size_t)i * n + j] : L->B[(size_t)i * nu + j - n])
-                       : (j < n ? L->C[(size_t)(i - n) * n + j] : L->D[(size_t)(i - n) * nu + j - n]);
+      double v = j >= n + nu ? (i < n ? L->Bd[(size_t)i * nd + j - n - nu] : L->Dd[(size_t)(i - n) * nd + j - n - nu])
+                 : i < n ? (j < n ? L->A[(size_t)i * n + j] : L->B[(size_t)i * nu + j - n])
+                         : (j < n ? L->C[(size_t)(i - n) * n + j] : L->D[(size_t)(i - n) * nu + j - n]);
       nrt_fmt_g17(v, num);
       fprintf(f, "%s\n", num);
     }

@@ -71,8 +71,11 @@ int nrt_zsolve(int n, int nrhs, double *a, double *b, int *piv, nrt_err *err);
  * overwritten by its factors (zgbtf2, zgbtrs). */
 int nrt_zsolve_band(int n, int kl, int ku, int nrhs, double *ab, double *b, nrt_err *err);
 /* A = Q H Q^T, H upper Hessenberg, Q orthogonal: a and q row-major, h
- * column-major, all n×n (dgehrd, dorghr). */
-int nrt_hessenberg(int n, const double *a, double *h, double *q, nrt_err *err);
+ * column-major, all n×n (dgehrd, dorghr).  scale (n doubles, or NULL):
+ * A balanced first (dgebal, scaling only), D^-1 A D = Q H Q^T with D =
+ * diag(scale): an orthogonal reduction of a badly scaled A (pressures in
+ * Pa beside strokes in m) keeps its errors eps ||A|| off the small entries. */
+int nrt_hessenberg(int n, const double *a, double *h, double *q, double *scale, nrt_err *err);
 
 /* ---- nonlinear algebraic systems --------------------------------------- */
 /* r = F(x); return 0 on success, non-zero to abort the solve (NRT_EUSER). */
@@ -594,12 +597,16 @@ enum { NRT_AN_LINEAR = 1, NRT_AN_FREQUENCY = 2 };
  * and y, ydot there), NaN in an entry that only differences can tell (note
  * says why, or NULL).  w: T of nt doubles, lu of nlu, piv of npiv, ready 0
  * at the first call (which takes the point's values and factors the loops'
- * Jacobians) and while the point stays. */
+ * Jacobians) and while the point stays.  du holds nu * nord seeds: du[r nu
+ * + k] moves the r-th time derivative of input k (nord > 1 when a given
+ * coordinate's derivatives enter the model: orders names them), whose
+ * columns B_r, D_r count (jw)^r times in a frequency response. */
 typedef struct nrt_tangent_ws { double *T, *lu; int *piv; int ready; } nrt_tangent_ws;
 typedef struct nrt_tangent {
   int (*fn)(nrt_inst *in, nrt_tangent_ws *w, const double *y, const double *ydot, const double *dy,
             const double *du, double *dydot, double *dout);
-  int nt, nlu, npiv;
+  int nt, nlu, npiv, nord;
+  const char *orders;
   const char *note;
 } nrt_tangent;
 enum { NRT_FR_LINEAR = 0, NRT_FR_SINE = 1 };
@@ -644,6 +651,10 @@ typedef struct nrt_lin {
   int kl, ku; double *Ab;      /* A by rows of its band: a[i][j] at Ab[i*(kl + ku + 1) + j - i + kl] */
   double *Hh, *Qh, *Bh, *Ch;   /* NULL, or A = Qh Hh Qh^T (Hessenberg, Hh column-major), Bh = Qh^T B, Ch = C Qh:
                                   a frequency costs O(n^2) instead of O(n^3) (nrt_lin_hessenberg) */
+  int nord;                    /* 1, or 1 + the highest time derivative of an input that enters */
+  double *Bd, *Dd, *Bdh;       /* nord > 1: B_r, D_r of the inputs' r-th derivatives, r = 1 .. nord - 1, as
+                                  n x (nord - 1) nu and ny x (nord - 1) nu (column (r - 1) nu + k);
+                                  Bdh = Qh^T Bd with the Hessenberg form */
   double fd_err;               /* estimated relative error of the differences */
   int nexact;                  /* columns of [A B; C D] by the exact derivatives; the others by differences */
   long fevals;                 /* right-hand sides evaluated */

@@ -46,6 +46,7 @@ for kf in 15 15.5; do   # the position loop gain at which a pole pair crosses
 done
 LINM=$MODEL; MODEL=$LIN
 run bode bode
+run stiffness stiffness
 run sine_small sine_small --stats
 run sine_large sine_large --stats
 MODEL=$LINM

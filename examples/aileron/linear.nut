@@ -18,6 +18,16 @@ task bode on Ehpcs {
   frequency(f1 = 0.05, f2 = 200, n = 60, inputs = (Uin, T));
 }
 
+/// The dynamic stiffness fi -> T the other way round: the surface's angle
+/// given (at the static point of `poles`, where T = 0), the torque found.
+/// fi's velocity and acceleration enter the model (om, der(om)): in the
+/// frequency domain they are j*w and -w^2 times fi (docs/simulation.md).
+task stiffness on Ehpcs {
+  given Uin = 0, fi = -0.00094440754843211914, pp = 21e6, pt = 0.3e6;
+  find T;
+  frequency(f1 = 0.05, f2 = 200, n = 60, inputs = (fi));
+}
+
 /// The position loop by sine runs at a small command amplitude (10 mV:
 /// the valve stays near null) ...
 task sine_small on Ehpcs {

@@ -5,7 +5,7 @@
 D=tests/e2e/linear
 # mtx_at FILE I J: entry (I, J) of the Matrix Market array [A B; C D] (1-based; column-major)
 mtx_at() { awk -v i="$2" -v j="$3" '/^%/ { next } !dims { rows = $1; dims = 1; next } { k++ } k == (j - 1)*rows + i { print; exit }' "$1"; }
-exact_line() { expect_grep "$1.exact" "A, B, C, D exact: the compiler's derivatives" "$TEST_OUT/$2.err"; }
+exact_line() { expect_grep "$1.exact" "A, B, C, D *exact: the compiler's derivatives" "$TEST_OUT/$2.err"; }
 
 # mass-spring-damper (m 2, c 3, k 800): A = [0 1; -k/m -c/m], B = [0; 1/m], C = [1 0], D = 0
 run_task $D/msd.nut poles --matrices "$TEST_OUT/msd.mtx"
@@ -90,3 +90,58 @@ bad=$(paste "$TEST_OUT/ail_exact.mtx" "$TEST_OUT/ail_fd.mtx" | awk '/^%/ { next 
   { k++; j = int((k - 1)/rows); a = $1 < 0 ? -$1 : $1; if (a > big[j]) big[j] = a; d = $1 - $2; if (d < 0) d = -d; if (d > diff[j]) diff[j] = d }
   END { for (j in big) if (diff[j] > 1e-6*big[j]) n++; print n + 0 }')
 expect_true aileron.exact_vs_differences_1e-6 "$bad == 0"
+
+# an input whose time derivatives enter the model (given.nut: the end x of a mass given, the force
+# found): F/x = m s^2 + k0 + k c2 s/(c2 s + k) (m 2, k0 400, k 800, c2 40), and the inverse task
+# x/F at the same point (x0 = F/k0 = 0.01) its reciprocal
+closed='function fx(f) { w = 2*3.141592653589793*f; dr = 800; di = 40*w; nr = 0; ni = 32000*w
+  d = dr*dr + di*di; re = 400 - 2*w*w + (nr*dr + ni*di)/d; im = (ni*dr - nr*di)/d
+  M = sqrt(re*re + im*im); P = atan2(im, re)*180/3.141592653589793 }'
+run_task $D/given.nut stiff
+expect_grep given.header "^f,mag(F/x),phase(F/x)$" "$TEST_OUT/stiff.csv"
+bad=$(awk -F, "$closed"' NR > 1 { fx($1); e = ($2 - M)/M; if (e < 0) e = -e; if (e > 1e-10) bad++
+  e = $3 - P; if (e < 0) e = -e; if (e > 1e-8) bad++ } END { print bad + 0 }' "$TEST_OUT/stiff.csv")
+expect_true given.stiffness_closed_form_1e-10 "$bad == 0"
+run_task $D/given.nut comp
+bad=$(awk -F, "$closed"' NR > 1 { fx($1); e = ($2 - 1/M)*M; if (e < 0) e = -e; if (e > 1e-10) bad++
+  e = $3 + P; if (e < 0) e = -e; if (e > 1e-8) bad++ } END { print bad + 0 }' "$TEST_OUT/comp.csv")
+expect_true given.inverse_task_closed_form_1e-10 "$bad == 0"
+# the blocks: A = -k/c2, B = k/c2, C = -k, D = k + k0, D_1 = 0 (no damper on x), D_2 = m
+run_task $D/given.nut stiffpoles --matrices "$TEST_OUT/given.mtx"
+M=$TEST_OUT/given.mtx
+expect_near given.A "$(mtx_at $M 1 1)" -20 1e-15
+expect_near given.B "$(mtx_at $M 1 2)" 20 1e-15
+expect_near given.C "$(mtx_at $M 2 1)" -800 1e-15
+expect_near given.D0 "$(mtx_at $M 2 2)" 1200 1e-15
+expect_near given.D1 "$(mtx_at $M 2 3)" 0 0 1e-300
+expect_near given.D2 "$(mtx_at $M 2 4)" 2 1e-15
+expect_grep given.names "^% inputs: x d^1(x)/dt^1 d^2(x)/dt^2$" "$M"
+"$NUTC" plan $D/given.nut -t stiff >"$TEST_OUT/given.plan" 2>&1
+expect_grep given.plan_says "the inputs' time derivatives enter .*der(v) (d^2 x/dt^2)" "$TEST_OUT/given.plan"
+# what cannot follow them says so: differences of the input, the sine method (at the task)
+run_task $D/given.nut stiff --differences
+expect_grep given.no_differences "error: the inputs' time derivatives enter the model .*run without --differences" "$TEST_OUT/stiff.err"
+sed 's/task stiff on Drive { given x = 0.01; find F; frequency(f1 = 0.1, f2 = 100, n = 13); }/task stiff on Drive { given x = 0.01; find F; frequency(f1 = 1, f2 = 10, n = 2, method = sine, amplitude = 1e-4); }/' \
+  $D/given.nut >"$TEST_OUT/gsine.nut"
+expect_error given.no_sine "$TEST_OUT/gsine.nut:15:47: error: method = sine moves the inputs' values, but their time derivatives enter the model (v (d^1 x/dt^1), der(x) (d^1 x/dt^1), der(v) (d^2 x/dt^2)), which a given number holds at 0: use method = linear (it takes them as (jw)^r times the input)" \
+  "$NUTC" run "$TEST_OUT/gsine.nut" -t stiff
+
+# the aileron's compliance T -> fi at 1e-5 Hz against the nonlinear model's own static
+# sensitivity (the operating point at T = -+0.01 N m, central difference): the frequency
+# response of a badly scaled A by its balanced Hessenberg form
+x0fi() { awk '/^% operating point x0:/ { print $5 }' "$1"; }
+run_task $A poles -p T=-0.01 --matrices "$TEST_OUT/ailm.mtx"
+run_task $A poles -p T=0.01 --matrices "$TEST_OUT/ailp.mtx"
+sens=$(awk -v a="$(x0fi "$TEST_OUT/ailm.mtx")" -v b="$(x0fi "$TEST_OUT/ailp.mtx")" 'BEGIN { printf "%.17g", (b - a)/0.02 }')
+sed 's/  frequency(f1 = 0.05, f2 = 200, n = 60, inputs = (Uin, T));/  frequency(f1 = 1e-5, f2 = 200, n = 25, inputs = (T));/' $A >"$TEST_OUT/ailc.nut"
+sed -i 's|^use "aileron.nut";|use "'"$PWD"'/examples/aileron/aileron.nut";|' "$TEST_OUT/ailc.nut"
+run_task "$TEST_OUT/ailc.nut" bode
+expect_near aileron.compliance_dc "$(csv_get "$TEST_OUT/bode.csv" 'mag(fi/T)' 1)" "${sens#-}" 1e-4
+# fi -> T with fi given at the same point: the reciprocal of T -> fi at every frequency
+fi0=$(awk '/^% operating point x0:/ { print $5 }' "$TEST_OUT/ail_exact.mtx")
+sed 's/  frequency(f1 = 0.05, f2 = 200, n = 60, inputs = (fi));/  frequency(f1 = 1e-5, f2 = 200, n = 25, inputs = (fi));/' "$TEST_OUT/ailc.nut" >"$TEST_OUT/ails.nut"
+run_task "$TEST_OUT/ails.nut" stiffness -p fi="$fi0" --stats
+exact_line aileron.stiffness stiffness
+bad=$(paste -d, "$TEST_OUT/stiffness.csv" "$TEST_OUT/bode.csv" | awk -F, 'NR > 1 { e = $2*$5 - 1; if (e < 0) e = -e; if (e > 1e-6) bad++
+  p = ($3 + $6)/360; p -= int(p + (p < 0 ? -0.5 : 0.5)); if (p < 0) p = -p; if (p*360 > 1e-5) bad++ } END { print bad + (NR != 26) }')
+expect_true aileron.stiffness_times_compliance_1 "$bad == 0"
