@@ -452,7 +452,8 @@ static FExpr *dt_binary(Dt *D, const FExpr *e) {
   case OP_SUB: return fx_bin(OP_SUB, da, db, p);
   case OP_MUL: return fx_bin(OP_ADD, fx_bin(OP_MUL, da, b, p), fx_bin(OP_MUL, a, db, p), p);
   case OP_DIV:
-    if (db->kind == FX_NUM && db->num == 0) return fx_bin(OP_DIV, da, b, p);
+    if (db->kind == FX_NUM && db->num == 0)
+      return da->kind == FX_NUM && da->num == 0 ? da : fx_bin(OP_DIV, da, b, p);
     return fx_bin(OP_DIV, fx_bin(OP_SUB, fx_bin(OP_MUL, da, b, p), fx_bin(OP_MUL, a, db, p), p),
                   fx_bin(OP_MUL, b, b, p), p);
   case OP_POW:

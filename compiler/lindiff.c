@@ -34,7 +34,7 @@
 
 enum { LOOP_MAX = 200,      /* tears of a loop differentiated exactly (dense LU of J_z) */
        ORDER_MAX = 4,       /* the highest derivative of a given input followed */
-       CHUNK = 1000 };      /* steps per generated function (a big model's C stays compilable) */
+       CHUNK = 4000 };      /* steps per generated function (regular runs become loops first) */
 
 typedef struct Lin {
   Plan *p;
@@ -50,6 +50,9 @@ typedef struct Lin {
   int nord;             /* 1 + the highest order that a step computes */
   Buf orders;           /* those variables, in words */
   Buf funcs;            /* the loops' functions */
+  StmtVec pend;         /* the main functions' statements, for runs.c (regular runs as C loops) */
+  bool to_pend;         /* writing those (not a loop's function) */
+  int rel;              /* the step being written (its comment) */
   Buf note;             /* what falls back to differences, in words */
   int nfall, nloops, nlu, npiv;
 } Lin;
@@ -84,13 +87,61 @@ static void fall_back(Lin *L, int rel, const char *why) {
   if (L->nfall++ < 6) buf_printf(&L->note, "%s%s (%s)", L->nfall > 1 ? "; " : "", why, where(L->m, rel));
 }
 
+/* One statement "code" with a trailing note: into the pending run when
+ * writing the main functions, else straight into b. */
+static void line(Lin *L, Buf *b, const char *code, const char *note) {
+  if (L->to_pend) {
+    Stmt st = stmt_of(code, NULL, note);
+    if (!(st.comment = strdup(where(L->m, L->rel)))) error_plain("out of memory");   /* stmt_clear frees it */
+    stmt_push(&L->pend, st);
+    return;
+  }
+  buf_puts(b, "  ");
+  for (const char *c = code; *c && *c != '\n'; c++) buf_putc(b, *c);
+  buf_puts(b, "  /* ");
+  c_comment_text(b, note);
+  buf_puts(b, " */\n");
+}
+
 /* V[nv + v] = e;  NaN where e is NULL */
 static void put(Lin *L, Buf *b, int v, const FExpr *e) {
-  buf_printf(b, "  V[%d] = ", L->nv + v);
-  if (e) emit_fx_c(L->m, b, e); else buf_puts(b, "NAN");
-  buf_puts(b, ";  /* d ");
-  c_comment_text(b, L->m->vars.data[v].name);
-  buf_puts(b, " */\n");
+  Buf code = {0};
+  buf_printf(&code, "V[%d] = ", L->nv + v);
+  if (e) emit_fx_c(L->m, &code, e); else buf_puts(&code, "NAN");
+  buf_puts(&code, ";\n");
+  line(L, b, code.data, xprintf("d %s", L->m->vars.data[v].name));
+  free(code.data);
+}
+
+/* The pending statements into b, regular runs as loops (as emit.c's steps). */
+static void flush(Lin *L, Buf *b) {
+  Stmt *st = L->pend.data;
+  int n = L->pend.len;
+  for (int i = 0; i < n;) {
+    int best = 0, period = 1;
+    for (int p = 1; p <= RUN_PERIOD; p++) {
+      int k = run_count(st, i, n, p);
+      if (k >= RUN_MIN && k * p > best * period) { best = k; period = p; }
+    }
+    if (!best) {
+      buf_printf(b, "  /* %s */\n", emit_comment_safe(st[i].comment));
+      stmt_code(b, "  ", &st[i], NULL, st[i].note);
+      i++;
+      continue;
+    }
+    buf_printf(b, "  /* %d times: */\n  for (int k = 0; k < %d; k++) {\n", best, best);
+    for (int q = 0; q < period; q++) {
+      Stmt *a = &st[i + q], *z = &st[i + (best - 1) * period + q];
+      RunForm form = run_form(st, i, period, q, best);
+      buf_printf(b, "    /* %s */\n", emit_comment_safe(a->comment));
+      stmt_code(b, "    ", a, &form, xprintf("%s .. %s", a->note, z->note));
+      run_form_free(&form);
+    }
+    buf_puts(b, "  }\n");
+    i += best * period;
+  }
+  for (int i = 0; i < n; i++) stmt_clear(&st[i]);
+  L->pend.len = 0;
 }
 
 static FExpr *residual(Model *m, int rel) {
@@ -116,11 +167,8 @@ static void method_tangent(Lin *L, Buf *b, Step *s) {
   if (unknown || moves.len) fall_back(L, s->rel, xprintf("the C method %s", f->fn));
   for (int k = 0; k < f->nouts; k++) {
     int v = var_rep(m, f->outs[k]);
-    buf_printf(b, "  V[%d] = ", L->nv + v);
-    if (unknown) buf_puts(b, "NAN");
-    else if (moves.len) buf_printf(b, "(%s) ? NAN : 0.0", moves.data);
-    else buf_puts(b, "0.0");
-    buf_printf(b, ";  /* d %s: the C method %s */\n", emit_comment_safe(m->vars.data[v].name), emit_comment_safe(f->fn));
+    const char *value = unknown ? "NAN" : moves.len ? xprintf("(%s) ? NAN : 0.0", moves.data) : "0.0";
+    line(L, b, xprintf("V[%d] = %s;\n", L->nv + v, value), xprintf("d %s: the C method %s", m->vars.data[v].name, f->fn));
   }
   free(moves.data);
 }
@@ -184,7 +232,8 @@ static void loop_tangent(Lin *L, Buf *b, Step *s) {
 
 static void step_tangent(Lin *L, Buf *b, Step *s) {
   Model *m = L->m;
-  buf_printf(b, "  /* %s */\n", emit_comment_safe(where(m, s->rel)));
+  L->rel = s->rel;
+  if (!L->to_pend) buf_printf(b, "  /* %s */\n", emit_comment_safe(where(m, s->rel)));
   switch (s->kind) {
   case ST_ASSIGN: {
     int r = L->order[s->var];
@@ -211,7 +260,14 @@ static void step_tangent(Lin *L, Buf *b, Step *s) {
     return;
   }
   case ST_METHOD: method_tangent(L, b, s); return;
-  case ST_LOOP: loop_tangent(L, b, s); return;
+  case ST_LOOP: {   /* its functions and its solve written out, not in a run */
+    bool pend = L->to_pend;
+    if (pend) flush(L, b);
+    L->to_pend = false;
+    loop_tangent(L, b, s);
+    L->to_pend = pend;
+    return;
+  }
   }
 }
 
@@ -278,14 +334,19 @@ void lindiff_emit(Plan *p) {
   for (int v = L.nv; v < 2 * L.nv + nseed; v++) vec_push(&m->rep, v);   /* the derivatives' own */
   Buf body = {0}, b = {0};
   int nchunks = 0;
+  L.to_pend = true;
   for (int i = 0; i < p->steps.len; i++) {
     if (i % CHUNK == 0) {
+      flush(&L, &body);
       if (i) buf_puts(&body, "  return 0;\n}\n\n");
       buf_printf(&body, "static int tsteps%d(nrt_inst *in, nrt_tangent_ws *w, double *T_) {\n"
                         "  double t = in->t;\n  (void)t; (void)w;\n", nchunks++);
     }
     step_tangent(&L, &body, p->steps.data[i]);
   }
+  flush(&L, &body);
+  free(L.pend.data);
+  L.to_pend = false;
   if (nchunks) buf_puts(&body, "  return 0;\n}\n\n");
   int *der = xalloc(sizeof(int) * (size_t)(p->nstates + 1)), *out = xalloc(sizeof(int) * (size_t)(m->nfinds + 1));
   for (int i = 0; i < p->nstates; i++) der[i] = var_rep(m, m->vars.data[p->states[i]].der);
