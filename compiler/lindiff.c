@@ -310,6 +310,84 @@ static void input_orders(Lin *L) {
   }
 }
 
+static void int_table(Buf *b, const char *name, const int *v, int n);
+
+/* ---- which states each output depends on (the runtime's column groups) ---- */
+enum { ODEP_MAX = 1000000, ODEP_OUTPUTS = 64 };
+typedef VEC(int) Ints;
+
+static void expr_vars(Model *m, const FExpr *e, Ints *out) {
+  if (!e) return;
+  if (e->kind == FX_VAR || e->kind == FX_PRE) vec_push(out, var_rep(m, e->id));
+  expr_vars(m, e->a, out);
+  expr_vars(m, e->b, out);
+  expr_vars(m, fx_cond(e), out);
+  if (e->kind == FX_CALL)
+    for (int i = 0; i < e->nargs; i++) expr_vars(m, e->args[i], out);
+}
+
+static void step_reads(Model *m, Step *s, Ints *out) {
+  switch (s->kind) {
+  case ST_ASSIGN: expr_vars(m, s->expr, out); return;
+  case ST_SOLVE1: expr_vars(m, m->rels.data[s->rel].lhs, out); expr_vars(m, m->rels.data[s->rel].rhs, out); return;
+  case ST_METHOD:
+    for (int i = 0; i < m->rels.data[s->rel].meth->nins; i++) expr_vars(m, m->rels.data[s->rel].meth->ins[i], out);
+    return;
+  case ST_LOOP:
+    for (int i = 0; i < s->loop->nresid; i++) {
+      FRel *r = &m->rels.data[s->loop->resid[i]];
+      if (r->kind == REL_METHOD) for (int k = 0; k < r->meth->nins; k++) expr_vars(m, r->meth->ins[k], out);
+      else { expr_vars(m, r->lhs, out); expr_vars(m, r->rhs, out); }
+    }
+    for (int i = 0; i < s->loop->ninner; i++) step_reads(m, s->loop->inner[i], out);
+    return;
+  }
+}
+
+static void step_writes(Model *m, Step *s, int k, int *writer) {
+  if (s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) writer[s->var] = k;
+  else if (s->kind == ST_METHOD)
+    for (int i = 0; i < m->rels.data[s->rel].meth->nouts; i++) writer[var_rep(m, m->rels.data[s->rel].meth->outs[i])] = k;
+  else for (int i = 0; i < s->loop->nvars; i++) writer[s->loop->vars[i]] = k;
+}
+
+/* Per output, the states (y indices) it reads through the plan, as
+ * tan_odep_start / tan_odep; false when too many to pay. */
+static bool output_deps(Lin *L, Buf *b) {
+  Plan *p = L->p;
+  Model *m = L->m;
+  int nv = L->nv, ny = m->nfinds;
+  if (ny > ODEP_OUTPUTS) return false;
+  int *writer = xalloc(sizeof(int) * (size_t)(nv + 1)), *ystate = xalloc(sizeof(int) * (size_t)(nv + 1));
+  int *seen = xalloc(sizeof(int) * (size_t)(nv + 1));
+  for (int v = 0; v < nv; v++) writer[v] = ystate[v] = -1;
+  for (int i = 0; i < p->nstates; i++) ystate[p->states[i]] = i;
+  for (int k = 0; k < p->steps.len; k++) step_writes(m, p->steps.data[k], k, writer);
+  Ints dep = {0}, start = {0}, stack = {0}, reads = {0};
+  bool ok = true;
+  for (int o = 0; o < ny && ok; o++) {
+    vec_push(&start, dep.len);
+    stack.len = 0;
+    vec_push(&stack, var_rep(m, m->finds[o]));
+    while (stack.len && ok) {
+      int v = stack.data[--stack.len];
+      if (seen[v] == o + 1) continue;
+      seen[v] = o + 1;
+      if (ystate[v] >= 0) { vec_push(&dep, ystate[v]); ok = dep.len <= ODEP_MAX; continue; }
+      if (writer[v] < 0) continue;
+      reads.len = 0;
+      step_reads(m, p->steps.data[writer[v]], &reads);
+      for (int i = 0; i < reads.len; i++) if (seen[reads.data[i]] != o + 1) vec_push(&stack, reads.data[i]);
+    }
+  }
+  vec_push(&start, dep.len);
+  if (ok) {
+    int_table(b, "tan_odep_start", start.data, start.len);
+    int_table(b, "tan_odep", dep.data, dep.len);
+  }
+  return ok;
+}
+
 static void int_table(Buf *b, const char *name, const int *v, int n) {
   buf_printf(b, "static const int %s[%d] = {", name, n > 0 ? n : 1);
   for (int i = 0; i < n; i++) buf_printf(b, "%s%d", i ? (i % 16 ? ", " : ",\n  ") : "", v[i]);
@@ -382,9 +460,11 @@ void lindiff_emit(Plan *p) {
                  "  for (int i = 0; i < %d; i++) dout[i] = T_[%d + tan_out[i]] / tan_scale[i];\n"
                  "  w->ready = 1;\n  (void)s;\n  return 0;\n}\n#undef V\n#define V (in->v)\n\n",
              p->nstates, L.nv, m->nfinds, L.nv);
+  bool odeps = output_deps(&L, &b);
   buf_printf(&b, "static const nrt_tangent tangent = {tangent_, %d, %d, %d, %d, ", 2 * L.nv + nseed, L.nlu, L.npiv, L.nord);
   if (L.orders.len) buf_c_string(&b, L.orders.data); else buf_puts(&b, "NULL");
   buf_puts(&b, ", ");
+
   if (L.nfall) {
     if (L.nfall > 6) buf_printf(&L.note, "; %d more", L.nfall - 6);
     buf_c_string(&b, L.note.data);
@@ -392,7 +472,8 @@ void lindiff_emit(Plan *p) {
   } else {
     buf_puts(&b, "NULL");
   }
-  buf_puts(&b, "};\n\n");
+  buf_puts(&b, odeps ? ", tan_odep_start, tan_odep};\n\n" : ", NULL, NULL};\n\n");
+
   m->lin_c = xstrdup(b.data);
   if (L.orders.len) m->lin_orders = xstrdup(L.orders.data);
   free(b.data); free(body.data); free(L.funcs.data); free(L.note.data); free(L.orders.data);

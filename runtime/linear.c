@@ -20,6 +20,7 @@
 #include "nutrt.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -163,7 +164,7 @@ void nrt_lin_free(nrt_lin *L) {
  * the operating point's Newton by KLU), or NULL. */
 static const nrt_sparsity *band_structure(const nrt_model *m, nrt_sparsity *S) {
   int n = m->nstates, kl = m->band_ml, ku = m->band_mu;
-  if (!m->band || n <= NRT_LIN_DENSE) return NULL;
+  if (!m->band || n < NRT_LIN_BANDPOINT) return NULL;
   int *colptr = malloc(sizeof *colptr * ((size_t)n + 1));
   int *rowind = malloc(sizeof *rowind * (size_t)n * (size_t)(kl + ku + 1));
   if (!colptr || !rowind) { free(colptr); free(rowind); return NULL; }
@@ -280,6 +281,69 @@ static void exact_close(Exact *X) {
   free(X->w.T); free(X->w.lu); free(X->w.piv); free(X->dy); free(X->du); free(X->dydot); free(X->dout);
 }
 
+/* Column groups (a band model, every state active, the outputs' states
+ * known): columns that share no row of A (|j - j'| > kl + ku) and no
+ * output are seeded together, one pass for the whole group; a group with a
+ * NaN is left to the columns one by one.  colour[j]: the smallest group
+ * that neither the last kl + ku columns nor the columns of j's outputs
+ * hold.  Fills done[j] for the state columns it formed; returns the passes. */
+static int grouped_columns(nrt_lin *L, Eval *e, Exact *X, double *d, char *done, int *st) {
+  const nrt_tangent *t = X->tan;
+  const nrt_model *m = e->m;
+  int n = L->n, ny = L->ny, w;
+  if (!t->odep_start || !m->band || n != L->nall || n < NRT_LIN_GROUPS) return 0;
+  int kl = m->band_ml, ku = m->band_mu;
+  w = kl + ku;
+  int *colour = malloc(sizeof *colour * (size_t)n), *nout = calloc((size_t)n + 1, sizeof *nout);
+  int *outs_of = malloc(sizeof *outs_of * ((size_t)t->odep_start[ny] + 1)), *first = calloc((size_t)n + 1, sizeof *first);
+  char *used = calloc((size_t)(n + 1) * (size_t)(ny + 1), 1);   /* used[c * (ny + 1) + o]: group c holds a state of output o */
+  int ncol = 0, passes = 0;
+  if (!colour || !nout || !outs_of || !first || !used) { *st = NRT_ENOMEM; goto out; }
+  for (int o = 0; o < ny; o++)   /* per state: its outputs, by a counting sort */
+    for (int k = t->odep_start[o]; k < t->odep_start[o + 1]; k++) nout[t->odep[k]]++;
+  for (int j = 0, sum = 0; j < n; j++) { first[j] = sum; sum += nout[j]; nout[j] = 0; }
+  for (int o = 0; o < ny; o++)
+    for (int k = t->odep_start[o]; k < t->odep_start[o + 1]; k++) { int j = t->odep[k]; outs_of[first[j] + nout[j]++] = o; }
+  for (int j = 0; j < n; j++) {
+    int c = 0;
+    for (;; c++) {
+      bool ok = true;
+      for (int q = j - w; q < j && ok; q++) if (q >= 0 && colour[q] == c) ok = false;
+      for (int k = 0; k < nout[j] && ok; k++) if (used[(size_t)c * (ny + 1) + outs_of[first[j] + k]]) ok = false;
+      if (ok) break;
+    }
+    colour[j] = c;
+    for (int k = 0; k < nout[j]; k++) used[(size_t)c * (ny + 1) + outs_of[first[j] + k]] = 1;
+    if (c + 1 > ncol) ncol = c + 1;
+  }
+  if (ncol * 4 > n) goto out;   /* hardly fewer passes: column by column */
+  for (int c = 0; c < ncol && !*st; c++) {
+    memset(X->dy, 0, sizeof *X->dy * (size_t)L->nall);
+    memset(X->du, 0, sizeof *X->du * (size_t)L->nu * (size_t)L->nord);
+    for (int j = 0; j < n; j++) if (colour[j] == c) X->dy[e->state[j]] = 1;
+    e->fevals++;
+    passes++;
+    int s = t->fn(e->in, &X->w, e->y, e->ydot, X->dy, X->du, X->dydot, X->dout);
+    if (s) { *st = s; break; }
+    bool bad = false;
+    for (int i = 0; i < n && !bad; i++) bad = !isfinite(X->dydot[e->state[i]]);
+    for (int i = 0; i < ny && !bad; i++) bad = !isfinite(X->dout[i]);
+    if (bad) continue;
+    for (int j = 0; j < n; j++) {
+      if (colour[j] != c) continue;
+      memset(d, 0, sizeof *d * (size_t)(n + ny));
+      for (int i = j - ku; i <= j + kl; i++) if (i >= 0 && i < n) d[i] = X->dydot[e->state[i]];
+      for (int k = 0; k < nout[j]; k++) d[n + outs_of[first[j] + k]] = X->dout[outs_of[first[j] + k]];
+      set_column(L, j, d);
+      done[j] = 1;
+      L->nexact++;
+    }
+  }
+out:
+  free(colour); free(nout); free(outs_of); free(first); free(used);
+  return passes;
+}
+
 /* Every column of [A B; C D]: exactly where the compiler formed the
  * derivatives (exact), else by differences. */
 static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
@@ -293,7 +357,11 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
   double *d = malloc(sizeof(double) * m);
   int st = D.fp && D.fm && D.d1 && D.d2 && D.out && d ? 0 : NRT_ENOMEM;
   if (!st && exact) st = exact_open(&X, e->m, L);
+  char *done = calloc((size_t)(n + nu) + 1, 1);
+  if (!done && !st) st = NRT_ENOMEM;
+  if (!st && exact) L->groups = grouped_columns(L, e, &X, d, done, &st);
   for (int col = 0; col < n + nu && !st; col++) {
+    if (done[col]) continue;
     if (exact) {
       int r = exact_column(&X, e, L, col, d);
       if (r < 0) { st = -r; break; }
@@ -322,6 +390,7 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
   }
   if (st == NRT_ENOMEM) nrt_fail(err, st, NAN, "out of memory (the linear model's columns)");
   if (exact) exact_close(&X);
+  free(done);
   free(D.fp); free(D.fm); free(D.d1); free(D.d2); free(D.out); free(d);
   return st;
 }
@@ -402,7 +471,7 @@ int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt
  * D Q (jwI - H)^-1 Q^T D^-1 B: Bh = Q^T D^-1 B, Ch = C D Q, and Qh keeps
  * D Q for the states' response. */
 int nrt_lin_hessenberg(nrt_lin *L, nrt_err *err) {
-  size_t n = (size_t)L->n, nu = (size_t)L->nu, ny = (size_t)L->ny, nd = (size_t)(L->nord - 1) * nu;
+  size_t n = (size_t)L->n, nu = (size_t)L->nu, ny = (size_t)L->ny, nd = L->nord > 1 ? (size_t)(L->nord - 1) * nu : 0;
   if (!L->A || L->Hh) return NRT_OK;
   L->Hh = malloc(sizeof *L->Hh * (n * n + 1)); L->Qh = malloc(sizeof *L->Qh * (n * n + 1));
   L->Bh = calloc(n * nu + 1, sizeof *L->Bh); L->Ch = calloc(ny * n + 1, sizeof *L->Ch);
@@ -502,7 +571,9 @@ static void participation(const nrt_lin *L, const nrt_linear *lin, const double 
 static void formed_by(const nrt_model *m, const nrt_lin *L, char *buf, size_t size) {
   int cols = L->n + L->nu;
   const nrt_tangent *t = m->linear->tangent;
-  if (L->nexact == cols) snprintf(buf, size, "exact: the compiler's derivatives");
+  if (L->nexact == cols && L->groups)
+    snprintf(buf, size, "exact: the compiler's derivatives, the states' %d columns in %d groups", L->n, L->groups);
+  else if (L->nexact == cols) snprintf(buf, size, "exact: the compiler's derivatives");
   else if (L->nexact == 0) snprintf(buf, size, "by central differences, estimated relative error %.1e", L->fd_err);
   else
     snprintf(buf, size, "%d of %d columns exact, the others by central differences (estimated relative error %.1e): %.300s",

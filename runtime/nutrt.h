@@ -608,6 +608,8 @@ typedef struct nrt_tangent {
   int nt, nlu, npiv, nord;
   const char *orders;
   const char *note;
+  const int *odep_start, *odep;   /* output i reads the states odep[odep_start[i] .. odep_start[i + 1]) (y
+                                     indices), or NULL: with the band of A, the columns' groups */
 } nrt_tangent;
 enum { NRT_FR_LINEAR = 0, NRT_FR_SINE = 1 };
 typedef struct nrt_linear {
@@ -640,7 +642,9 @@ int nrt_linear_run(const nrt_model *m, nrt_inst *in, const nrt_linear_args *args
 
 /* The linear model at an operating point (linear.c; freq.c reads it). */
 enum { NRT_LIN_DENSE = 2000 };   /* up to this many states, A is dense (poles, matrices) */
-enum { NRT_LIN_HESS = 8 };       /* from this many states, a frequency response goes by the Hessenberg form */
+enum { NRT_LIN_HESS = 8 };
+enum { NRT_LIN_BANDPOINT = 100 };
+enum { NRT_LIN_GROUPS = 16 };      /* from this many states, a band model's exact columns go in groups */   /* from this many states, a band model's operating point goes by KLU on its band */       /* from this many states, a frequency response goes by the Hessenberg form */
 typedef struct nrt_lin {
   int n, nu, ny;               /* states, inputs, outputs */
   double *x0, *u0, *y0;        /* the operating point: states (all of them), inputs, outputs */
@@ -657,6 +661,7 @@ typedef struct nrt_lin {
                                   Bdh = Qh^T Bd with the Hessenberg form */
   double fd_err;               /* estimated relative error of the differences */
   int nexact;                  /* columns of [A B; C D] by the exact derivatives; the others by differences */
+  int groups;                  /* passes that formed the state columns in groups (0: one by one) */
   long fevals;                 /* right-hand sides evaluated */
 } nrt_lin;
 int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err);

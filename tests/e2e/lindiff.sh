@@ -145,3 +145,16 @@ exact_line aileron.stiffness stiffness
 bad=$(paste -d, "$TEST_OUT/stiffness.csv" "$TEST_OUT/bode.csv" | awk -F, 'NR > 1 { e = $2*$5 - 1; if (e < 0) e = -e; if (e > 1e-6) bad++
   p = ($3 + $6)/360; p -= int(p + (p < 0 ? -0.5 : 0.5)); if (p < 0) p = -p; if (p*360 > 1e-5) bad++ } END { print bad + (NR != 26) }')
 expect_true aileron.stiffness_times_compliance_1 "$bad == 0"
+
+# column groups: an RC ladder of 40 segments (1/(RC) = 1600), its band (kl = ku = 1) and its
+# outputs' states known: the 40 state columns in 3 passes, every entry against the closed form
+sh bench/gen.sh rcladder 40 | sed 's/  transient(t1 = 1, dt = 0.01, method = cvode);/  linear;/;
+  s/  find seg\[1\].i1, seg\[[0-9]*\].v2;/  find seg[1].i1, seg[20].v2, seg[40].v2;/' >"$TEST_OUT/rc40.nut"
+run_task "$TEST_OUT/rc40.nut" sim --matrices "$TEST_OUT/rc40.mtx" --stats
+expect_grep rc40.groups "exact: the compiler's derivatives, the states' 40 columns in 3 groups" "$TEST_OUT/sim.err"
+bad=$(awk '/^%/ { next } !dims { rows = $1; dims = 1; next } { k++; i = (k - 1) % rows + 1; j = int((k - 1)/rows) + 1
+  w = 0; if (i <= 40 && j <= 40) { if (i == j) w = i == 40 ? -1600 : -3200; else if (i - j == 1 || j - i == 1) w = 1600 }
+  if (i <= 40 && j == 41) w = i == 1 ? 1600 : 0
+  if (i == 41) w = j == 1 ? -40 : j == 41 ? 40 : 0; if (i == 42) w = j == 20; if (i == 43) w = j == 40
+  d = $1 - w; if (d < 0) d = -d; if (d > 1e-13*(w < 0 ? -w : w) + 1e-300) bad++ } END { print bad + 0 }' "$TEST_OUT/rc40.mtx")
+expect_true rc40.every_entry_exact "$bad == 0"
