@@ -27,6 +27,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "colgroups.h"
+#include "kernels.h"
 
 /* What the CVODE callbacks need, and the first callback failure. */
 typedef struct cv_user {
@@ -235,6 +236,7 @@ static int linsol_setup(cv_run *r, int n) {
   if (r->linsol == NRT_LS_BAND) {
     r->A = SUNBandMatrix(n, o->band_mu, o->band_ml, r->sunctx);
     r->ls = r->A ? SUNLinSol_Band(r->y, r->A, r->sunctx) : NULL;
+    if (r->ls) nrt_band_fast(r->A, r->ls);
   } else if (r->linsol == NRT_LS_SPARSE) {
     const nrt_sparsity *S = o->jac && o->jac->n == n ? o->jac : band_as_sparse(r, n, o->band_ml, o->band_mu);
     if (!S || nrt_colgroups_make(S, &r->user.groups) || !(r->user.inc = malloc(sizeof(double) * (size_t)n)))
@@ -255,6 +257,8 @@ static int cv_setup(cv_run *r, int n, const double *y0) {
   r->y = N_VNew_Serial(n, r->sunctx);
   r->ytmp = N_VNew_Serial(n, r->sunctx);
   if (!r->y || !r->ytmp || linsol_setup(r, n)) return -1;
+  nrt_nvec_fast(r->y);   /* CVODE's vectors are clones of y: the runtime's kernels (kernels.c) */
+  nrt_nvec_fast(r->ytmp);
   memcpy(N_VGetArrayPointer(r->y), y0, n * sizeof *y0);
   r->mem = CVodeCreate(CV_BDF, r->sunctx);
   r->user.mem = r->mem;
