@@ -372,10 +372,10 @@ static void step_comment(Emit *E, Buf *b, const char *indent, Step *s) {
 
 static void emit_steps(Emit *E, Buf *b, Step **steps, int n, const char *indent);
 
-/* check_value's last relation message (reset by emit_c) */
-static int last_msg = -1;
-static const char *last_text, *last_how;
-static Pos last_pos;
+/* check_value's recent relation messages (reset by emit_c) */
+enum { RECENT = 4 };   /* a ladder's steps alternate between two relations */
+static struct { int msg; const char *text, *how; Pos pos; } recent[RECENT];
+static int recent_next;
 
 
 /* The number of message w in the messages' table (rel_where), added once. */
@@ -399,12 +399,16 @@ static void check_value(Emit *E, Buf *b, const char *indent, int v, Step *s) {
   /* the relation's message: the same for a run of steps from one source line */
   const char *text = s->rel >= 0 ? m->rels.data[s->rel].text : NULL;
   Pos pos = s->rel >= 0 ? m->rels.data[s->rel].pos : (Pos){0};
-  if (last_msg < 0 || text != last_text || s->how != last_how || pos.file != last_pos.file ||
-      pos.line != last_pos.line || pos.col != last_pos.col) {
-    last_msg = message(E, xprintf("%s (%s)", where(m, s->rel), text ? text : s->how));
-    last_text = text; last_how = s->how; last_pos = pos;
+  int k = 0;
+  while (k < RECENT && !(recent[k].msg >= 0 && text == recent[k].text && s->how == recent[k].how &&
+                         pos.file == recent[k].pos.file && pos.line == recent[k].pos.line && pos.col == recent[k].pos.col))
+    k++;
+  if (k == RECENT) {   /* not among the recent ones: its message (added once) */
+    k = recent_next, recent_next = (recent_next + 1) % RECENT;
+    recent[k].msg = message(E, xprintf("%s (%s)", where(m, s->rel), text ? text : s->how));
+    recent[k].text = text, recent[k].how = s->how, recent[k].pos = pos;
   }
-  buf_printf(b, "rel_where(%d));\n", last_msg);
+  buf_printf(b, "rel_where(%d));\n", recent[k].msg);
 }
 
 /* The messages' table, at the end of the file (rel_where is declared in the
@@ -1947,9 +1951,8 @@ void emit_c(Plan *p, FILE *out) {
   Emit E = {0};
   E.p = p; E.m = p->m; E.out = out;
   runs_reset();
-  last_text = last_how = NULL;
-  last_msg = -1;
-  last_pos = (Pos){0};
+  for (int k = 0; k < RECENT; k++) recent[k].msg = -1;
+  recent_next = 0;
   E.transient = p->m->kind == TASK_TRANSIENT;
   Model *m = p->m;
   E.copies = rel_copies(m);

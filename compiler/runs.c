@@ -167,6 +167,9 @@ int run_count(const Stmt *st, int i, int n, int p) {
       for (int f = 0; f < RUN_NFAM; f++)
         if (fam_holds(f, a->dslot[j], b->dslot[j], b->dslot[j], 1)) alive[at] |= 1u << f;
       if (!alive[at]) { if (alive != small) free(alive); return 0; }
+      /* one number twice: any other family holding has stride 0 and holds
+       * exactly when RUN_CONST does, which run_form picks first */
+      if (alive[at] & 1u << RUN_CONST) alive[at] = 1u << RUN_CONST;
     }
   }
   int k = 2;
