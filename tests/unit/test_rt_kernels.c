@@ -160,5 +160,13 @@ int main(void) {
   }
   check_true("kernels.band_zero_pivot", st[0] == st[1] && st[0] != 0 && SUNLinSolLastFlag(S[0]) == 6 && SUNLinSolLastFlag(S[1]) == 6,
              "the zero pivot is reported differently");
+  for (int k = 0; k < 2; k++) {
+    SUNLinSolFree(S[k]);
+    SUNMatDestroy(A[k]);
+    SUNMatDestroy(B[k]);
+    N_Vector all[] = {x.v[k], y.v[k], z.v[k], w.v[k], b.v[k], sol.v[k]};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) N_VDestroy(all[i]);
+  }
+  SUNContext_Free(&ctx);
   CHECK_DONE();
 }
