@@ -1601,9 +1601,19 @@ static void apply_analysis(Flat *F, Inst *root) {
   m->output = task->output;
 }
 
+/* A setting written twice would silently take the last value. */
+static void settings_once(const Task *task) {
+  for (int i = 1; i < task->nsettings; i++)
+    for (int j = 0; j < i; j++)
+      if (strcmp(task->settings[i].name, task->settings[j].name) == 0)
+        error_at(task->settings[i].pos, "'%s' is set twice (first at line %d, col %d)",
+                 task->settings[i].name, task->settings[j].pos.line, task->settings[j].pos.col);
+}
+
 static void apply_settings(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
+  settings_once(task);
   m->kind = task->kind;
   m->method = "rk4"; m->start = "values"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
   if (task->analysis) { m->dt = 0.01; return; }   /* apply_analysis, after the givens */
