@@ -343,6 +343,32 @@ static void name_runaway(Run *r) {
            r->o.method == NRT_CVODE ? "" : ", or try method = cvode if the model is stiff");
 }
 
+/* RK4 with a fixed step: a dt beyond the stability limit of the model's
+ * fastest mode at the start makes rows that grow without bound (a lag of
+ * 1 ms at dt = 50 ms reached 1e64 in 0.6 s, still finite, exit 0).  The
+ * mode is measured at t0 and such a dt refused, with the largest dt that
+ * is stable and what else to do.  NUTC_RK4_STEP_CHECK=0 skips it. */
+static int rk4_step_check(Run *r, const nrt_ivp_opts *opts) {
+  const nrt_model *m = r->m;
+  const char *off = getenv("NUTC_RK4_STEP_CHECK");
+  if (opts->method != NRT_RK4 || m->nstates < 1 || (off && strcmp(off, "0") == 0)) return 0;
+  double *work = alloc_array(5 * m->nstates, sizeof *work), rho;
+  if (!work) return 0;
+  int k, st = nrt_fastest_mode(rhs_adapter, &r->in, m->nstates, opts->t0, r->y, opts->atol, work, &rho, &k);
+  free(work);
+  r->in.err = (nrt_err){.t = NAN};   /* a trial point outside the domain: no verdict */
+  if (st || !(rho * opts->dt > 3)) return 0;
+  char name[32];
+  snprintf(name, sizeof name, "y[%d]", k);
+  return nrt_fail(&r->in.err, NRT_ESTEP, opts->t0,
+                  "dt = %g is too long for RK4 on this model: its fastest mode at t = %g has |lambda| = %.3g 1/s "
+                  "(time scale %.3g s; it moves %s most, whose rate is %s), and RK4 with a fixed step grows every mode "
+                  "with dt*|lambda| above about 2.8 without bound; use dt <= %.2g, or method = dopri5 or cvode, which "
+                  "choose their own steps (cvode for a stiff model)",
+                  opts->dt, opts->t0, rho, 1 / rho, m->state_names ? m->state_names[k] : name,
+                  m->der_where ? m->der_where(k) : "its derivative", 2.5 / rho);
+}
+
 static int run_transient(Run *r) {
   const nrt_model *m = r->m;
   const Options *o = &r->o;
@@ -363,6 +389,7 @@ static int run_transient(Run *r) {
     if (!st && note[0] && !r->sample) fprintf(stderr, "%s: note: start = static: %s\n", m->task, note);
     r->in.t = o->t0;
   }
+  if (!st) st = rk4_step_check(r, &opts);
   if (!st && o->method == NRT_TWOLEVEL)
     st = nrt_twolevel(m, &r->in, &opts, 1, out_adapter, r, r->y, &r->ivp, &r->tl, &r->in.err);
   else if (!st)

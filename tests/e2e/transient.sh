@@ -35,7 +35,17 @@ expect_near cascade.cvode "$(csv_get $TEST_OUT/lag_cvode.csv 'x[10]' -1)" "$(awk
 
 run_task $D/stiff.nut bdf
 expect_near stiff.cvode "$(csv_get $TEST_OUT/bdf.csv y -1)" "$(awk -v OFMT=%.17g 'BEGIN{print cos(2)}')" 1e-6
+# RK4 at dt = 0.01 on a mode of 1000 1/s (dt*|lambda| = 10): refused before the run, with
+# the mode measured (|lambda| = L), the state and relation, and the stable dt (2.5/L)
 expect_status stiff.rk4_unstable 1 "$NUTC" run $D/stiff.nut -t explicit
+expect_grep stiff.rk4_step_refused "dt = 0.01 is too long for RK4 on this model: its fastest mode at t = 0 has |lambda| = 1e+03 1/s" $TEST_OUT/last.err
+expect_grep stiff.rk4_step_names_state "it moves y most, whose rate is .*stiff.nut:5" $TEST_OUT/last.err
+expect_grep stiff.rk4_step_advice "use dt <= 0.0025, or method = dopri5 or cvode" $TEST_OUT/last.err
+# at dt = 0.002 (dt*|lambda| = 2) RK4 is stable: the run follows cos t
+run_task $D/stiff.nut explicit --dt 0.002
+expect_near stiff.rk4_stable_below_limit "$(csv_get $TEST_OUT/explicit.csv y -1)" "$(awk -v OFMT=%.17g 'BEGIN{print cos(2)}')" 1e-6
+# without the check the run goes on until the state overflows, and says so
+NUTC_RK4_STEP_CHECK=0 expect_status stiff.rk4_unchecked 1 "$NUTC" run $D/stiff.nut -t explicit
 expect_grep stiff.rk4_names_nan "not a number" $TEST_OUT/last.err
 
 run_task $D/springs.nut swing
