@@ -5,6 +5,9 @@
  *
  *   netgen model T SEED [SAMPLES]  writes network T's class file and its
  *                                  Monte Carlo task (SAMPLES points)
+ *   netgen model T SEED 0 sweep    ... and a sweep of its supply instead: 20
+ *                                  points from one drawn pressure to another
+ *                                  (up or down), the rest drawn once
  *   netgen check T SEED FILE.csv   checks the task's rows: every failure
  *                                  named, the solved fraction, the worst error
  *
@@ -42,6 +45,9 @@ typedef struct Net {
   int n, ne, kind;
   Edge *e;
   int *start;   /* per node: START_* */
+  /* a sweep's fixed draws (netgen model ... sweep): gaps, base conductances,
+   * start fractions, the tank, the swept supply's ends */
+  double *g, *u, *f, pt, s0, s1;
 } Net;
 
 static unsigned long long rng;
@@ -115,6 +121,16 @@ static void make(Net *N, int T, unsigned long long seed) {
     double u = urand();
     N->start[i] = how == 0 ? START_NONE : how == 1 ? START_RANDOM : u < 0.4 ? START_NONE : u < 0.8 ? START_RANDOM : START_MID;
   }
+  /* a sweep's draws, after the network's (which they leave as they are) */
+  N->g = malloc(sizeof *N->g * (size_t)(N->n + 1));
+  N->u = malloc(sizeof *N->u * (size_t)N->ne);
+  N->f = malloc(sizeof *N->f * (size_t)N->n);
+  for (int i = 0; i <= N->n; i++) N->g[i] = 0.05 + urand();
+  for (int k = 0; k < N->ne; k++) N->u[k] = 3 * urand();
+  for (int i = 0; i < N->n; i++) N->f[i] = 2 * urand();
+  N->pt = 1e5 + 5e5 * urand();
+  N->s0 = N->pt + 1e5 + 2e7 * urand();   /* up or down, 20 points */
+  N->s1 = N->pt + 1e5 + 2e7 * urand();
 }
 
 /* ---- the class file ---------------------------------------------------------------------- */
@@ -140,7 +156,7 @@ static const char *flow(const Edge *e, int k, char *buf) {
   return buf;
 }
 
-static void write_model(const Net *N, int T, int samples) {
+static void write_model(const Net *N, int T, int samples, int sweep) {
   int n = N->n;
   char a[32], b[32];
   printf("// Random network %d: %d nodes, %d edges, %s (bench/oppoints/netgen.c).\n", T, n, N->ne,
@@ -218,15 +234,24 @@ static void write_model(const Net *N, int T, int samples) {
     printf(";\n");
   }
   printf("}\n");
-  printf("task op on Net%d {\n  given ps = uniform(1e6, 2.1e7), pt = uniform(1e5, 6e5)", T);
-  for (int i = 0; i <= n; i++) printf(",\n    g%d = uniform(0.05, 1.05)", i);
-  for (int k = 0; k < N->ne; k++) printf(",\n    u%d = uniform(0, 3)", k);
-  for (int i = 0; i < n; i++)
-    if (N->start[i] == START_RANDOM) printf(",\n    f%d = uniform(0, 2)", i);
+  if (sweep) {   /* the supply swept over 20 points, the rest drawn once */
+    printf("task op on Net%d {\n  given ps = sweep(%.17g, %.17g, 20), pt = %.17g", T, N->s0, N->s1, N->pt);
+    for (int i = 0; i <= n; i++) printf(",\n    g%d = %.17g", i, N->g[i]);
+    for (int k = 0; k < N->ne; k++) printf(",\n    u%d = %.17g", k, N->u[k]);
+    for (int i = 0; i < n; i++)
+      if (N->start[i] == START_RANDOM) printf(",\n    f%d = %.17g", i, N->f[i]);
+  } else {
+    printf("task op on Net%d {\n  given ps = uniform(1e6, 2.1e7), pt = uniform(1e5, 6e5)", T);
+    for (int i = 0; i <= n; i++) printf(",\n    g%d = uniform(0.05, 1.05)", i);
+    for (int k = 0; k < N->ne; k++) printf(",\n    u%d = uniform(0, 3)", k);
+    for (int i = 0; i < n; i++)
+      if (N->start[i] == START_RANDOM) printf(",\n    f%d = uniform(0, 2)", i);
+  }
   printf(";\n  find ");
   for (int i = 0; i < n; i++) printf("%sp%d", i ? ", " : "", i);
   for (int k = 0; k < N->ne; k++) { char q[32]; printf(", %s", flow(&N->e[k], k, q)); }
-  printf(";\n  static;\n  samples = %d;\n  seed = %d;\n}\n", samples, T + 1);
+  if (sweep) printf(";\n  static;\n}\n");
+  else printf(";\n  static;\n  samples = %d;\n  seed = %d;\n}\n", samples, T + 1);
 }
 
 /* ---- the check ---------------------------------------------------------------------------- */
@@ -267,6 +292,15 @@ static int column(char **head, int nh, const char *name) {
   exit(2);
 }
 
+/* a drawn value's column, or -1 when the task gave it (a sweep's) */
+static int column_or(char **head, int nh, const char *name) {
+  for (int j = 0; j < nh; j++)
+    if (!strcmp(head[j], name)) return j;
+  return -1;
+}
+
+static double value(char **v, int c, double given) { return c >= 0 ? atof(v[c]) : given; }
+
 static double law(const Edge *e, double dp) { return e->law == ORIFICE ? sqrt(dp) : dp; }
 
 static int check(const Net *N, int T, const char *file) {
@@ -279,11 +313,11 @@ static int check(const Net *N, int T, const char *file) {
   if (!fgets(hline, (int)cap, f)) { fprintf(stderr, "%s: empty\n", file); return 2; }
   int nh = fields(hline, head, max);
   char nm[32];
-  int cps = column(head, nh, "ps"), cpt = column(head, nh, "pt"), cerr = column(head, nh, "error");
+  int cps = column(head, nh, "ps"), cpt = column_or(head, nh, "pt"), cerr = column_or(head, nh, "error");
   int *cu = malloc(sizeof *cu * (size_t)ne);
-  for (int k = 0; k < ne; k++) { sprintf(nm, "u%d", k); cu[k] = column(head, nh, nm); }
+  for (int k = 0; k < ne; k++) { sprintf(nm, "u%d", k); cu[k] = column_or(head, nh, nm); }
   int *cg = malloc(sizeof *cg * (size_t)(n + 1)), *cp = malloc(sizeof *cp * (size_t)n), *cq = malloc(sizeof *cq * (size_t)ne);
-  for (int i = 0; i <= n; i++) { sprintf(nm, "g%d", i); cg[i] = column(head, nh, nm); }
+  for (int i = 0; i <= n; i++) { sprintf(nm, "g%d", i); cg[i] = column_or(head, nh, nm); }
   for (int i = 0; i < n; i++) { sprintf(nm, "p%d", i); cp[i] = column(head, nh, nm); }
   for (int k = 0; k < ne; k++) cq[k] = column(head, nh, flow(&N->e[k], k, nm));
   double *K = malloc(sizeof *K * (size_t)ne), *P = malloc(sizeof *P * (size_t)n), *p = malloc(sizeof *p * (size_t)n), *bal = malloc(sizeof *bal * (size_t)n), *big = malloc(sizeof *big * (size_t)n);
@@ -293,17 +327,18 @@ static int check(const Net *N, int T, const char *file) {
     int nv = fields(line, v, max);
     if (nv < nh) continue;
     points++;
-    const char *point = v[0];
-    if (v[cerr][0]) {
+    char label[48];
+    const char *point = cerr >= 0 ? v[0] : (snprintf(label, sizeof label, "%ld of the sweep", points), label);
+    if (cerr >= 0 && v[cerr][0]) {
       printf("FAIL net %d (%d nodes, %d edges, %s) point %s: %s\n", T, n, ne,
              N->kind == 0 ? "series" : N->kind == 1 ? "parallel" : "mesh", point, v[cerr]);
       continue;
     }
-    double ps = atof(v[cps]), pt = atof(v[cpt]), G = 0;
-    for (int i = 0; i <= n; i++) G += atof(v[cg[i]]);
-    for (int i = 0; i < n; i++) P[i] = (i ? P[i - 1] : ps) - (ps - pt) * atof(v[cg[i]]) / G;
+    double ps = atof(v[cps]), pt = value(v, cpt, N->pt), G = 0;
+    for (int i = 0; i <= n; i++) G += value(v, cg[i], N->g[i]);
+    for (int i = 0; i < n; i++) P[i] = (i ? P[i - 1] : ps) - (ps - pt) * value(v, cg[i], N->g[i]) / G;
     /* the conductances as the model's parameters compute them */
-    for (int k = 0; k < ne; k++) K[k] = (N->e[k].law == ORIFICE ? 3e-8 : 1e-11) * pow(10, atof(v[cu[k]]) - 1.5);
+    for (int k = 0; k < ne; k++) K[k] = (N->e[k].law == ORIFICE ? 3e-8 : 1e-11) * pow(10, value(v, cu[k], N->u[k]) - 1.5);
     for (int i = 0; i < n; i++) {
       double in = 0, out = 0;
       for (int k = 0; k < ne; k++) {
@@ -357,14 +392,14 @@ static int check(const Net *N, int T, const char *file) {
 
 int main(int argc, char **argv) {
   if (argc < 4 || (strcmp(argv[1], "model") && strcmp(argv[1], "check"))) {
-    fprintf(stderr, "usage: netgen model T SEED [SAMPLES] | netgen check T SEED FILE.csv\n");
+    fprintf(stderr, "usage: netgen model T SEED [SAMPLES [sweep]] | netgen check T SEED FILE.csv\n");
     return 2;
   }
   Net N;
   int T = atoi(argv[2]);
   make(&N, T, strtoull(argv[3], NULL, 10));
   if (!strcmp(argv[1], "model")) {
-    write_model(&N, T, argc > 4 ? atoi(argv[4]) : 100);
+    write_model(&N, T, argc > 4 ? atoi(argv[4]) : 100, argc > 5 && !strcmp(argv[5], "sweep"));
     return 0;
   }
   if (argc < 5) return 2;
