@@ -43,7 +43,8 @@ class SecondOrderLag {
   param k = 1 "static gain [-]";
   param w = 10 "natural frequency [rad/s]; generic placeholder";
   param z = 0.7 "damping ratio [-]";
-  var u "input", y = 0 "output", yd = 0 "its rate";
+  param y0 = 0 "start value (at rest)";
+  var u "input", y = y0 "output", yd = 0 "its rate";
   rel der(y) = yd;
   rel der(yd) = w^2*(k*u - y) - 2*z*w*yd;
 }
