@@ -578,7 +578,8 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
     } else {
       s->more->value = ma->mod->value;    /* binding: resolved when forced */
       s->more->value_scope = ma->scope;
-      if (!ma->scope) error_at(ma->mod->pos, "a component can only be bound inside a class");
+      if (!ma->scope)   /* a task: a class choice keeps the declaration's bindings */
+        error_at(ma->mod->pos, "a component can only be bound inside a class (a task's class choice keeps the bindings of the declaration: choose the class alone, or change the binding in the class)");
     }
   }
 }

@@ -178,6 +178,9 @@ END {
   print "the right.  Use a file with `use \"hydraulics.nut\";` (it is found in the"
   print "installation'"'"'s `classes/`); `tests/e2e/classes.sh` checks the elements"
   print "against closed forms and published figures."
+  print "[forms.md](forms.md) lists the forms each class takes in the examples"
+  print "(read from `nutc plan`); `tests/e2e/kbcover.sh` checks that every class here"
+  print "is in an example and that every example runs in `make test`."
   print ""
   for (k = 1; k <= nfiles; k++) {
     f = forder[k]; b = f; sub(/.*\//, "", b)

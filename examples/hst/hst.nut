@@ -16,6 +16,7 @@ use "pumps.nut";
 use "sources.nut";
 use "mechanics.nut";
 use "hydraulics.nut";
+use "control.nut";
 
 /// Pump 28 cm3/rev at 1500 rpm (displacement fraction eps an input), motor
 /// 40 cm3/rev, HP relief 35 MPa, charge pump 5 cm3/rev with a 2 MPa relief,
@@ -81,4 +82,33 @@ task point_full on HST(hp.p0 = 20e6) {
   given eps = 1, TL = 150;
   find load.om, hp.p, lp.p, pump.T, hprelief.Q;
   static;
+}
+
+/// The transmission with a speed governor: a PI controller (control.nut)
+/// sets the pump's displacement so that the motor holds the speed om_set
+/// whatever the load torque (its output limited to the swash plate's
+/// range 0 ... 1, with anti-windup).
+class HSTSpeed super HST {
+  param om_set = 60 [rad/s] "speed set point [rad/s]; 573 rpm";
+  var ctl: PI(kp = 0.02, ki = 0.2, Tt = 0.1, lo = 0, hi = 1) "speed governor: 0.02 per rad/s, integral time 0.1 s";
+  rel ctl.r = om_set;
+  rel ctl.ym = load.om;
+  rel eps = ctl.y;
+}
+
+/// Holding 60 rad/s against 100 N*m: the integral leaves no error.
+task speed_hold on HSTSpeed(hp.p0 = 10e6) {
+  given TL = 100;
+  find load.om, eps, hp.p, lp.p, ctl.xi, hprelief.Q;
+  static;
+}
+
+/// Started at rest against 50 N*m, then a load step to 150 N*m at 1.5 s:
+/// the governor brings the speed back.
+task speed_step on HSTSpeed {
+  given TL = step(50, 150, 1.5);
+  find load.om, eps, hp.p, ctl.err;
+  transient(t1 = 3, dt = 5e-3, method = cvode, rtol = 1e-7, atol = 1e-10);
+  plot load.om [rad/s];
+  plot eps;
 }

@@ -15,7 +15,7 @@ use "liquids.nut";
 
 /// The line.  HLP46 at 40 degC without undissolved air (so the wave speed
 /// is the liquid's and the wall's), 10 x 1.5 mm steel tube (Ewall = 3e10 Pa),
-/// laminar (Re ~ 700): lambda = 0.  The valve's area: open A0 until t_c,
+/// laminar (Re ~ 600): lambda = 0.  The valve's area: open A0 until t_c,
 /// shut over dt_c by a Ramp (to Amin, its leakage).
 class WaterHammer super Element {
   param ps = 5e6 [Pa] "supply pressure [Pa]";
@@ -51,4 +51,13 @@ task hammer_steady on WaterHammer(line: DistributedLine) {
   find pv, line.Q1, line.Q2, valve.Q;
   transient(t1 = 0.5, dt = 1e-4, method = cvode, rtol = 1e-7, atol = 1e-9);
   plot pv [MPa];
+}
+
+/// The same line filled with an aircraft phosphate-ester fluid (Skydrol,
+/// no air), steady friction: its higher density and lower viscosity.  (The
+/// line's law stays laminar, lambda = 0, though at Re ~ 2600 the real flow
+/// would be transitional: this task is about the wave speed.)
+task hammer_skydrol on WaterHammer(line: DistributedLine, oil: Skydrol) {
+  find pv, line.Q2, valve.Q, probe.E, probe.rho;
+  transient(t1 = 0.5, dt = 1e-4, method = cvode, rtol = 1e-7, atol = 1e-9);
 }

@@ -119,3 +119,11 @@ expect_near hst.point_loop_flow "$(calc "BEGIN { print $(get point motor.Q) + $(
 expect_near hst.drive_ends_at_point_speed "$(get drive load.om -1)" "$(get point_full load.om)" 1e-3
 expect_near hst.drive_ends_at_point_pressure "$(get drive hp.p -1)" "$(get point_full hp.p)" 1e-3
 expect_near hst.point_full_speed "$(get point_full load.om)" "$(calc "$HS"' BEGIN { print solve(1, 150, '"$(get point_full lp.p), $(get point_full hprelief.Q)"') }')" 1e-6
+# the speed governor (HSTSpeed: a PI on the displacement): holding 60 rad/s against 100 N*m the integral leaves
+# no error, and the plant's own balance (solve above) at the displacement the PI found gives that speed back;
+# after the load step from 50 to 150 N*m (at 1.5 s) the speed dips and returns within 0.1 % by 3 s
+run_task $H speed_hold; "$NUTC" run $H -t speed_step -o $TEST_OUT/speed_step.csv >/dev/null 2>$TEST_OUT/speed_step.err   # -o: its plot beside the CSV
+expect_near hst.governor_holds "$(get speed_hold load.om)" 60 1e-6
+expect_near hst.governor_plant "$(calc "$HS"' BEGIN { print solve('"$(get speed_hold eps), 100, $(get speed_hold lp.p), $(get speed_hold hprelief.Q)"') }')" 60 1e-6
+expect_near hst.governor_recovers "$(get speed_step load.om -1)" 60 1e-3
+calc 'NR > 1 && $1 > 1.5 && $1 < 2 { if (m == "" || $2 < m) m = $2 } END { if (m < 60 - 0.01) print "PASS hst.governor_dips_at_load_step"; else print "FAIL hst.governor_dips_at_load_step: lowest " m }' $TEST_OUT/speed_step.csv

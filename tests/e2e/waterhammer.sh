@@ -3,10 +3,11 @@
 # closed forms of the wave: the steady flow through the line's laminar resistance and the valve (by
 # bisection), the wave speed c = sqrt(Ee/rho) with 1/Ee = 1/E(p) + 1/Ewall from the liquid's law, the
 # reflection's return at 2L/c, Joukowsky's jump rho*c*v0; and the frequency-dependent friction damping the
-# ringing more than the steady friction (Zielke, "Frequency-dependent friction in transient pipe flow", 1968).
+# ringing more than the steady friction (Zielke, "Frequency-dependent friction in transient pipe flow", 1968); the
+# same with Skydrol.
 . tests/lib.sh
 W=examples/waterhammer/waterhammer.nut
-for t in hammer hammer_steady; do
+for t in hammer hammer_steady hammer_skydrol; do
   "$NUTC" run $W -t $t -o $TEST_OUT/wh_$t.csv >/dev/null 2>$TEST_OUT/wh_$t.err || echo "FAIL waterhammer.$t.runs: $(head -3 $TEST_OUT/wh_$t.err)"
 done
 calc() { printf '%s\n' "$1" >"$TEST_OUT/calc.awk"; shift; awk -F, -v OFMT=%.17g -f tests/e2e/classes/liquid.awk -f tests/e2e/library/fp.awk -f "$TEST_OUT/calc.awk" "$@"; }
@@ -49,3 +50,13 @@ done
 amp() { awk -F, 'NR > 1 && $1 >= 0.45 { if (mx == "" || $2 > mx) mx = $2; if (mn == "" || $2 < mn) mn = $2 } END { print mx - mn }' $TEST_OUT/wh_$1.csv; }
 afd=$(amp hammer); ast=$(amp hammer_steady)
 expect_true waterhammer.fd_friction_damps_more "$afd < 0.8*$ast"
+# ---- the same line filled with Skydrol (steady friction): its steady flow, its jump and its round trip
+SK=$(printf '%s' "$BASE" | sed 's/hlp46(40, 0)/skydrol(40, 0)/')
+Q0=$(calc "$SK"' BEGIN { print qsteady() }')
+expect_near waterhammer.skydrol_steady_flow "$(at hammer_skydrol 0.3 valve.Q)" "$Q0" 1e-3
+expect_near waterhammer.skydrol_probe_rho "$(at hammer_skydrol 0.3 probe.rho)" "$(calc "$SK"' BEGIN { print rho(ps) }')" 1e-9
+p0=$(at hammer_skydrol 0.3 pv); r=$(rise hammer_skydrol)
+expect_near waterhammer.skydrol_joukowsky_and_packing "$r" "$(calc "$SK"' BEGIN { pm = '"$p0"' + '"$r"'/2; print rho(pm)*cw(pm)*'"$Q0"'/Ap + (ps - '"$p0"')/L*cw(pm)*0.0111/2 }')" 0.01
+p1=$(at hammer_skydrol 0.3021 pv)
+tf=$(awk -F, -v m="$(calc "BEGIN { print ($p0 + $p1)/2 }")" 'NR > 1 && $1 > 0.31 && $2 < m { print $1; exit }' $TEST_OUT/wh_hammer_skydrol.csv)
+expect_near waterhammer.skydrol_round_trip "$(calc "BEGIN { print $tf - 0.301 }")" "$(calc "$SK"' BEGIN { print 2*L/cw(6e6) }')" 0.02
