@@ -64,3 +64,6 @@ calc "$BASE"' FNR > 1 && $1 >= 3.5 { n++; s += $5; if (!x0) x0 = $2; x1 = $2; if
   END { w = 2000*9.80665/AA; d = s/n - w; if (d < 0) d = -d; dx = x1 - x0; if (dx < 0) dx = -dx
     if (d < 0.01*w && dx < 2e-5 && qx < 1e-6) print "PASS loadhold.check_holds_load"
     else printf "FAIL loadhold.check_holds_load: mean pA %.6g (want %.6g), drift %g m, check flow %g\n", s/n, w, dx, qx }' $C
+# the flow sensor between the supply block and the valve reads what the pump gives less the relief valve's
+# flow (the block's pressure steady while lifting)
+expect_near loadhold.flow_sensor "$(at 1 fs.y)" "$(calc "$BASE"' BEGIN { print Qs - '"$(at 1 relief.Q)"' }')" 1e-5

@@ -51,3 +51,15 @@ expect_near winch.stall_torque "$(st motor.Tm)" "$(calc "$BASE"' BEGIN { print V
 expect_near winch.stall_limit_force "$(st hook.Fst)" "$(calc "$BASE"' BEGIN { print 2*i*Vm*'"$PS"'/(2*PI)/r - m*g }')" 1e-9
 # ---- and the hoist ends there: at t = 4 s the relief pressure within 1e-3 of the static stall's
 expect_near winch.hoist_ends_stalled "$(at 4 hose.p)" "$PS" 1e-3
+# ---- the pump's start (t = 0.05 s) into the supply block (Volume3, 0.3 L) and the hose (Elastance, 0.4 L), the
+#      motor held by its brake: the pressure rises as the oil's compressibility (its air, at low pressure) takes
+#      the pump's flow less the leakage, and the motor turns as far as its torque twists the shaft against the
+#      held drum (once its torque passes its 0.5 N*m friction, at 65 kPa: a compliance (Vm/2pi)^2*0.96/c, 0.4 %
+#      of the oil's at 1 MPa) -- RK4 in awk on dp/dt = (qpump - Cl*p - Ce*p - qrel)/(0.7e-3/E(p) + that) (the
+#      motor's case pressure, a few kPa, and the drum's creep against the brake left out: 1e-4 of the flow)
+RK=$(calc "$BASE"' function f(p) { return (qpump(p) - Cl*p - Cem*p - qrel(p))/(0.7e-3/E(p) + (p > 0.5*2*PI/(0.96*Vm) ? 0.96*(Vm/(2*PI))^2/2e4 : 0)) }
+  BEGIN { p = '"$(at 0.05 hose.p)"'; h = 1e-6; for (k = 1; k <= 9000; k++) { a = f(p); b = f(p + h/2*a); c = f(p + h/2*b); d = f(p + h*c)
+    p += h/6*(a + 2*b + 2*c + d); if (k == 5000) printf "%.17g ", p }; print p }')
+set -- $RK
+expect_near winch.start_compressibility_5ms "$(at 0.055 hose.p)" "$1" 1e-3
+expect_near winch.start_compressibility_9ms "$(at 0.059 hose.p)" "$2" 1e-3
