@@ -315,6 +315,7 @@ static void plan_job(void *arg) {
   j->m = flatten_task(j->prog, j->t);
   units_check_task(j->prog, j->t);
   j->p = plan_task(j->m);
+  lindiff_emit(j->p);   /* a linear or frequency task's exact derivatives, as nutc run has them */
 }
 
 /* ---- one task's data -------------------------------------------------------------------------------- */
