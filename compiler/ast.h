@@ -104,7 +104,7 @@ typedef struct Ref {
 /* where a reference starts: its first name */
 static inline Pos ref_pos(const Ref *r) { return r->nsegs ? r->segs[0].pos : (Pos){0}; }
 
-/* 48 bytes (a big model has millions): the fields of each kind share
+/* 40 bytes (a big model has millions): the fields of each kind share
  * storage, so that only the kind's own fields may be read. */
 struct Expr {
   ExprKind kind : 8;
@@ -122,7 +122,7 @@ struct Expr {
     struct { Expr *lhs, *rhs, *cond; };   /* EX_UNARY (lhs), EX_BINARY, EX_IF */
   };
 };
-_Static_assert(sizeof(Expr) <= 48, "Expr grew");
+_Static_assert(sizeof(void *) != 8 || sizeof(Expr) <= 40, "Expr grew");
 
 /* A declared unit, `[bar]` (units.h: its dimension and conversion); unit
  * NULL when none was written.  Values written with a unit are SI in the
@@ -167,7 +167,7 @@ typedef struct Subtask {
 } Subtask;
 
 typedef struct Member Member;
-/* 128 bytes: the fields of each kind share storage (a union), so that only
+/* 120 bytes: the fields of each kind share storage (a union), so that only
  * the kind's own fields may be read. */
 struct Member {
   MemberKind kind;
@@ -204,7 +204,7 @@ struct Member {
     const char *path;   /* USE_C: the C file's resolved path */
   };
 };
-_Static_assert(sizeof(Member) <= 128, "Member grew");
+_Static_assert(sizeof(void *) != 8 || sizeof(Member) <= 120, "Member grew");
 
 typedef struct Class {
   const char *name;

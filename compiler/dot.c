@@ -61,7 +61,7 @@ static const char *short_name(const char *name, const char *owner) {
 
 static const char *base_pos(Pos p) {
   if (!p.file) return "";
-  const char *path = p.file->path, *slash = strrchr(path, '/');
+  const char *path = pos_file(p)->path, *slash = strrchr(path, '/');
   return xprintf("%s:%d", slash ? slash + 1 : path, p.line);
 }
 

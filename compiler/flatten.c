@@ -997,7 +997,7 @@ static FExpr *resolve_call(Flat *F, Expr *e, Inst *scope, Env *env) {
   if (strcmp(name, "table") == 0) {
     if (e->nargs != 1 || e->args[0]->kind != EX_STR) error_at(call_pos(e), "table() takes a file name: table(\"f.csv\")");
     const char *path = e->args[0]->str;
-    if (path[0] != '/' && e->pos.file) path = xprintf("%s/%s", e->pos.file->dir, path);
+    if (path[0] != '/' && e->pos.file) path = xprintf("%s/%s", pos_file(e->pos)->dir, path);
     check_table_file(e->args[0]->pos, path);
     vec_push(&F->m->tables, path);
     FExpr *r = fx_num(0, e->pos);
@@ -1751,7 +1751,7 @@ static void check_param_values(Model *m) {
     if (!at.pos.file) at.pos = rel->pos;
     const char *via = at.param >= 0 && at.param != bad ? xprintf(" through '%s'", m->params.data[at.param].name) : "";
     error_at(at.pos, "parameter '%s' (%s:%d) has no value, and this relation uses it%s: give it one (param %s = ..., "
-             "a modification, or the task's given)", p->name, p->pos.file ? p->pos.file->path : "?", p->pos.line,
+             "a modification, or the task's given)", p->name, p->pos.file ? pos_file(p->pos)->path : "?", p->pos.line,
              via, p->name);
   }
 }
@@ -1919,14 +1919,14 @@ Task *find_task(Program *prog, const char *name, SrcFile *main_file) {
   for (int i = 0; i < prog->tasks.len; i++) {
     Task *t = prog->tasks.data[i];
     if (name && strcmp(t->name, name) == 0) return t;
-    if (t->pos.file == main_file) { only = t; in_main++; }
+    if (pos_file(t->pos) == main_file) { only = t; in_main++; }
   }
   const char *names = "";   /* in the arena: error_plain unwinds */
   for (int i = 0; i < prog->tasks.len; i++)
-    if (prog->tasks.data[i]->pos.file == main_file) names = xprintf("%s%s%s", names, *names ? ", " : "", prog->tasks.data[i]->name);
+    if (pos_file(prog->tasks.data[i]->pos) == main_file) names = xprintf("%s%s%s", names, *names ? ", " : "", prog->tasks.data[i]->name);
   if (name && in_main) {
     const char **tasks = xalloc(sizeof *tasks * (size_t)prog->tasks.len);
-    for (int i = 0; i < prog->tasks.len; i++) tasks[i] = prog->tasks.data[i]->pos.file == main_file ? prog->tasks.data[i]->name : NULL;
+    for (int i = 0; i < prog->tasks.len; i++) tasks[i] = pos_file(prog->tasks.data[i]->pos) == main_file ? prog->tasks.data[i]->name : NULL;
     error_plain("no task '%s' in %s%s; its tasks: %s", name, main_file->path, did_you_mean(name, tasks, prog->tasks.len), names);
   }
   if (name) error_plain("no task '%s' in %s, which has no task", name, main_file->path);

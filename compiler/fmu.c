@@ -200,7 +200,7 @@ static void make_inputs(Fmu *F) {
 }
 
 /* ---- declarations: descriptions and units ---------------------------------------------------- */
-static const char *pos_key(Pos p) { return xprintf("%p:%d:%d", (void *)p.file, p.line, p.col); }
+static const char *pos_key(Pos p) { return xprintf("%d:%d:%d", p.file, p.line, p.col); }
 
 static void index_members(HashMap *decls, Member **ms, int n) {
   for (int i = 0; i < n; i++) {
@@ -806,7 +806,7 @@ static char *model_description(Fmu *F, size_t *len) {
   buf_puts(&b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription fmiVersion=\"2.0\"");
   xml_attr(&b, "modelName", m->task->name);
   xml_attr(&b, "guid", F->guid);
-  xml_attr(&b, "description", m->task->doc ? m->task->doc : xprintf("task %s of %s", m->task->name, m->task->pos.file->path));
+  xml_attr(&b, "description", m->task->doc ? m->task->doc : xprintf("task %s of %s", m->task->name, pos_file(m->task->pos)->path));
   xml_attr(&b, "generationTool", "nutc " NUTC_VERSION);
   buf_printf(&b, " variableNamingConvention=\"flat\" numberOfEventIndicators=\"%d\">\n", F->nroots);
   interface(F, &b, "ModelExchange", " completedIntegratorStepNotNeeded=\"false\"");

@@ -58,7 +58,7 @@ static void index_spellings(void) {
 }
 
 static Pos pos_of(Lexer *L, const char *at) {
-  return (Pos){L->file, L->line, (int)(at - L->line_start) + 1};
+  return pos_at(L->file, L->line, (int)(at - L->line_start) + 1);
 }
 
 static bool is_ident_start(int c) { return isalpha(c) || c == '_'; }
@@ -193,7 +193,7 @@ static void new_token(Lexer *L, Token *t, TokenKind kind, TokenId id, const char
   t->doc = take_doc(L);
   L->p = end;
   L->after = t->pos;          /* tokens do not span lines */
-  L->after.col += t->len;
+  L->after = pos_at(L->file, t->pos.line, (long)t->pos.col + t->len);
   L->after_loc = end;
 }
 
@@ -312,7 +312,7 @@ static void end_of_file(Lexer *L, Token *t) {
 
 void lex_init(Lexer *L, SrcFile *f) {
   *L = (Lexer){.file = f, .p = f->text, .end = f->text + f->len, .line_start = f->text, .line = 1};
-  L->after = (Pos){f, 1, 1};
+  L->after = pos_at(f, 1, 1);
   L->after_loc = f->text;
   for (int i = 1; i < TOK_COUNT; i++) L->spelled[i] = intern_str(spellings[i]);
   index_spellings();

@@ -241,7 +241,7 @@ static void params_in_si(Model *m, char **rest, int nrest) {
     if (!len) continue;
     SrcFile *src = xalloc(sizeof *src);
     src->path = "-p"; src->text = arg; src->len = strlen(arg);
-    Pos pos = {src, 1, (int)(end - arg) + 1};
+    Pos pos = pos_at(src, 1, (int)(end - arg) + 1);
     if (*end == '[' && end[len - 1] == ']') { end++; len -= 2; }
     const Unit *u = unit_parse(xstrndup(end, len), pos);
     if (p->unit && !dim_equal(u->dim, p->unit->dim))

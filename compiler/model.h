@@ -29,7 +29,7 @@ typedef enum {
 } BuiltinFn;
 
 typedef struct FExpr FExpr;
-struct FExpr {         /* 48 bytes: models have millions */
+struct FExpr {         /* 40 bytes: models have millions */
   FxKind kind : 8;
   OpKind op : 8;       /* UNARY, BINARY */
   signed char konst;   /* emit.c: 0 not yet known, 1 numbers and parameters only, -1 not */
@@ -43,7 +43,7 @@ struct FExpr {         /* 48 bytes: models have millions */
   FExpr *a, *b;        /* operands; IF: cond ? a : b */
   Pos pos;
 };
-_Static_assert(sizeof(FExpr) <= 48, "FExpr grew");
+_Static_assert(sizeof(void *) != 8 || sizeof(FExpr) <= 40, "FExpr grew");
 static inline FExpr *fx_cond(const FExpr *e) { return e && e->kind == FX_IF ? e->cond_ : NULL; }
 
 /* ---- flat model ---------------------------------------------------------------- */
@@ -56,8 +56,8 @@ typedef struct FVar {
   int der;             /* >= 0: the var holding der(this): this is a state */
   FExpr *given;        /* task `given` value, or NULL */
 } FVar;
-/* one per variable, millions in a big model: keep it at 48 bytes */
-_Static_assert(sizeof(void *) != 8 || sizeof(FVar) == 48, "FVar grew past 48 bytes");
+/* one per variable, millions in a big model: keep it at 40 bytes */
+_Static_assert(sizeof(void *) != 8 || sizeof(FVar) == 40, "FVar grew past 40 bytes");
 
 typedef struct FParam {
   const char *name;
@@ -86,7 +86,7 @@ typedef struct FMethod {
 } FMethod;
 extern FMethod fmethod_none;   /* an equation's: no inputs, outputs or subtasks */
 
-typedef struct FRel {  /* 64 bytes: a model has millions of equations, few methods */
+typedef struct FRel {  /* 56 bytes: a model has millions of equations, few methods */
   RelKind kind;
   bool implied;        /* der(x) = y with x given: y follows from the signal */
   Pos pos;
@@ -95,7 +95,7 @@ typedef struct FRel {  /* 64 bytes: a model has millions of equations, few metho
   FExpr *lhs, *rhs;    /* EQ */
   FMethod *meth;       /* METHOD; &fmethod_none for an equation */
 } FRel;
-_Static_assert(sizeof(FRel) <= 64, "FRel grew");
+_Static_assert(sizeof(void *) != 8 || sizeof(FRel) <= 56, "FRel grew");
 
 typedef struct ElemPort {    /* a port: potential (A) and flow (B) var ids */
   const char *name;

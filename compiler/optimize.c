@@ -144,7 +144,7 @@ static void add_fit(Model *m, Optim *o, Task *t) {
     vec_push(&o->fit_names, name);
   }
   const char *path = t->fit_file;
-  if (path[0] != '/' && t->fit_pos.file) path = xprintf("%s/%s", t->fit_pos.file->dir, path);
+  if (path[0] != '/' && t->fit_pos.file) path = xprintf("%s/%s", pos_file(t->fit_pos)->dir, path);
   o->fit_path = path;
 }
 

@@ -161,7 +161,7 @@ static void expect_rbrace(Parser *P, const Token *lbrace) {
  * its name (`var p[N]`); a `[` after a blank is a unit (`var F [N]`). */
 
 static bool blank_before(const Token *t) {
-  return t->pos.file && t->loc > t->pos.file->text && isspace((unsigned char)t->loc[-1]);
+  return t->pos.file && t->loc > pos_file(t->pos)->text && isspace((unsigned char)t->loc[-1]);
 }
 
 /* [ "[" unit "]" ] — the unit's text is taken as written (L/min, N*m/rad,

@@ -64,7 +64,7 @@ typedef struct Ctx { Checker *C; Scope *scope; Env *env; } Ctx;
 /* true when it was printed (notes may follow) */
 static bool report(Checker *C, Pos pos, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static bool report(Checker *C, Pos pos, const char *fmt, ...) {
-  const char *key = xprintf("%p:%d:%d", (void *)pos.file, pos.line, pos.col);
+  const char *key = xprintf("%d:%d:%d", pos.file, pos.line, pos.col);
   if (hashmap_get(&C->reported, key)) return false;   /* a fun's body, called twice */
   hashmap_put(&C->reported, key, (void *)key);
   if (++C->errors > MAX_REPORTS) return false;

@@ -4,6 +4,7 @@
 #include "util.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <setjmp.h>
 #include <stdio.h>
@@ -44,7 +45,7 @@ static void print_source_line(Pos p);
 
 static noreturn void out_of_memory(void) {
   if (oom_pos.file) {   /* nothing allocated here: the memory is gone */
-    fprintf(stderr, "%s:%d:%d: error: out of memory (%.1f MB held) for a model this big: %s\n", oom_pos.file->path,
+    fprintf(stderr, "%s:%d:%d: error: out of memory (%.1f MB held) for a model this big: %s\n", pos_file(oom_pos)->path,
             oom_pos.line, oom_pos.col, (double)arena_bytes / 1e6, oom_what);
     print_source_line(oom_pos);
   } else fputs("nutc: error: out of memory\n", stderr);
@@ -166,6 +167,28 @@ void xfree(void *p) {
 }
 
 static HashMap interned;
+/* The files positions name, by number (Pos.file - 1), numbered as the first
+ * position in each is made and forgotten with the arena.  A path read again
+ * (view --serve reloads its model) keeps its number, for its newest text. */
+static VEC(SrcFile *) pos_files;
+
+static int pos_file_id(SrcFile *f) {
+  for (int i = 0; i < pos_files.len; i++)
+    if (strcmp(pos_files.data[i]->path, f->path) == 0) { pos_files.data[i] = f; return i + 1; }
+  if (pos_files.len >= POS_FILES_MAX) error_plain("more than %d source files in one run", POS_FILES_MAX);
+  vec_push(&pos_files, f);
+  return pos_files.len;
+}
+
+Pos pos_at(SrcFile *f, long line, long col) {
+  if (!f) return (Pos){0};
+  if (!f->id) f->id = pos_file_id(f);
+  return (Pos){line < 0 ? 0 : line > INT_MAX ? INT_MAX : (int)line, col < 0 ? 0 : col > POS_COL_MAX ? POS_COL_MAX : (unsigned)col,
+               (unsigned)f->id};
+}
+
+SrcFile *pos_file(Pos p) { return p.file && p.file <= pos_files.len ? pos_files.data[p.file - 1] : NULL; }
+
 
 /* Everything allocated goes, interned names included. */
 void arena_free_all(void) {
@@ -176,6 +199,7 @@ void arena_free_all(void) {
   oom_pos = (Pos){0};   /* its file and words were in the arena */
   oom_what = NULL;
   interned = (HashMap){0};
+  pos_files.data = NULL; pos_files.len = pos_files.cap = 0;
 }
 
 char *xstrndup(const char *s, size_t n) {
@@ -367,7 +391,7 @@ SrcFile *srcfile_read(const char *path) {
 
 const char *pos_str(Pos p) {
   if (!p.file) return "<builtin>";
-  return xprintf("%s:%d", p.file->path, p.line);
+  return xprintf("%s:%d", pos_file(p)->path, p.line);
 }
 
 /* ---- diagnostics ------------------------------------------------------------------ */
@@ -376,7 +400,7 @@ static jmp_buf *catch_point;
 
 static void print_source_line(Pos p) {
   if (!p.file || p.line <= 0) return;
-  const char *s = p.file->text, *end = s + p.file->len;
+  const char *s = pos_file(p)->text, *end = s + pos_file(p)->len;
   for (int line = 1; line < p.line && s < end; s++)
     if (*s == '\n') line++;
   const char *e = s;
@@ -395,7 +419,7 @@ static void print_source_line(Pos p) {
 }
 
 static void vreport(Pos p, const char *kind, const char *fmt, va_list ap) {
-  if (p.file) fprintf(stderr, "%s:%d:%d: %s: ", p.file->path, p.line, p.col, kind);
+  if (p.file) fprintf(stderr, "%s:%d:%d: %s: ", pos_file(p)->path, p.line, p.col, kind);
   else fprintf(stderr, "nutc: %s: ", kind);
   vfprintf(stderr, fmt, ap);
   fputc('\n', stderr);

@@ -82,12 +82,24 @@ typedef struct SrcFile {
   const char *dir;      /* directory part, for resolving `use` */
   const char *text;     /* NUL-terminated contents */
   size_t len;
+  int id;               /* its number in positions (Pos.file), given by the first pos_at; 0: none yet */
 } SrcFile;
 
+/* A place in a source file, in 8 bytes: every syntax node, flat expression,
+ * variable and relation has one, millions in a big model.  file numbers the
+ * SrcFile (pos_file gives it back; 0: a compiler-made node, no file); line
+ * and col are 1-based, col counts bytes.  Make one with pos_at, which keeps
+ * a column past POS_COL_MAX (a line longer than a MB) at the limit. */
 typedef struct Pos {
-  SrcFile *file;        /* NULL for compiler-made nodes */
-  int line, col;        /* 1-based; col counts bytes */
+  int line;
+  unsigned col : 20;
+  unsigned file : 12;
 } Pos;
+#define POS_COL_MAX ((1 << 20) - 1)
+#define POS_FILES_MAX ((1 << 12) - 1)   /* distinct paths in one run */
+Pos pos_at(SrcFile *f, long line, long col);
+SrcFile *pos_file(Pos p);                  /* NULL for compiler-made nodes */
+static inline bool pos_same(Pos a, Pos b) { return a.file == b.file && a.line == b.line && a.col == b.col; }
 /* Where "out of memory" points, and why (flatten.c: the biggest array of
  * components); the message allocates nothing. */
 void memory_blame(Pos p, const char *what);

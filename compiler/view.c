@@ -136,16 +136,16 @@ static HashMap lines_of_file;   /* path → LineIndex: a file of 10^4 relations 
 
 static const char *line_text(Pos p) {
   if (!p.file || p.line < 1) return "";
-  LineIndex *ix = hashmap_get(&lines_of_file, p.file->path);
+  LineIndex *ix = hashmap_get(&lines_of_file, pos_file(p)->path);
   if (!ix) {
     ix = xalloc(sizeof *ix);
     int n = 1;
-    for (const char *q = p.file->text; *q; q++) n += *q == '\n';
+    for (const char *q = pos_file(p)->text; *q; q++) n += *q == '\n';
     ix->start = xalloc(sizeof(char *) * (size_t)(n + 1));
-    ix->start[ix->n++] = p.file->text;
-    for (const char *q = p.file->text; *q; q++)
+    ix->start[ix->n++] = pos_file(p)->text;
+    for (const char *q = pos_file(p)->text; *q; q++)
       if (*q == '\n') ix->start[ix->n++] = q + 1;
-    hashmap_put(&lines_of_file, p.file->path, ix);
+    hashmap_put(&lines_of_file, pos_file(p)->path, ix);
   }
   if (p.line > ix->n) return "";
   const char *t = ix->start[p.line - 1];
@@ -156,8 +156,8 @@ static const char *line_text(Pos p) {
 
 static const char *short_where(Pos p) {
   if (!p.file) return "";
-  const char *slash = strrchr(p.file->path, '/');
-  return xprintf("%s:%d", slash ? slash + 1 : p.file->path, p.line);
+  const char *slash = strrchr(pos_file(p)->path, '/');
+  return xprintf("%s:%d", slash ? slash + 1 : pos_file(p)->path, p.line);
 }
 
 static int inst_of(Scheme *s, const char *path);
@@ -191,7 +191,7 @@ static int inst_of(Scheme *s, const char *path) {
  * many of one line), so that the tasks of a class share their relations. */
 static int scheme_rel(Scheme *s, Model *m, Graph *g, int r, HashMap *seen) {
   FRel *rel = &m->rels.data[r];
-  const char *base = xprintf("%s|%s:%d:%d|%s", rel->owner, rel->pos.file ? rel->pos.file->path : "", rel->pos.line,
+  const char *base = xprintf("%s|%s:%d:%d|%s", rel->owner, rel->pos.file ? pos_file(rel->pos)->path : "", rel->pos.line,
                              rel->pos.col, rel->text ? rel->text : "");
   intptr_t nth = (intptr_t)hashmap_get(seen, base);
   hashmap_put(seen, base, (void *)(nth + 1));
@@ -599,17 +599,17 @@ static void csv_json(Scheme *s, Model *m, const char *path, const char *text, Bu
   size_t hlen = eol ? (size_t)(eol - p) : strlen(p);
   if (hlen && p[hlen - 1] == '\r') hlen--;
   const char *h = xstrndup(p, hlen);
-  if (!*h) error_at((Pos){sf, 1, 1}, "the CSV has no header line (the first line names the columns: t,x,...)");
+  if (!*h) error_at(pos_at(sf, 1, 1), "the CSV has no header line (the first line names the columns: t,x,...)");
   for (const char *q = h;;) {
     size_t n = strcspn(q, ",");
     const char *name = xstrndup(q, n);
     while (*name == ' ') name++;
-    if (!*name) error_at((Pos){sf, 1, (int)(q - h) + 1}, "column %d of the CSV has no name", cols.len + 1);
+    if (!*name) error_at(pos_at(sf, 1, (int)(q - h) + 1), "column %d of the CSV has no name", cols.len + 1);
     if (m && !(cols.len == 0 && strcmp(name, "t") == 0 && m->kind == TASK_TRANSIENT) && column_var(m, &names, name) < 0) {
       Buf want = {0};
       if (m->kind == TASK_TRANSIENT) buf_puts(&want, "t");
       for (int i = 0; i < m->nfinds; i++) buf_printf(&want, "%s%s", want.len ? "," : "", m->find_names[i]);
-      error_at((Pos){sf, 1, (int)(q - h) + 1}, "column '%s' of the CSV is not a variable of task '%s' (its results have the columns %s%s)",
+      error_at(pos_at(sf, 1, (int)(q - h) + 1), "column '%s' of the CSV is not a variable of task '%s' (its results have the columns %s%s)",
                name, m->task->name, m->sweep_param >= 0 ? "of the swept variable and " : "", want.data ? want.data : "");
     }
     vec_push(&cols, name);
@@ -618,7 +618,7 @@ static void csv_json(Scheme *s, Model *m, const char *path, const char *text, Bu
   }
   int nc = cols.len;
   if (m && m->kind == TASK_TRANSIENT && strcmp(cols.data[0], "t") != 0)
-    error_at((Pos){sf, 1, 1}, "the CSV's first column is '%s', but the results of the transient '%s' begin with the time t",
+    error_at(pos_at(sf, 1, 1), "the CSV's first column is '%s', but the results of the transient '%s' begin with the time t",
              cols.data[0], m->task->name);
   VEC(double) vals = {0};
   int nrows = 0, line = 1;
@@ -633,7 +633,7 @@ static void csv_json(Scheme *s, Model *m, const char *path, const char *text, Bu
       errno = 0;
       double x = strtod(q, &stop);
       if (stop == q || (stop < end && *stop != ',') || (j == nc - 1 && stop != end) || (j < nc - 1 && stop >= end))
-        error_at((Pos){sf, line + 1, (int)(q - p) + 1},
+        error_at(pos_at(sf, line + 1, (int)(q - p) + 1),
                  "row %d of the CSV does not have %d numbers, one for each column of its header (%s ...)", nrows + 1, nc, cols.data[0]);
       vec_push(&vals, x);
       q = stop + 1;
@@ -641,7 +641,7 @@ static void csv_json(Scheme *s, Model *m, const char *path, const char *text, Bu
     nrows++;
     p = e ? e + 1 : end;
   }
-  if (!nrows) error_at((Pos){sf, 1, 1}, "the CSV has a header but no rows");
+  if (!nrows) error_at(pos_at(sf, 1, 1), "the CSV has a header but no rows");
   int stride = nrows > MAXROWS ? (nrows + MAXROWS - 1) / MAXROWS : 1;
   buf_puts(b, "{\"file\":");
   jstr(b, path);
@@ -1182,7 +1182,7 @@ View *view_build(Program *prog, const ViewOpts *o) {
   Task *open = o->task ? find_task(prog, o->task, main_file) : NULL;
   for (int i = 0; i < prog->tasks.len; i++) {
     Task *t = prog->tasks.data[i];
-    if (t->pos.file != main_file) continue;
+    if (pos_file(t->pos) != main_file) continue;
     VTask vt = {0};
     plan_into(v, &vt, t, o->run && (!open || open == t), NULL, 0);
     vec_push(&v->tasks, vt);
@@ -1300,7 +1300,7 @@ const char *view_page(Program *prog, const ViewOpts *o) {
  * and plot, comments left out. */
 static bool task_source(Task *t, Buf *on, StrVec *stmts) {
   if (!t->pos.file) return false;
-  const char *p = t->pos.file->text;
+  const char *p = pos_file(t->pos)->text;
   for (int l = 1; l < t->pos.line && *p; p++)
     if (*p == '\n') l++;
   p += t->pos.col - 1;
