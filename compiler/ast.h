@@ -271,6 +271,10 @@ typedef struct Program {
 Program *parse_program(const char **paths, int npaths);
 /* Parse one more file into prog (used by parse_program and tests). */
 void parse_file_into(Program *prog, SrcFile *f);
+/* The classes' members, their expressions and references (the tree pool,
+ * util.h) given back: nothing reads them once the last task is flattened and
+ * checked in units; the classes stay, with no members. */
+void program_drop_bodies(Program *prog);
 
 /* Debug / test aid: the expression as nutc source text (fully parenthesised
  * where needed), e.g. "(a + b)*c". */

@@ -123,6 +123,7 @@ static Plan *plan_for(Args *a, Program *prog) {
   Task *t = find_task(prog, a->task, main_file(prog));
   Model *m = flatten_checked(prog, t);
   check_methods(m);
+  program_drop_bodies(prog);   /* the one task is flat: the plan and the C need only the model */
   phase("flatten");
   Plan *p = plan_task(m);
   lindiff_emit(p);   /* a linear or frequency task's exact derivatives (for emit_c) */

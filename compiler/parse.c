@@ -49,6 +49,12 @@ static TypeRef *type_ref(Parser *P);
  * Parsing functions keep the tokens they need later (a keyword for its
  * position and doc, a name) as copies: P->tok changes with every advance. */
 
+/* Where the nodes of class bodies go: the tree pool (util.h), which main.c
+ * gives back once the task is flattened; tasks, names and texts stay in the
+ * arena (a model keeps those). */
+static bool in_class_body;
+static void *node_alloc(size_t size) { return in_class_body ? tree_alloc(size) : xalloc(size); }
+
 static bool equal(const Token *t, TokenId id) { return t->id == id; }
 
 static bool at(Parser *P, TokenId id) { return P->tok.id == id; }
@@ -264,7 +270,7 @@ static Ref ref(Parser *P, const char *what) {
     what = "name after '.'";
   } while (consume(P, TOK_DOT));
   if (segs.data) { r.segs = segs.data; r.nsegs = segs.len; return r; }
-  r.segs = xalloc(sizeof *r.segs * (size_t)nfirst);
+  r.segs = node_alloc(sizeof *r.segs * (size_t)nfirst);
   memcpy(r.segs, first, sizeof *r.segs * (size_t)nfirst);
   r.nsegs = nfirst;
   return r;
@@ -301,7 +307,7 @@ static void append_outputs(Parser *P, const char *what, Ref **list, UnitSpec **u
 /* ---- expressions -------------------------------------------------------------- */
 
 static Expr *new_expr(ExprKind kind, Pos pos) {
-  Expr *e = xalloc(sizeof *e);
+  Expr *e = node_alloc(sizeof *e);
   e->kind = kind;
   e->pos = pos;
   e->height = 1;
@@ -387,7 +393,7 @@ static Expr *call(Parser *P, Ref callee) {
   leave(P);
   if (n > 4) e->args = many.data;
   else if (n) {
-    e->args = xalloc(sizeof *e->args * (size_t)n);
+    e->args = node_alloc(sizeof *e->args * (size_t)n);
     memcpy(e->args, few, sizeof *e->args * (size_t)n);
   }
   e->nargs = n;
@@ -568,7 +574,7 @@ static Mod mod(Parser *P) {
 
 /* type = Name [ "(" [ mod {, mod} ] ")" ] */
 static TypeRef *type_ref(Parser *P) {
-  TypeRef *t = xalloc(sizeof *t);
+  TypeRef *t = node_alloc(sizeof *t);
   Token name = expect_name(P, "class name");
   t->name = name.text;
   t->pos = name.pos;
@@ -590,7 +596,7 @@ static TypeRef *type_ref(Parser *P) {
 /* ---- class members ------------------------------------------------------------- */
 
 static Member *new_member(MemberKind kind, Pos pos, const char *doc) {
-  Member *m = xalloc(sizeof *m);
+  Member *m = node_alloc(sizeof *m);
   m->kind = kind;
   m->pos = pos;
   m->doc = doc;
@@ -670,7 +676,7 @@ static void alias_decl(Parser *P, const char *doc, MemberVec *out) {
     } else {
       bool was = P->unit_may_follow;
       P->unit_may_follow = true;
-      m->refs = xalloc(sizeof *m->refs);
+      m->refs = node_alloc(sizeof *m->refs);
       m->refs[0] = ref(P, "variable name or '('");
       m->nrefs = 1;
       P->unit_may_follow = was;
@@ -967,7 +973,9 @@ static void class_decl(Parser *P, const Token *kw) {
     c->nsupers = supers.len;
   }
   Token lbrace = expect(P, TOK_LBRACE, "to begin the class body");
+  in_class_body = true;
   c->nmembers = member_list(P, &lbrace, &c->members);
+  in_class_body = false;
   if (prev) return;
   hashmap_put(&P->prog->class_by_name, c->name, c);
   vec_push(&P->prog->classes, c);
@@ -1163,6 +1171,7 @@ void parse_file_into(Program *prog, SrcFile *f) {
   vec_push(&prog->files, f);
   add_c_beside(prog, f);
   int errors_before = nutc_error_count;
+  in_class_body = false;   /* an error may have unwound from a class body */
   Parser P = {.prog = prog, .file = f};
   lex_init(&P.lex, f);
   lex_next(&P.lex, &P.tok);
@@ -1170,6 +1179,16 @@ void parse_file_into(Program *prog, SrcFile *f) {
   /* Errors that came with notes (duplicates) did not unwind. */
   int errors = nutc_error_count - errors_before;
   if (errors) nutc_unwind();
+}
+
+void program_drop_bodies(Program *prog) {
+  for (int i = 0; i < prog->classes.len; i++) {
+    Class *c = prog->classes.data[i];
+    xfree(c->members);   /* a long list's pages go back */
+    c->members = NULL;
+    c->nmembers = 0;
+  }
+  tree_release();
 }
 
 Program *parse_program(const char **paths, int npaths) {

@@ -25,7 +25,7 @@ typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[];
  * back whole (scratch_release) when what it built there is dead. */
 typedef struct Pool { Block *blocks; size_t block; } Pool;
 #define FIRST_BLOCK ((size_t)1 << 16)   /* blocks grow to 64 MiB with the pool */
-static Pool heap = {NULL, FIRST_BLOCK}, scratch = {NULL, FIRST_BLOCK};
+static Pool heap = {NULL, FIRST_BLOCK}, scratch = {NULL, FIRST_BLOCK}, tree = {NULL, FIRST_BLOCK};
 
 typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
 static Big *bigs;
@@ -121,6 +121,8 @@ void *xalloc(size_t size) {
 
 void *scratch_alloc(size_t size) { return pool_alloc(&scratch, align8(size)); }
 void scratch_release(void) { pool_free(&scratch); }
+void *tree_alloc(size_t size) { return pool_alloc(&tree, align8(size)); }
+void tree_release(void) { pool_free(&tree); }
 
 /* old held at least oldn elements; when oldn*elem >= BIG it is a Big chunk
  * (every request that large is one) and is grown in place. */
@@ -194,6 +196,7 @@ SrcFile *pos_file(Pos p) { return p.file && p.file <= pos_files.len ? pos_files.
 void arena_free_all(void) {
   pool_free(&heap);
   pool_free(&scratch);
+  pool_free(&tree);
   while (bigs) { Big *n = bigs->next; munmap(bigs, bigs->size + sizeof(Big)); bigs = n; }
   arena_bytes = 0;
   oom_pos = (Pos){0};   /* its file and words were in the arena */

@@ -31,6 +31,11 @@ size_t arena_held(void);                   /* bytes the arena holds (NUTC_TIMES)
  * back at once, arena_free_all too. */
 void *scratch_alloc(size_t size);
 void scratch_release(void);
+/* Zeroed memory from a third pool, for the nodes of the classes' bodies
+ * (parse.c): tree_release gives it all back once no pass will read them
+ * again (main.c, when the one task is flattened), arena_free_all too. */
+void *tree_alloc(size_t size);
+void tree_release(void);
 
 /* Growable array of T: declare `VEC(T) v = {0};`, push with vec_push. */
 #define VEC(T) struct { T *data; int len, cap; }
