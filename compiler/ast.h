@@ -64,6 +64,8 @@ typedef struct Lexer {
  * subject to fit algorithm.  (der, pre, time, sweep, step... are identifiers.)
  * Punctuators: ( ) [ ] { } , ; : . .. = -> + - * / ^ < <= > >= == != */
 void lex_init(Lexer *L, SrcFile *f);
+/* The same, at a place already lexed once: at, on line (an equation read again). */
+void lex_init_at(Lexer *L, SrcFile *f, const char *at, int line);
 void lex_next(Lexer *L, Token *t);     /* TK_EOF at the end, and again after it */
 /* Right after a `[` that opens a unit: its text up to the `]` on the same
  * line, as a TK_STR token (blanks trimmed); the lexer moves past the `]`. */
@@ -191,8 +193,10 @@ struct Member {
     };
     struct { const char **fparams; int nfparams; };   /* FUN */
     struct {            /* EQ: lhs = rhs; FOR: lo (lhs) .. hi (rhs) { body } */
-      Expr *lhs, *rhs;
+      Expr *lhs, *rhs;  /* EQ in a class body: NULL but while eq_sides has them (below) */
       Member **body; int nbody;
+      int src_line;     /* EQ: where lhs starts, its line and its place in the file's text */
+      const char *src;
     };
     struct {            /* METHOD: rel [subs], ins -> outs { fn } */
       Subtask *subs;
@@ -269,6 +273,16 @@ typedef struct Program {
  * to the using file, then along NUTPATH, colon separated).  Errors are fatal
  * (error_at).  Duplicate class or task names are errors. */
 Program *parse_program(const char **paths, int npaths);
+/* The sides of an equation of a class body (M_EQ) are not kept by the
+ * parse, only where they start: 10^6 equations would hold 10^6 trees.
+ * eq_sides parses them again into mb->lhs, mb->rhs: for good (the tree
+ * pool: a class with many instances, a `for`'s body), or, once, for_now,
+ * until eq_done gives them back (a class instantiated once).  It returns
+ * whether eq_done is due (false: they were there already).  An equation
+ * outside a class body (tests) keeps its sides. */
+bool eq_sides(Member *mb, bool for_now);
+void eq_done(Member *mb);
+
 /* Parse one more file into prog (used by parse_program and tests). */
 void parse_file_into(Program *prog, SrcFile *f);
 /* The classes' members, their expressions and references (the tree pool,

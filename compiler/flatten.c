@@ -88,6 +88,8 @@ struct Inst {
   ClassSyms *cs;       /* its class's names */
   Sym *syms;           /* by cs->index */
   VEC(Member *) members;
+  bool alone;          /* the only instance of its class, which has no supers and is none:
+                          its equations are read once (eq_sides for now) */
 };
 
 /* Loop variables and function arguments while resolving an expression. */
@@ -124,11 +126,13 @@ typedef struct Flat {
   /* Values of params and start values by syntax node and scope: the
    * elements of a component array share their modifications' values */
   struct { const Expr *key; const Inst *scope; FExpr *val; } values[1 << 12];
+  bool leaf_once; FExpr *no_leaf;   /* an equation read for now: its leaves are not kept */
   VEC(int) conn_l, conn_r; bool conn_busy;   /* flatten_eq's scratch */
   IdList port_ids;          /* record_ports' scratch */
 } Flat;
 
 static FExpr **leaf_slot(Flat *F, const Expr *e) {
+  if (F->leaf_once) { F->no_leaf = NULL; return &F->no_leaf; }   /* e goes with its equation */
   size_t h = (size_t)(((uintptr_t)e * 0x9E3779B97F4A7C15ull) >> 50) & ((1u << 14) - 1);
   if (F->leaves[h].key != e) { F->leaves[h].key = e; F->leaves[h].val = NULL; }
   return &F->leaves[h].val;
@@ -1230,8 +1234,13 @@ static void flatten_for(Flat *F, Member *mb, Inst *in, Env *env) {
 static void flatten_members(Flat *F, Member **mbs, int n, Inst *in, Env *env) {
   for (int i = 0; i < n; i++) {
     Member *mb = mbs[i];
-    if (mb->kind == M_EQ) flatten_eq(F, mb, in, env);
-    else if (mb->kind == M_METHOD) flatten_method(F, mb, in, env);
+    if (mb->kind == M_EQ) {
+      bool once = eq_sides(mb, !env && in->alone), was = F->leaf_once;
+      F->leaf_once = was || once;
+      flatten_eq(F, mb, in, env);
+      F->leaf_once = was;
+      if (once) eq_done(mb);
+    } else if (mb->kind == M_METHOD) flatten_method(F, mb, in, env);
     else if (mb->kind == M_FOR) flatten_for(F, mb, in, env);
   }
 }
@@ -1274,9 +1283,42 @@ static void unite_derivatives(Model *m) {
   }
 }
 
+static void mark_supers(Flat *F, Class *c, HashMap *uses, int depth) {
+  for (int i = 0; i < c->nsupers && depth < MAX_INST_DEPTH; i++) {
+    Class *s = lookup_class(F, &c->supers[i]);
+    if ((intptr_t)hashmap_get(uses, s->name) == 2) continue;   /* marked, with its own supers (diamonds: once) */
+    hashmap_put(uses, s->name, (void *)(intptr_t)2);   /* a super: read for each subclass */
+    mark_supers(F, s, uses, depth + 1);
+  }
+}
+
+/* Which instances are alone (Inst.alone): counted by class, consecutive
+ * instances (an array's elements) at once. */
+static void mark_alone(Flat *F) {
+  HashMap uses = {0}, seen = {0};
+  for (int i = 0, run = 0; i < F->insts.len; i++) {
+    Class *c = F->insts.data[i]->cls;
+    run++;
+    if (i + 1 < F->insts.len && F->insts.data[i + 1]->cls == c) continue;
+    hashmap_put(&uses, c->name, (void *)((intptr_t)hashmap_get(&uses, c->name) + run));
+    run = 0;
+  }
+  for (int i = 0; i < F->insts.len; i++) {
+    Class *c = F->insts.data[i]->cls;
+    if (!c->nsupers || hashmap_get(&seen, c->name)) continue;
+    hashmap_put(&seen, c->name, c);
+    mark_supers(F, c, &uses, 0);
+  }
+  for (int i = 0; i < F->insts.len; i++) {
+    Inst *in = F->insts.data[i];
+    in->alone = !in->cls->nsupers && (intptr_t)hashmap_get(&uses, in->cls->name) == 1;
+  }
+}
+
 static void flatten_tree(Flat *F) {
   force_all(F);
   resolve_values(F);
+  mark_alone(F);
   for (int i = 0; i < F->insts.len; i++) {
     Inst *in = F->insts.data[i];
     flatten_members(F, in->members.data, in->members.len, in, NULL);

@@ -311,12 +311,31 @@ static void end_of_file(Lexer *L, Token *t) {
 }
 
 void lex_init(Lexer *L, SrcFile *f) {
+  /* the fixed spellings interned once an arena (an equation read again
+   * starts a lexer: 10^6 of them) */
+  static const char *spelled[TOK_COUNT];
+  static unsigned spelled_gen;
+  static bool have_spelled;
   *L = (Lexer){.file = f, .p = f->text, .end = f->text + f->len, .line_start = f->text, .line = 1};
   L->after = pos_at(f, 1, 1);
   L->after_loc = f->text;
-  for (int i = 1; i < TOK_COUNT; i++) L->spelled[i] = intern_str(spellings[i]);
+  if (!have_spelled || spelled_gen != arena_generation()) {
+    for (int i = 1; i < TOK_COUNT; i++) spelled[i] = intern_str(spellings[i]);
+    spelled_gen = arena_generation();
+    have_spelled = true;
+  }
+  memcpy(L->spelled, spelled, sizeof spelled);
   index_spellings();
   if (starts_with(L, "\xef\xbb\xbf")) { L->p += 3; L->line_start = L->p; }  /* UTF-8 BOM */
+}
+
+void lex_init_at(Lexer *L, SrcFile *f, const char *at, int line) {
+  lex_init(L, f);
+  const char *start = at;
+  while (start > L->line_start && start[-1] != '\n') start--;
+  L->p = at;
+  L->line = line;
+  L->line_start = start;
 }
 
 void lex_next(Lexer *L, Token *t) {

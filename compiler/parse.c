@@ -42,6 +42,7 @@ typedef struct Parser {
 } Parser;
 
 static Expr *expr(Parser *P);
+static void drop_held(void);
 static int member_list(Parser *P, const Token *lbrace, Member ***out);
 static TypeRef *type_ref(Parser *P);
 
@@ -49,11 +50,15 @@ static TypeRef *type_ref(Parser *P);
  * Parsing functions keep the tokens they need later (a keyword for its
  * position and doc, a name) as copies: P->tok changes with every advance. */
 
-/* Where the nodes of class bodies go: the tree pool (util.h), which main.c
- * gives back once the task is flattened; tasks, names and texts stay in the
- * arena (a model keeps those). */
-static bool in_class_body;
-static void *node_alloc(size_t size) { return in_class_body ? tree_alloc(size) : xalloc(size); }
+/* Where the nodes go: a class body's to the tree pool (util.h), which main.c
+ * gives back once the task is flattened, the sides of its equations to the
+ * pool of one equation at a time (eq_sides reads them again); a task's, and
+ * names and texts, to the arena (a model keeps those). */
+typedef enum { NODES_ARENA, NODES_TREE, NODES_EQ } NodePool;
+static NodePool nodes_to;
+static void *node_alloc(size_t size) {
+  return nodes_to == NODES_TREE ? tree_alloc(size) : nodes_to == NODES_EQ ? eq_alloc(size) : xalloc(size);
+}
 
 static bool equal(const Token *t, TokenId id) { return t->id == id; }
 
@@ -312,6 +317,36 @@ static Expr *new_expr(ExprKind kind, Pos pos) {
   e->pos = pos;
   e->height = 1;
   return e;
+}
+
+/* e made again where nodes go now (a method's inputs, first read as an
+ * equation's left side into the pool of one equation). */
+static Expr *expr_copy(const Expr *e) {
+  if (!e) return NULL;
+  Expr *c = node_alloc(sizeof *c);
+  *c = *e;
+  switch (e->kind) {
+  case EX_REF: case EX_CALL: case EX_TUPLE:
+    if (e->kind != EX_TUPLE) {
+      c->ref.segs = node_alloc(sizeof *c->ref.segs * (size_t)e->ref.nsegs);
+      for (int i = 0; i < e->ref.nsegs; i++) {
+        c->ref.segs[i] = e->ref.segs[i];
+        c->ref.segs[i].index = expr_copy(e->ref.segs[i].index);
+      }
+    }
+    if (e->nargs) {
+      c->args = node_alloc(sizeof *c->args * (size_t)e->nargs);
+      for (int i = 0; i < e->nargs; i++) c->args[i] = expr_copy(e->args[i]);
+    }
+    break;
+  case EX_UNARY: case EX_BINARY: case EX_IF:
+    c->lhs = expr_copy(e->lhs);
+    c->rhs = expr_copy(e->rhs);
+    c->cond = expr_copy(e->cond);
+    break;
+  default: break;
+  }
+  return c;
 }
 
 /* The passes after parsing walk expressions recursively: a chain of
@@ -746,8 +781,15 @@ static Member *rel_decl(Parser *P, const Token *kw) {
     if (!at(P, TOK_ARROW)) m->ins = method_inputs(P, expr(P), &m->nins);
     method_tail(P, m);
   } else {
+    /* a class body's equation: checked here, its sides read again when a
+     * pass needs them (eq_sides), kept meanwhile as where they start */
+    bool again = nodes_to == NODES_TREE;
+    const char *src = P->tok.loc;
+    int src_line = P->tok.pos.line;
+    if (again) { drop_held(); nodes_to = NODES_EQ; }
     Expr *lhs = expr(P);
     if (at(P, TOK_COMMA) || at(P, TOK_ARROW)) {
+      if (again) { nodes_to = NODES_TREE; lhs = expr_copy(lhs); eq_release(); again = false; }   /* a method's inputs stay */
       m->kind = M_METHOD;
       m->ins = method_inputs(P, lhs, &m->nins);
       method_tail(P, m);
@@ -756,6 +798,13 @@ static Member *rel_decl(Parser *P, const Token *kw) {
       m->rhs = expr(P);
     } else {
       error_at(P->tok.pos, "expected '=' or '->' in relation");
+    }
+    if (again) {
+      nodes_to = NODES_TREE;
+      eq_release();
+      m->lhs = m->rhs = NULL;
+      m->src = src;
+      m->src_line = src_line;
     }
   }
   m->text = end_text(P);
@@ -973,9 +1022,9 @@ static void class_decl(Parser *P, const Token *kw) {
     c->nsupers = supers.len;
   }
   Token lbrace = expect(P, TOK_LBRACE, "to begin the class body");
-  in_class_body = true;
+  nodes_to = NODES_TREE;
   c->nmembers = member_list(P, &lbrace, &c->members);
-  in_class_body = false;
+  nodes_to = NODES_ARENA;
   if (prev) return;
   hashmap_put(&P->prog->class_by_name, c->name, c);
   vec_push(&P->prog->classes, c);
@@ -1171,7 +1220,7 @@ void parse_file_into(Program *prog, SrcFile *f) {
   vec_push(&prog->files, f);
   add_c_beside(prog, f);
   int errors_before = nutc_error_count;
-  in_class_body = false;   /* an error may have unwound from a class body */
+  nodes_to = NODES_ARENA;   /* an error may have unwound from a class body */
   Parser P = {.prog = prog, .file = f};
   lex_init(&P.lex, f);
   lex_next(&P.lex, &P.tok);
@@ -1179,6 +1228,38 @@ void parse_file_into(Program *prog, SrcFile *f) {
   /* Errors that came with notes (duplicates) did not unwind. */
   int errors = nutc_error_count - errors_before;
   if (errors) nutc_unwind();
+}
+
+/* The member whose sides are in the pool of one equation (eq_sides for
+ * now): they go when another's come, also when an error unwound past its
+ * eq_done (nutc_catch: the fuzzer, view). */
+static Member *held;
+static unsigned held_generation;
+
+static void drop_held(void) {
+  if (held && held_generation == arena_generation()) held->lhs = held->rhs = NULL;
+  held = NULL;
+  eq_release();
+}
+
+bool eq_sides(Member *mb, bool for_now) {
+  if (mb->kind != M_EQ || !mb->src || mb->lhs) return false;   /* kept, or there */
+  if (for_now) drop_held();
+  NodePool was = nodes_to;
+  Parser P = {.file = pos_file(mb->pos)};
+  lex_init_at(&P.lex, P.file, mb->src, mb->src_line);
+  lex_next(&P.lex, &P.tok);
+  nodes_to = for_now ? NODES_EQ : NODES_TREE;
+  mb->lhs = expr(&P);
+  expect(&P, TOK_EQ, "in relation");   /* it was there the first time */
+  mb->rhs = expr(&P);
+  nodes_to = was;
+  if (for_now) { held = mb; held_generation = arena_generation(); }
+  return for_now;
+}
+
+void eq_done(Member *mb) {
+  if (held == mb) drop_held();
 }
 
 void program_drop_bodies(Program *prog) {

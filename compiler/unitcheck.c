@@ -588,7 +588,12 @@ static void check_members(Ctx *x, Member **mbs, int n) {
       if (m->type) check_mods(x, m->type, 0);
       else if (m->value) check_value(x, m);
       break;
-    case M_EQ: check_equation(x, m); break;
+    case M_EQ: {   /* its sides read again, for now (a class is checked once) */
+      bool once = eq_sides(m, true);
+      check_equation(x, m);
+      if (once) eq_done(m);
+      break;
+    }
     case M_ALIAS: check_alias(x, m); break;
     case M_FOR: {
       expr_q(x, m->lhs);

@@ -25,7 +25,9 @@ typedef struct Block { struct Block *next; size_t used, cap; max_align_t data[];
  * back whole (scratch_release) when what it built there is dead. */
 typedef struct Pool { Block *blocks; size_t block; } Pool;
 #define FIRST_BLOCK ((size_t)1 << 16)   /* blocks grow to 64 MiB with the pool */
-static Pool heap = {NULL, FIRST_BLOCK}, scratch = {NULL, FIRST_BLOCK}, tree = {NULL, FIRST_BLOCK};
+static Pool heap = {NULL, FIRST_BLOCK}, scratch = {NULL, FIRST_BLOCK}, tree = {NULL, FIRST_BLOCK},
+            eqs = {NULL, FIRST_BLOCK};
+static unsigned generation;
 
 typedef struct Big { struct Big *prev, *next; size_t size; max_align_t data[]; } Big;
 static Big *bigs;
@@ -123,6 +125,22 @@ void *scratch_alloc(size_t size) { return pool_alloc(&scratch, align8(size)); }
 void scratch_release(void) { pool_free(&scratch); }
 void *tree_alloc(size_t size) { return pool_alloc(&tree, align8(size)); }
 void tree_release(void) { pool_free(&tree); }
+void *eq_alloc(size_t size) { return pool_alloc(&eqs, align8(size)); }
+
+void eq_release(void) {   /* no unmapping and mapping again for each of 10^6 equations */
+  while (eqs.blocks && eqs.blocks->next) {
+    Block *b = eqs.blocks;
+    eqs.blocks = b->next;
+    arena_bytes -= b->cap;
+    munmap(b, sizeof(Block) + b->cap);
+  }
+  if (eqs.blocks) {
+    memset(eqs.blocks->data, 0, eqs.blocks->used);
+    eqs.blocks->used = 0;
+  }
+}
+
+unsigned arena_generation(void) { return generation; }
 
 /* old held at least oldn elements; when oldn*elem >= BIG it is a Big chunk
  * (every request that large is one) and is grown in place. */
@@ -197,6 +215,8 @@ void arena_free_all(void) {
   pool_free(&heap);
   pool_free(&scratch);
   pool_free(&tree);
+  pool_free(&eqs);
+  generation++;
   while (bigs) { Big *n = bigs->next; munmap(bigs, bigs->size + sizeof(Big)); bigs = n; }
   arena_bytes = 0;
   oom_pos = (Pos){0};   /* its file and words were in the arena */

@@ -36,6 +36,13 @@ void scratch_release(void);
  * again (main.c, when the one task is flattened), arena_free_all too. */
 void *tree_alloc(size_t size);
 void tree_release(void);
+/* Zeroed memory for one equation's syntax at a time (parse.c reads an
+ * equation's sides again from its text when a pass needs them): eq_release
+ * empties it, keeping its first block for the next. */
+void *eq_alloc(size_t size);
+void eq_release(void);
+/* Counts arena_free_all's: what was interned before a change is gone. */
+unsigned arena_generation(void);
 
 /* Growable array of T: declare `VEC(T) v = {0};`, push with vec_push. */
 #define VEC(T) struct { T *data; int len, cap; }

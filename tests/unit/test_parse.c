@@ -50,6 +50,12 @@ static const char *first_error(const char *text) {
   return xstrdup(line);
 }
 
+/* An equation's sides, which the parse leaves in its text (eq_sides, ast.h). */
+static Member *sides(Member *m) {
+  eq_sides(m, false);
+  return m;
+}
+
 static const char *print(const Expr *e) {
   Buf b = {0};
   buf_puts(&b, "");
@@ -174,11 +180,11 @@ static void test_design_classes(Program *p) {
 
   Member *eq = c->members[10];
   check_str("design1 eq text", eq->text, "Q = Cd*A*sqrt(2/oil.rho)*sqrt(p1 - p2)");
-  check_str("design1 eq lhs", print(eq->lhs), "Q");
-  check_str("design1 eq rhs", print(eq->rhs), "(((Cd * A) * sqrt((2 / oil.rho))) * sqrt((p1 - p2)))");
+  check_str("design1 eq lhs", print(sides(eq)->lhs), "Q");
+  check_str("design1 eq rhs", print(sides(eq)->rhs), "(((Cd * A) * sqrt((2 / oil.rho))) * sqrt((p1 - p2)))");
   check_true("design1 eq pos is rel", eq->pos.line == 12 && eq->pos.col == 3, "rel at 12:3");
-  check_str("design1 der", print(c->members[11]->lhs), "(m * der(v))");
-  check_str("design1 connection", print(c->members[12]->lhs), "seg[1].left");
+  check_str("design1 der", print(sides(c->members[11])->lhs), "(m * der(v))");
+  check_str("design1 connection", print(sides(c->members[12])->lhs), "seg[1].left");
 
   Member *m = c->members[13];
   check_str("design1 method ins", refs_text(m->ins, m->nins), "p1, p2");
@@ -288,7 +294,7 @@ static void test_design_block2(void) {
                      "((rho15 / (1 + (alfa * (T - 15)))) * (1 + (p / E(p))))");
   Class *el = class_named(p, "Elastance");
   Member *rel = el ? el->members[el->nmembers - 1] : NULL;
-  check_str("design2 component fun call", rel ? print(rel->rhs) : NULL, "((oil.E(p) / V) * Q)");
+  check_str("design2 component fun call", rel ? print(sides(rel)->rhs) : NULL, "((oil.E(p) / V) * Q)");
   Class *dr = class_named(p, "Drive");
   Member *ver = member_named(dr, "ver");
   check_true("design2 bound component", ver && ver->type && ver->type->nmods == 2, "ver: Elastance(oil = oil, V = 2e-4)");
@@ -519,15 +525,15 @@ static void test_member_forms(void) {
   check_true("two subtasks", two->nsubs == 2 && two->subs[0].nins == 2 && two->subs[0].nouts == 2 &&
              two->nins == 2 && two->nouts == 2, "[a, b -> c, d], [e -> f], g, h -> i, j");
   check_str("two subtasks text", two->text, "[a, b -> c, d], [e -> f], g, h -> i, j { two_subs }");
-  check_str("tuple equation", print(c->members[6]->lhs), "(a, b)");
-  check_str("if equation", print(c->members[7]->rhs), "(if (t < 1) then 0 else 1)");
+  check_str("tuple equation", print(sides(c->members[6])->lhs), "(a, b)");
+  check_str("if equation", print(sides(c->members[7])->rhs), "(if (t < 1) then 0 else 1)");
   check_true("fun without params", c->members[8]->kind == M_FUN && c->members[8]->nfparams == 0, "zero()");
   check_true("fun two params", c->members[9]->nfparams == 2, "hyp(a, b)");
   Member *outer = c->members[10];
   check_true("nested for", outer->nbody == 2 && outer->body[0]->kind == M_FOR && outer->body[0]->nbody == 1 &&
              outer->body[1]->kind == M_PARAM, "for { for { rel } param }");
   if (outer->nbody == 2 && outer->body[0]->nbody == 1)
-    check_str("nested for ref", print(outer->body[0]->body[0]->lhs), "m[i].c[j]");
+    check_str("nested for ref", print(sides(outer->body[0]->body[0])->lhs), "m[i].c[j]");
   check_true("use c in class", c->members[11]->kind == M_USE_C && strcmp(c->members[11]->name, "helpers.c") == 0 &&
              c->members[11]->path, "M_USE_C");
   check_true("use c recorded", p->cfiles.len == 1 && strstr(p->cfiles.data[0], "helpers.c"), "cfiles");
