@@ -78,7 +78,7 @@ static Inst *sym_scope(const Sym *s) {
 /* The names a class declares (with its supers'), once per class: name →
  * index + 1 into each instance's array of symbols, and the symbols as
  * declared, which every instance starts from. */
-typedef struct ClassSyms { HashMap index; Sym *init; int n; } ClassSyms;
+typedef struct ClassSyms { HashMap index; Sym *init; int n; bool taken; } ClassSyms;
 
 struct Inst {
   const char *path;
@@ -503,8 +503,13 @@ static void declare_members(Flat *F, Inst *in) {
     hashmap_put(&F->class_syms, in->cls->name, cs);
   }
   in->cs = cs;
-  in->syms = scratch_alloc(sizeof(Sym) * (size_t)(cs->n + 1));
-  memcpy(in->syms, cs->init, sizeof(Sym) * (size_t)cs->n);
+  if (!cs->taken) {   /* the first instance takes the symbols as declared (a class of 10^6 vars: 40 MB) */
+    in->syms = cs->init;
+    cs->taken = true;
+  } else {            /* the others copy what the first leaves as declared: kind and declaration */
+    in->syms = scratch_alloc(sizeof(Sym) * (size_t)(cs->n + 1));
+    for (int i = 0; i < cs->n; i++) in->syms[i] = (Sym){.kind = cs->init[i].kind, .decl = cs->init[i].decl};
+  }
   for (int i = 0; i < cs->n; i++) {
     Sym *s = &in->syms[i];
     s->owner = in;
