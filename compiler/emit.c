@@ -1068,6 +1068,16 @@ static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s) {
   }
 }
 
+/* Statements one per variable, parameter or step of a big model (start
+ * values, derived parameters, the steps) go a chunk at a time, not all at once (a peak of
+ * their own: 280 MB at 10^6 variables); the chunks are big, so that only a
+ * run of more than 2^17 statements becomes loops of that length. */
+static void big_chunk(Emit *E, StmtVec *st, Buf *b, const char *indent) {
+  if (st->len < (1 << 17)) return;
+  emit_stmts(E, b, indent, st->data, st->len);
+  st->len = 0;
+}
+
 static void emit_steps(Emit *E, Buf *b, Step **plan_order, int n, const char *indent) {
   StmtVec st = {0};
   Step **steps = malloc(sizeof *steps * (size_t)(n + 1));
@@ -1077,6 +1087,7 @@ static void emit_steps(Emit *E, Buf *b, Step **plan_order, int n, const char *in
     Step *s = steps[i];
     if (s->kind == ST_ASSIGN && s->expr) stmt_push(&st, assign_stmt(E, s));
     else stmt_push(&st, ((Stmt){.step = s}));
+    big_chunk(E, &st, b, indent);
   }
   emit_stmts(E, b, indent, st.data, st.len);
   stmts_free(&st);
@@ -1149,16 +1160,6 @@ void emit_check_params(Model *m) {
   for (int i = 0; i < np; i++) visit_param(m, i, order, state, &n);
 }
 
-/* Statements one per variable or parameter of a big model (start values,
- * derived parameters) go a chunk at a time, not all at once (a peak of
- * their own: 280 MB at 10^6 variables); the chunks are big, so that only a
- * run of more than 2^17 statements becomes loops of that length. */
-static void big_chunk(Emit *E, StmtVec *st, Buf *b) {
-  if (st->len < (1 << 17)) return;
-  emit_stmts(E, b, "  ", st->data, st->len);
-  st->len = 0;
-}
-
 static void emit_params(Emit *E) {
   Model *m = E->m;
   FILE *out = E->out;
@@ -1201,7 +1202,7 @@ static void emit_params(Emit *E) {
     char *x = expr_text(E, p->value);
     push_line(&st, p->name, "if (!in->pset[%d]) P[%d] = %s;", order[k], order[k], x);
     free(x);
-    big_chunk(E, &st, &b);
+    big_chunk(E, &st, &b, "  ");
   }
   emit_stmts(E, &b, "  ", st.data, st.len);
   E->in_derive = false;
@@ -1409,13 +1410,13 @@ static void emit_start(Emit *E) {
     char *x = expr_text(E, m->vars.data[v].start);
     push_line(&st, NULL, "V[%d] = %s;", v, x);
     free(x);
-    big_chunk(E, &st, &b);
+    big_chunk(E, &st, &b, "  ");
   }
   emit_stmts(E, &b, "  ", st.data, st.len);   /* no run goes on into the copies below: the same code */
   st.len = 0;
   for (int i = 0; i < E->p->nstates; i++) {
     push_line(&st, NULL, "y[%d] = V[%d];", i, E->p->states[i]);
-    big_chunk(E, &st, &b);
+    big_chunk(E, &st, &b, "  ");
   }
   if (E->transient && E->p->nstates && E->p->nstates <= STATE_NAMED) {   /* a start value that is no number, in words */
     emit_stmts(E, &b, "  ", st.data, st.len);
