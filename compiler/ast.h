@@ -168,11 +168,21 @@ typedef struct Subtask {
   Pos pos;
 } Subtask;
 
+/* METHOD: rel [subs], ins -> outs { fn } (few: out of the member) */
+typedef struct MethodDecl {
+  Subtask *subs;
+  Ref *ins, *outs;
+  int nsubs, nins, nouts;
+  const char *fn;       /* C function name, or a runtime procedure (wegstein) */
+  Pos fn_pos;
+} MethodDecl;
+
 typedef struct Member Member;
-/* 120 bytes: the fields of each kind share storage (a union), so that only
- * the kind's own fields may be read. */
+/* 88 bytes (a big class has 10^6): the fields of each kind share storage
+ * (a union), so that only the kind's own fields may be read. */
 struct Member {
   MemberKind kind;
+  int src_line;         /* EQ: the line of src (below) */
   Pos pos;              /* declarators: the name; EQ/METHOD/FOR/FUN: the keyword */
   const char *doc;      /* doc comment before the member, or NULL */
   const char *name;     /* PARAM VAR ALIAS FUN FOR(loop variable); USE_C: the file as written */
@@ -194,21 +204,16 @@ struct Member {
     struct { const char **fparams; int nfparams; };   /* FUN */
     struct {            /* EQ: lhs = rhs; FOR: lo (lhs) .. hi (rhs) { body } */
       Expr *lhs, *rhs;  /* EQ in a class body: NULL but while eq_sides has them (below) */
-      Member **body; int nbody;
-      int src_line;     /* EQ: where lhs starts, its line and its place in the file's text */
-      const char *src;
+      union {
+        struct { Member **body; int nbody; };   /* FOR */
+        const char *src;   /* EQ: where lhs starts in the file's text (on line src_line) */
+      };
     };
-    struct {            /* METHOD: rel [subs], ins -> outs { fn } */
-      Subtask *subs;
-      Ref *ins, *outs;
-      int nsubs, nins, nouts;
-      const char *fn;   /* C function name, or a runtime procedure (wegstein) */
-      Pos fn_pos;
-    };
+    MethodDecl *meth;   /* METHOD */
     const char *path;   /* USE_C: the C file's resolved path */
   };
 };
-_Static_assert(sizeof(void *) != 8 || sizeof(Member) <= 120, "Member grew");
+_Static_assert(sizeof(void *) != 8 || sizeof(Member) <= 88, "Member grew");
 
 typedef struct Class {
   const char *name;

@@ -1184,33 +1184,34 @@ static bool is_c_identifier(const char *s) {
 }
 
 static void flatten_method(Flat *F, Member *mb, Inst *in, Env *env) {
+  MethodDecl *md = mb->meth;
   FRel r = {0};
   r.kind = REL_METHOD; r.pos = mb->pos; r.text = mb->text; r.owner = in->path;
   r.meth = xalloc(sizeof *r.meth);
-  r.meth->fn = mb->fn; r.meth->fn_pos = mb->fn_pos;
-  if (!is_c_identifier(mb->fn)) error_at(mb->fn_pos, "'%s' is not a C function name", mb->fn);
-  r.meth->nins = mb->nins;
-  r.meth->ins = xalloc(sizeof(FExpr *) * (size_t)(mb->nins ? mb->nins : 1));
-  for (int i = 0; i < mb->nins; i++) {
-    Target t = resolve_ref(F, &mb->ins[i], in, env);
-    if (t.kind != T_VAR && t.kind != T_PARAM) error_at(ref_pos(&mb->ins[i]), "a method's input must be a variable or a parameter");
-    Expr tmp = {.kind = EX_REF, .ref = mb->ins[i], .pos = ref_pos(&mb->ins[i])};
+  r.meth->fn = md->fn; r.meth->fn_pos = md->fn_pos;
+  if (!is_c_identifier(md->fn)) error_at(md->fn_pos, "'%s' is not a C function name", md->fn);
+  r.meth->nins = md->nins;
+  r.meth->ins = xalloc(sizeof(FExpr *) * (size_t)(md->nins ? md->nins : 1));
+  for (int i = 0; i < md->nins; i++) {
+    Target t = resolve_ref(F, &md->ins[i], in, env);
+    if (t.kind != T_VAR && t.kind != T_PARAM) error_at(ref_pos(&md->ins[i]), "a method's input must be a variable or a parameter");
+    Expr tmp = {.kind = EX_REF, .ref = md->ins[i], .pos = ref_pos(&md->ins[i])};
     r.meth->ins[i] = resolve_expr(F, &tmp, in, env);
   }
-  r.meth->nouts = mb->nouts;
-  r.meth->outs = var_list(F, mb->outs, mb->nouts, in, env, "a method's output");
-  r.meth->nsubs = mb->nsubs;
-  r.meth->subs = xalloc(sizeof(FSub) * (size_t)(mb->nsubs ? mb->nsubs : 1));
-  for (int i = 0; i < mb->nsubs; i++) {
-    Subtask *st = &mb->subs[i];
+  r.meth->nouts = md->nouts;
+  r.meth->outs = var_list(F, md->outs, md->nouts, in, env, "a method's output");
+  r.meth->nsubs = md->nsubs;
+  r.meth->subs = xalloc(sizeof(FSub) * (size_t)(md->nsubs ? md->nsubs : 1));
+  for (int i = 0; i < md->nsubs; i++) {
+    Subtask *st = &md->subs[i];
     r.meth->subs[i].nins = st->nins;
     r.meth->subs[i].ins = var_list(F, st->ins, st->nins, in, env, "a subtask's input");
     r.meth->subs[i].nouts = st->nouts;
     r.meth->subs[i].outs = var_list(F, st->outs, st->nouts, in, env, "a subtask's output");
   }
-  if (strcmp(mb->fn, "wegstein") == 0) {
-    if (mb->nsubs != 1 || r.meth->subs[0].nins != r.meth->subs[0].nouts || mb->nins != r.meth->subs[0].nins || mb->nouts != mb->nins)
-      error_at(mb->fn_pos, "wegstein needs one subtask [x -> g] with as many outputs as inputs, "
+  if (strcmp(md->fn, "wegstein") == 0) {
+    if (md->nsubs != 1 || r.meth->subs[0].nins != r.meth->subs[0].nouts || md->nins != r.meth->subs[0].nins || md->nouts != md->nins)
+      error_at(md->fn_pos, "wegstein needs one subtask [x -> g] with as many outputs as inputs, "
                            "start values x0 of the same length, and as many results: rel [x -> g], x0 -> xs { wegstein };");
   }
   count_elem(F, mb->pos);

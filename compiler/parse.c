@@ -756,11 +756,11 @@ static Subtask subtask(Parser *P) {
 /* The rest of a method after its subtasks and inputs: "->" outs "{" fn "}". */
 static void method_tail(Parser *P, Member *m) {
   expect(P, TOK_ARROW, "in method");
-  m->outs = ref_list(P, "a variable name in a method's output list", &m->nouts);
+  m->meth->outs = ref_list(P, "a variable name in a method's output list", &m->meth->nouts);
   expect(P, TOK_LBRACE, "before the method's function name");
   Token fn = expect_name(P, "function name");
-  m->fn = fn.text;
-  m->fn_pos = fn.pos;
+  m->meth->fn = fn.text;
+  m->meth->fn_pos = fn.pos;
   expect(P, TOK_RBRACE, "after the method's function name");
 }
 
@@ -771,14 +771,15 @@ static Member *rel_decl(Parser *P, const Token *kw) {
   Member *m = new_member(M_EQ, kw->pos, kw->doc);
   if (at(P, TOK_LBRACKET) || at(P, TOK_ARROW)) {
     m->kind = M_METHOD;
+    m->meth = node_alloc(sizeof *m->meth);
     VEC(Subtask) subs = {0};
     while (at(P, TOK_LBRACKET)) {
       vec_push(&subs, subtask(P));
       if (!consume(P, TOK_COMMA) && !at(P, TOK_ARROW)) error_at(P->tok.pos, "expected ',' or '->' after subtask");
     }
-    m->subs = subs.data;
-    m->nsubs = subs.len;
-    if (!at(P, TOK_ARROW)) m->ins = method_inputs(P, expr(P), &m->nins);
+    m->meth->subs = subs.data;
+    m->meth->nsubs = subs.len;
+    if (!at(P, TOK_ARROW)) m->meth->ins = method_inputs(P, expr(P), &m->meth->nins);
     method_tail(P, m);
   } else {
     /* a class body's equation: checked here, its sides read again when a
@@ -791,7 +792,8 @@ static Member *rel_decl(Parser *P, const Token *kw) {
     if (at(P, TOK_COMMA) || at(P, TOK_ARROW)) {
       if (again) { nodes_to = NODES_TREE; lhs = expr_copy(lhs); eq_release(); again = false; }   /* a method's inputs stay */
       m->kind = M_METHOD;
-      m->ins = method_inputs(P, lhs, &m->nins);
+      m->meth = node_alloc(sizeof *m->meth);
+      m->meth->ins = method_inputs(P, lhs, &m->meth->nins);
       method_tail(P, m);
     } else if (consume(P, TOK_EQ)) {
       m->lhs = lhs;

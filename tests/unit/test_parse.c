@@ -187,22 +187,22 @@ static void test_design_classes(Program *p) {
   check_str("design1 connection", print(sides(c->members[12])->lhs), "seg[1].left");
 
   Member *m = c->members[13];
-  check_str("design1 method ins", refs_text(m->ins, m->nins), "p1, p2");
-  check_str("design1 method outs", refs_text(m->outs, m->nouts), "Q");
-  check_str("design1 method fn", m->fn, "orifice_q");
-  check_true("design1 method fn pos", m->fn_pos.line == 15 && m->fn_pos.col == 21, "fn at 15:21");
+  check_str("design1 method ins", refs_text(m->meth->ins, m->meth->nins), "p1, p2");
+  check_str("design1 method outs", refs_text(m->meth->outs, m->meth->nouts), "Q");
+  check_str("design1 method fn", m->meth->fn, "orifice_q");
+  check_true("design1 method fn pos", m->meth->fn_pos.line == 15 && m->meth->fn_pos.col == 21, "fn at 15:21");
   check_str("design1 method text", m->text, "p1, p2 -> Q { orifice_q }");
 
   Member *w = c->members[14];
-  check_true("design1 subtask", w->nsubs == 1 && w->subs[0].nins == 1 && w->subs[0].nouts == 1,
+  check_true("design1 subtask", w->meth->nsubs == 1 && w->meth->subs[0].nins == 1 && w->meth->subs[0].nouts == 1,
              "one subtask x -> r");
-  if (w->nsubs == 1) {
-    check_str("design1 subtask ins", refs_text(w->subs[0].ins, w->subs[0].nins), "x");
-    check_str("design1 subtask outs", refs_text(w->subs[0].outs, w->subs[0].nouts), "r");
+  if (w->meth->nsubs == 1) {
+    check_str("design1 subtask ins", refs_text(w->meth->subs[0].ins, w->meth->subs[0].nins), "x");
+    check_str("design1 subtask outs", refs_text(w->meth->subs[0].outs, w->meth->subs[0].nouts), "r");
   }
-  check_str("design1 subtask method ins", refs_text(w->ins, w->nins), "x0");
-  check_str("design1 subtask method outs", refs_text(w->outs, w->nouts), "xs");
-  check_str("design1 subtask method fn", w->fn, "wegstein");
+  check_str("design1 subtask method ins", refs_text(w->meth->ins, w->meth->nins), "x0");
+  check_str("design1 subtask method outs", refs_text(w->meth->outs, w->meth->nouts), "xs");
+  check_str("design1 subtask method fn", w->meth->fn, "wegstein");
   check_str("design1 subtask text", w->text, "[x -> r], x0 -> xs { wegstein }");
 
   Member *f = c->members[15];
@@ -518,12 +518,12 @@ static void test_member_forms(void) {
   check_str("alias refs", refs_text(c->members[1]->refs, c->members[1]->nrefs), "x[1], y.z");
   check_str("second alias", c->members[2]->name, "b");
   Member *src = c->members[3];
-  check_true("method without inputs", src->kind == M_METHOD && src->nins == 0 && src->nouts == 1, "-> x");
+  check_true("method without inputs", src->kind == M_METHOD && src->meth->nins == 0 && src->meth->nouts == 1, "-> x");
   Member *ws = c->members[4];
-  check_true("subtask then arrow", ws->kind == M_METHOD && ws->nsubs == 1 && ws->nins == 0, "[a -> b] -> c");
+  check_true("subtask then arrow", ws->kind == M_METHOD && ws->meth->nsubs == 1 && ws->meth->nins == 0, "[a -> b] -> c");
   Member *two = c->members[5];
-  check_true("two subtasks", two->nsubs == 2 && two->subs[0].nins == 2 && two->subs[0].nouts == 2 &&
-             two->nins == 2 && two->nouts == 2, "[a, b -> c, d], [e -> f], g, h -> i, j");
+  check_true("two subtasks", two->meth->nsubs == 2 && two->meth->subs[0].nins == 2 && two->meth->subs[0].nouts == 2 &&
+             two->meth->nins == 2 && two->meth->nouts == 2, "[a, b -> c, d], [e -> f], g, h -> i, j");
   check_str("two subtasks text", two->text, "[a, b -> c, d], [e -> f], g, h -> i, j { two_subs }");
   check_str("tuple equation", print(sides(c->members[6])->lhs), "(a, b)");
   check_str("if equation", print(sides(c->members[7])->rhs), "(if (t < 1) then 0 else 1)");
