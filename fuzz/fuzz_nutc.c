@@ -86,7 +86,7 @@ int LLVMFuzzerTestOneInput(const unsigned char *data, size_t size) {
      * knowledge base) are the same in every run and flattened through its
      * tasks anyway */
     for (int i = 0; i < prog->classes.len; i++) {
-      if (prog->classes.data[i]->pos.file != w.file) continue;
+      if (pos_file(prog->classes.data[i]->pos) != w.file) continue;
       ClassJob j = {prog, prog->classes.data[i]};
       nutc_catch(check_class, &j);
     }

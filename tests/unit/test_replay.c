@@ -26,7 +26,7 @@ static int caught_errors(const char *text, size_t len) {
     errors++;
   } else {
     for (int i = 0; i < w.prog->classes.len; i++) {
-      if (w.prog->classes.data[i]->pos.file != w.file) continue;
+      if (pos_file(w.prog->classes.data[i]->pos) != w.file) continue;
       ClassJob j = {w.prog, w.prog->classes.data[i]};
       errors += nutc_catch(check_class, &j) != 0;
     }
