@@ -1071,8 +1071,9 @@ static void emit_one_step(Emit *E, Buf *b, const char *indent, Step *s) {
 /* Statements one per variable, parameter or step of a big model (start
  * values, derived parameters, the steps) go a chunk at a time, not all at
  * once: 10^6 of them held 280 MB, about 150 bytes each.  A run longer than
- * a chunk (2^15 statements) becomes loops of the chunk's length. */
-enum { BIG_CHUNK = 1 << 15 };
+ * a chunk (2^17 statements) becomes loops of the chunk's length: the
+ * chunks are big, so that this is rare and the C grows little with N. */
+enum { BIG_CHUNK = 1 << 17 };
 static void big_chunk(Emit *E, StmtVec *st, Buf *b, const char *indent) {
   if (st->len < BIG_CHUNK) return;
   emit_stmts(E, b, indent, st->data, st->len);
