@@ -294,6 +294,10 @@ static int cv_failure(cv_run *r, int flag) {
     st = nrt_fail(r->err, NRT_ENAN, r->user.nan_t,
                   "the right-hand side gives NaN/Inf at t = %.17g (CVODE: %s)", r->user.nan_t,
                   flagname);
+  else if (flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE)   /* no step of any size would do */
+    st = nrt_fail(r->err, NRT_ESTEP, t, "step size collapsed at t = %.17g (CVODE: %s, %s)", t, flagname,
+                  flag == CV_ERR_FAILURE ? "the error test failed repeatedly or at the smallest step"
+                                         : "the corrector's Newton iteration failed repeatedly or at the smallest step");
   else
     st = nrt_fail(r->err, NRT_ESUNDIALS, t, "CVODE failed at t = %.17g: %s", t, flagname);
   free(name);

@@ -430,10 +430,29 @@ static int smoothing(Solve *S, const double *x0, double *x, double *xh) {
   return polish(S, x, xh);
 }
 
+/* The solvers number their equations ("equation #3", from 0); a loop
+ * knows them by file:line and text.  msg rewritten in place. */
+static void name_equations(const nrt_loop *L, int n, char *msg, size_t size) {
+  if (!L->resid_names) return;
+  char out[512];
+  size_t len = 0;
+  const char *p = msg, *q;
+  while ((q = strstr(p, "equation #")) != NULL) {
+    char *end;
+    long k = strtol(q + 10, &end, 10);
+    if (end == q + 10 || k < 0 || k >= n) { put(out, sizeof out, &len, "%.*s", (int)(end - p), p); p = end; continue; }
+    put(out, sizeof out, &len, "%.*s%s", (int)(q - p), p, L->resid_names[k]);
+    p = end;
+  }
+  put(out, sizeof out, &len, "%s", p);
+  snprintf(msg, size, "%s", out);
+}
+
 static int stages(Solve *S, double *x, const double *x0, double *xh, double *reached) {
   int n = S->n;
   int st = base(S, S->f, S->ctx, x, S->opts);
   if (!st || !numeric(st)) return st;
+  name_equations(S->L, n, S->err->msg, sizeof S->err->msg);
   snprintf(S->first, sizeof S->first, "%.399s", S->err->msg);
   memcpy(S->xlast, x, sizeof *x * (size_t)n);   /* where the solver itself ended */
   S->dense = n <= DENSE_FALLBACK;

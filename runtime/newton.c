@@ -236,7 +236,7 @@ static int fail_noconv(newton *nw, const char *why) {
   double res = scaled_max(nw->n, nw->D, nw->r, &row);
   return nrt_fail(nw->err, NRT_ENOCONV, NAN,
                   "Newton %s after %ld iterations (scaled residual %.3g, largest in "
-                  "equation #%d: %.6g)",
+                  "equation #%d, where it is %.6g)",
                   why, nw->iterations, res, row, nw->r[row]);
 }
 

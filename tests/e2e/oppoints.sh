@@ -140,3 +140,9 @@ KS='BEGIN { K = 2e-8; G = 1e-12; Q = 4.4e-5; s = (-K + sqrt(K*K + 4*G*Q))/(2*G) 
 expect_near kinsol.domain.p2 "$(csv_get $TEST_OUT/far.csv p2)" "$(awk "$KS"' END { printf "%.17g", 1e7 - s*s }' /dev/null)" 1e-10
 expect_near kinsol.domain.Qo "$(csv_get $TEST_OUT/far.csv Qo)" "$(awk "$KS"' END { printf "%.17g", K*s }' /dev/null)" 1e-10
 expect_true kinsol.domain.alone "$(sed -n 's/^  loop residuals *\([0-9]*\) evaluations.*/\1/p' $TEST_OUT/far.err) <= 60"
+# failures name the equations, not the solvers' slots
+expect_status eqnames.circle 1 "$NUTC" run $D/eqnames.nut -t circle
+expect_grep eqnames.circle_newton_named "largest in .*eqnames.nut:6: x\*x + y\*y = -1 + 0\*z, where it is" $TEST_OUT/last.err
+expect_status eqnames.disjoint 1 "$NUTC" run $D/eqnames.nut -t disjoint
+expect_grep eqnames.disjoint_nan_named "residual of .*eqnames.nut:1[34]: q = .* is NaN/Inf at the start point" $TEST_OUT/last.err
+expect_true eqnames.no_slot_numbers "$(cat $TEST_OUT/last.err | grep -c 'equation #')  == 0"
