@@ -117,24 +117,6 @@ static void buf_index(Buf *b, const char *array, int i) {   /* array[i], without
   buf_puts(b, p);
 }
 
-/* Numbers and parameters only (no variable, no time), memoised in the node. */
-static bool param_only(FExpr *e) {
-  if (!e) return true;
-  if (e->konst) return e->konst > 0;
-  bool k;
-  switch (e->kind) {
-  case FX_NUM: case FX_PARAM: k = true; break;
-  case FX_VAR: case FX_PRE: case FX_TIME: case FX_TABLE: k = false; break;
-  case FX_CALL:
-    k = e->id < FN_STEP;   /* signals read the time */
-    for (int i = 0; i < e->nargs && k; i++) k = param_only(e->args[i]);
-    break;
-  default: k = param_only(e->a) && param_only(e->b) && param_only(fx_cond(e)); break;
-  }
-  e->konst = k ? 1 : -1;
-  return k;
-}
-
 /* The slot in P[] (after the parameters) holding the value of e (with
  * recip, of 1/e). */
 static int cache_slot(Emit *E, const FExpr *e, bool recip) {
@@ -263,7 +245,7 @@ static const char *c_op(OpKind op) {
 
 static void expr(Emit *E, Buf *b, const FExpr *e) {
   Model *m = E->m;
-  if (!E->in_derive && e->kind != FX_NUM && e->kind != FX_PARAM && param_only((FExpr *)e)) {
+  if (!E->in_derive && e->kind != FX_NUM && e->kind != FX_PARAM && fx_param_only((FExpr *)e)) {
     buf_index(b, "P", cache_slot(E, e, false));
     return;
   }
@@ -307,7 +289,7 @@ static void expr(Emit *E, Buf *b, const FExpr *e) {
       buf_putc(b, ')');
       return;
     }
-    if (e->op == OP_DIV && E->recip && !E->in_derive && e->b->kind != FX_NUM && param_only(e->b)) {
+    if (e->op == OP_DIV && E->recip && !E->in_derive && e->b->kind != FX_NUM && fx_param_only(e->b)) {
       /* a divisor of parameters in a relation of many copies: its reciprocal
        * computed once per parameter change (derive), a multiplication here */
       buf_putc(b, '(');
@@ -343,17 +325,11 @@ void emit_fx_c(Model *m, Buf *b, const FExpr *e) {
 }
 
 /* Comparisons become event functions (a - b) so that a switch is located. */
-/* time compared with numbers and parameters: a known switching time, a
- * stop of the integrator rather than an event to search for */
-static bool time_switch(const FExpr *e) {
-  if (e->kind != FX_BINARY || e->op < OP_LT || e->op > OP_NE) return false;
-  return (e->a->kind == FX_TIME && param_only(e->b)) || (e->b->kind == FX_TIME && param_only(e->a));
-}
 
 static void collect_roots(Emit *E, const FExpr *e) {
   if (!e || E->roots.len >= 64 || E->no_roots) return;
-  bool constant = param_only((FExpr *)e->a) && param_only((FExpr *)e->b);
-  if (e->kind == FX_BINARY && e->op >= OP_LT && e->op <= OP_NE && !constant && !time_switch(e))
+  bool constant = fx_param_only((FExpr *)e->a) && fx_param_only((FExpr *)e->b);
+  if (e->kind == FX_BINARY && e->op >= OP_LT && e->op <= OP_NE && !constant && !fx_time_switch(e))
     vec_push(&E->roots, (FExpr *)e);
   collect_roots(E, e->a);
   collect_roots(E, e->b);
@@ -1584,83 +1560,6 @@ static void emit_transient_parts(Emit *E) {
   }
 }
 
-typedef VEC(double) DoubleVec;
-
-/* Times where a given signal jumps: the integrator stops there. */
-/* The value of numbers and parameters at their defaults (a stop found from
- * them is only a place to stop: a parameter changed with -p moves the
- * switch, and event location still finds it). */
-static bool default_value(Model *m, const FExpr *e, double *out, int depth) {
-  double a, b;
-  if (depth > 50) return false;
-  switch (e->kind) {
-  case FX_NUM: *out = e->num; return true;
-  case FX_PARAM: {
-    FParam *p = &m->params.data[e->id];
-    if (p->is_num) { *out = p->num; return true; }
-    return p->value && default_value(m, p->value, out, depth + 1);
-  }
-  case FX_UNARY:
-    if (e->op != OP_NEG || !default_value(m, e->a, &a, depth + 1)) return false;
-    *out = -a;
-    return true;
-  case FX_BINARY:
-    if (e->op > OP_POW || !default_value(m, e->a, &a, depth + 1) || !default_value(m, e->b, &b, depth + 1)) return false;
-    *out = e->op == OP_ADD ? a + b : e->op == OP_SUB ? a - b : e->op == OP_MUL ? a * b : e->op == OP_DIV ? a / b : pow(a, b);
-    return isfinite(*out);
-  default: return false;
-  }
-}
-
-static void push_stop(Model *m, const FExpr *e, DoubleVec *stops) {
-  double v;
-  if (default_value(m, e, &v, 0)) vec_push(stops, v);
-}
-
-/* Times where a signal jumps or a relation switches on the time alone. */
-static void collect_stops(Model *m, const FExpr *e, DoubleVec *stops) {
-  if (!e) return;
-  if (e->kind == FX_CALL) {
-    FExpr **a = e->args;
-    if (e->id == FN_STEP) push_stop(m, a[2], stops);
-    if (e->id == FN_RAMP) { push_stop(m, a[0], stops); push_stop(m, a[1], stops); }
-    double on, width;
-    if (e->id == FN_PULSE && e->nargs == 4 && default_value(m, a[2], &on, 0) && default_value(m, a[3], &width, 0)) {
-      vec_push(stops, on); vec_push(stops, on + width);
-    }
-    for (int i = 0; i < e->nargs; i++) collect_stops(m, e->args[i], stops);
-  }
-  if (time_switch(e)) push_stop(m, e->a->kind == FX_TIME ? e->b : e->a, stops);
-  collect_stops(m, e->a, stops);
-  collect_stops(m, e->b, stops);
-  collect_stops(m, fx_cond(e), stops);
-}
-
-static void collect_rel_stops(Model *m, int rel, DoubleVec *stops) {
-  FRel *r = &m->rels.data[rel];
-  collect_stops(m, r->lhs, stops);
-  collect_stops(m, r->rhs, stops);
-}
-
-static void collect_plan_stops(Model *m, Step **steps, int n, DoubleVec *stops) {
-  for (int i = 0; i < n; i++) {
-    Step *s = steps[i];
-    if (s->kind == ST_LOOP) {
-      collect_plan_stops(m, s->loop->inner, s->loop->ninner, stops);
-      for (int k = 0; k < s->loop->nresid; k++)
-        if (s->loop->resid_var[k] < 0) collect_rel_stops(m, s->loop->resid[k], stops);
-    } else if (s->kind == ST_ASSIGN) {
-      collect_stops(m, s->expr, stops);
-    } else if (s->kind == ST_SOLVE1) {
-      collect_rel_stops(m, s->rel, stops);
-    }
-  }
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 /* CVODE's linear solver follows the Jacobian's structure: a narrow band is
  * factorised as a band; a structure that a band would fill poorly (a ring,
@@ -1705,19 +1604,8 @@ static void emit_model(Emit *E) {
     buf_puts(&b, "};\n");
   }
   DoubleVec stops = {0};
-  if (E->transient) collect_plan_stops(m, p->steps.data, p->steps.len, &stops);
-  if (E->transient)   /* sample() instants after t0: every integrator stops there */
-    for (int i = 0; i < m->samples.len; i++) {
-      double T = m->samples.data[i].period;
-      if ((m->t1 - m->t0)/T > 1e6) error_at(m->vars.data[m->samples.data[i].var].pos, "more than 10^6 sample instants in the transient (the limit): a longer period or a shorter run");
-      for (long k = 1; m->t0 + (double)k*T < m->t1; k++) vec_push(&stops, m->t0 + (double)k*T);
-    }
+  if (E->transient) plan_stops(m, p->steps.data, p->steps.len, &stops);
   if (stops.len) {
-    qsort(stops.data, (size_t)stops.len, sizeof(double), cmp_double);
-    int u = 0;   /* each time once */
-    for (int i = 0; i < stops.len; i++)
-      if (!u || stops.data[i] != stops.data[u - 1]) stops.data[u++] = stops.data[i];
-    stops.len = u;
     buf_printf(&b, "static const double tstops[%d] = {", stops.len);
     for (int i = 0; i < stops.len; i++) { if (i) buf_puts(&b, ", "); buf_c_number(&b, stops.data[i]); }
     buf_puts(&b, "};\n");

@@ -510,3 +510,28 @@ FExpr *fx_tangent(Model *m, const FExpr *e, FxDerVar dvar, FxDerVar dparam, void
   Dt D = {m, dvar, ctx, dparam, true};
   return dt(&D, e);
 }
+
+/* Numbers and parameters only (no variable, no time), memoised in the node. */
+bool fx_param_only(FExpr *e) {
+  if (!e) return true;
+  if (e->konst) return e->konst > 0;
+  bool k;
+  switch (e->kind) {
+  case FX_NUM: case FX_PARAM: k = true; break;
+  case FX_VAR: case FX_PRE: case FX_TIME: case FX_TABLE: k = false; break;
+  case FX_CALL:
+    k = e->id < FN_STEP;   /* signals read the time */
+    for (int i = 0; i < e->nargs && k; i++) k = fx_param_only(e->args[i]);
+    break;
+  default: k = fx_param_only(e->a) && fx_param_only(e->b) && fx_param_only(fx_cond(e)); break;
+  }
+  e->konst = k ? 1 : -1;
+  return k;
+}
+
+/* time compared with numbers and parameters: a known switching time, a
+ * stop of the integrator rather than an event to search for */
+bool fx_time_switch(const FExpr *e) {
+  if (e->kind != FX_BINARY || e->op < OP_LT || e->op > OP_NE) return false;
+  return (e->a->kind == FX_TIME && fx_param_only(e->b)) || (e->b->kind == FX_TIME && fx_param_only(e->a));
+}

@@ -226,6 +226,8 @@ FExpr *fx_derivative(Model *m, const FExpr *e, FxDerVar dvar, void *ctx);
  * differentiated (a signal whose arguments move, a variable dvar refuses). */
 FExpr *fx_tangent(Model *m, const FExpr *e, FxDerVar dvar, FxDerVar dparam, void *ctx);
 bool fx_has_time(const FExpr *e);
+bool fx_param_only(FExpr *e);             /* numbers and parameters only (memoised in e->konst) */
+bool fx_time_switch(const FExpr *e);     /* time compared with numbers and parameters */
 
 /* ---- plan ------------------------------------------------------------------------- */
 typedef enum {
@@ -298,6 +300,9 @@ void emit_c(Plan *p, FILE *out);
 void emit_fx_c(Model *m, Buf *b, const FExpr *e);
 const char *emit_comment_safe(const char *s);   /* s safe inside a C comment */
 void emit_check_params(Model *m);   /* the parameters can be computed in some order */
+typedef VEC(double) DoubleVec;
+/* stops.c: the integrator's stops of a transient plan (signal jumps, time switches, sample instants), sorted, each once */
+void plan_stops(Model *m, Step **steps, int n, DoubleVec *stops);
 /* index reduction's check in the simulator (consistent.c): a dependent state's own
  * start value against its constraint, in consistent_() */
 bool consistent_checks_start(const Model *m);
