@@ -731,8 +731,9 @@ void nrt_progress_end(nrt_progress *pb);
 int nrt_first_nonfinite(int n, const double *y);
 /* stability.c: the largest |eigenvalue| of f's Jacobian at (t, y), *rho,
  * and the state its mode moves most, *state, by power iteration on
- * difference quotients (41 evaluations of f); work: 5n doubles.  A status
- * of f's is returned as it is (a point at the edge of f's domain). */
+ * difference quotients (at most 41 evaluations of f, fewer once the
+ * estimate settles); work: 5n doubles.  A status of f's is returned as it
+ * is (a point at the edge of f's domain). */
 int nrt_fastest_mode(nrt_rhsfn f, void *ctx, int n, double t, const double *y, double atol,
                      double *work, double *rho, int *state);
 

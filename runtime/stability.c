@@ -50,13 +50,19 @@ int nrt_fastest_mode(nrt_rhsfn f, void *ctx, int n, double t, const double *y, d
     s += u[i] * u[i];
   }
   for (int i = 0; i < n; i++) u[i] /= sqrt(s);
-  double last = 0, now = 0;
+  double last = 0, now = 0, est = 0;
   for (int k = 0; k < POWER_STEPS; k++) {
     last = now;
     if ((st = power_step(f, ctx, n, t, y, f0, scale, u, yp, fp, &now))) return st;
     if (now == 0) break;
+    /* a complex pair turns u each step: the mean of two.  Settled to
+     * 1e-3 is plenty for a limit with a factor of 3 in it, and a study's
+     * many short runs should not pay 41 right-hand sides each. */
+    double prev = est;
+    est = sqrt(last * now);
+    if (k >= 2 && fabs(est - prev) <= 1e-3 * est) break;
   }
-  *rho = sqrt(last * now);   /* a complex pair turns u each step: the mean of two */
+  *rho = est;
   for (int i = 1; i < n; i++)
     if (fabs(u[i]) > fabs(u[*state])) *state = i;
   return NRT_OK;
