@@ -1,10 +1,12 @@
 /* lapack.c — the dense linear algebra of the linear analysis, by LAPACK
  * (Debian's liblapack): eigenvalues and eigenvectors of a real matrix
- * (dgeev), complex linear systems (zgesv; zgbtf2 and zgbtrs for band and
+ * (dgeev; dgeevx with each eigenvalue's error bound), least squares of
+ * minimum norm (dgelsd), the left null space (dgesvd), complex linear systems (zgesv; zgbtf2 and zgbtrs for band and
  * Hessenberg matrices), the Hessenberg form (dgehrd, dorghr).  The matrices of nutrt's callers
  * are row-major; LAPACK's are column-major, so each call transposes a copy. */
 #include "nutrt.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,14 @@
 void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda, double *wr,
             double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr, double *work,
             const int *lwork, int *info);
+void dgeevx_(const char *balanc, const char *jobvl, const char *jobvr, const char *sense, const int *n, double *a,
+             const int *lda, double *wr, double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr,
+             int *ilo, int *ihi, double *scale, double *abnrm, double *rconde, double *rcondv, double *work,
+             const int *lwork, int *iwork, int *info);
+void dgelsd_(const int *m, const int *n, const int *nrhs, double *a, const int *lda, double *b, const int *ldb,
+             double *s, const double *rcond, int *rank, double *work, const int *lwork, int *iwork, int *info);
+void dgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a, const int *lda, double *s,
+             double *u, const int *ldu, double *vt, const int *ldvt, double *work, const int *lwork, int *info);
 void zgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
             const int *ldb, int *info);
 void dgebal_(const char *job, const int *n, double *a, const int *lda, int *ilo, int *ihi, double *scale,
@@ -49,6 +59,90 @@ int nrt_eigen(int n, const double *a, double *re, double *im, double *vl, double
   if (info < 0) return nrt_fail(err, NRT_EARG, NAN, "dgeev: argument %d is wrong", -info);
   if (info > 0) return nrt_fail(err, NRT_ENOCONV, NAN, "dgeev: the QR algorithm did not converge (%d eigenvalues left)", info);
   return NRT_OK;
+}
+
+/* The same with each eigenvalue's error bound (LAPACK Users' Guide,
+ * "Error bounds for the nonsymmetric eigenproblem"): the computed lambda_k
+ * is within eps ||A'|| / s_k of the exact one, A' the balanced matrix and
+ * s_k the reciprocal condition number |w_k^H v_k| of unit vectors (RCONDE).
+ * A zero eigenvalue comes out as a tiny number of either sign; the bound
+ * says whether a tiny real part can be told from zero. */
+int nrt_eigen_bounds(int n, const double *a, double *re, double *im, double *vl, double *vr, double *bound,
+                     nrt_err *err) {
+  if (n <= 0) return NRT_OK;
+  if (n > 46340) return nrt_fail(err, NRT_EARG, NAN, "eigenvalues of %d states: too many for a dense matrix", n);
+  double *at = malloc(sizeof *at * (size_t)n * (size_t)n), *scale = malloc(sizeof *scale * (size_t)n);
+  double *rconde = malloc(sizeof *rconde * (size_t)n), *rcondv = malloc(sizeof *rcondv * (size_t)n);
+  double *own_l = vl ? NULL : malloc(sizeof *own_l * (size_t)n * (size_t)n);
+  double *own_r = vr ? NULL : malloc(sizeof *own_r * (size_t)n * (size_t)n);
+  double *work = NULL, query = 0, abnrm = 0;
+  int lwork = -1, info = 0, ilo, ihi, iwork = 0;
+  int st = at && scale && rconde && rcondv && (vl || own_l) && (vr || own_r) ? NRT_OK : NRT_ENOMEM;
+  if (!st) {
+    for (int i = 0; i < n; i++)
+      for (int j = 0; j < n; j++) at[(size_t)j * n + i] = a[(size_t)i * n + j];
+    double *l = vl ? vl : own_l, *r = vr ? vr : own_r;
+    dgeevx_("B", "V", "V", "E", &n, at, &n, re, im, l, &n, r, &n, &ilo, &ihi, scale, &abnrm, rconde, rcondv,
+            &query, &lwork, &iwork, &info);
+    lwork = info == 0 && query >= 1 ? (int)query : n * (n + 6);
+    work = malloc(sizeof *work * (size_t)lwork);
+    if (!work) st = NRT_ENOMEM;
+    else dgeevx_("B", "V", "V", "E", &n, at, &n, re, im, l, &n, r, &n, &ilo, &ihi, scale, &abnrm, rconde, rcondv,
+                 work, &lwork, &iwork, &info);
+  }
+  for (int k = 0; k < n && !st && info == 0; k++)
+    bound[k] = rconde[k] > 0 ? DBL_EPSILON * abnrm / rconde[k] : INFINITY;
+  free(at); free(scale); free(rconde); free(rcondv); free(own_l); free(own_r); free(work);
+  if (st) return nrt_fail(err, st, NAN, "out of memory (eigenvalues of %d states)", n);
+  if (info < 0) return nrt_fail(err, NRT_EARG, NAN, "dgeevx: argument %d is wrong", -info);
+  if (info > 0) return nrt_fail(err, NRT_ENOCONV, NAN, "dgeevx: the QR algorithm did not converge (%d eigenvalues left)", info);
+  return NRT_OK;
+}
+
+int nrt_lstsq(int m, int n, const double *a, double *b, double rcond, int *rank, nrt_err *err) {
+  if (m <= 0 || n <= 0) { if (rank) *rank = 0; return NRT_OK; }
+  int ldb = m > n ? m : n, lwork = -1, info = 0, one = 1, r = 0, liwork = 0;
+  double query = 0;
+  double *at = malloc(sizeof *at * (size_t)m * (size_t)n), *s = malloc(sizeof *s * (size_t)(m < n ? m : n));
+  if (!at || !s) { free(at); free(s); return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (least squares of %d)", n); }
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < n; j++) at[(size_t)j * m + i] = a[(size_t)i * n + j];
+  dgelsd_(&m, &n, &one, at, &m, b, &ldb, s, &rcond, &r, &query, &lwork, &liwork, &info);
+  lwork = info == 0 && query >= 1 ? (int)query : 12 * ldb + 64 * ldb;
+  if (liwork < 1) liwork = 11 * ldb + 64;
+  double *work = malloc(sizeof *work * (size_t)lwork);
+  int *iwork = malloc(sizeof *iwork * (size_t)liwork);
+  if (work && iwork) dgelsd_(&m, &n, &one, at, &m, b, &ldb, s, &rcond, &r, work, &lwork, iwork, &info);
+  int oom = !work || !iwork;
+  free(at); free(s); free(work); free(iwork);
+  if (oom) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (least squares of %d)", n);
+  if (info < 0) return nrt_fail(err, NRT_EARG, NAN, "dgelsd: argument %d is wrong", -info);
+  if (info > 0) return nrt_fail(err, NRT_ENOCONV, NAN, "dgelsd: the SVD did not converge");
+  if (rank) *rank = r;
+  return NRT_OK;
+}
+
+int nrt_left_null(int n, const double *a, double rcond, double *w, int *k, nrt_err *err) {
+  *k = 0;
+  if (n <= 0) return NRT_OK;
+  int lwork = -1, info = 0, one = 1;
+  double query = 0, dummy = 0;
+  double *at = malloc(sizeof *at * (size_t)n * (size_t)n), *u = malloc(sizeof *u * (size_t)n * (size_t)n);
+  double *s = malloc(sizeof *s * (size_t)n);
+  if (!at || !u || !s) { free(at); free(u); free(s); return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (SVD of %d)", n); }
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) at[(size_t)j * n + i] = a[(size_t)i * n + j];
+  dgesvd_("A", "N", &n, &n, at, &n, s, u, &n, &dummy, &one, &query, &lwork, &info);
+  lwork = info == 0 && query >= 1 ? (int)query : 5 * n + 64;
+  double *work = malloc(sizeof *work * (size_t)lwork);
+  if (work) dgesvd_("A", "N", &n, &n, at, &n, s, u, &n, &dummy, &one, work, &lwork, &info);
+  int st = !work ? nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (SVD of %d)", n)
+         : info < 0 ? nrt_fail(err, NRT_EARG, NAN, "dgesvd: argument %d is wrong", -info)
+         : info > 0 ? nrt_fail(err, NRT_ENOCONV, NAN, "dgesvd: the SVD did not converge") : NRT_OK;
+  for (int c = 0; c < n && !st; c++)   /* s falls: the null space is the last columns of U */
+    if (!(s[c] > rcond * s[0])) { memcpy(w + (size_t)*k * n, u + (size_t)c * n, sizeof *w * (size_t)n); ++*k; }
+  free(at); free(u); free(s); free(work);
+  return st;
 }
 
 int nrt_zsolve(int n, int nrhs, double *a, double *b, int *piv, nrt_err *err) {

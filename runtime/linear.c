@@ -179,6 +179,61 @@ static const nrt_sparsity *band_structure(const nrt_model *m, nrt_sparsity *S) {
   return S;
 }
 
+/* A singular Jacobian: the operating points form a line (or more), as when
+ * nothing fixes a conserved amount (two tanks joined, nothing flowing in or
+ * out).  The point taken is the one the model itself would settle at from
+ * its start values: Gauss–Newton steps (the Jacobian by central
+ * differences, rows and states scaled) that keep what the linearised model
+ * conserves: each left null vector c of J (c^T J = 0, by LAPACK's SVD) is
+ * an amount c^T x that no derivative changes, so the step keeps c^T dx = 0;
+ * the rest by least squares of minimum norm (dgelsd).  The point counts
+ * when every derivative is below 1e-9 of its row's scale. */
+static int nearest_point(Eval *e, double *x, int *rank, nrt_err *err) {
+  int n = e->n, st = 0, k = 0;
+  size_t nn = (size_t)n * (size_t)n;
+  double *M = malloc(sizeof *M * (nn + nn + (size_t)n * (size_t)n * 2) + 1);
+  double *r = malloc(sizeof *r * ((size_t)n * 6 + 1));   /* r, sc, rp, R, then b of n + k */
+  if (!M || !r) { free(M); free(r); return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory"); }
+  double *W = M + nn, *aug = W + nn, *sc = r + n, *rp = sc + n, *R = rp + n, *b = R + n;
+  for (int i = 0; i < n; i++) sc[i] = fmax(fabs(x[i]), 1e-6);
+  bool done = false;
+  for (int it = 0; it < 50 && !st && !done; it++) {
+    st = op_residual(e, x, r);
+    for (int j = 0; j < n && !st; j++) {   /* M = J S: column j in the scaled state z_j = x_j / sc_j */
+      double keep = x[j], h = 1e-6 * sc[j];
+      x[j] = keep + h; st = op_residual(e, x, rp);
+      for (int i = 0; i < n && !st; i++) M[(size_t)i * n + j] = rp[i];
+      x[j] = keep - h; if (!st) st = op_residual(e, x, rp);
+      for (int i = 0; i < n && !st; i++) M[(size_t)i * n + j] = (M[(size_t)i * n + j] - rp[i]) / 2e-6;
+      x[j] = keep;
+    }
+    if (st) break;
+    done = true;
+    for (int i = 0; i < n; i++) {   /* rows scaled: M = R J S */
+      double row = 0;
+      for (int j = 0; j < n; j++) row += fabs(M[(size_t)i * n + j]);
+      R[i] = row > 0 ? 1 / row : 1;
+      for (int j = 0; j < n; j++) M[(size_t)i * n + j] *= R[i];
+      if (!(fabs(r[i]) * R[i] <= 1e-9) && r[i] != 0) done = false;
+    }
+    if (done) break;
+    st = nrt_left_null(n, M, 1e-9, W, &k, err);
+    memcpy(aug, M, sizeof *M * nn);
+    for (int q = 0; q < k && !st; q++) {   /* c = R w over the states, in z: c_j sc_j */
+      double *row = aug + nn + (size_t)q * n, norm = 0;
+      for (int j = 0; j < n; j++) norm = hypot(norm, row[j] = W[(size_t)q * n + j] * R[j] * sc[j]);
+      for (int j = 0; j < n; j++) row[j] = norm > 0 ? row[j] / norm : 0;
+    }
+    for (int i = 0; i < n; i++) b[i] = -r[i] * R[i];
+    for (int q = 0; q < k; q++) b[n + q] = 0;
+    if (!st) st = nrt_lstsq(n + k, n, aug, b, 1e-9, NULL, err);
+    for (int j = 0; j < n && !st; j++) x[j] += sc[j] * b[j];
+  }
+  *rank = n - k;
+  free(M); free(r);
+  return st ? st : done ? NRT_OK : NRT_ENOCONV;
+}
+
 static int solve_point(Eval *e, const nrt_model *m, nrt_err *err) {
   double *x = malloc(sizeof *x * (size_t)(e->n + 1));
   if (!x) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory");
@@ -193,7 +248,23 @@ static int solve_point(Eval *e, const nrt_model *m, nrt_err *err) {
     st = nrt_sparse_newton(op_residual, e, e->n, x, S, &ws, &o, &s, err);
     nrt_sparse_free(ws);
   } else {
+    double *x0 = malloc(sizeof *x0 * (size_t)(e->n + 1));
+    if (x0) memcpy(x0, x, sizeof *x * (size_t)e->n);
     st = nrt_newton(op_residual, e, e->n, x, &o, &s, err);
+    int rank = e->n;
+    if (st == NRT_ESINGULAR && x0) {
+      memcpy(x, x0, sizeof *x * (size_t)e->n);
+      nrt_err why = *err;
+      *err = (nrt_err){.t = NAN};
+      st = nearest_point(e, x, &rank, err);
+      if (st) *err = why;   /* Newton's word on it */
+      else
+        fprintf(stderr, "%s: note: the operating point is not unique (the Jacobian of the derivatives has rank %d of "
+                "%d): the one the model settles at from its start values is taken (what it conserves kept), and each free "
+                "direction is a pole at the origin\n",
+                m->task, rank, e->n);
+    }
+    free(x0);
   }
   e->fevals += s.fevals;
   if (!st) st = op_residual(e, x, e->ydot);   /* v consistent with the point */
@@ -591,11 +662,12 @@ static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_ar
   double *vl = with_vectors ? calloc((size_t)n * n + 1, sizeof *vl) : NULL;
   double *vr = with_vectors ? calloc((size_t)n * n + 1, sizeof *vr) : NULL;
   Pole *poles = calloc((size_t)n + 1, sizeof *poles);
-  if (!re || !im || !poles || (with_vectors && (!vl || !vr))) {
-    free(re); free(im); free(vl); free(vr); free(poles);
+  double *bound = calloc((size_t)n + 1, sizeof *bound);
+  if (!re || !im || !poles || !bound || (with_vectors && (!vl || !vr))) {
+    free(re); free(im); free(vl); free(vr); free(poles); free(bound);
     return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (poles of %d states)", n);
   }
-  int st = nrt_eigen(n, L->A, re, im, vl, vr, err);
+  int st = with_vectors ? nrt_eigen_bounds(n, L->A, re, im, vl, vr, bound, err) : nrt_eigen(n, L->A, re, im, vl, vr, err);
   for (int k = 0; k < n && !st; k++) poles[k] = make_pole(re[k], im[k], k);
   if (!st) qsort(poles, (size_t)n, sizeof *poles, pole_order);
   static const char *const names[] = {"re", "im", "fn", "zeta"};
@@ -614,16 +686,22 @@ static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_ar
     fprintf(f, "%s: %d poles at the operating point (A, B, C, D %s)\n", m->task, n, how);
     fprintf(f, "  %-13s %-13s %-12s %-9s %s\n", "re [1/s]", "im [rad/s]", "fn [Hz]", "zeta", "participation");
     double slow = INFINITY, fastre = 0, fast = 0;
-    int unstable = 0;
+    int unstable = 0, origin = 0;
     for (int k = 0; k < n; k++) {
       char part[256] = "";
       if (with_vectors) participation(L, m->linear, re, im, vl, vr, poles[k].k, part, sizeof part);
       fprintf(f, "  %-13.6g %-13.6g %-12.6g %-9.4g %s\n", poles[k].re, poles[k].im, poles[k].fn, poles[k].zeta, part);
       double a = fabs(poles[k].re), mag = hypot(poles[k].re, poles[k].im);
+      /* a pole no farther from the origin than its error bound is zero as far as
+         the arithmetic can tell: an integrator, or a line of operating points */
+      if (with_vectors && mag <= bound[poles[k].k]) { origin++; continue; }
       if (poles[k].re < 0) { slow = fmin(slow, a); fastre = fmax(fastre, a); }
       if (poles[k].re > 0) unstable++;
       fast = fmax(fast, mag);
     }
+    if (origin)
+      fprintf(f, "  %d pole%s at the origin (zero within LAPACK's error bound): the model integrates there, or its "
+              "operating point is not unique (a line of them along the states named)\n", origin, origin > 1 ? "s" : "");
     if (unstable) fprintf(f, "  UNSTABLE: %d pole%s in the right half-plane\n", unstable, unstable > 1 ? "s" : "");
     if (isfinite(slow) && slow > 0)
       fprintf(f, "  stiffness ratio %.4g (|re| from %.4g to %.4g 1/s)\n", fastre / slow, slow, fastre);
@@ -631,7 +709,7 @@ static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_ar
       fprintf(f, "  fastest mode |lambda| = %.6g 1/s (%.6g Hz); RK4 step for 100 points per period: %.4g s\n", fast,
               fast / (2 * M_PI), 2 * M_PI / fast / 100);
   }
-  free(re); free(im); free(vl); free(vr); free(poles);
+  free(re); free(im); free(vl); free(vr); free(poles); free(bound);
   return st;
 }
 

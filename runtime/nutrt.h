@@ -62,6 +62,18 @@ void nrt_lu_solve(int n, const double *lu, const int *piv, double *b);
  * them (column k of the column-major array; a complex pair k, k+1 holds the
  * real part in column k and the imaginary part in column k+1). */
 int nrt_eigen(int n, const double *a, double *re, double *im, double *vl, double *vr, nrt_err *err);
+/* The same by dgeevx (balanced), with bound[k] the error bound of
+ * eigenvalue k: eps ||A balanced|| / (its reciprocal condition number). */
+int nrt_eigen_bounds(int n, const double *a, double *re, double *im, double *vl, double *vr, double *bound,
+                     nrt_err *err);
+/* The least-squares solution of minimum norm of A x = b, A row-major m×n
+ * (dgelsd, by the SVD; singular values below rcond times the largest count
+ * as zero): b holds max(m, n) doubles, b in, x out; rank: A's numerical rank. */
+int nrt_lstsq(int m, int n, const double *a, double *b, double rcond, int *rank, nrt_err *err);
+/* The left null space of the row-major n×n matrix a (dgesvd): the k left
+ * singular vectors whose singular values are below rcond times the largest,
+ * into the rows of w (n×n doubles: k×n used). */
+int nrt_left_null(int n, const double *a, double rcond, double *w, int *k, nrt_err *err);
 /* Solves A X = B for n×n complex A and n×nrhs complex B, both row-major with
  * (re, im) pairs; B receives X, A is left as it was.  piv: n ints or NULL. */
 int nrt_zsolve(int n, int nrhs, double *a, double *b, int *piv, nrt_err *err);
