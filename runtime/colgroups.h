@@ -1,7 +1,8 @@
 /* colgroups.h — inside the runtime: the columns of a sparse structure in
  * groups that share no row (Curtis–Powell–Reid), so that a finite-difference
  * Jacobian costs one function evaluation per group, not per column.  Used by
- * sparse.c (big loops) and cvode.c (sparse d(ydot)/dy). */
+ * sparse.c and kinsol.c (big loops), cvode.c (sparse d(ydot)/dy) and
+ * linear.c (the columns of [A; C]); colgroups.c. */
 #ifndef NRT_COLGROUPS_H
 #define NRT_COLGROUPS_H
 
@@ -14,6 +15,9 @@ typedef struct nrt_colgroups {
 } nrt_colgroups;
 
 int nrt_colgroups_make(const nrt_sparsity *S, nrt_colgroups *g);   /* NRT_OK or NRT_ENOMEM */
+/* The same for a structure of S->n columns whose rows run to nrows (not S->n):
+ * a rectangular one, [A; C] of a linear model. */
+int nrt_colgroups_rows(const nrt_sparsity *S, int nrows, nrt_colgroups *g);
 void nrt_colgroups_free(nrt_colgroups *g);
 
 /* The Jacobian of f at x (f0 = f(x)) into Ax, in S's order, by one

@@ -7,8 +7,12 @@
  * starts and left out).  There the model is
  *     dx = A x + B u,   y = C x + D u
  * with A = d(ydot)/dy, B = d(ydot)/du, C = d(out)/dy, D = d(out)/du, each
- * column by central differences extrapolated (Richardson: error O(h^4)),
- * the step shrunk until two extrapolations agree.  Algebraic loops inside the
+ * column exactly (the compiler's forward-mode tangent, nrt_tangent) where it
+ * gives numbers, else by central differences extrapolated (Richardson: error
+ * O(h^4)), each column's step chosen where two extrapolations agree best;
+ * columns that share no row of [A; C] (the band or m->jac, the outputs'
+ * states) are stepped together, one evaluation for the group, and each
+ * keeps its own step.  Algebraic loops inside the
  * right-hand side are solved again at every perturbed point to 1e-13, so a
  * column is the derivative of the loop's solution (the implicit function),
  * not of an iteration.
@@ -17,7 +21,7 @@
  * each with natural frequency, damping ratio and the subsystems whose states
  * take part in it most (participation factors |w_i v_i| of the left and
  * right eigenvectors), and writes the matrices in Matrix Market on request. */
-#include "nutrt.h"
+#include "colgroups.h"
 
 #include <math.h>
 #include <stdbool.h>
@@ -80,75 +84,6 @@ static int find_held(Eval *e, int nall, int *held) {
       if (e->ydot[i] != f0[i]) held[i] = 0;
   }
   free(f0);
-  return st;
-}
-
-/* ---- the differences ---------------------------------------------------------- */
-/* F(v) = (ydot of the active states, outputs) with v one coordinate of the
- * state (col < n) or an input (col >= n); fills d with dF/dv. */
-typedef struct Diff {
-  Eval *e;
-  double *u;                   /* the inputs' values */
-  int ny;
-  double *fp, *fm, *d1, *d2, *out;
-} Diff;
-
-static int eval_at(Diff *D, int col, double v, double *F) {
-  Eval *e = D->e;
-  int n = e->n, st;
-  double keep;
-  if (col < n) { keep = e->y[e->state[col]]; e->y[e->state[col]] = v; }
-  else { keep = D->u[col - n]; D->u[col - n] = v; if ((st = set_inputs(e, D->u))) return st; }
-  st = eval_model(e, D->out);
-  if (col < n) e->y[e->state[col]] = keep;
-  else { D->u[col - n] = keep; int s2 = set_inputs(e, D->u); if (!st) st = s2; }
-  if (st) return st;
-  for (int i = 0; i < n; i++) F[i] = e->ydot[e->state[i]];
-  memcpy(F + n, D->out, sizeof *F * (size_t)D->ny);
-  return 0;
-}
-
-static int central(Diff *D, int col, double x, double h, double *d) {
-  int m = D->e->n + D->ny, st = eval_at(D, col, x + h, D->fp);
-  if (!st) st = eval_at(D, col, x - h, D->fm);
-  for (int i = 0; i < m && !st; i++) d[i] = (D->fp[i] - D->fm[i]) / (2 * h);
-  return st;
-}
-
-/* Richardson: R(h) = (4 D(h/2) - D(h)) / 3, error O(h^4).  Step control
- * (after Ridders): R for steps h = 1e-2, 1e-2/4, ... 1e-2/4^5 times the
- * coordinate's magnitude (absolute for a coordinate at zero); the error of
- * R(h) is estimated by its distance from the previous, larger step's,
- * entry by entry relative to the entry (entries below 1e-10 of the column's
- * largest count as zero), and the step whose estimate is smallest wins.
- * Too small a step drowns in rounding (the terms of a derivative at rest
- * cancel: the noise is eps times the terms over h), too large a one in
- * curvature; the estimates fall, then rise again, where the two meet. */
-static int column(Diff *D, int col, double x, double *d, double *relerr) {
-  int m = D->e->n + D->ny, st = 0;
-  double h = 1e-2 * (x != 0 ? fabs(x) : 1), best = INFINITY;
-  double *r = malloc(sizeof *r * (size_t)(m + 1)), *prev = malloc(sizeof *prev * (size_t)(m + 1));
-  if (!r || !prev) { free(r); free(prev); return NRT_ENOMEM; }
-  for (int k = 0; k < 6 && !st; k++, h /= 4) {
-    st = central(D, col, x, h, D->d1);
-    if (!st) st = central(D, col, x, h / 2, D->d2);
-    if (st) break;
-    double colmax = 0, rel = 0;
-    for (int i = 0; i < m; i++) {
-      r[i] = (4 * D->d2[i] - D->d1[i]) / 3;
-      colmax = fmax(colmax, fabs(r[i]));
-    }
-    if (k == 0) { memcpy(prev, r, sizeof *r * (size_t)m); memcpy(d, r, sizeof *d * (size_t)m); continue; }
-    for (int i = 0; i < m; i++)
-      if (fabs(r[i]) > 1e-10 * colmax) rel = fmax(rel, fabs(r[i] - prev[i]) / fabs(r[i]));
-    memcpy(prev, r, sizeof *r * (size_t)m);
-    if (!isfinite(rel)) continue;
-    if (rel < best) { best = rel; memcpy(d, r, sizeof *d * (size_t)m); }
-    if (best <= 1e-14) break;
-  }
-  free(r); free(prev);
-  if (!isfinite(best)) return st ? st : NRT_ENAN;
-  *relerr = best;
   return st;
 }
 
@@ -352,46 +287,111 @@ static void exact_close(Exact *X) {
   free(X->w.T); free(X->w.lu); free(X->w.piv); free(X->dy); free(X->du); free(X->dydot); free(X->dout);
 }
 
-/* Column groups (a band model, every state active, the outputs' states
- * known): columns that share no row of A (|j - j'| > kl + ku) and no
- * output are seeded together, one pass for the whole group; a group with a
- * NaN is left to the columns one by one.  colour[j]: the smallest group
- * that neither the last kl + ku columns nor the columns of j's outputs
- * hold.  Fills done[j] for the state columns it formed; returns the passes. */
-static int grouped_columns(nrt_lin *L, Eval *e, Exact *X, double *d, char *done, int *st) {
-  const nrt_tangent *t = X->tan;
-  const nrt_model *m = e->m;
-  int n = L->n, ny = L->ny, w;
-  if (!t->odep_start || !m->band || n != L->nall || n < NRT_LIN_GROUPS) return 0;
-  int kl = m->band_ml, ku = m->band_mu;
-  w = kl + ku;
-  int *colour = malloc(sizeof *colour * (size_t)n), *nout = calloc((size_t)n + 1, sizeof *nout);
-  int *outs_of = malloc(sizeof *outs_of * ((size_t)t->odep_start[ny] + 1)), *first = calloc((size_t)n + 1, sizeof *first);
-  char *used = calloc((size_t)(n + 1) * (size_t)(ny + 1), 1);   /* used[c * (ny + 1) + o]: group c holds a state of output o */
-  int ncol = 0, passes = 0;
-  if (!colour || !nout || !outs_of || !first || !used) { *st = NRT_ENOMEM; goto out; }
-  for (int o = 0; o < ny; o++)   /* per state: its outputs, by a counting sort */
-    for (int k = t->odep_start[o]; k < t->odep_start[o + 1]; k++) nout[t->odep[k]]++;
-  for (int j = 0, sum = 0; j < n; j++) { first[j] = sum; sum += nout[j]; nout[j] = 0; }
-  for (int o = 0; o < ny; o++)
-    for (int k = t->odep_start[o]; k < t->odep_start[o + 1]; k++) { int j = t->odep[k]; outs_of[first[j] + nout[j]++] = o; }
-  for (int j = 0; j < n; j++) {
-    int c = 0;
-    for (;; c++) {
-      bool ok = true;
-      for (int q = j - w; q < j && ok; q++) if (q >= 0 && colour[q] == c) ok = false;
-      for (int k = 0; k < nout[j] && ok; k++) if (used[(size_t)c * (ny + 1) + outs_of[first[j] + k]]) ok = false;
-      if (ok) break;
+/* ---- the structure of [A; C] and its column groups ------------------------------
+ * Which rows of [A; C] (0 .. n the states', n .. n + ny the outputs') a
+ * state's column can move: A's by the model's structure (m->jac, or the
+ * band), C's by the outputs' states (the tangent's odep tables).  Columns
+ * that share no row are moved together, one evaluation for the group
+ * (colgroups.c, Curtis–Powell–Reid), and each entry of the result belongs
+ * to the one column of the group that holds its row. */
+typedef struct Groups {
+  nrt_sparsity S;              /* column q: the rows of cols[q] (S.colptr NULL: not known) */
+  nrt_colgroups g;             /* in positions q of cols */
+  const int *cols;
+} Groups;
+
+static void groups_free(Groups *G) {
+  free((void *)G->S.colptr); free((void *)G->S.rowind);
+  nrt_colgroups_free(&G->g);
+  memset(G, 0, sizeof *G);
+}
+
+/* The rows of state y[s] in A, as active rows, appended at rows + k (or
+ * counted when rows is NULL); returns the new k. */
+static int a_rows(const nrt_model *m, const int *act, int nall, int s, int *rows, int k) {
+  if (m->jac) {
+    for (int q = m->jac->colptr[s]; q < m->jac->colptr[s + 1]; q++) {
+      int i = act[m->jac->rowind[q]];
+      if (i >= 0) { if (rows) rows[k] = i; k++; }
     }
-    colour[j] = c;
-    for (int k = 0; k < nout[j]; k++) used[(size_t)c * (ny + 1) + outs_of[first[j] + k]] = 1;
-    if (c + 1 > ncol) ncol = c + 1;
+    return k;
   }
-  if (ncol * 4 > n) goto out;   /* hardly fewer passes: column by column */
-  for (int c = 0; c < ncol && !*st; c++) {
+  for (int r = s - m->band_mu; r <= s + m->band_ml; r++) {
+    int i = r >= 0 && r < nall ? act[r] : -1;
+    if (i >= 0) { if (rows) rows[k] = i; k++; }
+  }
+  return k;
+}
+
+/* G->S for the columns cols[0 .. nc) (active states) and their groups;
+ * G->S.colptr stays NULL when the structure is not known (no band, no
+ * m->jac, or outputs whose states are not known). */
+static int make_groups(const nrt_lin *L, const nrt_model *m, const int *cols, int nc, Groups *G) {
+  const nrt_tangent *t = m->linear->tangent;
+  int n = L->n, ny = L->ny, nall = L->nall, st = NRT_ENOMEM;
+  memset(G, 0, sizeof *G);
+  G->cols = cols;
+  if (!(m->jac || m->band) || (ny && !(t && t->odep_start)) || nc == 0) return NRT_OK;
+  int *act = malloc(sizeof *act * ((size_t)nall + 1)), *nout = calloc((size_t)nall + 1, sizeof *nout);
+  int *first = calloc((size_t)nall + 2, sizeof *first);
+  int *outs_of = malloc(sizeof *outs_of * ((size_t)(ny ? t->odep_start[ny] : 0) + 1));
+  int *colptr = malloc(sizeof *colptr * ((size_t)nc + 1)), *rowind = NULL;
+  if (!act || !nout || !first || !outs_of || !colptr) goto out;
+  for (int s = 0; s < nall; s++) act[s] = -1;
+  for (int i = 0; i < n; i++) act[L->state[i]] = i;
+  for (int o = 0; o < ny; o++)   /* per state: the outputs that read it, by a counting sort */
+    for (int k = t->odep_start[o]; k < t->odep_start[o + 1]; k++) nout[t->odep[k]]++;
+  for (int s = 0; s < nall; s++) first[s + 1] = first[s] + nout[s], nout[s] = 0;
+  for (int o = 0; o < ny; o++)
+    for (int k = t->odep_start[o]; k < t->odep_start[o + 1]; k++) { int s = t->odep[k]; outs_of[first[s] + nout[s]++] = o; }
+  long nnz = 0;
+  for (int q = 0; q < nc; q++) {
+    int s = L->state[cols[q]];
+    nnz += a_rows(m, act, nall, s, NULL, 0) + nout[s];
+  }
+  if (!(rowind = malloc(sizeof *rowind * ((size_t)nnz + 1)))) goto out;
+  int k = 0;
+  for (int q = 0; q < nc; q++) {
+    int s = L->state[cols[q]];
+    colptr[q] = k;
+    k = a_rows(m, act, nall, s, rowind, k);
+    for (int r = 0; r < nout[s]; r++) rowind[k++] = n + outs_of[first[s] + r];
+  }
+  colptr[nc] = k;
+  G->S = (nrt_sparsity){nc, k, colptr, rowind};
+  colptr = rowind = NULL;
+  st = nrt_colgroups_rows(&G->S, n + ny, &G->g);
+out:
+  free(act); free(nout); free(first); free(outs_of); free(colptr); free(rowind);
+  if (st) groups_free(G);
+  return st;
+}
+
+/* Entry (i, col) of [A B; C D], i < n a state's row, else output i - n's. */
+static void set_entry(nrt_lin *L, int i, int col, double v) {
+  int n = L->n, nu = L->nu;
+  if (i < n) { if (col < n) set_a(L, i, col, v); else L->B[(size_t)i * nu + col - n] = v; }
+  else if (col < n) L->C[(size_t)(i - n) * n + col] = v;
+  else L->D[(size_t)(i - n) * nu + col - n] = v;
+}
+
+/* The exact state columns in groups (from NRT_LIN_GROUPS states, the
+ * structure known): one pass of the tangent for a group, seeded by all its
+ * columns; a group with a NaN is left to the columns one by one.  Fills
+ * done[j] for the columns it formed; returns the passes (0: none). */
+static int grouped_columns(nrt_lin *L, Eval *e, Exact *X, char *done, int *st) {
+  const nrt_tangent *t = X->tan;
+  int n = L->n, ny = L->ny, passes = 0;
+  if (n < NRT_LIN_GROUPS) return 0;
+  int *cols = malloc(sizeof *cols * ((size_t)n + 1));
+  Groups G = {0};
+  if (!cols) { *st = NRT_ENOMEM; return 0; }
+  for (int j = 0; j < n; j++) cols[j] = j;
+  if ((*st = make_groups(L, e->m, cols, n, &G)) || !G.S.colptr || G.g.ngroups * 4 > n) goto out;   /* else hardly fewer passes */
+  for (int c = 0; c < G.g.ngroups && !*st; c++) {
     memset(X->dy, 0, sizeof *X->dy * (size_t)L->nall);
     memset(X->du, 0, sizeof *X->du * (size_t)L->nu * (size_t)L->nord);
-    for (int j = 0; j < n; j++) if (colour[j] == c) X->dy[e->state[j]] = 1;
+    for (int q = G.g.start[c]; q < G.g.start[c + 1]; q++) X->dy[e->state[G.g.cols[q]]] = 1;
     e->fevals++;
     passes++;
     int s = t->fn(e->in, &X->w, e->y, e->ydot, X->dy, X->du, X->dydot, X->dout);
@@ -400,37 +400,163 @@ static int grouped_columns(nrt_lin *L, Eval *e, Exact *X, double *d, char *done,
     for (int i = 0; i < n && !bad; i++) bad = !isfinite(X->dydot[e->state[i]]);
     for (int i = 0; i < ny && !bad; i++) bad = !isfinite(X->dout[i]);
     if (bad) continue;
-    for (int j = 0; j < n; j++) {
-      if (colour[j] != c) continue;
-      memset(d, 0, sizeof *d * (size_t)(n + ny));
-      for (int i = j - ku; i <= j + kl; i++) if (i >= 0 && i < n) d[i] = X->dydot[e->state[i]];
-      for (int k = 0; k < nout[j]; k++) d[n + outs_of[first[j] + k]] = X->dout[outs_of[first[j] + k]];
-      set_column(L, j, d);
+    for (int q = G.g.start[c]; q < G.g.start[c + 1]; q++) {
+      int j = G.g.cols[q];
+      for (int k = G.S.colptr[j]; k < G.S.colptr[j + 1]; k++) {
+        int i = G.S.rowind[k];
+        set_entry(L, i, j, i < n ? X->dydot[e->state[i]] : X->dout[i - n]);
+      }
       done[j] = 1;
       L->nexact++;
     }
   }
 out:
-  free(colour); free(nout); free(outs_of); free(first); free(used);
+  groups_free(&G);
+  free(cols);
   return passes;
 }
 
+/* ---- the differences ----------------------------------------------------------
+ * F(v) = (ydot of the active states, outputs); a group's columns (a
+ * state's col < n, an input's col >= n) are moved together, each by its
+ * own step, and each row of F belongs to the one column of the group that
+ * can move it (owner; every row when the structure is not known: a group
+ * of one). */
+typedef struct Diff {
+  Eval *e;
+  double *u;                   /* the inputs' values */
+  int ny;
+  double *fp, *fm, *d1, *d2, *out, *r, *prev, *best_d;   /* per row */
+  int *owner;                  /* per row: its column's position in the group, or -1 */
+  double *x, *h, *best, *rel, *colmax;                   /* per column of the group */
+  char *better;
+} Diff;
+
+/* F at the group's coordinates x + s h */
+static int eval_group(Diff *D, const int *cols, int gn, double s, double *F) {
+  Eval *e = D->e;
+  int n = e->n, inputs = 0, st = 0;
+  for (int q = 0; q < gn; q++) {
+    double v = D->x[q] + s * D->h[q];
+    if (cols[q] < n) e->y[e->state[cols[q]]] = v;
+    else { D->u[cols[q] - n] = v; inputs = 1; }
+  }
+  if (inputs) st = set_inputs(e, D->u);
+  if (!st) st = eval_model(e, D->out);
+  for (int q = 0; q < gn; q++) {
+    if (cols[q] < n) e->y[e->state[cols[q]]] = D->x[q];
+    else D->u[cols[q] - n] = D->x[q];
+  }
+  if (inputs) { int s2 = set_inputs(e, D->u); if (!st) st = s2; }
+  if (st) return st;
+  for (int i = 0; i < n; i++) F[i] = e->ydot[e->state[i]];
+  memcpy(F + n, D->out, sizeof *F * (size_t)D->ny);
+  return 0;
+}
+
+/* d = (F(x + s h) - F(x - s h)) / (2 s h), each row by its column's step */
+static int central(Diff *D, const int *cols, int gn, double s, double *d) {
+  int m = D->e->n + D->ny, st = eval_group(D, cols, gn, s, D->fp);
+  if (!st) st = eval_group(D, cols, gn, -s, D->fm);
+  for (int i = 0; i < m && !st; i++)
+    if (D->owner[i] >= 0) d[i] = (D->fp[i] - D->fm[i]) / (2 * s * D->h[D->owner[i]]);
+  return st;
+}
+
+/* Richardson: R(h) = (4 D(h/2) - D(h)) / 3, error O(h^4).  Step control
+ * (after Ridders), every column of the group on its own: R for steps
+ * h = 1e-2, 1e-2/4, ... 1e-2/4^5 times the coordinate's magnitude
+ * (absolute for a coordinate at zero); the error of the column's R(h) is
+ * estimated by its distance from the previous, larger step's, entry by
+ * entry of its rows relative to the entry (entries below 1e-10 of the
+ * column's largest count as zero), and the step whose estimate is smallest
+ * is the column's.  Too small a step drowns in rounding (the terms of a
+ * derivative at rest cancel: the noise is eps times the terms over h), too
+ * large a one in curvature; the estimates fall, then rise again, where the
+ * two meet.  The group stops when every column's estimate is below 1e-14.
+ * Writes the columns into L; the largest estimate into *relerr. */
+static int group_diff(Diff *D, nrt_lin *L, const int *cols, int gn, double *relerr) {
+  Eval *e = D->e;
+  int n = e->n, m = n + D->ny, st = 0;
+  for (int q = 0; q < gn; q++) {
+    D->x[q] = cols[q] < n ? e->y[e->state[cols[q]]] : D->u[cols[q] - n];
+    D->h[q] = 1e-2 * (D->x[q] != 0 ? fabs(D->x[q]) : 1);
+    D->best[q] = INFINITY;
+  }
+  for (int k = 0; k < 6 && !st; k++) {
+    st = central(D, cols, gn, 1, D->d1);
+    if (!st) st = central(D, cols, gn, 0.5, D->d2);
+    if (st) break;
+    for (int q = 0; q < gn; q++) D->colmax[q] = D->rel[q] = 0;
+    for (int i = 0; i < m; i++) {
+      int q = D->owner[i];
+      if (q < 0) continue;
+      D->r[i] = (4 * D->d2[i] - D->d1[i]) / 3;
+      D->colmax[q] = fmax(D->colmax[q], fabs(D->r[i]));
+    }
+    bool settled = k > 0;
+    for (int i = 0; i < m && k > 0; i++) {
+      int q = D->owner[i];
+      if (q >= 0 && fabs(D->r[i]) > 1e-10 * D->colmax[q])
+        D->rel[q] = fmax(D->rel[q], fabs(D->r[i] - D->prev[i]) / fabs(D->r[i]));
+    }
+    for (int q = 0; q < gn; q++) {
+      D->better[q] = k == 0 || (isfinite(D->rel[q]) && D->rel[q] < D->best[q]);
+      if (k > 0 && D->better[q]) D->best[q] = D->rel[q];
+      settled = settled && D->best[q] <= 1e-14;
+    }
+    for (int i = 0; i < m; i++) {
+      int q = D->owner[i];
+      if (q < 0) continue;
+      if (D->better[q]) D->best_d[i] = D->r[i];
+      D->prev[i] = D->r[i];
+    }
+    if (settled) break;
+    for (int q = 0; q < gn; q++) D->h[q] /= 4;
+  }
+  for (int q = 0; q < gn && !st; q++)
+    if (!isfinite(D->best[q])) st = NRT_ENAN;
+  for (int i = 0; i < m && !st; i++)
+    if (D->owner[i] >= 0) set_entry(L, i, cols[D->owner[i]], D->best_d[i]);
+  for (int q = 0; q < gn && !st; q++) *relerr = fmax(*relerr, D->best[q]);
+  return st;
+}
+
+/* The owner of every row that a group's columns move (Gr: the structure of
+ * need[]; a column without it, or an input's, moves every row), or -1. */
+static void own_rows(Diff *D, const Groups *Gr, const int *pos, int gn, int m, int clear) {
+  for (int q = 0; q < gn; q++) {
+    if (Gr->S.colptr && pos[q] >= 0) {
+      for (int k = Gr->S.colptr[pos[q]]; k < Gr->S.colptr[pos[q] + 1]; k++) D->owner[Gr->S.rowind[k]] = clear ? -1 : q;
+    } else {
+      for (int i = 0; i < m; i++) D->owner[i] = clear ? -1 : q;
+    }
+  }
+}
+
 /* Every column of [A B; C D]: exactly where the compiler formed the
- * derivatives (exact), else by differences. */
+ * derivatives (exact), else by differences, the states' columns that share
+ * no row in groups, an input's column alone. */
 static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
-  int n = L->n, ny = L->ny, nu = L->nu;
+  int n = L->n, ny = L->ny, nu = L->nu, m = n + ny;
   Diff D = {.e = e, .u = L->u0, .ny = ny};
   Exact X = {0};
-  size_t m = (size_t)(n + ny) + 1;
-  D.fp = malloc(sizeof(double) * m); D.fm = malloc(sizeof(double) * m);
-  D.d1 = malloc(sizeof(double) * m); D.d2 = malloc(sizeof(double) * m);
-  D.out = malloc(sizeof(double) * m);
-  double *d = malloc(sizeof(double) * m);
-  int st = D.fp && D.fm && D.d1 && D.d2 && D.out && d ? 0 : NRT_ENOMEM;
+  Groups G = {0};
+  size_t rows = (size_t)m + 1, cols = (size_t)(n + nu) + 1;
+  double **rowv[] = {&D.fp, &D.fm, &D.d1, &D.d2, &D.out, &D.r, &D.prev, &D.best_d};
+  double **colv[] = {&D.x, &D.h, &D.best, &D.rel, &D.colmax};
+  int st = 0;
+  for (size_t k = 0; k < sizeof rowv / sizeof *rowv; k++) if (!(*rowv[k] = malloc(sizeof(double) * rows))) st = NRT_ENOMEM;
+  for (size_t k = 0; k < sizeof colv / sizeof *colv; k++) if (!(*colv[k] = malloc(sizeof(double) * cols))) st = NRT_ENOMEM;
+  double *d = malloc(sizeof(double) * rows);
+  int *need = malloc(sizeof(int) * cols), *gcols = malloc(sizeof(int) * cols), *pos = malloc(sizeof(int) * cols);
+  D.owner = malloc(sizeof(int) * rows);
+  D.better = malloc(cols);
+  char *done = calloc(cols, 1);
+  if (!d || !need || !gcols || !pos || !D.owner || !D.better || !done) st = NRT_ENOMEM;
   if (!st && exact) st = exact_open(&X, e->m, L);
-  char *done = calloc((size_t)(n + nu) + 1, 1);
-  if (!done && !st) st = NRT_ENOMEM;
-  if (!st && exact) L->groups = grouped_columns(L, e, &X, d, done, &st);
+  if (!st && exact) L->groups = grouped_columns(L, e, &X, done, &st);
+  int nneed = 0, nstate = 0;   /* the columns by differences: nstate states, then the inputs */
   for (int col = 0; col < n + nu && !st; col++) {
     if (done[col]) continue;
     if (exact) {
@@ -438,11 +564,24 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
       if (r < 0) { st = -r; break; }
       if (r == 0) { L->nexact++; set_column(L, col, d); continue; }
     }
-    double x = col < n ? e->y[e->state[col]] : L->u0[col - n], rel;
-    st = column(&D, col, x, d, &rel);
-    if (st) break;
-    L->fd_err = fmax(L->fd_err, rel);
-    set_column(L, col, d);
+    need[nneed++] = col;
+    nstate += col < n;
+  }
+  if (!st) st = make_groups(L, e->m, need, nstate, &G);
+  int ngr = G.S.colptr ? G.g.ngroups : nstate;
+  for (int i = 0; i < m && !st; i++) D.owner[i] = -1;
+  for (int c = 0; c < ngr + nneed - nstate && !st; c++) {
+    int gn = 0;
+    if (c < ngr && G.S.colptr) {
+      for (int q = G.g.start[c]; q < G.g.start[c + 1]; q++, gn++) gcols[gn] = need[pos[gn] = G.g.cols[q]];
+    } else {
+      gcols[gn++] = need[c < ngr ? c : nstate + c - ngr];
+      pos[0] = -1;
+    }
+    own_rows(&D, &G, pos, gn, m, 0);
+    st = group_diff(&D, L, gcols, gn, &L->fd_err);
+    own_rows(&D, &G, pos, gn, m, 1);
+    L->fd_groups++;
   }
   /* the inputs' time derivatives: exactly, or not at all (differences of
    * the input's parameter cannot move them: the plan made them 0) */
@@ -461,8 +600,10 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
   }
   if (st == NRT_ENOMEM) nrt_fail(err, st, NAN, "out of memory (the linear model's columns)");
   if (exact) exact_close(&X);
-  free(done);
-  free(D.fp); free(D.fm); free(D.d1); free(D.d2); free(D.out); free(d);
+  groups_free(&G);
+  for (size_t k = 0; k < sizeof rowv / sizeof *rowv; k++) free(*rowv[k]);
+  for (size_t k = 0; k < sizeof colv / sizeof *colv; k++) free(*colv[k]);
+  free(d); free(need); free(gcols); free(pos); free(D.owner); free(D.better); free(done);
   return st;
 }
 
@@ -640,15 +781,20 @@ static void participation(const nrt_lin *L, const nrt_linear *lin, const double 
 
 /* How [A B; C D] was formed, in words. */
 static void formed_by(const nrt_model *m, const nrt_lin *L, char *buf, size_t size) {
-  int cols = L->n + L->nu;
+  int cols = L->n + L->nu, nfd = cols - L->nexact;
   const nrt_tangent *t = m->linear->tangent;
+  char groups[64] = "";
+  if (L->fd_groups < nfd) snprintf(groups, sizeof groups, "in %d groups, ", L->fd_groups);
   if (L->nexact == cols && L->groups)
     snprintf(buf, size, "exact: the compiler's derivatives, the states' %d columns in %d groups", L->n, L->groups);
   else if (L->nexact == cols) snprintf(buf, size, "exact: the compiler's derivatives");
+  else if (L->nexact == 0 && groups[0])
+    snprintf(buf, size, "by central differences, the %d columns in %d groups (no two columns of a group share a "
+             "row), estimated relative error %.1e", cols, L->fd_groups, L->fd_err);
   else if (L->nexact == 0) snprintf(buf, size, "by central differences, estimated relative error %.1e", L->fd_err);
   else
-    snprintf(buf, size, "%d of %d columns exact, the others by central differences (estimated relative error %.1e): %.300s",
-             L->nexact, cols, L->fd_err, t && t->note ? t->note : "");
+    snprintf(buf, size, "%d of %d columns exact, the others by central differences (%sestimated relative error %.1e): %.300s",
+             L->nexact, cols, groups, L->fd_err, t && t->note ? t->note : "");
 }
 
 static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_args *args, nrt_err *err) {

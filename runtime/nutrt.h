@@ -674,6 +674,7 @@ typedef struct nrt_lin {
   double fd_err;               /* estimated relative error of the differences */
   int nexact;                  /* columns of [A B; C D] by the exact derivatives; the others by differences */
   int groups;                  /* passes that formed the state columns in groups (0: one by one) */
+  int fd_groups;               /* groups the columns by differences went in (an input's column alone) */
   long fevals;                 /* right-hand sides evaluated */
 } nrt_lin;
 int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err);

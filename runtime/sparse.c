@@ -47,59 +47,6 @@ void nrt_sparse_forget(nrt_sparse *w) {
   if (w) w->have_jac = 0;
 }
 
-/* Greedy coloring of the columns: two columns with a common row differ. */
-int nrt_colgroups_make(const nrt_sparsity *S, nrt_colgroups *g) {
-  int n = S->n, nnz = S->nnz;
-  g->ngroups = 0;
-  g->start = g->cols = NULL;
-  int *rowptr = calloc((size_t)n + 1, sizeof *rowptr), *colind = malloc(sizeof *colind * (size_t)(nnz ? nnz : 1));
-  int *color = malloc(sizeof *color * (size_t)(n ? n : 1)), *mark = malloc(sizeof *mark * (size_t)(n + 1));
-  int *fill = calloc((size_t)n + 1, sizeof *fill);
-  int st = NRT_ENOMEM;
-  if (!rowptr || !colind || !color || !mark || !fill) goto done;
-  for (int k = 0; k < nnz; k++) rowptr[S->rowind[k] + 1]++;
-  for (int i = 0; i < n; i++) rowptr[i + 1] += rowptr[i];
-  for (int j = 0; j < n; j++)
-    for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) {
-      int i = S->rowind[k];
-      colind[rowptr[i] + fill[i]++] = j;
-    }
-  for (int c = 0; c <= n; c++) mark[c] = -1;
-  int ncolors = 0;
-  for (int j = 0; j < n; j++) {
-    for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) {
-      int i = S->rowind[k];
-      for (int q = rowptr[i]; q < rowptr[i + 1]; q++) {
-        int c2 = colind[q];
-        if (c2 < j) mark[color[c2]] = j;
-      }
-    }
-    int c = 0;
-    while (mark[c] == j) c++;
-    color[j] = c;
-    if (c + 1 > ncolors) ncolors = c + 1;
-  }
-  g->start = calloc((size_t)ncolors + 1, sizeof *g->start);
-  g->cols = malloc(sizeof *g->cols * (size_t)(n ? n : 1));
-  if (!g->start || !g->cols) { nrt_colgroups_free(g); goto done; }
-  g->ngroups = ncolors;
-  for (int j = 0; j < n; j++) g->start[color[j] + 1]++;
-  for (int c = 0; c < ncolors; c++) g->start[c + 1] += g->start[c];
-  memset(fill, 0, sizeof *fill * (size_t)(n + 1));
-  for (int j = 0; j < n; j++) g->cols[g->start[color[j]] + fill[color[j]]++] = j;
-  st = NRT_OK;
-done:
-  free(rowptr); free(colind); free(color); free(mark); free(fill);
-  return st;
-}
-
-void nrt_colgroups_free(nrt_colgroups *g) {
-  free(g->start);
-  free(g->cols);
-  g->start = g->cols = NULL;
-  g->ngroups = 0;
-}
-
 static nrt_sparse *sparse_new(int n, const nrt_sparsity *S, nrt_err *err) {
   nrt_sparse *w = calloc(1, sizeof *w);
   if (!w) { nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for a sparse system of %d unknowns", n); return NULL; }
@@ -145,28 +92,6 @@ static int eval(nrt_resfn f, void *ctx, const double *x, double *r, int n, nrt_s
   if (s) return s;
   if (!all_finite(r, n)) return nrt_fail(err, NRT_ENAN, NAN, "a residual is not a number");
   return 0;
-}
-
-int nrt_colgroups_fd(const nrt_colgroups *g, const nrt_sparsity *S, nrt_colfn f, void *ctx,
-                     const double *x, const double *f0, const double *scale, double *xt,
-                     double *ft, double *inc, double *Ax) {
-  const double srur = 1.4901161193847656e-08;   /* sqrt(DBL_EPSILON) */
-  memcpy(xt, x, sizeof *xt * (size_t)S->n);
-  for (int c = 0; c < g->ngroups; c++) {
-    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
-      int j = g->cols[q];
-      xt[j] = x[j] + srur * fmax(fabs(x[j]), scale[j]);
-      inc[j] = xt[j] - x[j];   /* the step as represented */
-    }
-    int st = f(ctx, xt, ft);
-    if (st) return st;
-    for (int q = g->start[c]; q < g->start[c + 1]; q++) {
-      int j = g->cols[q];
-      for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++) Ax[k] = (ft[S->rowind[k]] - f0[S->rowind[k]]) / inc[j];
-      xt[j] = x[j];
-    }
-  }
-  return NRT_OK;
 }
 
 /* f for the differences: a residual evaluation, counted and checked */
