@@ -68,7 +68,7 @@ static int choose_free(Eq *q, int n, char *note, size_t size, nrt_err *err) {
   for (int k = 0; k < n; k++) x[k] = q->y[q->free[k]];
   if (!st) st = eq_residual(q, x, r);
   long fevals = 0;
-  if (!st) st = nrt_fd_jacobian(eq_residual, q, n, x, r, 1e-12, J, typ, work, &fevals, err);
+  if (!st) st = nrt_fd_jacobian(eq_residual, q, n, x, r, 1e-12, J, typ, work, &fevals, NULL, err);
   /* the differences left the last probed state moved: every state back */
   for (int k = 0; k < n; k++) q->y[q->free[k]] = x[k];
   if (!st) {

@@ -110,28 +110,29 @@ static int zero_column(int n, const double *J) {
 /* Residual and Jacobian at x: the scalings, and the Newton correction dx.
  * Also the start-point checks nrt_newton makes. */
 static int newton_look(nrt_resfn f, void *ctx, int n, const double *x, double atol,
-                       kin_work *w, nrt_err *err) {
+                       kin_work *w, const nrt_solver_opts *opts, nrt_err *err) {
   int st = f(ctx, x, w->r);
   w->fevals++;
   if (st) return st;
+  char name[256];
   for (int i = 0; i < n; i++)
     if (!isfinite(w->r[i]))
-      return nrt_fail(err, NRT_ENAN, NAN, "residual of equation #%d is NaN/Inf at %s", i,
+      return nrt_fail(err, NRT_ENAN, NAN, "residual of %s is NaN/Inf at %s",
+                      nrt_solver_name(opts, 0, i, name, sizeof name),
                       w->jacobians ? "the KINSOL result" : "the start point");
-  st = nrt_fd_jacobian(f, ctx, n, x, w->r, atol, w->J, w->typ, w->fdwork, &w->fevals, err);
+  st = nrt_fd_jacobian(f, ctx, n, x, w->r, atol, w->J, w->typ, w->fdwork, &w->fevals, opts, err);
   if (st) return st;
   w->jacobians++;
   nrt_row_scale(n, w->J, w->typ, w->r, w->D);
   int k = zero_column(n, w->J);
   if (k >= 0)
-    return nrt_fail(err, NRT_ESINGULAR, NAN,
-                    "singular Jacobian: no residual depends on unknown #%d (= %g)", k, x[k]);
+    return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian: no residual depends on %s (= %g)",
+                    nrt_solver_name(opts, 1, k, name, sizeof name), x[k]);
   for (int i = 0; i < n; i++) w->dx[i] = -w->r[i];
   double *lu = w->J;   /* J is not needed after the scalings */
   if (nrt_lu_factor(n, lu, w->piv))
-    return nrt_fail(err, NRT_ESINGULAR, NAN,
-                    "singular Jacobian: the column of unknown #%d depends on the others",
-                    w->piv[0]);
+    return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian: the column of %s depends on the others",
+                    nrt_solver_name(opts, 1, w->piv[0], name, sizeof name));
   nrt_lu_solve(n, lu, w->piv, w->dx);
   return NRT_OK;
 }
@@ -175,8 +176,23 @@ static double scaled_residual(int n, const double *D, const double *r) {
   return m;
 }
 
-/* A KINSOL failure flag as our status and message. */
-static int kin_failure(int flag, kin_run *k, int n, const kin_work *w, nrt_err *err) {
+/* "; largest in NAME, where it is R": the worst row of r (KINSOL's last
+ * iterate's residual), by the row scaling D; nothing when r is not finite. */
+static void largest_row(int n, const double *D, const double *r, const nrt_solver_opts *opts, char *out,
+                        size_t size) {
+  int row = 0;
+  out[0] = '\0';
+  for (int i = 0; i < n; i++) {
+    if (!isfinite(r[i])) return;
+    if (fabs(D[i] * r[i]) > fabs(D[row] * r[row])) row = i;
+  }
+  char name[256];
+  if (n > 0) snprintf(out, size, ", largest in %s, where it is %.6g", nrt_solver_name(opts, 0, row, name, sizeof name), r[row]);
+}
+
+/* A KINSOL failure flag as our status and message; w->r is the residual at
+ * KINSOL's last iterate. */
+static int kin_failure(int flag, kin_run *k, int n, const kin_work *w, const nrt_solver_opts *opts, nrt_err *err) {
   long its = 0;
   double fnorm = NAN;
   KINGetNumNonlinSolvIters(k->mem, &its);
@@ -201,13 +217,16 @@ static int kin_failure(int flag, kin_run *k, int n, const kin_work *w, nrt_err *
   case KIN_LINESEARCH_NONCONV:
   case KIN_MXNEWT_5X_EXCEEDED:
   case KIN_LINESEARCH_BCFAIL:
-  case KIN_STEP_LT_STPTOL:
+  case KIN_STEP_LT_STPTOL: {
+    char where[512];
+    largest_row(n, w->D, w->r, opts, where, sizeof where);
     st = nrt_fail(err, NRT_ENOCONV, NAN,
                   "KINSOL did not converge (%s) after %ld iterations (scaled residual "
-                  "%.3g)",
+                  "%.3g%s)",
                   flagname, its, flag == KIN_STEP_LT_STPTOL ? scaled_residual(n, w->D, w->r)
-                                                            : fnorm);
+                                                            : fnorm, where);
     break;
+  }
   default:
     st = nrt_fail(err, NRT_ESUNDIALS, NAN, "KINSOL failed: %s", flagname);
   }
@@ -218,15 +237,15 @@ static int kin_failure(int flag, kin_run *k, int n, const kin_work *w, nrt_err *
 /* KINSOL stops with KIN_STEP_LT_STPTOL both at a root and when stuck; a
  * fresh Newton correction within tolerance tells which. */
 static int verify_root(nrt_resfn f, void *ctx, int n, const double *x, double rtol,
-                       double atol, kin_work *w, nrt_err *err) {
-  int st = newton_look(f, ctx, n, x, atol, w, err);
+                       double atol, kin_work *w, const nrt_solver_opts *opts, nrt_err *err) {
+  int st = newton_look(f, ctx, n, x, atol, w, opts, err);
   if (st) return st;
   return step_within_tol(n, w->dx, x, rtol, atol) ? NRT_OK : -1;
 }
 
 static int kin_solve(nrt_resfn f, void *ctx, int n, double *x, int maxit, double rtol,
-                     double atol, kin_work *w, long kstats[3], nrt_err *err) {
-  int st = newton_look(f, ctx, n, x, atol, w, err);
+                     double atol, kin_work *w, long kstats[3], const nrt_solver_opts *opts, nrt_err *err) {
+  int st = newton_look(f, ctx, n, x, atol, w, opts, err);
   if (st) return st;
   if (scaled_residual(n, w->D, w->r) <= 1e-14) return NRT_OK;
   kin_user ku = {.f = f, .ctx = ctx, .n = n};
@@ -246,9 +265,13 @@ static int kin_solve(nrt_resfn f, void *ctx, int n, double *x, int maxit, double
   if (ku.status) st = ku.status;
   else if (flag == KIN_SUCCESS || flag == KIN_INITIAL_GUESS_OK) st = NRT_OK;
   else if (flag == KIN_STEP_LT_STPTOL) {
-    st = verify_root(f, ctx, n, x, rtol, atol, w, err);
-    if (st < 0) st = kin_failure(flag, &k, n, w, err);
-  } else st = kin_failure(flag, &k, n, w, err);
+    st = verify_root(f, ctx, n, x, rtol, atol, w, opts, err);
+    if (st < 0) st = kin_failure(flag, &k, n, w, opts, err);
+  } else {   /* the residual where KINSOL stopped, for the message */
+    if (f(ctx, x, w->r)) w->r[0] = NAN;
+    w->fevals++;
+    st = kin_failure(flag, &k, n, w, opts, err);
+  }
   run_free(&k);
   return st;
 }
@@ -265,7 +288,7 @@ int nrt_kinsol(nrt_resfn f, void *ctx, int n, double *x, const nrt_solver_opts *
   else if (n > 0 && work_alloc(&w, n))
     st = nrt_fail(err, NRT_ENOMEM, NAN, "KINSOL: out of memory for %d unknowns", n);
   else if (n > 0) {
-    st = kin_solve(f, ctx, n, x, maxit, rtol, atol, &w, kstats, err);
+    st = kin_solve(f, ctx, n, x, maxit, rtol, atol, &w, kstats, opts, err);
     work_free(&w);
   }
   if (stats) {
@@ -301,6 +324,7 @@ struct nrt_kinsol_ws {
   SUNMatrix J;
   SUNLinearSolver ls;
   int have_jac;            /* KINSOL holds a factorised Jacobian from an earlier call */
+  const nrt_solver_opts *opts;   /* this call's: the names in messages */
   long fevals, jacobians;  /* ours: the differences' residuals, the Jacobians */
 };
 
@@ -363,9 +387,15 @@ static int klu_jac(N_Vector u, N_Vector fu, SUNMatrix J, void *data, N_Vector tm
  * so that residuals in different units are compared as changes of x */
 static int klu_row_scale(nrt_kinsol_ws *w, const double *x, nrt_err *err) {
   const nrt_sparsity *S = w->S;
+  char name[256];
   int st = klu_residual(w, x, w->r);
+  if (st && !w->ku.status)
+    for (int i = 0; i < w->n; i++)
+      if (!isfinite(w->r[i]))
+        return nrt_fail(err, NRT_ENAN, NAN, "KINSOL: the residual of %s is NaN/Inf at the start point",
+                        nrt_solver_name(w->opts, 0, i, name, sizeof name));
   if (!st) st = nrt_colgroups_fd(&w->groups, S, klu_residual, w, x, w->r, w->scale, w->xt, w->ft, w->inc, w->Ax);
-  if (st) return w->ku.status ? w->ku.status : nrt_fail(err, NRT_ENAN, NAN, "KINSOL: a residual is NaN/Inf at the start point");
+  if (st) return w->ku.status ? w->ku.status : nrt_fail(err, NRT_ENAN, NAN, "KINSOL: a residual is NaN/Inf next to the start point (the Jacobian's differences)");
   w->jacobians++;
   double *D = N_VGetArrayPointer(w->fscale);
   for (int i = 0; i < w->n; i++) D[i] = 0;
@@ -373,7 +403,9 @@ static int klu_row_scale(nrt_kinsol_ws *w, const double *x, nrt_err *err) {
     for (int k = S->colptr[j]; k < S->colptr[j + 1]; k++)
       D[S->rowind[k]] = fmax(D[S->rowind[k]], fabs(w->Ax[k]) * w->scale[j]);
   for (int i = 0; i < w->n; i++) {
-    if (D[i] == 0) return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian: residual #%d depends on no unknown", i);
+    if (D[i] == 0)
+      return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian: the residual of %s depends on no unknown",
+                      nrt_solver_name(w->opts, 0, i, name, sizeof name));
     D[i] = 1 / D[i];
   }
   return NRT_OK;
@@ -447,7 +479,7 @@ int nrt_kinsol_klu(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity 
   if (!*ws && !(*ws = klu_new(n, S, maxit, rtol)))
     return nrt_fail(err, NRT_ENOMEM, NAN, "KINSOL: setting up a sparse system of %d unknowns failed", n);
   nrt_kinsol_ws *w = *ws;
-  w->ku.f = f, w->ku.ctx = ctx, w->ku.status = 0;
+  w->ku.f = f, w->ku.ctx = ctx, w->ku.status = 0, w->opts = opts;
   long fevals0 = w->fevals, jac0 = w->jacobians, iters = 0, fe = 0;
   int st = NRT_OK, flag = 0;
   bool fresh = !w->have_jac;
@@ -466,10 +498,12 @@ int nrt_kinsol_klu(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsity 
       iters += iters2, fe += fe2;
     }
   }
-  if (st < 0) {
+  if (st < 0) {   /* the residual where KINSOL stopped, for the message */
     kin_run k = {.mem = w->mem};
     kin_work kw = {.D = N_VGetArrayPointer(w->fscale), .r = w->r};
-    st = kin_failure(flag, &k, n, &kw, err);
+    if (klu_residual(w, N_VGetArrayPointer(w->u), w->r)) w->r[0] = NAN;
+    w->ku.status = 0;   /* a failure there names nothing: the message goes without it */
+    st = kin_failure(flag, &k, n, &kw, opts, err);
   }
   if (stats) {
     stats->iterations += iters;

@@ -37,6 +37,7 @@ typedef struct Eval {
   double *y, *ydot;            /* the model's whole state vector, its derivative */
   const int *state; int n;     /* the active states */
   long fevals;
+  int named;                   /* the state the operating point's Newton named last, or -1 */
 } Eval;
 
 /* The inputs' values into p, then derive(): a parameter-only value the model
@@ -65,6 +66,16 @@ static int op_residual(void *ctx, const double *x, double *r) {
   if (st) return st;
   for (int i = 0; i < e->n; i++) r[i] = e->ydot[e->state[i]];
   return 0;
+}
+
+/* Newton's words for op_residual's residual i, der(x), and unknown i, x. */
+static const char *op_name(void *ctx, int unknown, int i, char *buf, size_t size) {
+  Eval *e = ctx;
+  if (!e->lin->state_names || i < 0 || i >= e->n) return NULL;
+  e->named = e->state[i];
+  if (unknown) return e->lin->state_names[e->named];
+  snprintf(buf, size, "der(%s)", e->lin->state_names[e->named]);
+  return buf;
 }
 
 /* at = steady: the states whose derivative is a non-zero value that no
@@ -173,7 +184,7 @@ static int solve_point(Eval *e, const nrt_model *m, nrt_err *err) {
   double *x = malloc(sizeof *x * (size_t)(e->n + 1));
   if (!x) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory");
   for (int i = 0; i < e->n; i++) x[i] = e->y[e->state[i]];
-  nrt_solver_opts o = {.maxit = 100, .rtol = 1e-13, .atol = 1e-300};
+  nrt_solver_opts o = {.maxit = 100, .rtol = 1e-13, .atol = 1e-300, .name = op_name, .name_ctx = e};
   nrt_solver_stats s = {0};
   int st;
   nrt_sparsity band = {0};
@@ -607,15 +618,13 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
   return st;
 }
 
-/* Newton names its equations and unknowns by number: #k is state k's. */
-static void name_state(nrt_err *err, nrt_inst *in, const nrt_linear *lin, const int *state, int n) {
+/* Newton names the state it failed at (op_name): the one to start nearer. */
+static void name_state(nrt_err *err, nrt_inst *in, const nrt_linear *lin, int named) {
   char why[sizeof err->msg];
   snprintf(why, sizeof why, "%s", err->msg[0] ? err->msg : in->err.msg);
-  const char *hash = strchr(why, '#');
-  int k = hash ? atoi(hash + 1) : -1;
-  if (k >= 0 && k < n)
+  if (named >= 0 && lin->state_names)
     snprintf(err->msg, sizeof err->msg, "no operating point (every derivative zero) from the start values: "
-             "%.600s; #%d is der(%s); give it a start value near the answer", why, k, lin->state_names[state[k]]);
+             "%.600s; give %s a start value near the answer", why, lin->state_names[named]);
   else
     snprintf(err->msg, sizeof err->msg, "no operating point (every derivative zero) from the start values: %.700s", why);
 }
@@ -641,7 +650,7 @@ int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt
     free(ydot); free(held); nrt_lin_free(L);
     return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (a linear model of %d states)", nall);
   }
-  Eval e = {.m = m, .in = in, .lin = lin, .t0 = m->t0, .y = L->x0, .ydot = ydot, .state = L->state};
+  Eval e = {.m = m, .in = in, .lin = lin, .t0 = m->t0, .y = L->x0, .ydot = ydot, .state = L->state, .named = -1};
   int st = m->start ? m->start(in, L->x0) : 0;
   for (int k = 0; k < L->nu; k++) L->u0[k] = in->p[lin->input_param[k]];
   /* loops re-solved at each perturbed point: far below the differences' error */
@@ -662,7 +671,7 @@ int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt
   e.n = L->n;
   if (!st) {
     st = solve_point(&e, m, err);
-    if (st) name_state(err, in, lin, L->state, L->n);
+    if (st) name_state(err, in, lin, e.named);
   }
   if (st && !err->msg[0]) snprintf(err->msg, sizeof err->msg, "%s", in->err.msg);
   if (!st) {

@@ -264,18 +264,20 @@ static void put(char *buf, size_t size, size_t *len, const char *fmt, ...) {
   if (*len >= size) *len = size - 1;
 }
 
-static const char *tear_name(const nrt_loop *L, int j, char *tmp, size_t size) {
-  if (L->tear_names) return L->tear_names[j];
-  snprintf(tmp, size, "unknown #%d", j + 1);
-  return tmp;
+/* The solvers' words for residual i and unknown i (nrt_solver_opts.name):
+ * the loop's relations by file:line and text, its tear variables. */
+static const char *loop_name(void *ctx, int unknown, int i, char *buf, size_t size) {
+  const nrt_loop *L = ctx;
+  const char *const *names = unknown ? L->tear_names : L->resid_names;
+  (void)buf, (void)size;
+  return names && i >= 0 && i < L->n ? names[i] : NULL;
 }
 
 /* "…: no solution from the start values (WHY); …  tears = last iterate,
  * residuals, what to try" */
 static int fail_named(Solve *S, const double *x, const double *x0, const double *hint, double reached) {
   int n = S->n;
-  const nrt_loop *L = S->L;
-  char msg[sizeof S->err->msg], tmp[32];
+  char msg[sizeof S->err->msg], tmp[256];
   size_t len = 0, size = sizeof msg;
   double *r = malloc(sizeof *r * (size_t)(n ? n : 1));
   int have_r = r && eval(S, x, r) == 0;
@@ -287,15 +289,16 @@ static int fail_named(Solve *S, const double *x, const double *x0, const double 
   int shown = n < 4 ? n : 4;
   put(msg, size, &len, "; last iterate:");
   for (int j = 0; j < shown; j++)
-    put(msg, size, &len, "%s %s = %.6g (start %.6g)", j ? "," : "", tear_name(L, j, tmp, sizeof tmp), x[j], x0[j]);
+    put(msg, size, &len, "%s %s = %.6g (start %.6g)", j ? "," : "", nrt_solver_name(S->opts, 1, j, tmp, sizeof tmp), x[j],
+        x0[j]);
   if (n > shown) put(msg, size, &len, " and %d more", n - shown);
   if (have_r) {
     int worst = 0;
     for (int i = 1; i < n; i++)
       if (!(fabs(r[i]) <= fabs(r[worst]))) worst = i;
-    put(msg, size, &len, "; residual of %s is %.6g", L->resid_names ? L->resid_names[worst] : "equation", r[worst]);
+    put(msg, size, &len, "; residual of %s is %.6g", nrt_solver_name(S->opts, 0, worst, tmp, sizeof tmp), r[worst]);
   }
-  const char *name0 = tear_name(L, 0, tmp, sizeof tmp);
+  const char *name0 = nrt_solver_name(S->opts, 1, 0, tmp, sizeof tmp);
   /* the extended problem's solution: a hint when the true residual is
    * defined there, else a sign that there is no solution in the domain */
   double *rh = hint ? malloc(sizeof *rh * (size_t)n) : NULL;
@@ -430,29 +433,10 @@ static int smoothing(Solve *S, const double *x0, double *x, double *xh) {
   return polish(S, x, xh);
 }
 
-/* The solvers number their equations ("equation #3", from 0); a loop
- * knows them by file:line and text.  msg rewritten in place. */
-static void name_equations(const nrt_loop *L, int n, char *msg, size_t size) {
-  if (!L->resid_names) return;
-  char out[512];
-  size_t len = 0;
-  const char *p = msg, *q;
-  while ((q = strstr(p, "equation #")) != NULL) {
-    char *end;
-    long k = strtol(q + 10, &end, 10);
-    if (end == q + 10 || k < 0 || k >= n) { put(out, sizeof out, &len, "%.*s", (int)(end - p), p); p = end; continue; }
-    put(out, sizeof out, &len, "%.*s%s", (int)(q - p), p, L->resid_names[k]);
-    p = end;
-  }
-  put(out, sizeof out, &len, "%s", p);
-  snprintf(msg, size, "%s", out);
-}
-
 static int stages(Solve *S, double *x, const double *x0, double *xh, double *reached) {
   int n = S->n;
   int st = base(S, S->f, S->ctx, x, S->opts);
   if (!st || !numeric(st)) return st;
-  name_equations(S->L, n, S->err->msg, sizeof S->err->msg);
   snprintf(S->first, sizeof S->first, "%.399s", S->err->msg);
   memcpy(S->xlast, x, sizeof *x * (size_t)n);   /* where the solver itself ended */
   S->dense = n <= DENSE_FALLBACK;
@@ -527,7 +511,10 @@ int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const 
   mine.status = 0;
   mine.msg[0] = '\0';
   mine.t = NAN;
-  Solve S = {.L = L, .f = f, .ctx = ctx, .relax = relax, .known = known, .n = n, .opts = opts, .err = &mine};
+  /* the solvers name the loop's relations and tears themselves */
+  nrt_solver_opts named = opts ? *opts : (nrt_solver_opts){0};
+  if (L->tear_names || L->resid_names) named.name = loop_name, named.name_ctx = (void *)L;
+  Solve S = {.L = L, .f = f, .ctx = ctx, .relax = relax, .known = known, .n = n, .opts = &named, .err = &mine};
   double *x0 = malloc(sizeof *x0 * (size_t)(3 * n));
   if (!x0) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for a loop of %d unknowns", n);
   double *xh = x0 + n, reached = 0;

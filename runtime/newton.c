@@ -6,6 +6,7 @@
  * the Jacobian, and convergence is judged per unknown (rtol*|x|+atol). */
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +20,13 @@
 /* A residual resolved a perturbation when it moved by at least this
  * fraction of itself; below that its difference is mostly rounding. */
 #define FD_SIGNAL 1e-10
+
+const char *nrt_solver_name(const nrt_solver_opts *opts, int unknown, int i, char *buf, size_t size) {
+  const char *s = opts && opts->name ? opts->name(opts->name_ctx, unknown, i, buf, size) : NULL;
+  if (s) return s;
+  snprintf(buf, size, unknown ? "unknown #%d" : "equation #%d", i);
+  return buf;
+}
 
 static int all_finite(int n, const double *v, int *bad) {
   for (int i = 0; i < n; i++)
@@ -87,7 +95,7 @@ static int fd_take(int n, double *J, int j, const double *r, const double *rp, d
 
 static int fd_column(nrt_resfn f, void *ctx, int n, double *xp, const double *r,
                      double floor, int j, double *J, double *typ, double *rp,
-                     double *resolved, long *fevals, nrt_err *err) {
+                     double *resolved, long *fevals, const nrt_solver_opts *opts, nrt_err *err) {
   const double sqeps = sqrt(DBL_EPSILON);
   double xj = xp[j];
   int at_zero = fabs(xj) <= floor;
@@ -96,9 +104,11 @@ static int fd_column(nrt_resfn f, void *ctx, int n, double *xp, const double *r,
   /* growth stops at 0.1% of the unknown, or at 1e-2 for one at zero */
   double hcap = at_zero ? 1e-2 : 1e-3 * fabs(xj);
   int st = fd_probe(f, ctx, n, xp, j, &h, rp, fevals);
-  if (st == NRT_ENAN)
-    return nrt_fail(err, NRT_ENAN, NAN,
-                    "residual is NaN/Inf on both sides of unknown #%d = %g", j, xj);
+  if (st == NRT_ENAN) {
+    char name[256];
+    return nrt_fail(err, NRT_ENAN, NAN, "residual is NaN/Inf on both sides of %s = %g",
+                    nrt_solver_name(opts, 1, j, name, sizeof name), xj);
+  }
   if (st) return st;
   for (int i = 0; i < n; i++) resolved[i] = 0;
   double sized = 0;   /* the largest probe a row needed: the unknown's scale */
@@ -118,11 +128,11 @@ static int fd_column(nrt_resfn f, void *ctx, int n, double *xp, const double *r,
 
 int nrt_fd_jacobian(nrt_resfn f, void *ctx, int n, const double *x, const double *r,
                     double floor, double *J, double *typ, double *work, long *fevals,
-                    nrt_err *err) {
+                    const nrt_solver_opts *opts, nrt_err *err) {
   double *xp = work, *rp = work + n, *resolved = work + 2 * n;
   memcpy(xp, x, n * sizeof *xp);
   for (int j = 0; j < n; j++) {
-    int st = fd_column(f, ctx, n, xp, r, floor, j, J, typ, rp, resolved, fevals, err);
+    int st = fd_column(f, ctx, n, xp, r, floor, j, J, typ, rp, resolved, fevals, opts, err);
     if (st) return st;
   }
   return NRT_OK;
@@ -144,6 +154,7 @@ typedef struct newton {
   void *ctx;
   int n, maxit, careful;
   double rtol, atol;
+  const nrt_solver_opts *opts;   /* the names of residuals and unknowns */
   nrt_err *err;
   /* work arrays */
   double *J, *r, *dx, *xt, *rt, *D, *typ, *fdwork;
@@ -233,26 +244,28 @@ static int zero_column(int n, const double *J) {
 
 static int fail_noconv(newton *nw, const char *why) {
   int row;
+  char name[256];
   double res = scaled_max(nw->n, nw->D, nw->r, &row);
   return nrt_fail(nw->err, NRT_ENOCONV, NAN,
                   "Newton %s after %ld iterations (scaled residual %.3g, largest in "
-                  "equation #%d, where it is %.6g)",
-                  why, nw->iterations, res, row, nw->r[row]);
+                  "%s, where it is %.6g)",
+                  why, nw->iterations, res, nrt_solver_name(nw->opts, 0, row, name, sizeof name), nw->r[row]);
 }
 
 /* Jacobian at x, then the Newton correction dx = -J⁻¹ r. */
 static int newton_direction(newton *nw, const double *x, int first) {
   int n = nw->n;
   int st = nrt_fd_jacobian(nw->f, nw->ctx, n, x, nw->r, nw->atol, nw->J, nw->typ,
-                           nw->fdwork, &nw->fevals, nw->err);
+                           nw->fdwork, &nw->fevals, nw->opts, nw->err);
   if (st) return st;
   nw->jacobians++;
   if (first) nrt_row_scale(n, nw->J, nw->typ, nw->r, nw->D);
   int k = zero_column(n, nw->J);
+  char name[256];
   if (k >= 0)
     return nrt_fail(nw->err, NRT_ESINGULAR, NAN,
-                    "singular Jacobian: no residual depends on unknown #%d (= %g)", k,
-                    x[k]);
+                    "singular Jacobian: no residual depends on %s (= %g)",
+                    nrt_solver_name(nw->opts, 1, k, name, sizeof name), x[k]);
   /* The LU works on the equilibrated Jacobian E*J*diag(typ): each row in
    * the units of its residual, each column in those of its unknown.  Its
    * singularity test compares a pivot with its column, and unscaled, a
@@ -267,9 +280,9 @@ static int newton_direction(newton *nw, const double *x, int first) {
   }
   if (nrt_lu_factor(n, nw->J, nw->piv))
     return nrt_fail(nw->err, NRT_ESINGULAR, NAN,
-                    "singular Jacobian: the column of unknown #%d depends on the "
+                    "singular Jacobian: the column of %s depends on the "
                     "others (after %ld iterations)",
-                    nw->piv[0], nw->iterations);
+                    nrt_solver_name(nw->opts, 1, nw->piv[0], name, sizeof name), nw->iterations);
   for (int i = 0; i < n; i++) nw->dx[i] = -E[i] * nw->r[i];
   nrt_lu_solve(n, nw->J, nw->piv, nw->dx);
   for (int j = 0; j < n; j++) nw->dx[j] *= nw->typ[j];
@@ -304,9 +317,10 @@ static int newton_iterate(newton *nw, double *x) {
   int n = nw->n, row, bad;
   int st = eval(nw, x, nw->r);
   if (st) return st;
+  char name[256];
   if (!all_finite(n, nw->r, &bad))
-    return nrt_fail(nw->err, NRT_ENAN, NAN,
-                    "residual of equation #%d is NaN/Inf at the start point", bad);
+    return nrt_fail(nw->err, NRT_ENAN, NAN, "residual of %s is NaN/Inf at the start point",
+                    nrt_solver_name(nw->opts, 0, bad, name, sizeof name));
   double phi = 0;
   for (int it = 0; it < nw->maxit; it++) {
     int all_zero = 1;
@@ -350,7 +364,7 @@ static void add_stats(nrt_solver_stats *s, long its, long fevals, long jacs, int
 
 int nrt_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_solver_opts *opts,
                nrt_solver_stats *stats, nrt_err *err) {
-  newton nw = {.f = f, .ctx = ctx, .n = n, .err = err, .careful = opts && opts->careful};
+  newton nw = {.f = f, .ctx = ctx, .n = n, .opts = opts, .err = err, .careful = opts && opts->careful};
   solver_defaults(opts, 50, &nw.maxit, &nw.rtol, &nw.atol);
   int st = NRT_OK;
   if (n < 0) st = nrt_fail(err, NRT_EARG, NAN, "Newton: negative system size %d", n);
@@ -371,6 +385,7 @@ typedef struct wegstein {
   void *ctx;
   int n, maxit;
   double rtol, atol, qmin, qmax;
+  const nrt_solver_opts *opts;   /* the names of the components (the tears) */
   nrt_err *err;
   double *xold, *gold, *gx, *best, *x0;
   double best_ratio;
@@ -409,10 +424,10 @@ static int apply_g(wegstein *w, const double *x) {
   int st = w->g(w->ctx, x, w->gx);
   if (st) return st;
   int bad;
+  char name[256];
   if (!all_finite(w->n, w->gx, &bad))
-    return nrt_fail(w->err, NRT_ENAN, NAN,
-                    "Wegstein: component #%d of g(x) is NaN/Inf after %ld iterations",
-                    bad, w->iterations);
+    return nrt_fail(w->err, NRT_ENAN, NAN, "Wegstein: the next iterate of %s is NaN/Inf after %ld iterations",
+                    nrt_solver_name(w->opts, 1, bad, name, sizeof name), w->iterations);
   return NRT_OK;
 }
 
@@ -447,15 +462,16 @@ static int wegstein_iterate(wegstein *w, double *x) {
     w->iterations++;
   }
   memcpy(x, w->best, n * sizeof *x);
+  char name[256];
   return nrt_fail(w->err, NRT_ENOCONV, NAN,
                   "Wegstein did not converge in %ld iterations (at best |g(x)-x| was "
-                  "%.3g start-point tolerances in component #%d)",
-                  w->iterations, w->best_ratio, w->best_worst);
+                  "%.3g start-point tolerances in %s)",
+                  w->iterations, w->best_ratio, nrt_solver_name(w->opts, 1, w->best_worst, name, sizeof name));
 }
 
 int nrt_wegstein(nrt_fixfn g, void *ctx, int n, double *x, const nrt_solver_opts *opts,
                  nrt_solver_stats *stats, nrt_err *err) {
-  wegstein w = {.g = g, .ctx = ctx, .n = n, .err = err, .best_ratio = INFINITY};
+  wegstein w = {.g = g, .ctx = ctx, .n = n, .opts = opts, .err = err, .best_ratio = INFINITY};
   solver_defaults(opts, 200, &w.maxit, &w.rtol, &w.atol);
   int bounds = opts && (opts->qmin != 0 || opts->qmax != 0);
   w.qmin = bounds ? opts->qmin : -5;

@@ -107,7 +107,15 @@ typedef struct nrt_solver_opts {
   double scale0;    /* the sparse solvers: the scale of unknowns that have been 0
                        all along, when all have (0 → 1; nrt_solve_loop's fallbacks
                        give the range of the loop's inputs) */
+  /* The words a failure names residual i (unknown = 0) or unknown i
+   * (unknown = 1) in: a loop's "file:line: text" of its relation and its
+   * tear variable's name.  May write into buf and return it; NULL (or a
+   * NULL result) gives "equation #i" / "unknown #i", counted from 0. */
+  const char *(*name)(void *name_ctx, int unknown, int i, char *buf, size_t size);
+  void *name_ctx;
 } nrt_solver_opts;
+/* What a solver calls residual i or unknown i in its messages (above). */
+const char *nrt_solver_name(const nrt_solver_opts *opts, int unknown, int i, char *buf, size_t size);
 
 typedef struct nrt_solver_stats {
   long iterations;  /* accumulated over calls */
@@ -699,10 +707,11 @@ int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const 
  * rows that cannot resolve it (an unknown at zero has no scale of its own);
  * typ[j] receives the magnitude it was sized for (h_j/sqrt(eps)).
  * work: 3n doubles.  Adds the evaluations to *fevals.  Returns 0, f's own
- * status, or NRT_ENAN. */
+ * status, or NRT_ENAN (its message names the unknown by opts, which may be
+ * NULL: nrt_solver_name). */
 int nrt_fd_jacobian(nrt_resfn f, void *ctx, int n, const double *x, const double *r,
                     double floor, double *J, double *typ, double *work, long *fevals,
-                    nrt_err *err);
+                    const nrt_solver_opts *opts, nrt_err *err);
 /* Row scaling D_i = 1/max_j |J_ij*typ_j|, which makes residuals written in
  * different units comparable; r is the residual, for rows that are all zero. */
 void nrt_row_scale(int n, const double *J, const double *typ, const double *r, double *D);

@@ -86,24 +86,43 @@ static double rnorm(const nrt_sparse *w, const double *r) {
   return s;
 }
 
-static int eval(nrt_resfn f, void *ctx, const double *x, double *r, int n, nrt_solver_stats *stats, nrt_err *err) {
+/* The row where the scaled residual is largest. */
+static int worst_row(const nrt_sparse *w, const double *r) {
+  int row = 0;
+  for (int i = 1; i < w->n; i++)
+    if (fabs(w->D[i] * r[i]) > fabs(w->D[row] * r[row])) row = i;
+  return row;
+}
+
+/* f at x into r, counted; NRT_ENAN naming the first residual that is not a
+ * number (where: at which point, for the message). */
+static int eval(nrt_resfn f, void *ctx, const double *x, double *r, int n, nrt_solver_stats *stats,
+                const nrt_solver_opts *opts, const char *where, nrt_err *err) {
   if (stats) stats->fevals++;
   int s = f(ctx, x, r);
   if (s) return s;
-  if (!all_finite(r, n)) return nrt_fail(err, NRT_ENAN, NAN, "a residual is not a number");
+  for (int i = 0; i < n; i++)
+    if (!isfinite(r[i])) {
+      char name[256];
+      return nrt_fail(err, NRT_ENAN, NAN, "residual of %s is NaN/Inf %s", nrt_solver_name(opts, 0, i, name, sizeof name),
+                      where);
+    }
   return 0;
 }
 
 /* f for the differences: a residual evaluation, counted and checked */
-typedef struct FdCall { nrt_resfn f; void *ctx; int n; nrt_solver_stats *stats; nrt_err *err; } FdCall;
+typedef struct FdCall {
+  nrt_resfn f; void *ctx; int n; nrt_solver_stats *stats; const nrt_solver_opts *opts; nrt_err *err;
+} FdCall;
 
 static int fd_eval(void *data, const double *x, double *r) {
   FdCall *c = data;
-  return eval(c->f, c->ctx, x, r, c->n, c->stats, c->err);
+  return eval(c->f, c->ctx, x, r, c->n, c->stats, c->opts, "at a difference step of the Jacobian", c->err);
 }
 
 /* J at x (r = f(x) given), factorised; row scaling D. */
-static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_solver_stats *stats, nrt_err *err) {
+static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_solver_stats *stats,
+                    const nrt_solver_opts *opts, nrt_err *err) {
   int n = w->n;
   double big = 0;
   for (int j = 0; j < n; j++) {
@@ -117,7 +136,7 @@ static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_
    * converged by the scaling alone) */
   double floor = big > 0 ? 1e-6 * big : w->scale0 > 0 ? w->scale0 : 1;
   for (int j = 0; j < n; j++) w->D[j] = w->typ[j] > 0 ? w->typ[j] : floor;   /* the steps' scales, for now */
-  FdCall call = {f, ctx, n, stats, err};
+  FdCall call = {f, ctx, n, stats, opts, err};
   nrt_sparsity S = {n, w->nnz, w->colptr, w->rowind};
   int s = nrt_colgroups_fd(&w->groups, &S, fd_eval, &call, x, w->r, w->D, w->xt, w->rt, w->dx, w->Ax);
   if (s) return s;
@@ -143,8 +162,13 @@ static int jacobian(nrt_sparse *w, nrt_resfn f, void *ctx, const double *x, nrt_
   }
   if (!w->num) w->num = klu_factor((int *)w->colptr, (int *)w->rowind, w->Ax, w->sym, &w->common);
   if (!w->num || w->common.status == KLU_SINGULAR) {
+    int col = w->common.singular_col;   /* KLU's first column without a pivot */
     w->have_jac = 0;
     if (w->num) klu_free_numeric(&w->num, &w->common);
+    char name[256];
+    if (col >= 0 && col < n)
+      return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian of a sparse system of %d unknowns (the column of %s "
+                      "depends on the others)", n, nrt_solver_name(opts, 1, col, name, sizeof name));
     return nrt_fail(err, NRT_ESINGULAR, NAN, "singular Jacobian of a sparse system of %d unknowns", n);
   }
   w->have_jac = 1;
@@ -161,13 +185,13 @@ int nrt_sparse_newton(nrt_resfn f, void *ctx, int n, double *x, const nrt_sparsi
   double rtol = opts && opts->rtol > 0 ? opts->rtol : 1e-10, atol = opts && opts->atol > 0 ? opts->atol : 1e-12;
   w->scale0 = opts ? opts->scale0 : 0;
   if (stats) stats->calls++;
-  int s = eval(f, ctx, x, w->r, n, stats, err);
+  int s = eval(f, ctx, x, w->r, n, stats, opts, "at the start point", err);
   if (s) { if (stats) stats->failures++; return s; }
   int fresh = 0;   /* the Jacobian was made during this call */
 again:;
   int at_x = 0;    /* ... and at the current iterate: its step is a Newton step */
   if (!w->have_jac) {
-    if ((s = jacobian(w, f, ctx, x, stats, err))) { if (stats) stats->failures++; return s; }
+    if ((s = jacobian(w, f, ctx, x, stats, opts, err))) { if (stats) stats->failures++; return s; }
     fresh = at_x = 1;
   }
   double norm = rnorm(w, w->r), prev = -1;   /* prev: the last step against tolerance */
@@ -184,7 +208,7 @@ again:;
     int accepted = 0;
     for (int half = 0; half < 12; half++, lambda *= 0.5) {
       for (int i = 0; i < n; i++) w->xt[i] = x[i] + lambda * w->dx[i];
-      s = eval(f, ctx, w->xt, w->rt, n, stats, err);
+      s = eval(f, ctx, w->xt, w->rt, n, stats, opts, "along the Newton step", err);
       if (s && s != NRT_ENAN) { if (stats) stats->failures++; return s; }
       if (s) continue;
       tnorm = rnorm(w, w->rt);
@@ -227,6 +251,8 @@ again:;
     goto again;
   }
   if (stats) stats->failures++;
-  return nrt_fail(err, NRT_ENOCONV, NAN, "sparse Newton did not converge in %d iterations (%d unknowns, scaled residual %.3g)",
-                  maxit, n, norm);
+  char name[256];
+  int row = worst_row(w, w->r);
+  return nrt_fail(err, NRT_ENOCONV, NAN, "sparse Newton did not converge in %d iterations (%d unknowns, scaled residual %.3g, "
+                  "largest in %s, where it is %.6g)", maxit, n, norm, nrt_solver_name(opts, 0, row, name, sizeof name), w->r[row]);
 }

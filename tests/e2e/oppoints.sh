@@ -146,3 +146,13 @@ expect_grep eqnames.circle_newton_named "largest in .*eqnames.nut:6: x\*x + y\*y
 expect_status eqnames.disjoint 1 "$NUTC" run $D/eqnames.nut -t disjoint
 expect_grep eqnames.disjoint_nan_named "residual of .*eqnames.nut:1[34]: q = .* is NaN/Inf at the start point" $TEST_OUT/last.err
 expect_true eqnames.no_slot_numbers "$(cat $TEST_OUT/last.err | grep -c 'equation #')  == 0"
+expect_status eqnames.kinsol 1 "$NUTC" run $D/eqnames.nut -t circle_kinsol
+expect_grep eqnames.kinsol_named "residual of .*eqnames.nut:6: x\*x + y\*y = -1 + 0\*z is" $TEST_OUT/last.err
+expect_true eqnames.kinsol_no_slot_numbers "$(grep -c '#' $TEST_OUT/last.err) == 0"
+expect_status eqnames.sparse 1 "$NUTC" run $D/eqnames.nut -t circle_sparse
+expect_grep eqnames.sparse_named "sparse Newton did not converge .*largest in .*eqnames.nut:6: x\*x + y\*y = -1 + 0\*z, where it is" $TEST_OUT/last.err
+expect_true eqnames.sparse_no_slot_numbers "$(grep -c '#' $TEST_OUT/last.err) == 0"
+# the operating point of a linear task: Newton names der(x), the state to start nearer
+expect_status eqnames.rise 1 "$NUTC" run $D/eqnames.nut -t rise
+expect_grep eqnames.rise_named "no operating point .*largest in der(x), where it is .*; give x a start value near the answer" $TEST_OUT/last.err
+expect_true eqnames.rise_no_slot_numbers "$(grep -c '#' $TEST_OUT/last.err) == 0"

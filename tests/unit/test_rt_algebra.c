@@ -115,6 +115,14 @@ static int no_root(void *ctx, const double *x, double *r) {
   return 0;
 }
 
+/* Names for residual i ("FILE:i+1: residual i") and unknown i (x, y). */
+static const char *test_name(void *ctx, int unknown, int i, char *buf, size_t size) {
+  static const char *const vars[] = {"x", "y"};
+  if (unknown) return i < 2 ? vars[i] : NULL;
+  snprintf(buf, size, "%s:%d: residual %d", (const char *)ctx, i + 1, i);
+  return buf;
+}
+
 /* y does not appear at all: the Jacobian's column for unknown #1 is zero. */
 static int missing_y(void *ctx, const double *x, double *r) {
   (void)ctx;
@@ -234,6 +242,7 @@ static void run_solver(const char *who, solver_fn solve) {
   snprintf(name, sizeof name, "%s.singular.dependent", who);
   check_true(name, s == NRT_ESINGULAR, err.msg);
 
+
   nrt_err cb = {0};
   double u[1] = {0.2};
   s = solve(failing, &cb, 1, u, NULL, &st, &cb);
@@ -248,6 +257,24 @@ static void run_solver(const char *who, solver_fn solve) {
   check_true(name, s == NRT_ENAN, err.msg);
   snprintf(name, sizeof name, "%s.stats.failures", who);
   check_true(name, st.failures == fail0 + 5, "failures not counted");
+
+  /* named: the solver writes the caller's names, not its slot numbers */
+  nrt_solver_opts named = {.name = test_name, .name_ctx = "m.nut"};
+  double m2[2] = {3, 5};
+  s = solve(missing_y, NULL, 2, m2, &named, &st, &err);
+  snprintf(name, sizeof name, "%s.named.zero_column", who);
+  check_true(name, s == NRT_ESINGULAR && strstr(err.msg, "no residual depends on y (= 5)") && !strchr(err.msg, '#'),
+             err.msg);
+  double z2[1] = {2};
+  s = solve(no_root, NULL, 1, z2, &named, &st, &err);
+  snprintf(name, sizeof name, "%s.named.noconv", who);
+  check_true(name, s == NRT_ENOCONV && strstr(err.msg, "largest in m.nut:1: residual 0, where it is") && !strchr(err.msg, '#'),
+             err.msg);
+  double d2[2] = {3, 5};
+  s = solve(dependent, NULL, 2, d2, &named, &st, &err);
+  snprintf(name, sizeof name, "%s.named.dependent", who);
+  check_true(name, s == NRT_ESINGULAR && !strchr(err.msg, '#') && (strstr(err.msg, " x ") || strstr(err.msg, " y ")),
+             err.msg);
 }
 
 /* ---- Wegstein ------------------------------------------------------------ */

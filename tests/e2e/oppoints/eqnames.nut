@@ -14,3 +14,15 @@ class Disjoint {
   rel q = sqrt(3 - p);      // needs p <= 3
 }
 task disjoint on Disjoint { find p, q; static; }
+
+// the same loop by KINSOL and by the sparse Newton (KLU): their own words
+// name the relation too
+task circle_kinsol on NoRoot { given z = 1; find x, y; static(loops = kinsol); }
+task circle_sparse on NoRoot { given z = 1; find x, y; static(loops = sparse); }
+
+// a linear task without an operating point: der(x) = x^2 + 1 + u is never 0
+class Rise {
+  var x = 1, u;
+  rel der(x) = x*x + 1 + u;
+}
+task rise on Rise { given u = 0; find x; linear(at = static); }
