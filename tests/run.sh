@@ -4,19 +4,91 @@
 #                   "PASS name" / "FAIL name: why" lines
 #   tests/bad/*.nut malformed inputs; line 1 is "// error: <expected first line>"
 #   tests/e2e/*.sh  end-to-end scripts using tests/lib.sh
-# Usage: sh tests/run.sh [BUILD-DIR]
+# Usage: sh tests/run.sh [BUILD-DIR [TEST...]]
+#   TEST          some tests only: unit/test_plan, bad, e2e/aileron (default: all)
+#   TEST_JOBS=N   tests run N at a time (default 2; 1: one after the other)
+#   TEST_TIMES=1  the wall seconds of each test, slowest first, before the closing line
+# One e2e script alone, without this script (what a developer runs while iterating):
+#   NUTC=$PWD/build/nutc NUTC_BUILD=$PWD/build TEST_OUT=/tmp/out sh tests/e2e/X.sh
+#
+# The tests run side by side, but each in a directory of its own and with its
+# output in a file of its own; their results are reported in the order of
+# the list below (unit, bad, e2e), each as soon as it and all before it are done.
 BUILD=${1:-build}
+[ $# -gt 0 ] && shift
+ONLY=$*
+JOBS=${TEST_JOBS:-2}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 cd "$ROOT" || exit 2
 # each run its own scratch directory, so that runs side by side (a sanitizer
 # run, another developer's) do not clear each other's files; removed when
 # everything passed, kept for a look when something failed
 OUT=tests/out/$(basename "$BUILD").$$
-rm -rf "$OUT"; mkdir -p "$OUT"
+rm -rf "$OUT"; mkdir -p "$OUT/unit" "$OUT/e2e"
 export NUTC="$ROOT/$BUILD/nutc" NUTC_BUILD="$ROOT/$BUILD" TEST_OUT="$ROOT/$OUT"
+# the simulators `nutc run` builds, shared by the tests of this run (a task two
+# scripts run is compiled once) and by nobody else: a run starts cold, as on
+# CI, and does not evict a user's own simulators from ~/.cache/nutc
+export NUTC_CACHE="${NUTC_CACHE:-$ROOT/$OUT/cache}"
 RT_LIBS="-lsundials_cvode -lsundials_kinsol -lsundials_sunlinsoldense -lsundials_sunmatrixdense -lsundials_sunlinsolband -lsundials_sunmatrixband -lsundials_sunlinsolklu -lsundials_sunmatrixsparse -lsundials_nvecserial -lsundials_generic -lklu -lnlopt -llapack -lblas -lm"
 COMPILER_OBJS=$(ls "$BUILD"/compiler/*.o 2>/dev/null | grep -v -e '/main\.o$' -e '/fmu\.o$' -e '/view\.o$' -e '/serve\.o$')   # the commands: main, fmu (libzip), view (zlib), serve (libmicrohttpd)
 log="$OUT/results.txt"; : >"$log"
+
+# The tests, in the order their results are reported.
+tests() {
+  if [ -n "$ONLY" ]; then printf '%s\n' $ONLY; return; fi
+  for src in tests/unit/test_*.c; do [ -f "$src" ] && echo "unit/$(basename "$src" .c)"; done
+  echo bad
+  for f in tests/e2e/*.sh; do [ -f "$f" ] && echo "e2e/$(basename "$f" .sh)"; done
+}
+
+# unit/NAME: compiled against the compiler's objects and the runtime, run in
+# its directory (TEST_OUT stays $OUT: test_replay finds the project 3 up)
+unit_test() {
+  name=$1; dir="$OUT/unit/$name"
+  if ! ${CC:-cc} -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 ${NUTC_SIM_CFLAGS:-} \
+       -Iruntime -Icompiler -Itests/unit -o "$dir/$name" "tests/unit/$name.c" $COMPILER_OBJS "$BUILD/libnutrt.a" $RT_LIBS -ludunits2 \
+       >"$dir/build.txt" 2>&1; then
+    echo "FAIL $name: does not compile: $(grep -m1 'error' "$dir/build.txt")"; sed 's/^/    /' "$dir/build.txt" | head -20
+    return 0
+  fi
+  (cd "$dir" && "./$name")
+}
+
+# bad: the first line of stderr must be exactly the expected one
+bad_inputs() {
+  for f in tests/bad/*.nut; do
+    [ -f "$f" ] || continue
+    want=$(head -1 "$f" | sed -n 's|^// error: ||p')
+    "$NUTC" check "$f" >/dev/null 2>"$OUT/bad/err"; st=$?
+    got=$(head -1 "$OUT/bad/err")
+    if [ "$st" -eq 1 ] && [ "$got" = "$want" ]; then echo "PASS bad/$(basename "$f")"
+    else echo "FAIL bad/$(basename "$f"): status $st, got '$got', want '$want'"; fi
+  done
+}
+
+run_test() {  # run_test TEST: its PASS/FAIL lines on stdout, its status
+  case $1 in
+    unit/*) unit_test "${1#unit/}" ;;
+    bad) bad_inputs ;;
+    e2e/*) TEST_OUT="$ROOT/$OUT/$1" sh "tests/$1.sh" ;;
+    *) echo "FAIL $1: no such test (unit/NAME, bad, e2e/NAME)" ;;
+  esac
+}
+
+# A lane takes the tests in order, each that no other lane has taken
+# (mkdir of its directory is the claim: it fails when the directory is there),
+# and leaves its output in $OUT/TEST.log, its status in $OUT/TEST.status.
+lane() {
+  for t in $(tests); do
+    mkdir "$OUT/$t" 2>/dev/null || continue
+    start=$(date +%s.%N)
+    run_test "$t" >"$OUT/$t.log" 2>&1
+    st=$?
+    echo "$t $start $(date +%s.%N)" >>"$OUT/times.txt"
+    echo $st >"$OUT/$t.status.tmp" && mv "$OUT/$t.status.tmp" "$OUT/$t.status"
+  done
+}
 
 record() {  # record FILE-OF-OUTPUT EXIT-STATUS NAME
   grep -E '^(PASS|FAIL) ' "$1" >>"$log"
@@ -29,43 +101,29 @@ record() {  # record FILE-OF-OUTPUT EXIT-STATUS NAME
   fi >&2
 }
 
-# 1. unit tests
-for src in tests/unit/test_*.c; do
-  [ -f "$src" ] || continue
-  name=$(basename "$src" .c)
-  exe="$OUT/$name"
-  if ! ${CC:-cc} -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 ${NUTC_SIM_CFLAGS:-} \
-       -Iruntime -Icompiler -Itests/unit -o "$exe" "$src" $COMPILER_OBJS "$BUILD/libnutrt.a" $RT_LIBS -ludunits2 \
-       >"$OUT/$name.build" 2>&1; then
-    echo "FAIL $name: does not compile" >>"$log"; sed 's/^/    /' "$OUT/$name.build" | head -20 >&2
-    continue
-  fi
-  (cd "$OUT" && "./$name") >"$OUT/$name.log" 2>&1
-  record "$OUT/$name.log" $? "$name"
+run_start=$(date +%s.%N)
+lanes=
+for j in $(seq "$JOBS"); do lane & lanes="$lanes $!"; done
+for t in $(tests); do
+  until [ -f "$OUT/$t.status" ]; do
+    alive=0; for p in $lanes; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive = 1 ] || { echo "FAIL $t: did not run (its lane died)" >"$OUT/$t.log"; echo 1 >"$OUT/$t.status"; break; }
+    sleep 0.2
+  done
+  record "$OUT/$t.log" "$(cat "$OUT/$t.status")" "$t"
 done
+wait
 
-# 2. malformed inputs: the first line of stderr must be exactly the expected one
-for f in tests/bad/*.nut; do
-  [ -f "$f" ] || continue
-  want=$(head -1 "$f" | sed -n 's|^// error: ||p')
-  "$NUTC" check "$f" >/dev/null 2>"$OUT/bad.err"; st=$?
-  got=$(head -1 "$OUT/bad.err")
-  if [ "$st" -eq 1 ] && [ "$got" = "$want" ]; then
-    echo "PASS bad/$(basename "$f")" >>"$log"
-  else
-    echo "FAIL bad/$(basename "$f"): status $st, got '$got', want '$want'" | tee -a "$log" >&2
-  fi
-done
-
-# 3. end-to-end scripts
-for f in tests/e2e/*.sh; do
-  [ -f "$f" ] || continue
-  name=$(basename "$f" .sh)
-  sh "$f" >"$OUT/e2e_$name.log" 2>&1
-  record "$OUT/e2e_$name.log" $? "e2e/$name"
-done
-
+if [ -n "${TEST_TIMES:-}" ]; then
+  awk '{ printf "%7.1f s  %s\n", $3 - $2, $1 }' "$OUT/times.txt" | sort -rn
+fi
+# the run's wall time and the CPU time of everything it ran (times: its children's line)
+wall=$(awk -v s="$run_start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.0f", e - s }')
+times >"$OUT/cpu.txt"   # in this shell, not in a $(...) subshell, which has no children
+cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, t, /[ms]/); c += 60*t[1] + t[2] } printf "%.0f", c }' "$OUT/cpu.txt")
+echo "($(wc -l <"$OUT/times.txt") tests, $JOBS at a time: $wall s wall, $cpu s CPU user+sys)"
 pass=$(grep -c '^PASS ' "$log"); fail=$(grep -c '^FAIL ' "$log")
+rm -rf "$ROOT/$OUT/cache"   # the simulators: nothing to look at, and large
 if [ "$fail" -eq 0 ]; then rm -rf "$OUT"; else echo "(test files kept in $OUT)"; fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ] && [ "$pass" -gt 0 ]
