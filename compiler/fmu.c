@@ -68,6 +68,7 @@ typedef struct Fmu {
   StrVec sources;            /* file names under sources/ */
   const char *guid;
   int nroots;                /* event indicators */
+  int tangent_nv;            /* the variables lindiff.c's tangent was formed over (V[nv + v] is d V[v]) */
 } Fmu;
 
 /* ---- the work directory: removed on every way out -------------------------------------------- */
@@ -410,6 +411,24 @@ static void plan_deps(Fmu *F) {
   graph_free(g);
 }
 
+/* ---- directional derivatives: lindiff.c's forward mode over the FMU's knowns --------------------- */
+/* The knowns of fmi2GetDirectionalDerivative are the states and the inputs:
+ * lindiff.c seeds the states and the parameters m->input_params, here the
+ * importer's value of each input (input_value).  The runtime holds an input
+ * that still follows its signal at its present value while it asks
+ * (fmi2.c), so that the given's `if set` takes that parameter and its seed. */
+static void exact_derivatives(Fmu *F) {
+  Model *m = F->m;
+  const char **names = xalloc(sizeof(char *) * (size_t)(F->ninputs + 1));
+  for (int k = 0; k < F->ninputs; k++) names[k] = m->vars.data[F->input_var[k]].name;
+  m->fmu = true;
+  m->input_params = F->input_value;
+  m->input_names = names;
+  m->ninputs = F->ninputs;
+  F->tangent_nv = m->vars.len;
+  lindiff_emit(F->p);   /* into m->lin_c, which the wrapper copies in after model.c */
+}
+
 /* ---- the C: the generated model, its wrapper, the build script --------------------------------- */
 static void source(Fmu *F, const char *name) { vec_push(&F->sources, intern_str(name)); }
 
@@ -424,6 +443,7 @@ static void write_wrapper(Fmu *F, const char *path) {
                  "#define nrt_main(m, argc, argv) ((void)(m), (void)(argc), (void)(argv), 0)\n"
                  "#define main nrt_fmu_tables_\n#include \"model.c\"\n#undef main\n#undef nrt_main\n\n",
              F->id, F->m->task->name, NUTC_VERSION);
+  if (F->m->lin_c) buf_puts(&b, F->m->lin_c);   /* tangent: fmi2GetDirectionalDerivative's exact part */
   buf_printf(&b, "static const unsigned char real_kind[%d] = {", n);
   for (int i = 0; i < n; i++) buf_printf(&b, "%s%d", !i ? "\n  " : i % 32 ? ", " : ",\n  ", F->vars.data[i].kind);
   buf_printf(&b, "\n};\nstatic const int real_index[%d] = {", n);
@@ -438,11 +458,12 @@ static void write_wrapper(Fmu *F, const char *path) {
   }
   buf_printf(&b, "\nstatic const nrt_fmu fmu = {\n  .model = &model, .guid = \"%s\",\n"
                  "  .nreal = %d, .real_kind = real_kind, .real_index = real_index,\n"
-                 "  .ninputs = %d, .input_var = input_var, .input_value = input_value, .input_set = input_set,\n};\n\n"
+                 "  .ninputs = %d, .input_var = input_var, .input_value = input_value, .input_set = input_set,\n"
+                 "  .tangent = %s, .tangent_nv = %d,\n};\n\n"
                  "static pthread_once_t tables_once = PTHREAD_ONCE_INIT;\n"
                  "static void fill_tables(void) { nrt_fmu_tables_(0, NULL); }\n\n"
                  "const nrt_fmu *nrt_fmu_describe(void) {\n  pthread_once(&tables_once, fill_tables);\n  return &fmu;\n}\n",
-             F->guid, n, F->ninputs);
+             F->guid, n, F->ninputs, F->m->lin_c ? "&tangent" : "NULL", F->tangent_nv);
   write_file(path, b.data, b.len);
   free(b.data);
 }
@@ -789,7 +810,7 @@ static void model_structure(Fmu *F, Buf *b) {
 
 static void interface(Fmu *F, Buf *b, const char *element, const char *extra) {
   buf_printf(b, "  <%s modelIdentifier=\"%s\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"false\" "
-                "canNotUseMemoryManagementFunctions=\"true\" providesDirectionalDerivative=\"false\"%s>\n"
+                "canNotUseMemoryManagementFunctions=\"true\" providesDirectionalDerivative=\"true\"%s>\n"
                 "    <SourceFiles>\n", element, F->id, extra);
   for (int i = 0; i < F->sources.len; i++) {
     const char *s = F->sources.data[i];
@@ -898,6 +919,7 @@ void fmu_export(Model *m, const char *out) {
   list_variables(&F, &decls);
   derivative_units(&F);
   plan_deps(&F);
+  exact_derivatives(&F);
   char *c_text = NULL;
   size_t c_len = 0;
   FILE *mem = open_memstream(&c_text, &c_len);

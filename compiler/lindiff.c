@@ -396,7 +396,7 @@ static void int_table(Buf *b, const char *name, const int *v, int n) {
 
 void lindiff_emit(Plan *p) {
   Model *m = p->m;
-  if (!m->analysis) return;
+  if (!m->analysis && !m->fmu) return;   /* an FMU's transient too (fmu.c) */
   Lin L = {.p = p, .m = m, .nv = m->vars.len, .skip = -1, .unit = -1};
   L.input_of = xalloc(sizeof(int) * (size_t)(m->params.len + 1));
   for (int i = 0; i < m->params.len; i++) L.input_of[i] = -1;

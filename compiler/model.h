@@ -175,6 +175,8 @@ typedef struct Model {
   const char *lin_c;           /* linear/frequency: the exact derivatives as C, for linear_emit (lindiff.c) */
   const char *lin_note;        /* ... and what of them falls back to differences, in words (NULL: nothing) */
   const char *lin_orders;      /* ... the variables holding time derivatives of inputs, in words (NULL: none) */
+  bool fmu;                    /* nutc fmu: a transient whose exact derivatives lindiff.c forms too, over the
+                                  FMU's inputs (input_params), for fmi2GetDirectionalDerivative (fmu.c) */
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
   IndexInfo *index;            /* NULL: the task was planned as written */
   /* sample(e, T) (flatten.c): each call a hidden variable h = e, read as pre(h), whose

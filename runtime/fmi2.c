@@ -16,6 +16,7 @@
 #include "nutrt_fmu.h"
 #include "fmi2Functions.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -48,6 +49,10 @@ typedef struct Fmu {
   double stage_cap;              /* doStep: the integrator's stages sample before this time */
   int derived;                   /* the derived parameters follow the parameters */
   nrt_ivp_stats stats;
+  nrt_tangent_ws tw;             /* the exact derivatives' workspace: ready while the point stays (stale) */
+  double *seed;                  /* fmi2GetDirectionalDerivative: dy, du, dydot, dout */
+  double *diff;                  /* ... its differences: 3 (nstates + nvars) */
+  unsigned char *held;           /* ... the inputs held at their value while it asks */
 } Fmu;
 
 /* A saved state (fmi2GetFMUstate): copies of everything a step changes. */
@@ -130,7 +135,7 @@ static int refresh(Fmu *f) {
   return st;
 }
 
-static void stale(Fmu *f) { f->fresh = 0; }
+static void stale(Fmu *f) { f->fresh = 0; f->tw.ready = 0; }
 
 /* ---- instances ------------------------------------------------------------------------------ */
 static void *zeros(int n, size_t size) { return calloc(n > 0 ? (size_t)n : 1, size); }
@@ -153,6 +158,7 @@ static void defaults(Fmu *f) {
   f->settings[NRT_FMU_ATOL] = m->atol;
   f->tstop = m->t1;
   f->fresh = f->derived = 0;
+  f->tw.ready = 0;
   f->stage_cap = INFINITY;
   f->state = S_INSTANTIATED;
 }
@@ -162,6 +168,7 @@ static void free_fmu(Fmu *f) {
   free(f->in.p); free(f->in.pset); free(f->in.v); free(f->in.pre);
   nrt_loops_free(&f->in);
   free(f->y); free(f->ydot); free(f->g); free(f->ystart); free(f->yset);
+  free(f->tw.T); free(f->tw.lu); free(f->tw.piv); free(f->seed); free(f->diff); free(f->held);
   free(f->name);
   free(f);
 }
@@ -201,7 +208,15 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   f->ystart = zeros(m->nstates, sizeof(double));
   f->yset = zeros(m->nstates, 1);
   f->g = zeros(m->nroots, sizeof(double));
-  if (!f->name || !f->in.p || !f->in.pset || !f->in.v || !f->in.pre || !f->y || !f->ydot || !f->ystart || !f->yset || !f->g) {
+  const nrt_tangent *tg = d->tangent;
+  f->tw.T = zeros(tg ? tg->nt : 0, sizeof(double));
+  f->tw.lu = zeros(tg ? tg->nlu : 0, sizeof(double));
+  f->tw.piv = zeros(tg ? tg->npiv : 0, sizeof(int));
+  f->seed = zeros(2 * m->nstates + d->ninputs * (tg ? tg->nord : 1) + m->nout, sizeof(double));
+  f->diff = zeros(3 * (m->nstates + m->nvars), sizeof(double));
+  f->held = zeros(d->ninputs, 1);
+  if (!f->name || !f->in.p || !f->in.pset || !f->in.v || !f->in.pre || !f->y || !f->ydot || !f->ystart || !f->yset || !f->g ||
+      !f->tw.T || !f->tw.lu || !f->tw.piv || !f->seed || !f->diff || !f->held) {
     say(&probe, fmi2Error, "logStatusError", "fmi2Instantiate: out of memory");
     free_fmu(f);
     return NULL;
@@ -487,6 +502,7 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate) {
   f->t = f->in.t = s->t;
   f->state = s->state;
   f->fresh = s->fresh;
+  f->tw.ready = 0;   /* another point */
   f->derived = s->derived;
   f->method = s->method;
   memcpy(f->settings, s->settings, sizeof s->settings);
@@ -518,11 +534,170 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
   (void)serializedState; (void)size; (void)FMUstate;
   return unsupported(c, "fmi2DeSerializeFMUstate", "canSerializeFMUstate");
 }
+
+/* ---- directional derivatives (FMI 2.0, 2.1.9) ----------------------------------------------
+ * dvUnknown = J dvKnown, J the partial derivatives of the unknowns (derivatives, outputs) with
+ * respect to the knowns (states, inputs) at the instance's (t, y, inputs, parameters).  Exact
+ * where the compiler could differentiate (d->tangent: forward mode through the plan's steps and,
+ * by the implicit-function theorem, through its loops; loop Jacobians factored once per point);
+ * where it gives no finite number (a C method, pre(), a signal whose arguments move) the unknown
+ * is taken by a central difference along the direction instead. */
+
+/* What a value reference may be: 1 a known (a state, an input), 2 an unknown (also a derivative or
+ * an output), 0 neither. */
+static int dd_role(int kind) {
+  if (kind == NRT_FMU_STATE || kind == NRT_FMU_INPUT) return 3;
+  if (kind == NRT_FMU_VAR || kind == NRT_FMU_DER) return 2;
+  return 0;
+}
+
+static const char *kind_words(int kind) {
+  switch (kind) {
+  case NRT_FMU_PARAM: return "a parameter";
+  case NRT_FMU_CALCULATED: return "a calculated parameter";
+  case NRT_FMU_SETTING: return "a setting of the Co-Simulation";
+  case NRT_FMU_VAR: return "an output";
+  default: return "a derivative";
+  }
+}
+
+/* Every input that still follows its signal is held at its present value
+ * (the given's `if set` then takes the importer's value, whose seed is du):
+ * the model's values do not change; dd_release lets them follow again. */
+static void dd_hold(Fmu *f) {
+  const nrt_fmu *d = f->d;
+  for (int k = 0; k < d->ninputs; k++) {
+    f->held[k] = !(f->in.p[d->input_set[k]] > 0.5);
+    if (!f->held[k]) continue;
+    f->in.p[d->input_value[k]] = f->in.v[d->input_var[k]];
+    f->in.p[d->input_set[k]] = 1;
+  }
+}
+
+static void dd_release(Fmu *f) {
+  const nrt_fmu *d = f->d;
+  for (int k = 0; k < d->ninputs; k++)
+    if (f->held[k]) f->in.p[d->input_value[k]] = f->in.p[d->input_set[k]] = 0;
+}
+
+/* The central difference along (dy, du): the right-hand side at x + h d and at x - h d, with
+ * h = cbrt(eps) max(1, |x_i| where d_i != 0) / max |d_i| (the truncation error O(h^2) against
+ * the rounding O(eps/h) balanced).  Into dydot and dv (every variable); in->v is given back. */
+static int dd_differences(Fmu *f, const double *dy, const double *du, double *dydot, double *dv) {
+  const nrt_model *m = f->m;
+  const nrt_fmu *d = f->d;
+  int ny = m->nstates, nv = m->nvars;
+  double *yp = f->diff, *ydm = yp + ny, *vsave = ydm + ny, *vp = vsave + nv;
+  double scale = 1, dmax = 0;
+  for (int i = 0; i < ny; i++)
+    if (dy[i] != 0) { scale = fmax(scale, fabs(f->y[i])); dmax = fmax(dmax, fabs(dy[i])); }
+  for (int k = 0; k < d->ninputs; k++)
+    if (du[k] != 0) { scale = fmax(scale, fabs(f->in.v[d->input_var[k]])); dmax = fmax(dmax, fabs(du[k])); }
+  if (dmax == 0) {   /* no direction: nothing moves */
+    memset(dydot, 0, sizeof(double) * (size_t)ny);
+    memset(dv, 0, sizeof(double) * (size_t)nv);
+    return 0;
+  }
+  double h = cbrt(DBL_EPSILON) * scale / dmax;
+  memcpy(vsave, f->in.v, sizeof(double) * (size_t)nv);
+  int st = 0;
+  for (int side = 1; side >= -1 && !st; side -= 2) {
+    for (int i = 0; i < ny; i++) yp[i] = f->y[i] + side * h * dy[i];
+    for (int k = 0; k < d->ninputs; k++) f->in.p[d->input_value[k]] = vsave[d->input_var[k]] + side * h * du[k];
+    f->in.t = f->t;
+    st = m->rhs(&f->in, f->t, yp, side > 0 ? dydot : ydm);
+    if (side > 0) memcpy(vp, f->in.v, sizeof(double) * (size_t)nv);
+  }
+  if (!st) {
+    for (int i = 0; i < ny; i++) dydot[i] = (dydot[i] - ydm[i]) / (2 * h);
+    for (int v = 0; v < nv; v++) dv[v] = (vp[v] - f->in.v[v]) / (2 * h);
+  }
+  for (int k = 0; k < d->ninputs; k++) f->in.p[d->input_value[k]] = vsave[d->input_var[k]];
+  memcpy(f->in.v, vsave, sizeof(double) * (size_t)nv);
+  return st;
+}
+
+/* The unknown u's entry of (dydot, dv), or of the seeds (dy, du) for a known. */
+static double dd_pick(const nrt_fmu *d, fmi2ValueReference u, const double *dy, const double *du, const double *dydot,
+                      const double *dv) {
+  int i = d->real_index[u];
+  switch (d->real_kind[u]) {
+  case NRT_FMU_DER: return dydot[i];
+  case NRT_FMU_STATE: return dy[i];
+  case NRT_FMU_INPUT: return du[i];
+  default: return dv[i];
+  }
+}
+
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
                                         const fmi2ValueReference vKnown_ref[], size_t nKnown, const fmi2Real dvKnown[],
                                         fmi2Real dvUnknown[]) {
-  (void)vUnknown_ref; (void)nUnknown; (void)vKnown_ref; (void)nKnown; (void)dvKnown; (void)dvUnknown;
-  return unsupported(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative");
+  Fmu *f = c;
+  const char *fn = "fmi2GetDirectionalDerivative";
+  if (!allowed(f, fn, S_INIT | S_STEP | S_EVENT | S_CONT | S_TERMINATED)) return fmi2Error;
+  const nrt_fmu *d = f->d;
+  const nrt_model *m = f->m;
+  for (size_t k = 0; k < nKnown; k++) {
+    if (bad_vr(f, fn, vKnown_ref[k], d->nreal)) return fmi2Error;
+    int kind = d->real_kind[vKnown_ref[k]];
+    if (!(dd_role(kind) & 1)) {
+      say(f, fmi2Error, "logStatusError", "%s: known value reference %u is %s; the knowns are the states and the inputs",
+          fn, vKnown_ref[k], kind_words(kind));
+      return fmi2Error;
+    }
+  }
+  for (size_t k = 0; k < nUnknown; k++) {
+    if (bad_vr(f, fn, vUnknown_ref[k], d->nreal)) return fmi2Error;
+    int kind = d->real_kind[vUnknown_ref[k]];
+    if (!(dd_role(kind) & 2)) {
+      say(f, fmi2Error, "logStatusError", "%s: unknown value reference %u is %s; the unknowns are the derivatives and "
+          "the outputs (or a state, an input)", fn, vUnknown_ref[k], kind_words(kind));
+      return fmi2Error;
+    }
+  }
+  int st = refresh(f);
+  if (st) return failed(f, "the model's values", st);
+  int ny = m->nstates, nu = d->ninputs;
+  const nrt_tangent *tg = d->tangent;
+  double *dy = f->seed, *du = dy + ny, *dydot = du + nu * (tg ? tg->nord : 1), *dout = dydot + ny;
+  memset(f->seed, 0, sizeof(double) * (size_t)(2 * ny + nu * (tg ? tg->nord : 1) + m->nout));
+  for (size_t k = 0; k < nKnown; k++) {   /* a known named twice counts twice */
+    int kind = d->real_kind[vKnown_ref[k]], i = d->real_index[vKnown_ref[k]];
+    (kind == NRT_FMU_STATE ? dy : du)[i] += dvKnown[k];
+  }
+  dd_hold(f);
+  /* exact: V[nv + v] of the tangent's array is d v */
+  int exact = tg && !tg->fn(&f->in, &f->tw, f->y, f->ydot, dy, du, dydot, dout);
+  const double *dv = exact ? f->tw.T + d->tangent_nv : NULL;
+  int missing = !exact;
+  for (size_t k = 0; k < nUnknown && exact; k++) {
+    dvUnknown[k] = dd_pick(d, vUnknown_ref[k], dy, du, dydot, dv);
+    if (!isfinite(dvUnknown[k])) missing = 1;
+  }
+  if (missing) {   /* by differences, only what the exact part could not tell */
+    double *dvd = f->diff + 2 * (ny + m->nvars), *ddot = dvd + m->nvars;
+    f->in.err.msg[0] = '\0';
+    st = dd_differences(f, dy, du, ddot, dvd);
+    if (st) {
+      dd_release(f);
+      say(f, fmi2Error, "logStatusError", "%s: the model fails beside the point (t = %.9g), where the differences "
+          "look: %s", fn, f->t, f->in.err.msg[0] ? f->in.err.msg : nrt_status_name(st));
+      return fmi2Error;
+    }
+    int n = 0;
+    for (size_t k = 0; k < nUnknown; k++)
+      if (!exact || !isfinite(dvUnknown[k])) { dvUnknown[k] = dd_pick(d, vUnknown_ref[k], dy, du, ddot, dvd); n++; }
+    say(f, fmi2OK, "logAll", "%s: %d of %zu unknowns by central differences (%s)", fn, n, nUnknown,
+        !tg ? "no exact derivatives" : !exact ? "the exact derivatives failed" : tg->note ? tg->note : "not finite");
+  }
+  dd_release(f);
+  for (size_t k = 0; k < nUnknown; k++)
+    if (!isfinite(dvUnknown[k])) {
+      say(f, fmi2Error, "logStatusError", "%s: the derivative of value reference %u is not a number, even by differences",
+          fn, vUnknown_ref[k]);
+      return fmi2Error;
+    }
+  return fmi2OK;
 }
 
 /* ---- Model Exchange ------------------------------------------------------------------------- */

@@ -29,6 +29,10 @@ typedef struct nrt_fmu {
   int ninputs;                     /* the given signals: the variable each gives (into v), */
   const int *input_var, *input_value, *input_set;  /* the parameter holding the importer's
                                       value, and the one that is 1 once the importer set it */
+  const nrt_tangent *tangent;      /* the exact derivatives (compiler/lindiff.c) over the knowns: dy the
+                                      states, du[k] input k's value input_value[k]; w->T[tangent_nv + v]
+                                      is then d in->v[v] (NaN where only differences can tell), or NULL */
+  int tangent_nv;
 } nrt_fmu;
 
 /* Defined by the FMU's model file: its description. */

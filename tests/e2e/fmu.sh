@@ -155,6 +155,116 @@ expect_true fmu.servo_alias_is_the_state "$(md "$S" 'count(//ScalarVariable[@nam
 set -- $(cmp_rows "$O/servo_run.csv" "$O/servo_cs.csv")
 expect_true fmu.servo_cs_matches_run "$1 == 1001 && $2 == 0 && $3 <= 1e-9"
 
+# ---- fmi2GetDirectionalDerivative (tests/e2e/fmu/jac.c: each known's column asked of the FMU,
+# and central differences of fmi2GetReal from outside) against closed forms and the differences
+J=$O/jac
+${CC:-cc} -std=c11 -O1 -D_POSIX_C_SOURCE=200809L ${NUTC_SIM_CFLAGS:-} -Iruntime -o "$J" tests/e2e/fmu/jac.c -ldl -lm 2>"$O/jac.err"
+expect_true fmu.jac_builds "$? == 0"
+# jac_lists DIR: UNK the derivatives then the outputs, KN the states (VR@index in the state
+# vector, the order of Derivatives) then the inputs, NX the states
+jac_lists() {
+  UNK=; KN=; NX=0
+  for d in $(md "$1" '//ModelStructure/Derivatives/Unknown/@index' | tr -c '0-9' '\n' | grep .); do
+    s=$(md "$1" "string(//ModelVariables/ScalarVariable[$d]/Real/@derivative)")
+    UNK="$UNK${UNK:+,}$(md "$1" "string(//ModelVariables/ScalarVariable[$d]/@valueReference)")"
+    KN="$KN${KN:+,}$(md "$1" "string(//ModelVariables/ScalarVariable[$s]/@valueReference)")@$NX"
+    NX=$((NX + 1))
+  done
+  for o in $(md "$1" '//ModelStructure/Outputs/Unknown/@index' | tr -c '0-9' '\n' | grep .); do
+    UNK="$UNK,$(md "$1" "string(//ModelVariables/ScalarVariable[$o]/@valueReference)")"
+  done
+  for i in $(md "$1" '//ModelVariables/ScalarVariable[@causality="input"]/@valueReference' | tr -c '0-9' '\n' | grep .); do
+    KN="$KN,$i"
+  done
+}
+# jac_entry FILE KIND I J: one entry of jac's output
+jac_entry() { awk -v k="$2" -v i="$3" -v j="$4" '$1 == k && $2 == i && $3 == j { print $4 }' "$1"; }
+# jac_worst FILE: the largest |exact - diff| relative to its column's largest exact entry
+jac_worst() { awk '$1 == "exact" { e[$2 " " $3] = $4; a = $4 < 0 ? -$4 : $4; if (a > big[$3]) big[$3] = a }
+  $1 == "diff" { d[$2 " " $3] = $4 }
+  END { w = 0; for (k in e) { split(k, ij, " "); x = e[k] - d[k]; if (x < 0) x = -x; s = big[ij[2]]
+    if (s > 0 && x / s > w) w = x / s; if (!(k in d)) w = 1 } printf "%.3g\n", w }' "$1"; }
+
+# a mass-spring-damper, F the input: der(x) = v, der(v) = (F - c v - k x)/m, Fs = k x;
+# A = [0 1; -k/m -c/m], B = [0; 1/m], C(Fs) = [k 0], D = 0, exact to 1e-14, 10 ms after F's step
+(cd "$O" && "$N" fmu "$OLDPWD/tests/e2e/fmu/msd.nut" -t push -o Msd.fmu 2>msd.err)
+M=$O/msd
+unpack "$O/Msd.fmu" "$M"
+expect_true fmu.dd_provided "$(md "$M" 'count(/fmiModelDescription/*[@providesDirectionalDerivative="true"])') == 2"
+jac_lists "$M"
+"$J" "$M/binaries/linux64/Msd.so" "$(md "$M" 'string(/fmiModelDescription/@guid)')" $NX 0.5 10 1e-3 "$UNK" "$KN" >"$O/msd.jac" 2>"$O/msd_jac.err"
+expect_true fmu.dd_msd_runs "$? == 0 && $(grep -c '^exact' "$O/msd.jac") == 12"
+# unknowns: der(x), der(v), then the outputs x (a state: its own seed) and Fs; knowns: x, v, F
+awk -v CONVFMT=%.17g -v m=1.7 -v c=0.3 -v k=812.5 'BEGIN { split("0 1 0  " (-k/m) " " (-c/m) " " (1/m) "  1 0 0  " k " 0 0", w, " ")
+    for (i = 0; i < 4; i++) for (j = 0; j < 3; j++) want[i " " j] = w[3 * i + j + 1] }
+  $1 == "exact" { n++; x = want[$2 " " $3]; d = $4 - x; if (d < 0) d = -d; s = x < 0 ? -x : x
+    if (d > 1e-14 * s) print "entry " $2 "," $3 ": " $4 ", want " x } END { if (n != 12) print "entries: " n }' "$O/msd.jac" >"$O/msd.bad"
+expect_true fmu.dd_msd_closed_form_1e-14 "$(wc -l <"$O/msd.bad") == 0"
+
+# an algebraic loop: z1 + z2 = x, z2 = c z1^3, der(x) = u - z1.  At x = 1.5, c = 0.5 the loop
+# has z1 = 1; the implicit-function theorem by hand: dz1/dx = 1/(1 + 3 c z1^2) = 0.4,
+# dz2/dx = 1 - dz1/dx = 0.6, d der(x)/dx = -0.4, d der(x)/du = 1
+(cd "$O" && "$N" fmu "$OLDPWD/tests/e2e/fmu/loop.nut" -t settle -o Loop.fmu 2>loop.err)
+P=$O/loop
+unpack "$O/Loop.fmu" "$P"
+jac_lists "$P"
+GP=$(md "$P" 'string(/fmiModelDescription/@guid)')
+"$J" "$P/binaries/linux64/Loop.so" "$GP" $NX 0 0 1e-3 "$UNK" "$KN" >"$O/loop.jac" 2>"$O/loop_jac.err"
+expect_near fmu.dd_loop_dder_dx "$(jac_entry "$O/loop.jac" exact 0 0)" -0.4 1e-9
+expect_near fmu.dd_loop_dz1_dx "$(jac_entry "$O/loop.jac" exact 1 0)" 0.4 1e-9
+expect_near fmu.dd_loop_dz2_dx "$(jac_entry "$O/loop.jac" exact 2 0)" 0.6 1e-9
+expect_near fmu.dd_loop_dder_du "$(jac_entry "$O/loop.jac" exact 0 1)" 1 1e-15
+# ... and by hand at the FMU's own z1 (the loop solved to its tolerance): 1/(1 + 1.5 z1^2)
+"$H" "$P/binaries/linux64/Loop.so" "$GP" cs 0.001 0.001 "$(vr "$P" z1)" >"$O/loop_z1.csv" 2>>"$O/loop_jac.err"
+z1=$(head -1 "$O/loop_z1.csv" | cut -d, -f2)
+expect_near fmu.dd_loop_ift_at_z1 "$(jac_entry "$O/loop.jac" exact 1 0)" "$(awk -v z="$z1" 'BEGIN { printf "%.17g", 1/(1 + 1.5*z*z) }')" 1e-14
+
+# a C method (tests/e2e/fmu/leak.c: Qout = 1e-8 sqrt(p)) the compiler cannot differentiate:
+# the state's column by the FMU's central differences, said through the logger; the supply's
+# exactly.  d der(p)/dp = E/V (-K/(2 sqrt(ps - p)) - 1e-8/(2 sqrt p)), d der(p)/dps = E/V K/(2 sqrt(ps - p))
+(cd "$O" && "$N" fmu "$OLDPWD/tests/e2e/fmu/leak.nut" -t fill -o Leak.fmu 2>leak.err)
+K=$O/leak
+unpack "$O/Leak.fmu" "$K"
+jac_lists "$K"
+GK=$(md "$K" 'string(/fmiModelDescription/@guid)')
+"$J" "$K/binaries/linux64/Leak.so" "$GK" $NX 0 0 1e-3 "$UNK" "$KN" >"$O/leak.jac" 2>"$O/leak_jac.err"
+expect_near fmu.dd_method_fallback_dp "$(jac_entry "$O/leak.jac" exact 0 0)" \
+  "$(awk 'BEGIN { printf "%.17g", 1.5e9/1e-4*(-2e-8/(2*sqrt(5e6)) - 1e-8/(2*sqrt(5e6))) }')" 1e-8
+expect_near fmu.dd_method_exact_dps "$(jac_entry "$O/leak.jac" exact 0 1)" \
+  "$(awk 'BEGIN { printf "%.17g", 1.5e9/1e-4*2e-8/(2*sqrt(5e6)) }')" 1e-14
+expect_grep fmu.dd_method_fallback_said "fmi2GetDirectionalDerivative: 1 of 3 unknowns by central differences (the C method leak_q (.*leak.nut:8))" "$O/leak_jac.err"
+# and never a NaN handed out
+expect_true fmu.dd_no_nan "$(cat "$O/msd.jac" "$O/loop.jac" "$O/leak.jac" | grep -ci nan) == 0"
+
+# the aileron (20 states, the input Uin): 0.5 ms after the command step, 20 Euler steps of
+# 0.1 us on, every column against the host's central differences (h = 1e-5 max(|x|, 1e-4))
+jac_lists "$A"
+"$J" "$A/binaries/linux64/Aileron.so" "$GA" $NX 0.0105 20 1e-7 "$UNK" "$KN" --rel 1e-5 --floor 1e-4 >"$O/aileron.jac" 2>"$O/aileron_jac.err"
+expect_true fmu.dd_aileron_runs "$? == 0 && $(grep -c '^exact' "$O/aileron.jac") == $(((NX + 4) * (NX + 1)))"
+expect_true fmu.dd_aileron_against_differences_1e-6 "$(jac_worst "$O/aileron.jac") <= 1e-6"
+# every nonzero entry is one ModelStructure lists: the dependencies cover the Jacobian
+echo "$UNK" | tr ',' '\n' >"$O/aileron.unk"; echo "$KN" | tr ',' '\n' | sed 's/@.*//' >"$O/aileron.kn"
+md "$A" '//ModelVariables/ScalarVariable/@valueReference' | tr -c '0-9' '\n' | grep . >"$O/aileron.vrs"   # index -> value reference
+for i in $(md "$A" '//ModelStructure/*[self::Outputs or self::Derivatives]/Unknown/@index' | tr -c '0-9' '\n' | grep .); do
+  echo "$(md "$A" "string(//ModelVariables/ScalarVariable[$i]/@valueReference)") $(md "$A" "string(//ModelStructure/*/Unknown[@index=$i]/@dependencies)")"
+done >"$O/aileron.deps"
+uncovered=$(awk 'FILENAME ~ /unk$/ { u[FNR - 1] = $1; next } FILENAME ~ /kn$/ { kv[FNR - 1] = $1; next }
+  FILENAME ~ /vrs$/ { vr[FNR] = $1; next }
+  FILENAME ~ /deps$/ { for (i = 2; i <= NF; i++) dep[$1 " " vr[$i]] = 1; next }
+  $1 == "exact" && $4 != 0 && !((u[$2] " " kv[$3]) in dep) { n++ } END { print n + 0 }' \
+  "$O/aileron.unk" "$O/aileron.kn" "$O/aileron.vrs" "$O/aileron.deps" "$O/aileron.jac")
+expect_true fmu.dd_aileron_structure_covers "$uncovered == 0"
+
+# under valgrind: the loop's LU and the C method's differences
+case "${NUTC_SIM_CFLAGS:-}" in *sanitize*) VG= ;; *) VG=$(command -v valgrind) ;; esac
+if [ -n "$VG" ]; then
+  VG="$VG --suppressions=tests/e2e/fmu/valgrind.supp"
+  expect_status fmu.dd_valgrind_loop 0 $VG --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q \
+    "$J" "$P/binaries/linux64/Loop.so" "$GP" 1 0 0 1e-3 1,2,3 0@0,4
+  expect_status fmu.dd_valgrind_fallback 0 $VG --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q \
+    "$J" "$K/binaries/linux64/Leak.so" "$GK" 1 0 0 1e-3 1,2 0@0,3
+fi
+
 # ---- what cannot be an FMU -------------------------------------------------------------------
 expect_error fmu.static_task "$O/lag.nut:3:6: error: task 'hold' is a static task: nutc fmu exports transient tasks (transient(...)) as FMUs, whose states the importer integrates (Model Exchange) or steps (Co-Simulation)" \
   "$N" fmu "$O/lag.nut" -t hold -o "$O/Hold.fmu"
