@@ -21,9 +21,11 @@
  *
  *   jac LIB GUID NX T N H UNKNOWNS KNOWNS --time REPEAT
  *
- * instead times REPEAT Jacobians: the columns by fmi2GetDirectionalDerivative
- * against n + 1 fmi2GetDerivatives (one-sided differences of the states), and
- * prints "time dd SECONDS" and "time diff SECONDS" per Jacobian. */
+ * instead times REPEAT Jacobians d(der x)/dx at the point, each after
+ * fmi2SetContinuousStates (so that the FMU evaluates its model afresh):
+ * n columns by fmi2GetDirectionalDerivative against n + 1 fmi2GetDerivatives
+ * (one-sided differences), and one fmi2GetDerivatives alone; prints the
+ * processor seconds of each per Jacobian ("time dd", "time diff", "time rhs"). */
 #include "fmi2FunctionTypes.h"
 
 #include <dlfcn.h>
@@ -93,7 +95,7 @@ static int refs(const char *s, fmi2ValueReference *vr, int *state) {
 
 static double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);   /* processor time: the machine may be shared */
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -158,15 +160,20 @@ int main(int argc, char **argv) {
   }
 
   static double col[MAXV], plus[MAXV], minus[MAXV], seed[MAXV];
-  if (repeat > 0) {   /* the cost of a Jacobian, both ways */
+  if (repeat > 0) {   /* the cost of a Jacobian of the states, both ways */
+    fmi2ValueReference dvr[MAXV];   /* the derivatives: the first nx unknowns */
+    for (int i = 0; i < nx; i++) dvr[i] = unk[i];
     double t0 = now();
-    for (int r = 0; r < repeat; r++)
-      for (int j = 0; j < nk; j++) {
+    for (int r = 0; r < repeat; r++) {
+      ok(set_x(c, x, (size_t)nx), "fmi2SetContinuousStates");
+      for (int j = 0; j < nx; j++) {
         double one = 1;
-        ok(dir_der(c, unk, (size_t)nu, &kn[j], 1, &one, col), "fmi2GetDirectionalDerivative");
+        ok(dir_der(c, dvr, (size_t)nx, &kn[j], 1, &one, col), "fmi2GetDirectionalDerivative");
       }
+    }
     double t1 = now();
     for (int r = 0; r < repeat; r++) {
+      ok(set_x(c, x, (size_t)nx), "fmi2SetContinuousStates");
       ok(get_dx(c, plus, (size_t)nx), "fmi2GetDerivatives");
       for (int j = 0; j < nx; j++) {
         double keep = x[j];
@@ -175,10 +182,14 @@ int main(int argc, char **argv) {
         ok(get_dx(c, minus, (size_t)nx), "fmi2GetDerivatives");
         x[j] = keep;
       }
-      ok(set_x(c, x, (size_t)nx), "fmi2SetContinuousStates");
     }
     double t2 = now();
-    printf("time dd %.6g\ntime diff %.6g\n", (t1 - t0) / repeat, (t2 - t1) / repeat);
+    for (int r = 0; r < repeat; r++) {
+      ok(set_x(c, x, (size_t)nx), "fmi2SetContinuousStates");
+      ok(get_dx(c, plus, (size_t)nx), "fmi2GetDerivatives");
+    }
+    double t3 = now();
+    printf("time dd %.6g\ntime diff %.6g\ntime rhs %.6g\n", (t1 - t0) / repeat, (t2 - t1) / repeat, (t3 - t2) / repeat);
     return 0;
   }
   for (int j = 0; j < nk; j++) {
