@@ -90,6 +90,7 @@ struct Inst {
   VEC(Member *) members;
   bool alone;          /* the only instance of its class, which has no supers and is none:
                           its equations are read once (eq_sides for now) */
+  TypeRef *chosen;     /* the class choice that made its class, or NULL (as declared) */
 };
 
 /* Loop variables and function arguments while resolving an expression. */
@@ -278,7 +279,13 @@ static Sym *add_sym(SymBuild *sb, Member *mb, SymKind kind) {
       return NULL;
     }
     report_at(mb->pos, "error", "duplicate declaration of '%s' in class '%s'", mb->name, class_of(sb->in));
-    error_at(old->decl->pos, "previous declaration of '%s' is here", mb->name);
+    if (old->kind == SYM_COMP && kind == SYM_COMP)   /* a subclass refining an inherited component */
+      note_at(old->decl->pos, "previous declaration of '%s' is here; a component keeps its declared class, and a "
+              "subclass of it is chosen where the class is used: '%s(%s: %s)'", mb->name, class_of(sb->in), mb->name,
+              mb->type->name);
+    else
+      note_at(old->decl->pos, "previous declaration of '%s' is here", mb->name);
+    nutc_unwind();
   }
   vec_push(&sb->list, ((Sym){.kind = kind, .decl = mb}));
   hashmap_put(&sb->index, mb->name, (void *)(intptr_t)sb->list.len);
@@ -441,10 +448,34 @@ static long int_value(Flat *F, Expr *e, Inst *scope, Env *env, const char *what)
 }
 
 /* ---- modifications ------------------------------------------------------------------- */
+/* The class choice on the way from where ma was written down to in (an
+ * instance whose class was chosen, by a choice that does not carry ma in
+ * its own parentheses): the choice, not the modification, left it without
+ * its target. */
+static Inst *choice_between(Inst *in, ModApp *ma) {
+  for (Inst *up = in; up && up != ma->scope; up = up->parent) {
+    TypeRef *c = up->chosen;
+    if (c && !(ma->mod >= c->mods && ma->mod < c->mods + c->nmods)) return up;
+  }
+  return NULL;
+}
+
 static void check_mod_targets(Inst *in, ModList *mods) {
   for (int i = 0; i < mods->len; i++) {
     ModApp *ma = &mods->data[i];
     RefSeg *seg = &ma->mod->target.segs[ma->depth];
+    Inst *chosen = inst_sym(in, seg->name) ? NULL : choice_between(in, ma);
+    if (chosen) {
+      if (chosen == in)
+        report_at(chosen->chosen->pos, "error", "class '%s' chosen for '%s' has no member '%s', which a modification "
+                  "of '%s' sets", class_of(in), in->path, seg->name, in->path);
+      else
+        report_at(chosen->chosen->pos, "error", "class '%s' chosen for '%s' makes '%s' of class '%s', which has no "
+                  "member '%s' that a modification sets", class_of(chosen), chosen->path, in->path, class_of(in),
+                  seg->name);
+      note_at(seg->pos, "'%s' is modified here: choose a class that has it, or change the modification", seg->name);
+      nutc_unwind();
+    }
     if (!inst_sym(in, seg->name))
       error_at(seg->pos, "class '%s' has no member '%s' to modify%s", class_of(in), seg->name,
                member_hint(in, false, NULL, seg->name));
@@ -593,10 +624,10 @@ static void route_comp_mods(Flat *F, Inst *in, ModList *mods) {
   }
 }
 
-static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, ModList *mods) {
+static Inst *instantiate(Flat *F, Class *cls, const char *path, Inst *parent, ModList *mods, TypeRef *chosen) {
   count_elem(F, cls->pos);
   Inst *in = scratch_alloc(sizeof *in);
-  in->path = path; in->cls = cls; in->parent = parent;
+  in->path = path; in->cls = cls; in->parent = parent; in->chosen = chosen;
   in->depth = parent ? parent->depth + 1 : 0;
   if (in->depth > MAX_INST_DEPTH)
     error_at(cls->pos, "component cycle: instances nested deeper than %d (does class '%s' contain itself?)",
@@ -696,7 +727,8 @@ static Inst *force_comp(Flat *F, Sym *s, int elem, Pos use) {
     int n = s->size ? s->size : 1;
     c->comps = scratch_alloc(sizeof(Inst *) * (size_t)n);
     for (int k = 0; k < n; k++) {
-      c->comps[k] = instantiate(F, cls, child_path(in->path, s->decl->name, s->size ? k + 1 : 0), in, &c->mods);
+      c->comps[k] = instantiate(F, cls, child_path(in->path, s->decl->name, s->size ? k + 1 : 0), in, &c->mods,
+                                c->type != s->decl->type ? c->type : NULL);
       if (k == 0 && n > 1) check_array_elems(F, s->decl, cls, n);
     }
   }
@@ -1521,11 +1553,22 @@ static void apply_givens(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
   int *given_as = NULL;   /* per representative: the variable its given named */
+  int *given_at = NULL;   /* per representative: 1 + the index of its given */
+  int nparams = m->params.len;   /* the model's own; the givens add theirs */
+  int *param_at = xalloc(sizeof *param_at * (size_t)(nparams + 1));   /* per parameter: 1 + its given's index */
   for (int i = 0; i < task->ngivens; i++) {
     Given *g = &task->givens[i];
     Target t = resolve_ref(F, &g->target, root, NULL);
     if (t.kind != T_VAR && t.kind != T_PARAM)
       error_at(ref_pos(&g->target), "'%s' is not a variable or parameter and cannot be given", ref_name(F, &g->target, root));
+    if (t.kind == T_PARAM && t.id < nparams) {   /* the last value would silently win */
+      if (param_at[t.id]) {
+        Pos first = task->givens[param_at[t.id] - 1].pos;
+        error_at(g->pos, "'%s' is given twice (first at line %d, col %d)", ref_name(F, &g->target, root), first.line,
+                 first.col);
+      }
+      param_at[t.id] = i + 1;
+    }
     int dim = dim_kind(g->value);
     int var = t.kind == T_VAR ? t.id : -1;
     if (var >= 0 && m->vars.data[var].der_of >= 0) error_at(ref_pos(&g->target), "give the variable, not its derivative");
@@ -1539,13 +1582,20 @@ static void apply_givens(Flat *F, Inst *root) {
       continue;
     }
     int r = var_rep(m, var);
-    if (!given_as) given_as = xalloc(sizeof *given_as * (size_t)m->vars.len);
+    if (!given_as) {
+      given_as = xalloc(sizeof *given_as * (size_t)m->vars.len);
+      given_at = xalloc(sizeof *given_at * (size_t)m->vars.len);
+    }
     if (m->vars.data[r].given) {
-      if (given_as[r] == var) error_at(g->pos, "'%s' is given twice", ref_name(F, &g->target, root));
-      error_at(g->pos, "'%s' is given, but it is connected to '%s', given already", ref_name(F, &g->target, root),
-               m->vars.data[given_as[r]].name);
+      Pos first = task->givens[given_at[r] - 1].pos;
+      if (given_as[r] == var)
+        error_at(g->pos, "'%s' is given twice (first at line %d, col %d)", ref_name(F, &g->target, root), first.line,
+                 first.col);
+      error_at(g->pos, "'%s' is given, but it is connected to '%s', given already (at line %d, col %d)",
+               ref_name(F, &g->target, root), m->vars.data[given_as[r]].name, first.line, first.col);
     }
     given_as[r] = var;
+    given_at[r] = i + 1;
     if (v->kind == FX_NUM) {
       int id = add_given_param(F, m->vars.data[var].name, g->pos, v->num);
       m->params.data[id].unit = g->unit.unit;
@@ -1635,7 +1685,14 @@ static void apply_analysis(Flat *F, Inst *root) {
   VEC(int) ids = {0};
   VEC(const char *) names = {0};
   for (int i = 0; i < task->ninputs; i++) {
-    vec_push(&ids, input_param(F, root, &task->inputs[i]));
+    int id = input_param(F, root, &task->inputs[i]);
+    for (int j = 0; j < i; j++)
+      if (ids.data[j] == id) {
+        Pos first = ref_pos(&task->inputs[j]);
+        error_at(ref_pos(&task->inputs[i]), "'%s' is listed twice in 'inputs' (first at line %d, col %d)",
+                 ref_name(F, &task->inputs[i], root), first.line, first.col);
+      }
+    vec_push(&ids, id);
     vec_push(&names, ref_name(F, &task->inputs[i], root));
   }
   for (int i = 0; !task->inputs && i < task->ngivens; i++) {   /* default: every given variable */
@@ -1717,9 +1774,16 @@ static void apply_finds(Flat *F, Inst *root) {
   m->nfinds = task->nfinds;
   m->finds = xalloc(sizeof(int) * (size_t)task->nfinds);
   m->find_names = xalloc(sizeof(char *) * (size_t)task->nfinds);
+  int *found_at = xalloc(sizeof *found_at * (size_t)(m->vars.len + 1));   /* per variable: 1 + its find's index */
   for (int i = 0; i < task->nfinds; i++) {
     Target t = resolve_ref(F, &task->finds[i], root, NULL);
     if (t.kind != T_VAR) error_at(ref_pos(&task->finds[i]), "'%s' is not a variable; find takes variables", ref_name(F, &task->finds[i], root));
+    if (found_at[t.id]) {   /* its column written twice */
+      Pos first = ref_pos(&task->finds[found_at[t.id] - 1]);
+      error_at(ref_pos(&task->finds[i]), "'%s' is in 'find' twice (first at line %d, col %d)",
+               ref_name(F, &task->finds[i], root), first.line, first.col);
+    }
+    found_at[t.id] = i + 1;
     m->finds[i] = t.id;
     m->find_names[i] = ref_name(F, &task->finds[i], root);
   }
@@ -1811,7 +1875,7 @@ TaskScope *flatten_task_scope(Program *prog, Task *task) {
   F->m->root = cls;
   if (!task->kind_set) error_at(task->pos, "task '%s' needs a kind: static, steady or transient(...)", task->name);
   ModList mods = task_mods(&task->on);
-  Inst *root = instantiate(F, cls, "", NULL, &mods);
+  Inst *root = instantiate(F, cls, "", NULL, &mods, NULL);
   flatten_tree(F);
   apply_settings(F, root);
   if (F->m->kind != TASK_TRANSIENT)
@@ -1956,7 +2020,7 @@ void flatten_check_class(Program *prog, Class *cls) {
   Flat *F = new_flat(prog, NULL);
   F->m->root = cls;
   ModList mods = {0};
-  instantiate(F, cls, "", NULL, &mods);
+  instantiate(F, cls, "", NULL, &mods, NULL);
   flatten_tree(F);
   release_flat(F);
 }
