@@ -283,7 +283,7 @@ static void make_work_dir(const char *parent, const char *prefix, int ncfiles) {
   install_handlers();
   char *dir = xprintf("%s/%s-%d-XXXXXX", parent, prefix, (int)getpid());
   if (!mkdtemp(dir)) error_plain("cannot make a directory in '%s': %s", parent, strerror(errno));
-  static const char *names[] = {"sim.c", "sim.o", "sim.d", "sim.nm", "sim", "sim.sum", "cc.version"};
+  static const char *names[] = {"sim.c", "sim.o", "sim.d", "sim.nm", "sim", "sim.sum", "cc.version", "methods.h"};
   int n = (int)(sizeof names / sizeof names[0]);
   char **files = calloc((size_t)(n + 3 * ncfiles), sizeof(char *));
   if (!files || !(work_dir = strdup(dir))) error_plain("out of memory");
@@ -354,9 +354,13 @@ static void push_cc(ArgVec *argv) {
 }
 
 /* cc -c src -o obj, with its dependencies in dep; its exit status. */
-static int cc_compile(const char *src, const char *obj, const char *dep, const char *incdir) {
+static int cc_compile(const char *src, const char *obj, const char *dep, const char *incdir, const char *first) {
   ArgVec argv = {0};
   push_cc(&argv);
+  if (first) {   /* a header read before the file */
+    vec_push(&argv, xstrdup("-include"));
+    vec_push(&argv, xstrdup(first));
+  }
   vec_push(&argv, xstrdup("-std=c11"));
   vec_push(&argv, xstrdup("-fno-math-errno"));   /* lets cc share repeated sqrt/exp of inlined funs */
   vec_push(&argv, xstrdup("-D_POSIX_C_SOURCE=200809L"));
@@ -472,6 +476,40 @@ static void check_symbols(Model *m, int nobjs) {
   }
 }
 
+/* "int name(const nrt_subtask *, ..., double, ..., double *, ...)": how the
+ * generated C calls a method. */
+static void method_prototype(Buf *b, const FMethod *me) {
+  buf_printf(b, "int %s(", me->fn);
+  int k = 0;
+  for (int i = 0; i < me->nsubs; i++) buf_printf(b, "%sconst nrt_subtask *", k++ ? ", " : "");
+  for (int i = 0; i < me->nins; i++) buf_printf(b, "%sdouble", k++ ? ", " : "");
+  for (int i = 0; i < me->nouts; i++) buf_printf(b, "%sdouble *", k++ ? ", " : "");
+  if (!k) buf_puts(b, "void");
+  buf_puts(b, ")");
+}
+
+/* A header of the methods' prototypes, read before each C file: a method
+ * defined with other types (an output by value) is then the C compiler's
+ * error in that file, not a wrong number at run time.  Its path. */
+static const char *method_prototypes(Model *m) {
+  Buf b = {0};
+  HashMap seen = {0};
+  buf_puts(&b, "/* nutc: the C methods as the model calls them */\ntypedef struct nrt_subtask nrt_subtask;\n");
+  for (int r = 0; r < m->rels.len; r++) {
+    FRel *rel = &m->rels.data[r];
+    if (rel->kind != REL_METHOD || strcmp(rel->meth->fn, "wegstein") == 0 || hashmap_get(&seen, rel->meth->fn)) continue;
+    hashmap_put(&seen, rel->meth->fn, rel);
+    method_prototype(&b, rel->meth);
+    buf_puts(&b, ";\n");
+  }
+  const char *path = work_path("methods.h");
+  FILE *f = fopen(path, "w");
+  if (!f || fwrite(b.data, 1, b.len, f) != b.len || fclose(f) != 0)
+    error_plain("cannot write '%s': %s", path, strerror(errno));
+  free(b.data);
+  return path;
+}
+
 /* Compiles the generated C and the C methods in the work directory and
  * links them into work/sim; the files the compiler read go to deps. */
 static void compile_in_work(Plan *p, const char *text, size_t len, StrVec *deps) {
@@ -480,14 +518,16 @@ static void compile_in_work(Plan *p, const char *text, size_t len, StrVec *deps)
   FILE *f = fopen(csrc, "w");
   if (!f || fwrite(text, 1, len, f) != len || fclose(f) != 0)
     error_plain("cannot write '%s': %s", csrc, strerror(errno));
-  if (cc_compile(csrc, work_path("sim.o"), work_path("sim.d"), NULL) != 0)
+  if (cc_compile(csrc, work_path("sim.o"), work_path("sim.d"), NULL, NULL) != 0)
     error_plain("the C compiler failed on the generated code of task '%s' (`nutc emit` shows it)", m->task->name);
   read_deps(work_path("sim.d"), deps);
+  const char *protos = m->cfiles.len ? method_prototypes(m) : NULL;
   for (int i = 0; i < m->cfiles.len; i++) {
     const char *cfile = m->cfiles.data[i];
     if (cc_compile(cfile, work_path(xprintf("m%d.o", i)), work_path(xprintf("m%d.d", i)),
-                   srcfile_from_string(cfile, "")->dir) != 0)
-      error_plain("the C compiler failed on %s, a C file the model uses (its messages above)", cfile);
+                   srcfile_from_string(cfile, "")->dir, protos) != 0)
+      error_plain("the C compiler failed on %s, a C file the model uses (its messages above; each method is declared "
+                  "to it first as the model calls it: inputs by value, outputs by pointer)", cfile);
     read_deps(work_path(xprintf("m%d.d", i)), deps);
   }
   check_symbols(m, m->cfiles.len);
@@ -939,12 +979,8 @@ void check_methods(Model *m) {
     if (strcmp(me->fn, "wegstein") == 0 || hashmap_get(&seen, me->fn)) continue;
     hashmap_put(&seen, me->fn, rel);
     Buf proto = {0};
-    buf_printf(&proto, "int %s(", me->fn);
-    int want = 0;
-    for (int i = 0; i < me->nsubs; i++) buf_printf(&proto, "%sconst nrt_subtask *", want++ ? ", " : "");
-    for (int i = 0; i < me->nins; i++) buf_printf(&proto, "%sdouble", want++ ? ", " : "");
-    for (int i = 0; i < me->nouts; i++) buf_printf(&proto, "%sdouble *", want++ ? ", " : "");
-    buf_puts(&proto, ")");
+    method_prototype(&proto, me);
+    int want = me->nsubs + me->nins + me->nouts;
     CDef *d = hashmap_get(&defs, intern_str(me->fn));
     if (c_library_name(me->fn))
       error_at(me->fn_pos, "'%s' is a name of the C library or of the simulator itself: a method's C function needs a name of its own",

@@ -1716,6 +1716,17 @@ static void settings_once(const Task *task) {
                  task->settings[i].name, task->settings[j].pos.line, task->settings[j].pos.col);
 }
 
+/* The settings of transient(...); a name not among them is refused before
+ * its value is read (`methd = rk4` was "unknown name 'rk4'"). */
+static const char *const transient_settings[] = {"t0", "t1", "dt", "method", "rtol", "atol", "start", "loops"};
+enum { NTRANSIENT_SETTINGS = sizeof transient_settings / sizeof *transient_settings };
+
+static bool transient_setting(const char *name) {
+  for (int k = 0; k < NTRANSIENT_SETTINGS; k++)
+    if (strcmp(name, transient_settings[k]) == 0) return true;
+  return false;
+}
+
 static void apply_settings(Flat *F, Inst *root) {
   Model *m = F->m;
   Task *task = m->task;
@@ -1724,13 +1735,21 @@ static void apply_settings(Flat *F, Inst *root) {
   m->method = "rk4"; m->start = "values"; m->t0 = 0; m->t1 = 1; m->dt = 0; m->rtol = 1e-6; m->atol = 1e-9;
   if (task->analysis) { m->dt = 0.01; return; }   /* apply_analysis, after the givens */
   for (int i = 0; task->kind != TASK_TRANSIENT && i < task->nsettings; i++)
-    if (strcmp(task->settings[i].name, "loops") != 0)
+    if (strcmp(task->settings[i].name, "loops") != 0) {
+      const char *kind = task->kind == TASK_STATIC ? "static" : "steady";
+      if (!transient_setting(task->settings[i].name))
+        error_at(task->settings[i].pos, "unknown %s setting '%s' (loops)%s", kind, task->settings[i].name,
+                 did_you_mean(task->settings[i].name, (const char *const[]){"loops"}, 1));
       error_at(task->settings[i].pos, "'%s' is a setting of transient tasks; a %s task takes only 'loops'",
-               task->settings[i].name, task->kind == TASK_STATIC ? "static" : "steady");
+               task->settings[i].name, kind);
+    }
   Pos span_pos = task->kind_pos;   /* where t1 <= t0 is reported: t1's value, else t0's */
   bool have_t1 = false;
   for (int i = 0; i < task->nsettings; i++) {
     Setting *s = &task->settings[i];
+    if (!transient_setting(s->name))
+      error_at(s->pos, "unknown transient setting '%s' (t0, t1, dt, method, rtol, atol, start, loops)%s", s->name,
+               did_you_mean(s->name, transient_settings, NTRANSIENT_SETTINGS));
     if (strcmp(s->name, "method") == 0) {
       m->method = setting_choice(s, "method", "rk4, dopri5, cvode, twolevel");
       continue;

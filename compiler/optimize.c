@@ -226,9 +226,37 @@ static void collect_goals(Model *m, const FExpr *e, IntVec *goals) {
   for (int i = 0; i < e->nargs; i++) collect_goals(m, e->args[i], goals);
 }
 
+/* A task-level `name = value` that no optimiser takes: a setting of the
+ * task's kind written outside its parentheses, or a typo (either read as
+ * an optimisation that "optimises nothing"). */
+static void check_setting_names(Task *t) {
+  static const char *const optim[] = {"algorithm", "on_failure", "xtol", "ftol", "maxtime", "fdstep", "penalty", "maxeval"};
+  static const char *const kind[] = {"t0", "t1", "dt", "method", "rtol", "atol", "start", "loops",
+                                     "at", "inputs", "f1", "f2", "n", "amplitude"};
+  int nopt = sizeof optim / sizeof *optim, nkind = sizeof kind / sizeof *kind;
+  for (int i = 0; i < t->nopt_settings; i++) {
+    Setting *st = &t->opt_settings[i];
+    bool known = study_setting(st->name);
+    for (int k = 0; k < nopt && !known; k++) known = strcmp(st->name, optim[k]) == 0;
+    if (known) continue;
+    const char *kname = t->analysis == AN_LINEAR ? "linear" : t->analysis == AN_FREQUENCY ? "frequency"
+                        : t->kind == TASK_STATIC ? "static" : t->kind == TASK_STEADY ? "steady" : "transient";
+    for (int k = 0; k < nkind; k++)
+      if (strcmp(st->name, kind[k]) == 0)
+        error_at(st->pos, "'%s' is a setting of the task's kind: write it in its parentheses, %s(%s = ...)", st->name,
+                 kname, st->name);
+    const char *all[sizeof optim / sizeof *optim + sizeof kind / sizeof *kind];
+    for (int k = 0; k < nopt; k++) all[k] = optim[k];
+    for (int k = 0; k < nkind; k++) all[nopt + k] = kind[k];
+    error_at(st->pos, "unknown setting '%s' (the optimiser's: algorithm, xtol, ftol, maxeval, maxtime, on_failure, "
+             "penalty, fdstep; a kind's go in its parentheses: %s(...))%s", st->name, kname, did_you_mean(st->name, all, nopt + nkind));
+  }
+}
+
 void optim_flatten(Model *m, TaskScope *s) {
   Task *t = m->task;
   if (!t || !optim_items(t)) return;
+  check_setting_names(t);
   if (m->study && t->nvaries)
     error_at(t->varies[0].pos, "a study (several sweeps, a swept transient or random givens) cannot be optimised too");
   if (!t->nvaries)

@@ -135,6 +135,15 @@ method_case undefined other "no C file the model uses defines the method 'other'
   'int twice(double a, double *b) { *b = 2 * a; return 0; }'
 method_case arity twice "$O/meth/arity.c:1 defines 'twice' with 1 parameter, but the method calls it with 2: int twice(double, double *)" \
   'int twice(double a) { return a > 0; }'
+# an output taken by value: the methods' prototypes are read before the C
+# file, so the C compiler refuses it (it ran, and b was whatever the stack held)
+printf 'class A {\n  var a, b;\n  rel a -> b { twice };\n}\ntask t on A { given a = 1; find b; static; }\n' >"$O/meth/byvalue.nut"
+printf 'int twice(double a, double b) { b = 2 * a; return b > 0 ? 0 : 1; }\n' >"$O/meth/byvalue.c"
+"$N" run "$O/meth/byvalue.nut" >"$O/meth/byvalue.out" 2>"$O/meth/byvalue.err"; s=$?
+expect_true method.by_value.fails "$s == 1"
+expect_grep method.by_value.conflict "byvalue.c:1:5: error: conflicting types for .twice" "$O/meth/byvalue.err"
+expect_grep method.by_value.declared "int twice(double, double \*);" "$O/meth/byvalue.err"
+expect_true method.by_value.no_row "$(wc -c <"$O/meth/byvalue.out") == 0"
 # defined in the text but compiled away: the object's symbols tell, before ld
 printf 'class A {\n  var a, b;\n  rel a -> b { twice };\n}\ntask t on A { given a = 1; find b; static; }\n' >"$O/meth/ifdef.nut"
 printf '#if 0\nint twice(double a, double *b) { *b = 2 * a; return 0; }\n#endif\n' >"$O/meth/ifdef.c"

@@ -611,7 +611,7 @@ static void test_use(void) {
   unsetenv("NUTPATH");
   unsetenv("NUTC_CLASSES");
   check_str("use not found", first_error("use \"libclass.nut\";"),
-            "test.nut:1:5: error: cannot find 'libclass.nut'");
+            "test.nut:1:5: error: cannot find 'libclass.nut' (looked beside this file, along NUTPATH and among nutc's classes)");
 }
 
 /* ---- errors ------------------------------------------------------------------------------- */
