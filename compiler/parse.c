@@ -603,6 +603,13 @@ static Mod mod(Parser *P) {
   m.target = ref(P, "name of a parameter or component to modify");
   if (consume(P, TOK_EQ)) m.value = value_with_unit(P, &m.unit);
   else if (consume(P, TOK_COLON)) m.type = type_ref(P);
+  else if (at(P, TOK_LPAREN)) {   /* oil(rho = 900): the members of a component are reached by a dotted name */
+    const char *c = m.target.segs[m.target.nsegs - 1].name;
+    const Token *next = peek(P);
+    const char *p = next->kind == TK_IDENT ? next->text : "p";
+    error_at(P->tok.pos, "expected '=' or ':' in modification: a component's member is modified by a dotted name "
+             "(%s.%s = ...), its class chosen with ':' (%s: Class(%s = ...))", c, p, c, p);
+  }
   else error_at(P->tok.pos, "expected '=' or ':' in modification");
   return m;
 }
