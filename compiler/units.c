@@ -9,6 +9,7 @@
  */
 #include "units.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,12 +109,111 @@ static bool is_number(const char *s) {
   return end != s && *end == 0;
 }
 
+/* ---- fractional powers ------------------------------------------------------
+ * UDUNITS-2 takes whole powers only, and reads 'Pa^0.5' as Pa^0 times 5
+ * ('.' multiplies): an orifice's flow coefficient in m^3/(s*Pa^0.5) came
+ * out five times too small.  A unit with a power that is not whole is
+ * taken apart here: factors, quotients and powers by a small parser, each
+ * name by UDUNITS-2 (read_unit), the dimension in twelfths (DIM_DEN), the
+ * scales multiplied. */
+static const Unit *read_unit(const char *text, Pos pos);
+static const Unit *remember(Unit unit, const char *text);
+
+static bool fractional_power(const char *s) {
+  for (const char *c = strchr(s, '^'); c; c = strchr(c + 1, '^')) {
+    const char *d = c + 1;
+    if (*d == '(') return true;
+    if (*d == '-' || *d == '+') d++;
+    while (*d >= '0' && *d <= '9') d++;
+    if (*d == '.' && d[1] >= '0' && d[1] <= '9') return true;
+  }
+  return false;
+}
+
+typedef struct UnitParse { const char *text, *at; Pos pos; } UnitParse;
+
+static void up_blanks(UnitParse *P) { while (*P->at == ' ') P->at++; }
+
+/* A power: an integer, a decimal (0.5, 1.5, 0.25) or (p/q), in twelfths. */
+static int up_exponent(UnitParse *P) {
+  bool paren = *P->at == '(';
+  if (paren) P->at++;
+  char *end;
+  double num = strtod(P->at, &end), den = 1;
+  if (end == P->at) error_at(P->pos, "unit '%s': a number must follow '^'", P->text);
+  P->at = end;
+  if (paren && *P->at == '/') {
+    den = strtod(P->at + 1, &end);
+    if (end == P->at + 1 || den == 0) error_at(P->pos, "unit '%s': a power (p/q) needs a number q other than 0", P->text);
+    P->at = end;
+  }
+  if (paren && *P->at++ != ')') error_at(P->pos, "unit '%s': ')' expected after the power", P->text);
+  double twelfths = num / den * DIM_DEN;
+  if (!(fabs(twelfths - round(twelfths)) < 1e-9) || fabs(twelfths) > 1200)
+    error_at(P->pos, "unit '%s': a power must be a whole number of twelfths (1/2, 1/3, 0.25, ...)", P->text);
+  return (int)round(twelfths);
+}
+
+static void up_product(UnitParse *P, Dim *dim, double *scale);
+
+/* A name (read by UDUNITS-2) or a parenthesised product, with its power. */
+static void up_power(UnitParse *P, Dim *dim, double *scale) {
+  up_blanks(P);
+  if (*P->at == '(') {
+    P->at++;
+    up_product(P, dim, scale);
+    if (*P->at++ != ')') error_at(P->pos, "unit '%s': ')' expected", P->text);
+  } else {
+    const char *start = P->at;
+    while (*P->at && !strchr("*/^() ", *P->at) && !(*P->at == '.' && P->at > start)) P->at++;
+    if (P->at == start) error_at(P->pos, "unit '%s': a unit's name expected at '%s'", P->text, start);
+    char *name = xstrndup(start, (size_t)(P->at - start));
+    const Unit *u = read_unit(name, P->pos);
+    if (u->offset != 0) error_at(P->pos, "unit '%s': '%s' has an offset and cannot be multiplied or raised", P->text, name);
+    *dim = u->dim;
+    *scale = u->identity ? 1 : u->scale;
+  }
+  up_blanks(P);
+  if (*P->at != '^') return;
+  P->at++;
+  int twelfths = up_exponent(P);
+  for (int i = 0; i < DIM_COUNT; i++) {
+    long e = (long)dim->e[i] * twelfths;
+    if (e % DIM_DEN) error_at(P->pos, "unit '%s': its power leaves a base unit with a power finer than 1/12", P->text);
+    dim->e[i] = (short)(e / DIM_DEN);
+  }
+  *scale = pow(*scale, (double)twelfths / DIM_DEN);
+}
+
+static void up_product(UnitParse *P, Dim *dim, double *scale) {
+  up_power(P, dim, scale);
+  for (;;) {
+    up_blanks(P);
+    char op = *P->at;
+    if (!op || op == ')') return;
+    if (op == '*' || op == '.' || op == '/') P->at++;   /* else a blank multiplied: "N m" */
+    Dim d; double sc;
+    up_power(P, &d, &sc);
+    *dim = op == '/' ? dim_div(*dim, d) : dim_mul(*dim, d);
+    *scale = op == '/' ? *scale / sc : *scale * sc;
+  }
+}
+
+static Unit fractional_unit(const char *text, Pos pos) {
+  UnitParse P = {text, text, pos};
+  Dim dim; double scale;
+  up_product(&P, &dim, &scale);
+  if (*P.at) error_at(pos, "unit '%s': unexpected '%s'", text, P.at);
+  return (Unit){.dim = dim, .scale = scale, .identity = scale == 1};
+}
+
 static const Unit *read_unit(const char *text, Pos pos) {
   /* The knowledge base writes [-] for "no unit"; UDUNITS-2 spells it 1. */
   const char *spelling = strcmp(text, "-") == 0 ? "1" : text;
   if (is_number(spelling) && strcmp(spelling, "1") != 0)
     error_at(pos, "a unit cannot be a number ('%s'); an array size goes right after the name, "
              "without a blank: x[%s]", text, text);
+  if (fractional_power(spelling)) return remember(fractional_unit(spelling, pos), text);
   ut_system *sys = system_at(pos);
   ut_unit *u = ut_parse(sys, spelling, UT_UTF8);
   if (!u) error_at(pos, "unknown unit '%s'", text);
@@ -130,9 +230,13 @@ static const Unit *read_unit(const char *text, Pos pos) {
     unit.scale = w.scale;
   }
   ut_free(u);   /* its dimension and converters are all a Unit keeps (the converters are their own) */
+  return remember(unit, text);
+}
+
+static const Unit *remember(Unit unit, const char *text) {
   Known *k = calloc(1, sizeof *k);
   char *copy = strdup(text);
-  if (!k || !copy) error_at(pos, "out of memory");
+  if (!k || !copy) error_plain("out of memory");
   k->unit = unit;
   k->unit.text = copy;
   k->next = known_units;
@@ -148,11 +252,11 @@ const Unit *unit_parse(const char *text, Pos pos) {
 }
 
 double unit_to_si(const Unit *u, double x) {
-  return u->identity ? x : cv_convert_double(u->conv, x);
+  return u->identity ? x : u->conv ? cv_convert_double(u->conv, x) : u->scale * x;   /* no converter: a fractional power's */
 }
 
 double unit_from_si(const Unit *u, double si) {
-  return u->identity ? si : cv_convert_double(u->inverse, si);
+  return u->identity ? si : u->inverse ? cv_convert_double(u->inverse, si) : si / u->scale;
 }
 
 /* ---- port domains ---------------------------------------------------------- */

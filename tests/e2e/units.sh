@@ -99,3 +99,12 @@ expect_grep units.sim_p_other_unit_says "is not a number in ps's unit, bar; give
 $TEST_OUT/point.sim --params >$TEST_OUT/point.params
 expect_grep units.params_show_unit '^ps  = 20000000  (200 bar)$' $TEST_OUT/point.params
 expect_grep units.params_si_unit '^A   = 1e-06 m2$' $TEST_OUT/point.params
+
+# fractional powers (units/fractional.nut): Kv in m^3/(s*Pa^0.5) is SI already, so
+# Q = 2e-8*sqrt(4e6) = 4e-5 m^3/s (UDUNITS-2 alone read Pa^0.5 as 5: 8e-6);
+# Kl = 1.5 L/(min*bar^0.5) = 1.5e-3/60/sqrt(1e5) SI, shown in L/min: 1.5*sqrt(4e6/1e5) = 1.5*sqrt(40)
+run_task tests/e2e/units/fractional.nut flow
+expect_near units.fraction.Q "$(csv_get "$TEST_OUT/flow.csv" Q)" 4e-5 1e-15
+expect_near units.fraction.Ql "$(csv_get "$TEST_OUT/flow.csv" Ql)" "$(awk -v OFMT=%.17g 'BEGIN { print 1.5*sqrt(40) }')" 1e-14
+run_task tests/e2e/units/fractional.nut root
+expect_near units.fraction.root "$(csv_get "$TEST_OUT/root.csv" x)" 3 1e-15
