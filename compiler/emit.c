@@ -1284,8 +1284,10 @@ static void emit_header(Emit *E) {
   }
   fputs("\n/* A value that is not finite: name the relation that made it. */\n"
         "static const char *rel_where(int i);\n"
+        "static void nan_operands(const nrt_inst *in, int v, char *buf, size_t size);\n"
         "static int not_finite(nrt_inst *in, double t, int v, const char *rel) {\n"
-        "  return nrt_fail(&in->err, NRT_ENAN, WHEN(t), \"%s gave a value that is not a number (%g)\", rel, in->v[v]);\n}\n\n"
+        "  char read[640];\n  nan_operands(in, v, read, sizeof read);\n"
+        "  return nrt_fail(&in->err, NRT_ENAN, WHEN(t), \"%s gave a value that is not a number (%g)%s\", rel, in->v[v], read);\n}\n\n"
         "/* A solver failed: say which loop or relation, then why. */\n"
         "static int failed(nrt_inst *in, int s, double t, const char *what) {\n"
         "  char why[sizeof in->err.msg];\n"
@@ -1891,9 +1893,11 @@ void emit_c(Plan *p, FILE *out) {
   /* no step writes a parameter: P through a restrict pointer lets the
    * compiler keep parameters in registers across stores to V (and vectorise) */
   /* direct: -1 when a derivative is not finite (rhs then diagnoses) */
+  if (E.rhs_direct) fputs("static void nan_states(nrt_inst *in, const double *y);\n", E.out);
   fprintf(E.out, "/* the plan: %d steps */\nstatic int steps(nrt_inst *in, double t%s) {\n"
                  "  const double *restrict const P_ = in->p;\n#undef P\n#define P P_\n  in->t = t;\n%s",
-          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "", "");
+          p->steps.len, E.rhs_direct ? ", const double *y, double *ydot" : "",
+          E.rhs_direct ? "  if (in->diagnose) nan_states(in, y);   /* a message names the states' values */\n" : "");
   if (body.data) fwrite(body.data, 1, body.len, E.out);
   fputs("  return 0;\n}\n#undef P\n#define P (in->p)\n\n", E.out);
   free(body.data);
@@ -1921,6 +1925,7 @@ void emit_c(Plan *p, FILE *out) {
     free(mid);
   }
   emit_messages(&E);
+  emit_operands(p, out, E.rhs_direct);
   emit_model(&E);
   free(E.startup.data);
   free(E.copies);

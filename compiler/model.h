@@ -309,6 +309,9 @@ void plan_stops(Model *m, Step **steps, int n, DoubleVec *stops);
  * start value against its constraint, in consistent_() */
 bool consistent_checks_start(const Model *m);
 void consistent_emit(Model *m, FILE *out);
+/* what each computed variable's step read, for the message of a value that is not a number
+ * (operands.c): nan_operands(), and with direct (states read from y) nan_states() */
+void emit_operands(Plan *p, FILE *out, bool direct);
 /* linear and frequency tasks: the runtime's nrt_linear table, named `linear` (linear.c) */
 void linear_emit(Plan *p, Buf *b);
 /* ... and their exact derivatives, into m->lin_c and m->lin_note, before emit_c (lindiff.c) */

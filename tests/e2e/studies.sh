@@ -69,7 +69,7 @@ expect_near transient.q_uniform "$(csv_get "$O/spread-sum.csv" q0.1 1)" 0.6 0 0.
 expect_true failing.status "$st == 0"
 expect_true failing.rows "$(wc -l <"$O/failing.csv") == 17"
 expect_true failing.which "$(awk -F, 'NR > 1 { bad = ($3 == ""); if (bad != ($1 < 1)) wrong++ } END { print wrong + 0 }' "$O/failing.csv") == 0"
-expect_grep failing.reason '^0.5,2,,,"tests/e2e/studies/decay.nut:7 (y = sqrt(c - time)) gave a value that is not a number (-nan) (at t = 0.55)"$' "$O/failing.csv"
+expect_grep failing.reason '^0.5,2,,,"tests/e2e/studies/decay.nut:7 (y = sqrt(c - time)) gave a value that is not a number (-nan); it read c = 0.5 (a square root of a negative number?) (at t = 0.55)"$' "$O/failing.csv"
 expect_true failing.values "$(awk -F, 'NR > 1 && $3 != "" { w = exp(-$2); d = ($3 - w)/w; if (d < 0) d = -d; if (d > m) m = d; n++ }
   END { print (n == 10 ? m + 0 : 1) }' "$O/failing.csv") <= 1e-5"
 expect_grep failing.note 'failing: note: 6 of the 16 points failed' "$O/failing.err"
