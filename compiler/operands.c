@@ -16,7 +16,7 @@
 
 #include <stdlib.h>
 
-enum { OPERANDS_MAX = 20000, OPERANDS_SHOWN = 12 };
+enum { OPERANDS_MAX = 1000, OPERANDS_SHOWN = 12 };
 
 typedef VEC(int) Ints;
 
@@ -98,12 +98,13 @@ static void emit_states(Plan *p, FILE *out) {
 void emit_operands(Plan *p, FILE *out, bool direct) {
   Model *m = p->m;
   int nv = m->vars.len;
-  if (direct) emit_states(p, out);
   if (nv > OPERANDS_MAX) {
+    if (direct) fputs("static void nan_states(nrt_inst *in, const double *y) { (void)in; (void)y; }\n", out);
     fputs("static void nan_operands(const nrt_inst *in, int v, char *buf, size_t size) {\n"
           "  (void)in; (void)v; if (size) buf[0] = 0;   /* a big model: not tabled (compiler/operands.c) */\n}\n\n", out);
     return;
   }
+  if (direct) emit_states(p, out);
   const Step **step_of = calloc((size_t)nv + 1, sizeof *step_of);
   if (!step_of) error_plain("out of memory");
   mark_steps(m, p->steps.data, p->steps.len, step_of);

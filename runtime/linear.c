@@ -838,7 +838,7 @@ static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_ar
     FILE *f = stderr;
     char how[512];
     formed_by(m, L, how, sizeof how);
-    fprintf(f, "%s: %d poles at the operating point (A, B, C, D %s)\n", m->task, n, how);
+    fprintf(f, "%s: %d pole%s at the operating point (A, B, C, D %s)\n", m->task, n, n == 1 ? "" : "s", how);
     fprintf(f, "  %-13s %-13s %-12s %-9s %s\n", "re [1/s]", "im [rad/s]", "fn [Hz]", "zeta", "participation");
     double slow = INFINITY, fastre = 0, fast = 0;
     int unstable = 0, origin = 0;
