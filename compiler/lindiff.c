@@ -83,8 +83,12 @@ static const char *where(Model *m, int rel) {
   return rel < 0 ? "task input" : pos_str(m->rels.data[rel].pos);
 }
 
+/* each relation once (a `for` gives many instances of one) */
 static void fall_back(Lin *L, int rel, const char *why) {
-  if (L->nfall++ < 6) buf_printf(&L->note, "%s%s (%s)", L->nfall > 1 ? "; " : "", why, where(L->m, rel));
+  char *entry = xprintf("%s (%s)", why, where(L->m, rel));
+  if (!L->note.data || !strstr(L->note.data, entry))
+    if (L->nfall++ < 6) buf_printf(&L->note, "%s%s", L->nfall > 1 ? "; " : "", entry);
+  xfree(entry);
 }
 
 /* One statement "code" with a trailing note: into the pending run when
@@ -460,7 +464,7 @@ void lindiff_emit(Plan *p) {
                  "  for (int i = 0; i < %d; i++) dout[i] = T_[%d + tan_out[i]] / tan_scale[i];\n"
                  "  w->ready = 1;\n  (void)s;\n  return 0;\n}\n#undef V\n#define V (in->v)\n\n",
              p->nstates, L.nv, m->nfinds, L.nv);
-  bool odeps = output_deps(&L, &b);
+  bool odeps = m->lin_odeps = output_deps(&L, &b);
   buf_printf(&b, "static const nrt_tangent tangent = {tangent_, %d, %d, %d, %d, ", 2 * L.nv + nseed, L.nlu, L.npiv, L.nord);
   if (L.orders.len) buf_c_string(&b, L.orders.data); else buf_puts(&b, "NULL");
   buf_puts(&b, ", ");
@@ -485,5 +489,17 @@ void lindiff_print(Plan *p, FILE *out) {
   fprintf(out, "\nlinear model: A, B, C, D exact (forward mode through the steps, the implicit-function theorem "
                "through loops)%s%s\n", m->lin_note ? "; by differences: " : "", m->lin_note ? m->lin_note : "");
   if (m->lin_note) fprintf(out, "  (a column is taken by differences when the relations named move in it)\n");
+  /* the runtime's column groups (runtime/linear.c): the structure of A and the outputs' states */
+  int ml, mu;
+  if (!m->lin_odeps) fprintf(out, "  differences (and --differences) go column by column: the outputs' states are not known\n");
+  else if (plan_band(p, &ml, &mu) && ml + mu + 1 < p->nstates)
+    fprintf(out, "  differences (and --differences) go in column groups that share no row of A and C: the band (%d below, "
+                 "%d above the diagonal) and the outputs' states; --stats says how many\n", ml, mu);
+  else if (p->nstates < 64)   /* emit.c's SPARSE_MIN_STATES: no sparse structure below */
+    fprintf(out, "  differences (and --differences) go column by column: A has no band narrower than itself\n");
+  else
+    fprintf(out, "  differences (and --differences) go in column groups that share no row of A and C when the simulator "
+                 "has A's sparse structure (a structure a band would fill poorly), else column by column; --stats says "
+                 "how many\n");
   if (m->lin_orders) fprintf(out, "  the inputs' time derivatives enter (their own columns, times (jw)^r): %s\n", m->lin_orders);
 }

@@ -7,7 +7,8 @@
 #   * the RC ladder of bench/gen.sh (N states, 1 input, 2 outputs) for N in
 #     $SIZES: the same two (beyond 2000 states: the band path, no poles);
 #   * the linearisation (+ 1 frequency) with A, B, C, D by the compiler's
-#     exact derivatives (the default) and by differences (--differences),
+#     exact derivatives (the default) and by differences (--differences,
+#     in column groups), their right-hand sides and the differences' groups,
 #     and the time nutc build takes for it (the exact derivatives' C included).
 # Each figure is the best of $REPEAT runs of the built simulator (wall time,
 # --stats), the build not counted.  Usage: sh bench/linear/run.sh [SIZES]
@@ -36,8 +37,8 @@ EOF2
 "$NUTC" build "$TMP/ail.nut" -t bode200 -o "$TMP/ail_bode"
 cc -O2 -std=c11 -D_POSIX_C_SOURCE=200809L -I"$ROOT/runtime" "$ROOT/bench/linear/hess.c" "$ROOT/build/libnutrt.a" \
   $(make -s -C "$ROOT" rtlibs) -o "$TMP/hess"
-printf '%-14s %8s %18s %14s %16s %16s %10s\n' model states "lin. + 1 freq [s]" "+ poles [s]" "200-pt Bode [s]" \
-  "differences [s]" "build [s]"
+printf '%-14s %8s %18s %14s %16s %16s %10s  %s\n' model states "lin. + 1 freq [s]" "+ poles [s]" "200-pt Bode [s]" \
+  "differences [s]" "build [s]" "rhs exact / differences (groups)"
 lin=$("$TMP/ail_bode" --stats -o /dev/null 2>&1 | sed -n 's/^  rhs evaluations *\([0-9]*\).*/\1/p')
 printf '%-14s %8s %18s %14s %16s %16s %10s  (%s rhs)\n' aileron 20 - "$(best "$TMP/ail_poles")" "$(best "$TMP/ail_bode")" \
   "$(best "$TMP/ail_poles" --differences)" - "$lin"
@@ -58,8 +59,12 @@ EOF2
   bode=-; poles=-
   [ "$n" -le 300 ] || [ "$n" -gt 2000 ] && bode=$(best "$TMP/rc${n}_bode")
   [ "$n" -le 2000 ] && poles=$(best "$TMP/rc${n}_poles")
-  printf '%-14s %8s %18s %14s %16s %16s %10s\n' rcladder "$n" "$(best "$TMP/rc${n}_point")" "$poles" "$bode" \
-    "$(best "$TMP/rc${n}_point" --differences)" "$build"
+  rhs=$("$TMP/rc${n}_point" --stats -o /dev/null 2>&1 | sed -n 's/^  rhs evaluations *\([0-9]*\).*/\1/p')
+  "$TMP/rc${n}_point" --differences --stats -o /dev/null >"$TMP/fd.out" 2>&1 || true
+  rhsd=$(sed -n 's/^  rhs evaluations *\([0-9]*\).*/\1/p' "$TMP/fd.out")
+  groups=$(sed -n 's/^  A, B, C, D .* in \([0-9]*\) groups.*/\1/p' "$TMP/fd.out")
+  printf '%-14s %8s %18s %14s %16s %16s %10s  %s / %s (%s)\n' rcladder "$n" "$(best "$TMP/rc${n}_point")" "$poles" "$bode" \
+    "$(best "$TMP/rc${n}_point" --differences)" "$build" "$rhs" "$rhsd" "${groups:-columns}"
 done
 # one complex LU per frequency against the Hessenberg form (random dense models)
 [ -x "$TMP/hess" ] && "$TMP/hess" 10 20 50 100 300 1000

@@ -56,3 +56,9 @@ mixed='if (i <= 200 && j <= 200) { if (i == j) w = -10; else if (i - j == 1) w =
 mixed="if (!xs) { for (q = 1; q <= 100; q++) x[q] = 4; for (q = 101; q <= 200; q++) x[q] = sqrt(x[q - 1]); xs = 1 }
   $mixed"
 expect_true mixed.every_entry_1e-8 "$(mtx_bad "$TEST_OUT/mixed.mtx" "$mixed") == 0"
+# the plan says where the differences go, and names the C method once (not per instance of its `for`)
+"$NUTC" plan $D/groups.nut -t mixed >"$TEST_OUT/mixed.plan" 2>&1
+expect_grep mixed.plan_groups "differences (and --differences) go in column groups that share no row of A and C: the band (1 below, 0 above the diagonal)" "$TEST_OUT/mixed.plan"
+expect_grep mixed.plan_once "; by differences: the C method root_of (tests/e2e/linear/groups.nut:28)$" "$TEST_OUT/mixed.plan"
+"$NUTC" plan examples/aileron/linear.nut -t poles >"$TEST_OUT/ail.plan" 2>&1
+expect_grep aileron.plan_by_columns "differences (and --differences) go column by column: A has no band narrower than itself" "$TEST_OUT/ail.plan"
