@@ -177,7 +177,7 @@ typedef struct Model {
   const char *lin_orders;      /* ... the variables holding time derivatives of inputs, in words (NULL: none) */
   bool fmu;                    /* nutc fmu: a transient whose exact derivatives lindiff.c forms too, over the
                                   FMU's inputs (input_params), for fmi2GetDirectionalDerivative (fmu.c) */
-  bool lin_odeps;              /* ... the outputs' states are known (the differences' column groups) */
+  bool lin_odeps;              /* linear/frequency: the outputs' states are known (lindiff.c; the differences' column groups) */
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
   IndexInfo *index;            /* NULL: the task was planned as written */
   /* sample(e, T) (flatten.c): each call a hidden variable h = e, read as pre(h), whose
