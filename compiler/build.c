@@ -458,12 +458,14 @@ static void check_symbols(Model *m, int nobjs) {
       hashmap_put(&defs, h->key, h->val);
     }
   }
-  /* the generated C's own names: a method's C name is an alias that one of them would capture */
+  /* the generated C's own names: a method's C name is an alias that one of them would capture
+   * (listed at the first method: nm costs as much as a link where it loads its plugins) */
   HashMap own = {0};
-  bool have_own = object_symbols(work_path("sim.o"), work_path("sim.nm"), true, &own);
+  bool have_own = false, listed = false;
   for (int r = 0; r < m->rels.len; r++) {
     FRel *rel = &m->rels.data[r];
     if (rel->kind != REL_METHOD || strcmp(rel->meth->fn, "wegstein") == 0) continue;
+    if (!listed) have_own = object_symbols(work_path("sim.o"), work_path("sim.nm"), true, &own), listed = true;
     const char *fn = rel->meth->fn;
     if (have_own && hashmap_get(&own, intern_str(fn)))
       error_at(rel->meth->fn_pos, "'%s' is a name the generated C uses for its own: a method's C function needs another", fn);
