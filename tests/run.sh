@@ -76,6 +76,9 @@ run_test() {  # run_test TEST: its PASS/FAIL lines on stdout, its status
   esac
 }
 
+# cpu [FILE]: the seconds of user and system time in what `times` wrote
+cpu() { awk '{ for (i = 1; i <= NF; i++) { split($i, t, /[ms]/); c += 60*t[1] + t[2] } } END { printf "%.1f", c }' "${1:--}"; }
+
 # A lane takes the tests in order, each that no other lane has taken
 # (mkdir of its directory is the claim: it fails when the directory is there),
 # and leaves its output in $OUT/TEST.log, its status in $OUT/TEST.status.
@@ -83,9 +86,10 @@ lane() {
   for t in $(tests); do
     mkdir "$OUT/$t" 2>/dev/null || continue
     start=$(date +%s.%N)
-    run_test "$t" >"$OUT/$t.log" 2>&1
+    # a subshell of its own, whose `times` are the CPU time of this test alone
+    (run_test "$t"; st=$?; times >"$OUT/$t.cpu"; exit $st) >"$OUT/$t.log" 2>&1
     st=$?
-    echo "$t $start $(date +%s.%N)" >>"$OUT/times.txt"
+    echo "$t $(cpu "$OUT/$t.cpu") $start $(date +%s.%N)" >>"$OUT/times.txt"
     echo $st >"$OUT/$t.status.tmp" && mv "$OUT/$t.status.tmp" "$OUT/$t.status"
   done
 }
@@ -108,20 +112,20 @@ for t in $(tests); do
   until [ -f "$OUT/$t.status" ]; do
     alive=0; for p in $lanes; do kill -0 "$p" 2>/dev/null && alive=1; done
     [ $alive = 1 ] || { echo "FAIL $t: did not run (its lane died)" >"$OUT/$t.log"; echo 1 >"$OUT/$t.status"; break; }
-    sleep 0.2
+    sleep 0.5
   done
   record "$OUT/$t.log" "$(cat "$OUT/$t.status")" "$t"
 done
 wait
 
-if [ -n "${TEST_TIMES:-}" ]; then
-  awk '{ printf "%7.1f s  %s\n", $3 - $2, $1 }' "$OUT/times.txt" | sort -rn
-fi
-# the run's wall time and the CPU time of everything it ran (times: its children's line)
+# the tests' CPU and wall seconds (all with TEST_TIMES, else the five slowest);
+# the run's wall time and the CPU time of all it ran (the children's line of `times`)
+sort -k2 -rn "$OUT/times.txt" | awk -v all="${TEST_TIMES:-}" '
+  all { printf "%7.1f s CPU %7.1f s wall  %s\n", $2, $4 - $3, $1; next }
+  NR <= 5 { printf "%s %s %s", NR == 1 ? "(slowest, CPU s:" : ",", $1, $2 } END { if (!all && NR) print ")" }'
 wall=$(awk -v s="$run_start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.0f", e - s }')
-times >"$OUT/cpu.txt"   # in this shell, not in a $(...) subshell, which has no children
-cpu=$(awk 'NR == 2 { for (i = 1; i <= 2; i++) { split($i, t, /[ms]/); c += 60*t[1] + t[2] } printf "%.0f", c }' "$OUT/cpu.txt")
-echo "($(wc -l <"$OUT/times.txt") tests, $JOBS at a time: $wall s wall, $cpu s CPU user+sys)"
+times >"$OUT/cpu.txt"   # in this shell: in a pipe or $(...), a subshell without children
+echo "($(wc -l <"$OUT/times.txt") tests, $JOBS at a time: $wall s wall, $(sed -n 2p "$OUT/cpu.txt" | cpu) s CPU user+sys)"
 pass=$(grep -c '^PASS ' "$log"); fail=$(grep -c '^FAIL ' "$log")
 rm -rf "$ROOT/$OUT/cache"   # the simulators: nothing to look at, and large
 if [ "$fail" -eq 0 ]; then rm -rf "$OUT"; else echo "(test files kept in $OUT)"; fi
