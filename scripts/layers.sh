@@ -30,18 +30,22 @@ awk '/^## / { on = ($0 ~ /^## The order of the files/); next }
      on && match($0, /^[*-] `[A-Za-z0-9_]+\/[A-Za-z0-9_]+\.c`/) {
        f = substr($0, 4, RLENGTH - 4); print "L", f }' "$DOC" >>"$tmp"
 
+objs=""
 for d in $DIRS; do
   for c in "$ROOT/$d"/*.c; do
     [ -f "$c" ] || continue
     f=$d/$(basename "$c")
     echo "F $f" >>"$tmp"
     o=$BUILD/$d/$(basename "$c" .c).o
-    if [ ! -f "$o" ]; then echo "N $f" >>"$tmp"; continue; fi
-    # POSIX format: "name type [value size]"; U (and weak w/v) = used, others defined
-    nm -P -g "$o" | awk -v f="$f" '$2 == "U" || $2 == "w" || $2 == "v" { print "U", f, $1; next }
-                                   { print "D", f, $1 }' >>"$tmp"
+    if [ -f "$o" ]; then objs="$objs $o"; else echo "N $f" >>"$tmp"; fi
   done
 done
+# one nm for all the objects (an nm that loads plugins takes 0.1 s to start):
+# POSIX format with the object first, "BUILD/DIR/NAME.o: name type [value size]",
+# the file DIR/NAME.c; U (and weak w/v) = used, others defined
+[ -n "$objs" ] && nm -P -g -A $objs | awk '{ o = $1; sub(/:$/, "", o); n = split(o, p, "/"); f = p[n - 1] "/" p[n]; sub(/[.]o$/, ".c", f) }
+  $3 == "U" || $3 == "w" || $3 == "v" { print "U", f, $2; next }
+  { print "D", f, $2 }' >>"$tmp"
 
 awk -v dirs="$DIRS" -v doc="docs/architecture.md" '
   function dir(f) { sub(/\/.*/, "", f); return f }
