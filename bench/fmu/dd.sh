@@ -29,15 +29,17 @@ cpu() {
   done | sort -g | head -1
 }
 size() { unzip -l "$1" | awk -v e="$2" '$4 ~ e { print $1 }'; }
-printf '%-8s %12s %14s %12s %14s\n' nutc "fmu cpu [s]" "archive [B]" ".so [B]" "fmu.c [B]"
+printf '%-8s %12s %14s %12s %14s %14s\n' nutc "fmu cpu [s]" "archive [B]" ".so [B]" "model.c [B]" "fmu.c [B]"
 for which in base this; do
   n=$NUTC; [ "$which" = base ] && n=$TMP/base/build/nutc
   t=$(cpu "$n" "$TMP/Aileron_$which.fmu")
-  printf '%-8s %12s %14s %12s %14s\n' "$which" "$t" "$(wc -c <"$TMP/Aileron_$which.fmu")" \
-    "$(size "$TMP/Aileron_$which.fmu" 'Aileron.so$')" "$(size "$TMP/Aileron_$which.fmu" 'sources/fmu.c$')"
+  printf '%-8s %12s %14s %12s %14s %14s\n' "$which" "$t" "$(wc -c <"$TMP/Aileron_$which.fmu")" \
+    "$(size "$TMP/Aileron_$which.fmu" 'binaries/linux64/.*[.]so$')" "$(size "$TMP/Aileron_$which.fmu" 'sources/model[.]c$')" \
+    "$(size "$TMP/Aileron_$which.fmu" 'sources/fmu[.]c$')"
 done
 cc -std=c11 -O2 -D_POSIX_C_SOURCE=200809L -I"$ROOT/runtime" -o "$TMP/jac" "$ROOT/tests/e2e/fmu/jac.c" -ldl -lm
 cc -std=c11 -O2 -D_POSIX_C_SOURCE=200809L -I"$ROOT/runtime" -o "$TMP/host" "$ROOT/tests/e2e/fmu/host.c" -lzip -ldl -lm
+mkdir -p "$TMP/a"
 "$TMP/host" unpack "$TMP/Aileron_this.fmu" "$TMP/a"
 md() { xmllint --xpath "$1" "$TMP/a/modelDescription.xml"; }
 unk=; kn=; nx=0
@@ -49,7 +51,7 @@ for d in $(md '//ModelStructure/Derivatives/Unknown/@index' | tr -c '0-9' '\n' |
 done
 echo "the aileron FMU, $nx states, $JACS Jacobians (best of $REPEAT), seconds per Jacobian:"
 for i in $(seq "$REPEAT"); do
-  "$TMP/jac" "$TMP/a/binaries/linux64/Aileron.so" "$(md 'string(/fmiModelDescription/@guid)')" $nx 0.0105 20 1e-7 \
+  "$TMP/jac" "$TMP/a/binaries/linux64/Aileron_this.so" "$(md 'string(/fmiModelDescription/@guid)')" $nx 0.0105 20 1e-7 \
     "$unk" "$kn" --time "$JACS" 2>/dev/null
 done | awk '{ if (!($2 in b) || $3 < b[$2]) b[$2] = $3 }
   END { printf "  %d directional derivatives  %.3g\n  %d fmi2GetDerivatives       %.3g\n  one fmi2GetDerivatives     %.3g\n",
