@@ -186,14 +186,19 @@ jac_worst() { awk '$1 == "exact" { e[$2 " " $3] = $4; a = $4 < 0 ? -$4 : $4; if 
     if (s > 0 && x / s > w) w = x / s; if (!(k in d)) w = 1 } printf "%.3g\n", w }' "$1"; }
 
 # a mass-spring-damper, F the input: der(x) = v, der(v) = (F - c v - k x)/m, Fs = k x;
-# A = [0 1; -k/m -c/m], B = [0; 1/m], C(Fs) = [k 0], D = 0, exact to 1e-14, 10 ms after F's step
+# A = [0 1; -k/m -c/m], B = [0; 1/m], C(Fs) = [k 0], D = 0, exact to 1e-14, at t = 0.31 (F follows
+# its step at 0.5: held at its value while the FMU asks, and following the step again at 0.6);
+# a parameter as a known is refused
 (cd "$O" && "$N" fmu "$OLDPWD/tests/e2e/fmu/msd.nut" -t push -o Msd.fmu 2>msd.err)
 M=$O/msd
 unpack "$O/Msd.fmu" "$M"
 expect_true fmu.dd_provided "$(md "$M" 'count(/fmiModelDescription/*[@providesDirectionalDerivative="true"])') == 2"
 jac_lists "$M"
-"$J" "$M/binaries/linux64/Msd.so" "$(md "$M" 'string(/fmiModelDescription/@guid)')" $NX 0.5 10 1e-3 "$UNK" "$KN" >"$O/msd.jac" 2>"$O/msd_jac.err"
+"$J" "$M/binaries/linux64/Msd.so" "$(md "$M" 'string(/fmiModelDescription/@guid)')" $NX 0.3 10 1e-3 "$UNK" "$KN" \
+  --refuse "$(vr "$M" m)" --after 0.6 "$(vr "$M" F)" >"$O/msd.jac" 2>"$O/msd_jac.err"
 expect_true fmu.dd_msd_runs "$? == 0 && $(grep -c '^exact' "$O/msd.jac") == 12"
+expect_true fmu.dd_input_follows_its_signal_after "$(sed -n 's/^after //p' "$O/msd.jac") == 10"
+expect_true fmu.dd_parameter_known_refused "$(sed -n 's/^refused //p' "$O/msd.jac") == 1 && $(grep -c 'known value reference [0-9]* is a parameter; the knowns are the states and the inputs' "$O/msd_jac.err") == 1"
 # unknowns: der(x), der(v), then the outputs x (a state: its own seed) and Fs; knowns: x, v, F
 awk -v CONVFMT=%.17g -v m=1.7 -v c=0.3 -v k=812.5 'BEGIN { split("0 1 0  " (-k/m) " " (-c/m) " " (1/m) "  1 0 0  " k " 0 0", w, " ")
     for (i = 0; i < 4; i++) for (j = 0; j < 3; j++) want[i " " j] = w[3 * i + j + 1] }

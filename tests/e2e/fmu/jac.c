@@ -19,6 +19,11 @@
  *                                    fmi2SetReal), h = REL max(|x_j|, FLOOR)
  *                                    (--rel REL, 1e-6; --floor FLOOR, 1)
  *
+ * and then, with --refuse VR, asks for a column of VR (a parameter: it
+ * must be refused, "refused 1"); with --after T2 VR, goes to time T2 and
+ * prints "after VALUE", VR's value there (an input that followed its signal
+ * before the directional derivatives must follow it still).
+ *
  *   jac LIB GUID NX T N H UNKNOWNS KNOWNS --time REPEAT
  *
  * instead times REPEAT Jacobians d(der x)/dx at the point, each after
@@ -126,7 +131,8 @@ int main(int argc, char **argv) {
   static int unk_state[MAXV], kn_state[MAXV];
   int nu = refs(argv[7], unk, unk_state), nk = refs(argv[8], kn, kn_state);
   int repeat = 0;
-  double rel = 1e-6, floor_ = 1;
+  double rel = 1e-6, floor_ = 1, after_t = NAN;
+  long refuse = -1, after_vr = -1;
   const fmi2CallbackFunctions cb = {.logger = logger, .allocateMemory = calloc, .freeMemory = free};
   fmi2Component c = instantiate("jac", fmi2ModelExchange, argv[2], "", &cb, fmi2False, fmi2True);
   if (!c) { fprintf(stderr, "jac: fmi2Instantiate failed\n"); return 1; }
@@ -136,6 +142,8 @@ int main(int argc, char **argv) {
     if (!strcmp(argv[i], "--time") && i + 1 < argc) { repeat = atoi(argv[++i]); continue; }
     if (!strcmp(argv[i], "--rel") && i + 1 < argc) { rel = atof(argv[++i]); continue; }
     if (!strcmp(argv[i], "--floor") && i + 1 < argc) { floor_ = atof(argv[++i]); continue; }
+    if (!strcmp(argv[i], "--refuse") && i + 1 < argc) { refuse = atol(argv[++i]); continue; }
+    if (!strcmp(argv[i], "--after") && i + 2 < argc) { after_t = atof(argv[++i]); after_vr = atol(argv[++i]); continue; }
     const char *eq = strchr(argv[i], '=');
     if (!eq) { fprintf(stderr, "jac: VR=X, not %s\n", argv[i]); return 2; }
     fmi2ValueReference vr = (fmi2ValueReference)atoi(argv[i]);
@@ -196,6 +204,19 @@ int main(int argc, char **argv) {
     double one = 1;
     ok(dir_der(c, unk, (size_t)nu, &kn[j], 1, &one, col), "fmi2GetDirectionalDerivative");
     for (int i = 0; i < nu; i++) printf("exact %d %d %.17g\n", i, j, col[i]);
+  }
+  if (refuse >= 0) {
+    fmi2ValueReference p = (fmi2ValueReference)refuse;
+    double one = 1;
+    printf("refused %d\n", dir_der(c, unk, (size_t)nu, &p, 1, &one, col) == fmi2Error);
+  }
+  if (after_vr >= 0) {   /* before the differences below set the inputs */
+    fmi2ValueReference vr = (fmi2ValueReference)after_vr;
+    double v = NAN;
+    ok(set_time(c, after_t), "fmi2SetTime");
+    ok(get_real(c, &vr, 1, &v), "fmi2GetReal");
+    printf("after %.17g\n", v);
+    ok(set_time(c, t), "fmi2SetTime");
   }
   /* the differences, from outside: each known moved by +-h, the unknowns read back */
   ok(get_real(c, kn, (size_t)nk, seed), "fmi2GetReal");
