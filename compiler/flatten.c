@@ -1538,7 +1538,9 @@ static void finish_study(Flat *F, Inst *root) {
              pos_str(first_random->pos));
   if (randoms && !S->samples) error_at(first_random->pos, "a Monte Carlo study needs 'samples = N;' (how many points)");
   if (!randoms && S->samples) error_at(samples_pos, "'samples' is a setting of Monte Carlo studies; this task is a grid of sweeps");
-  if (t->analysis) error_at(S->dims.data[0].pos, "a linear or frequency task cannot be a study");
+  if (t->analysis && t->analysis != AN_LINEAR)
+    error_at(S->dims.data[0].pos, "a frequency task cannot be a study (a linear task can: its rows are each point's "
+             "poles, the rightmost and the least damped)");
   double points = 1;
   for (int i = 0; i < S->dims.len; i++) points *= S->dims.data[i].kind == DIM_SWEEP ? (double)S->dims.data[i].n : 1;
   if (points > 1e7) error_at(first_sweep->pos, "the grid has %.0f points; the limit is 10000000", points);

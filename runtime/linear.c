@@ -806,6 +806,37 @@ static void formed_by(const nrt_model *m, const nrt_lin *L, char *buf, size_t si
              L->nexact, cols, groups, L->fd_err, t && t->note ? t->note : "");
 }
 
+/* The poles in a study's row (study.c): the rightmost pole's real part
+ * and natural frequency, the smallest damping ratio and its pole's
+ * frequency, how many poles are in the right half-plane and how many at
+ * the origin (within LAPACK's error bound, as the poles' table says; they
+ * count in neither of the first four). */
+int nrt_lin_pole_row(const nrt_lin *L, double *row, nrt_err *err) {
+  int n = L->n;
+  if (!L->A)
+    return nrt_fail(err, NRT_EARG, NAN, "the poles of %d states need the dense matrix: a study's point takes at most %d",
+                    n, NRT_LIN_DENSE);
+  double *re = calloc((size_t)n + 1, sizeof *re), *im = calloc((size_t)n + 1, sizeof *im);
+  double *bound = calloc((size_t)n + 1, sizeof *bound);
+  double *vl = calloc((size_t)n * n + 1, sizeof *vl), *vr = calloc((size_t)n * n + 1, sizeof *vr);
+  int st = re && im && bound && vl && vr ? nrt_eigen_bounds(n, L->A, re, im, vl, vr, bound, err)
+                                         : nrt_fail(err, NRT_ENOMEM, NAN, "out of memory (poles of %d states)", n);
+  double re_max = -INFINITY, fn_re = 0, zeta_min = INFINITY, fn_zeta = 0;
+  int unstable = 0, origin = 0;
+  for (int k = 0; k < n && !st; k++) {
+    Pole p = make_pole(re[k], im[k], k);
+    if (hypot(re[k], im[k]) <= bound[k]) { origin++; continue; }
+    if (p.re > re_max) { re_max = p.re; fn_re = p.fn; }
+    if (p.zeta < zeta_min) { zeta_min = p.zeta; fn_zeta = p.fn; }
+    unstable += p.re > 0;
+  }
+  if (!st && re_max == -INFINITY) { re_max = 0; zeta_min = 0; }   /* every pole at the origin */
+  double out[NRT_POLE_COLS] = {re_max, fn_re, zeta_min, fn_zeta, unstable, origin};
+  if (!st) memcpy(row, out, sizeof out);
+  free(re); free(im); free(bound); free(vl); free(vr);
+  return st;
+}
+
 static int write_poles(const nrt_model *m, const nrt_lin *L, const nrt_linear_args *args, nrt_err *err) {
   int n = L->n;
   if (!L->A)

@@ -686,6 +686,11 @@ typedef struct nrt_lin {
   long fevals;                 /* right-hand sides evaluated */
 } nrt_lin;
 int nrt_lin_form(const nrt_model *m, nrt_inst *in, nrt_lin *L, nrt_err *err);
+/* A linear task's study (study.c): per point the poles in NRT_POLE_COLS
+ * numbers, re_max, fn_re_max (Hz), zeta_min, fn_zeta_min (Hz), unstable,
+ * at_origin (linear.c). */
+enum { NRT_POLE_COLS = 6 };
+int nrt_lin_pole_row(const nrt_lin *L, double *row, nrt_err *err);
 /* The same, with exact = 0: by differences only. */
 int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt_err *err);
 /* The Hessenberg form of a dense L, once, for the frequencies that follow. */

@@ -23,6 +23,11 @@ int nrt_study_sets(const nrt_model *m, int i) {
 
 static int is_mc(const Study *s) { return s->samples > 0; }
 
+/* A linear task's study writes the poles of each point, not its outputs. */
+static const char *const pole_cols[NRT_POLE_COLS] = {"re_max", "fn_re_max", "zeta_min", "fn_zeta_min", "unstable",
+                                                     "at_origin"};
+static const char *out_name(const Study *s, int i) { return s->poles ? pole_cols[i] : s->m->out_names[i]; }
+
 /* ---- setting up ------------------------------------------------------------------- */
 static int study_error(const Study *s, const char *msg) {
   fprintf(stderr, "%s: error: %s\n", s->m->task, msg);
@@ -42,7 +47,7 @@ static int open_output(Study *s) {
   FILE *f = s->w.f;
   if (is_mc(s)) fputs("point,", f);
   for (int j = 0; j < s->ndims; j++) fprintf(f, "%s,", m->param_names[s->S->dims[j].param]);
-  for (int i = 0; i < m->nout; i++) fprintf(f, "%s,", m->out_names[i]);
+  for (int i = 0; i < s->nout; i++) fprintf(f, "%s,", out_name(s, i));
   fputs("error\n", f);
   return ferror(f) ? study_error(s, "cannot write the results") : 0;
 }
@@ -51,6 +56,8 @@ int nrt_study_open(Study *s, const Run *r, int write, int workers) {
   const nrt_model *m = r->m;
   const nrt_study *S = m->study;
   *s = (Study){.m = m, .S = S, .base = r, .ndims = S->ndims, .nout = m->nout, .err = {.t = NAN}};
+  s->poles = m->linear && m->linear->kind == NRT_AN_LINEAR;
+  if (s->poles) s->nout = NRT_POLE_COLS;
   s->ncols = s->ndims + s->nout;
   s->samples = r->o.study.samples ? r->o.study.samples : S->samples;
   s->seed = r->o.study.seed_set ? (uint64_t)r->o.study.seed : S->seed;
@@ -93,7 +100,7 @@ int nrt_worker_init(Worker *w, const Study *s) {
   in->v = alloc_array(m->nvars, sizeof *in->v);
   in->pre = alloc_array(m->npre, sizeof *in->pre);
   w->y = alloc_array(m->nstates, sizeof *w->y);
-  w->row = alloc_array(m->nout, sizeof *w->row);
+  w->row = alloc_array(m->nout > NRT_POLE_COLS ? m->nout : NRT_POLE_COLS, sizeof *w->row);
   if (!in->p || !in->pset || !in->v || !in->pre || !w->y || !w->row) return NRT_ENOMEM;
   in->solver = b->solver;
   in->err.t = NAN;
@@ -134,10 +141,9 @@ static void coordinates(const Study *s, long g, double *x) {
 }
 
 static int outputs_finite(Worker *w) {
-  const nrt_model *m = w->s->m;
-  for (int i = 0; i < m->nout; i++)
+  for (int i = 0; i < w->s->nout; i++)
     if (!isfinite(w->row[i]))
-      return nrt_fail(&w->in.err, NRT_ENAN, NAN, "%s is not a number (%g)", m->out_names[i], w->row[i]);
+      return nrt_fail(&w->in.err, NRT_ENAN, NAN, "%s is not a number (%g)", out_name(w->s, i), w->row[i]);
   return 0;
 }
 
@@ -187,6 +193,21 @@ static int transient_point(Worker *w) {
   return st ? st : outputs_finite(w);
 }
 
+/* A linear task's point: the operating point from the start values, the
+ * linear model there, its poles in a row. */
+static int linear_point(Worker *w) {
+  const nrt_model *m = w->s->m;
+  nrt_inst *in = &w->in;
+  int st = m->derive ? m->derive(in) : 0;
+  if (st) return nrt_callback_failed(in, st, "derive");
+  nrt_lin L;
+  nrt_err err = {.t = NAN};
+  st = nrt_lin_form(m, in, &L, &err);
+  if (!st) { st = nrt_lin_pole_row(&L, w->row, &err); nrt_lin_free(&L); }
+  if (st) in->err = err;
+  return st ? st : outputs_finite(w);
+}
+
 /* The failure's words, as a single run would print them after "error: ". */
 static void failure_words(Worker *w, int st, char *out, size_t size) {
   nrt_err *e = &w->in.err;
@@ -233,7 +254,7 @@ int nrt_study_compute(Worker *w, long u, Unit *U) {
     int cold = !s->lines || i == 0 || U->status[i - 1] != 0;
     if (cold) fresh(w);
     long fevals0 = w->in.newton.fevals;
-    int st = m->kind == NRT_TRANSIENT ? transient_point(w) : static_point(w, cold);
+    int st = s->poles ? linear_point(w) : m->kind == NRT_TRANSIENT ? transient_point(w) : static_point(w, cold);
     char words[sizeof w->in.err.msg + 64] = "";
     if (st) failure_words(w, st, words, sizeof words);
     else memcpy(x + s->ndims, w->row, sizeof *x * (size_t)s->nout);
@@ -291,6 +312,20 @@ static int keep_values(Study *s, const double *x) {
   return 0;
 }
 
+/* A sweep of one parameter in a linear task: the brackets where the
+ * rightmost pole's real part changes sign between neighbouring points. */
+static void note_crossing(Study *s, const double *x, int status) {
+  if (!s->poles || s->ndims != 1 || is_mc(s)) return;
+  if (status) { s->have_prev = 0; return; }
+  double re = x[1];
+  if (s->have_prev && (s->prev_re < 0) != (re < 0) && s->ncross < 4) {
+    s->cross[s->ncross][0] = s->prev_x;
+    s->cross[s->ncross][1] = x[0];
+    s->ncross++;
+  }
+  s->prev_x = x[0], s->prev_re = re, s->have_prev = 1;
+}
+
 int nrt_study_write(Study *s, const Unit *U) {
   FILE *f = s->w.f;
   const char *msg = U->msgs;
@@ -304,6 +339,7 @@ int nrt_study_write(Study *s, const Unit *U) {
     }
     if (U->status[i]) { put_quoted(f, msg); s->failed++; }
     else if (keep_values(s, x)) return nrt_fail(&s->err, NRT_ENOMEM, NAN, "out of memory keeping the study's values");
+    note_crossing(s, x, U->status[i]);
     fputc('\n', f);
     msg += strlen(msg) + 1;
   }
@@ -336,7 +372,7 @@ static void summary_header(const Study *s, FILE *f) {
 
 static const char *column_name(const Study *s, int c) {
   int j = s->sum_from + c;
-  return j < s->ndims ? s->m->param_names[s->S->dims[j].param] : s->m->out_names[j - s->ndims];
+  return j < s->ndims ? s->m->param_names[s->S->dims[j].param] : out_name(s, j - s->ndims);
 }
 
 /* One row per summarised column: over the successful points, in point order. */
@@ -402,8 +438,59 @@ static int summarise(const Study *s) {
   return st;
 }
 
+/* re_max of the linear model at parameter value x (the sweep's). */
+static int re_max_at(Worker *w, double x, double *row) {
+  const Study *s = w->s;
+  const nrt_inst *b = &s->base->in;
+  memcpy(w->in.p, b->p, sizeof *b->p * (size_t)s->m->nparams);
+  w->in.p[s->S->dims[0].param] = x;
+  fresh(w);
+  int st = linear_point(w);
+  if (!st) memcpy(row, w->row, sizeof *row * NRT_POLE_COLS);
+  return st;
+}
+
+/* Where the rightmost pole crosses the imaginary axis, between the two
+ * points that bracket it: regula falsi with the Illinois rule (a
+ * bisection when the bracket does not halve in three steps), to 1e-10
+ * of the parameter's magnitude; the crossing's frequency is the pole's. */
+static void refine_crossings(Study *s) {
+  if (!s->ncross) return;
+  Worker w;
+  if (nrt_worker_init(&w, s)) { nrt_worker_free(&w); return; }
+  const char *name = s->m->param_names[s->S->dims[0].param];
+  for (int c = 0; c < s->ncross; c++) {
+    double a = s->cross[c][0], b = s->cross[c][1], ra[NRT_POLE_COLS], rb[NRT_POLE_COLS], rx[NRT_POLE_COLS];
+    if (re_max_at(&w, a, ra) || re_max_at(&w, b, rb) || (ra[0] < 0) == (rb[0] < 0)) continue;
+    double fa = ra[0], fb = rb[0], x = b, width = fabs(b - a);
+    int side = 0, it, st = 0, since = 0;
+    memcpy(rx, rb, sizeof rx);
+    for (it = 0; it < 60 && fabs(b - a) > 1e-10 * fmax(fabs(a), fabs(b)) && fb != 0; it++) {
+      x = since >= 3 ? (a + b) / 2 : (a * fb - b * fa) / (fb - fa);
+      if (!(x > fmin(a, b) && x < fmax(a, b))) x = (a + b) / 2;
+      if ((st = re_max_at(&w, x, rx))) break;
+      double fx = rx[0];
+      if ((fx < 0) == (fb < 0)) { b = x; fb = fx; if (side == -1) fa /= 2; side = -1; }
+      else { a = x; fa = fx; if (side == 1) fb /= 2; side = 1; }
+      if (fabs(b - a) <= width / 2) { width = fabs(b - a); since = 0; } else since++;
+    }
+    const nrt_unit *u = s->m->param_units ? &s->m->param_units[s->S->dims[0].param] : NULL;
+    double shown_x = u ? nrt_unit_show(u, x) : x, from = u ? nrt_unit_show(u, s->cross[c][0]) : s->cross[c][0];
+    double to = u ? nrt_unit_show(u, s->cross[c][1]) : s->cross[c][1];
+    if (st)
+      fprintf(stderr, "%s: note: the rightmost pole crosses the imaginary axis between %s = %.9g and %.9g "
+              "(a point between them failed: %s)\n", s->m->task, name, from, to, w.in.err.msg);
+    else
+      fprintf(stderr, "%s: note: the rightmost pole crosses into the %s half-plane at %s = %.10g (on the way from "
+              "the point %.9g to %.9g; %d linear models), at %.6g Hz\n", s->m->task, ra[0] < 0 ? "right" : "left",
+              name, shown_x, from, to, it + 2, rx[1]);
+  }
+  nrt_worker_free(&w);
+}
+
 int nrt_study_close(Study *s, int stats, double seconds, int workers, const char *how) {
   const char *task = s->m->task;
+  if (!s->err.status && !nrt_stopped()) refine_crossings(s);
   int bad = s->err.status;
   if (bad) fprintf(stderr, "%s: error: %s\n", task, s->err.msg);
   if (s->writing && nrt_wclose(&s->w, 1) && !bad) {

@@ -44,6 +44,12 @@ typedef struct Study {
   double *kept;              /* per successful point the summarised columns */
   long nkept, kept_cap;
   int nsum, sum_from;        /* summarised columns: vals[sum_from .. ncols) */
+  int poles;                 /* a linear task's study: the outputs are NRT_POLE_COLS numbers of the poles */
+  /* a linear task's sweep of one parameter: where re_max changes sign
+   * between two neighbouring points (refined when the study closes) */
+  double prev_x, prev_re;
+  int have_prev, ncross;
+  double cross[4][2];
   nrt_err err;
 } Study;
 
