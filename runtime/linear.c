@@ -308,7 +308,6 @@ static void exact_close(Exact *X) {
 typedef struct Groups {
   nrt_sparsity S;              /* column q: the rows of cols[q] (S.colptr NULL: not known) */
   nrt_colgroups g;             /* in positions q of cols */
-  const int *cols;
 } Groups;
 
 static void groups_free(Groups *G) {
@@ -341,7 +340,6 @@ static int make_groups(const nrt_lin *L, const nrt_model *m, const int *cols, in
   const nrt_tangent *t = m->linear->tangent;
   int n = L->n, ny = L->ny, nall = L->nall, st = NRT_ENOMEM;
   memset(G, 0, sizeof *G);
-  G->cols = cols;
   if (!(m->jac || m->band) || (ny && !(t && t->odep_start)) || nc == 0) return NRT_OK;
   int *act = malloc(sizeof *act * ((size_t)nall + 1)), *nout = calloc((size_t)nall + 1, sizeof *nout);
   int *first = calloc((size_t)nall + 2, sizeof *first);
@@ -441,6 +439,7 @@ typedef struct Diff {
   int *owner;                  /* per row: its column's position in the group, or -1 */
   double *x, *h, *best, *rel, *colmax;                   /* per column of the group */
   char *better;
+  int bad_col, bad_row;        /* NRT_ENAN: the column (and row, or -1) that is not a number */
 } Diff;
 
 /* F at the group's coordinates x + s h */
@@ -508,7 +507,8 @@ static int group_diff(Diff *D, nrt_lin *L, const int *cols, int gn, double *rele
     bool settled = k > 0;
     for (int i = 0; i < m && k > 0; i++) {
       int q = D->owner[i];
-      if (q >= 0 && fabs(D->r[i]) > 1e-10 * D->colmax[q])
+      if (q >= 0 && !isfinite(D->r[i])) D->rel[q] = INFINITY;   /* a step with a NaN is no column's */
+      else if (q >= 0 && fabs(D->r[i]) > 1e-10 * D->colmax[q])
         D->rel[q] = fmax(D->rel[q], fabs(D->r[i] - D->prev[i]) / fabs(D->r[i]));
     }
     for (int q = 0; q < gn; q++) {
@@ -525,8 +525,10 @@ static int group_diff(Diff *D, nrt_lin *L, const int *cols, int gn, double *rele
     if (settled) break;
     for (int q = 0; q < gn; q++) D->h[q] /= 4;
   }
+  for (int i = 0; i < m && !st; i++)   /* an entry not a number at every step: no derivative there */
+    if (D->owner[i] >= 0 && !isfinite(D->best_d[i])) { st = NRT_ENAN; D->bad_col = cols[D->owner[i]]; D->bad_row = i; }
   for (int q = 0; q < gn && !st; q++)
-    if (!isfinite(D->best[q])) st = NRT_ENAN;
+    if (!isfinite(D->best[q])) { st = NRT_ENAN; D->bad_col = cols[q]; D->bad_row = -1; }
   for (int i = 0; i < m && !st; i++)
     if (D->owner[i] >= 0) set_entry(L, i, cols[D->owner[i]], D->best_d[i]);
   for (int q = 0; q < gn && !st; q++) *relerr = fmax(*relerr, D->best[q]);
@@ -543,6 +545,23 @@ static void own_rows(Diff *D, const Groups *Gr, const int *pos, int gn, int m, i
       for (int i = 0; i < m; i++) D->owner[i] = clear ? -1 : q;
     }
   }
+}
+
+/* The differences of a column gave no number at any step (a square root
+ * at 0, a power at the edge of its domain): the model has no derivative
+ * there, and a NaN in A would be a silent wrong answer. */
+static void not_a_number(const nrt_lin *L, const Eval *e, const Diff *D, int exact, nrt_err *err) {
+  const nrt_linear *lin = e->lin;
+  int n = L->n, c = D->bad_col, i = D->bad_row;
+  const char *col = c < n ? lin->state_names[L->state[c]] : lin->input_names[c - n];
+  double at = c < n ? e->y[L->state[c]] : L->u0[c - n];
+  char row[300] = "";
+  if (i >= 0 && i < n) snprintf(row, sizeof row, "der(%.200s)", lin->state_names[L->state[i]]);
+  else if (i >= n) snprintf(row, sizeof row, "%.200s", e->m->out_names[i - n]);
+  nrt_fail(err, NRT_ENAN, NAN, "the linear model has no derivative %s%s%sby %s at the operating point (%s = %.6g): its "
+           "differences are not a number at any step (from 1e-2 of its magnitude down)%s; a square root or a power at "
+           "the edge of its domain? move the operating point (the given or the start values)",
+           i >= 0 ? "of " : "", row, i >= 0 ? " " : "", col, col, at, exact ? ", nor is the compiler's derivative" : "");
 }
 
 /* Every column of [A B; C D]: exactly where the compiler formed the
@@ -591,6 +610,7 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
     }
     own_rows(&D, &G, pos, gn, m, 0);
     st = group_diff(&D, L, gcols, gn, &L->fd_err);
+    if (st == NRT_ENAN && !err->msg[0] && !e->in->err.msg[0]) not_a_number(L, e, &D, exact, err);
     own_rows(&D, &G, pos, gn, m, 1);
     L->fd_groups++;
   }

@@ -62,3 +62,9 @@ expect_grep mixed.plan_groups "differences (and --differences) go in column grou
 expect_grep mixed.plan_once "; by differences: the C method root_of (tests/e2e/linear/groups.nut:28)$" "$TEST_OUT/mixed.plan"
 "$NUTC" plan examples/aileron/linear.nut -t poles >"$TEST_OUT/ail.plan" 2>&1
 expect_grep aileron.plan_by_columns "differences (and --differences) go column by column: A has no band narrower than itself" "$TEST_OUT/ail.plan"
+# no derivative at the point (sqrt at 0): an error that names the entry, not a NaN in C
+want="edge: error: the linear model has no derivative of y by x at the operating point (x = 0): its differences are not a number at any step (from 1e-2 of its magnitude down)"
+expect_error edge.no_derivative "$want, nor is the compiler's derivative; a square root or a power at the edge of its domain? move the operating point (the given or the start values)" \
+  "$NUTC" run $D/groups.nut -t edge
+expect_error edge.no_derivative_differences "$want; a square root or a power at the edge of its domain? move the operating point (the given or the start values)" \
+  "$NUTC" run $D/groups.nut -t edge --differences

@@ -30,3 +30,13 @@ class Cascade {
   }
 }
 task mixed on Cascade { given u = 4; find x[1], x[150]; linear; }
+
+// An output with no derivative at the operating point: y = sqrt(x) at x = 0
+// (the compiler's derivative is infinite times 0, the differences' left
+// step a square root of a negative number): an error naming y and x.
+class Edge {
+  var x = 0, u, y;
+  rel der(x) = u - x;
+  rel y = sqrt(x);
+}
+task edge on Edge { given u = 0; find y; linear; }
