@@ -279,7 +279,11 @@ static void report_missing(D *d) {
         if (!seen[buf[k]]) { seen[buf[k]] = true; q[tail++] = buf[k]; }
     } else if (show) {
       int n = candidates(d, v, buf, deg + 64);
-      if (deg == 0) fprintf(stderr, "%s'%s' occurs in no relation\n", lead, vname(m, v));
+      if (deg == 0 && m->vars.data[v].der >= 0 && m->kind != TASK_TRANSIENT)   /* der(x) = u in a static task */
+        fprintf(stderr, "%s'%s' occurs only as der(%s), which a %s task holds at 0: nothing fixes '%s' at rest "
+                "(give it, or compute it over time with a transient task)\n", lead, vname(m, v), vname(m, v),
+                m->kind == TASK_STATIC ? "static" : "steady", vname(m, v));
+      else if (deg == 0) fprintf(stderr, "%s'%s' occurs in no relation\n", lead, vname(m, v));
       else if (n == 0) fprintf(stderr, "%s'%s' cannot be solved for where it occurs (in a condition, or as a method's input)\n", lead, vname(m, v));
       else {
         fprintf(stderr, "%snothing is left to compute '%s': ", lead, vname(m, v));

@@ -805,6 +805,8 @@ static Member *rel_decl(Parser *P, const Token *kw) {
     } else if (consume(P, TOK_EQ)) {
       m->lhs = lhs;
       m->rhs = expr(P);
+    } else if (lhs->kind == EX_BINARY && lhs->op == OP_EQ) {   /* rel y == 2*x; */
+      error_at(lhs->pos, "a relation is an equation with one '=' ('==' compares, in a condition): rel a = b;");
     } else {
       error_at(P->tok.pos, "expected '=' or '->' in relation");
     }

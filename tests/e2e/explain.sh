@@ -64,7 +64,7 @@ diag() {  # diag FILE TASK EXPECTED [--why X]
   expect_text explain.diag_$t "$e" "$O/$t.err"
 }
 diag $D/resistor.nut z $D/z.expected
-for t in under over three mixed nowhere condition subtask index ders; do
+for t in under over three mixed nowhere condition subtask index ders atrest; do
   diag $D/diag.nut $t $D/$t.expected
 done
 diag $D/diag.nut under $D/why_under.expected --why b

@@ -36,3 +36,7 @@ task index on Gear { given T = 1; find w1; transient(t1 = 1); }
 // one equation for two derivatives
 class Sum { var x = 0, y = 0, u; rel der(x) + der(y) = u; }
 task ders on Sum { given u = 1; find x; transient(t1 = 1); }
+
+// an integrator at rest: der(x) = u holds x nowhere
+class Integrator { var x = 0, u; rel der(x) = u; }
+task atrest on Integrator { given u = 1; find x; static; }
