@@ -273,6 +273,16 @@ static const char *loop_name(void *ctx, int unknown, int i, char *buf, size_t si
   return names && i >= 0 && i < L->n ? names[i] : NULL;
 }
 
+/* Where a start value of the variable called name goes: "var x = V" in
+ * its class, and for a component's variable also the task's modification
+ * (task t on K(a.x = V); an array's element cannot be modified alone). */
+static void start_advice(char *msg, size_t size, size_t *len, const char *name, const char *value) {
+  const char *dot = strrchr(name, '.');
+  if (!dot) { put(msg, size, len, "var %s = %s", name, value); return; }
+  put(msg, size, len, "var %s = %s in the class of %.*s", dot + 1, value, (int)(dot - name), name);
+  if (!strchr(name, '[')) put(msg, size, len, ", or the task's modification %s = %s (task ... on K(%s = %s))", name, value, name, value);
+}
+
 /* "…: no solution from the start values (WHY); …  tears = last iterate,
  * residuals, what to try" */
 static int fail_named(Solve *S, const double *x, const double *x0, const double *hint, double reached) {
@@ -307,8 +317,10 @@ static int fail_named(Solve *S, const double *x, const double *x0, const double 
   if (hint && !inside)
     put(msg, size, &len, "; with sqrt and powers continued beyond their domain the solution is %s = %.6g, outside it: "
         "the equations may have no solution", name0, hint[0]);
-  if (hint && inside) put(msg, size, &len, "; try: a start value near the answer, e.g. var %s = %.6g", name0, hint[0]);
-  if (!hint || !inside) put(msg, size, &len, "; try: give a start value near the answer: var %s = ...", name0);
+  char value[32];
+  snprintf(value, sizeof value, hint && inside ? "%.6g" : "...", hint ? hint[0] : 0.0);
+  put(msg, size, &len, hint && inside ? "; try: a start value near the answer, e.g. " : "; try: give a start value near the answer: ");
+  start_advice(msg, size, &len, name0, value);
   put(msg, size, &len, ", or set the parameter it starts from with -p");
   free(r);
   return nrt_fail(S->err, S->err->status ? S->err->status : NRT_ENOCONV, NAN, "%s", msg);

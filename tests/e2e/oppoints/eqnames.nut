@@ -26,3 +26,9 @@ class Rise {
   rel der(x) = x*x + 1 + u;
 }
 task rise on Rise { given u = 0; find x; linear(at = static); }
+
+// a component's loop without a solution: the advice says where its start
+// value goes (its class, or the task's modification)
+class Tangent { var y = 0.5, z, s; rel y + z = s; rel y*y + z*z = 0.3; }
+class Holder { var b: Tangent; rel b.s = 1; }
+task dotted on Holder { find b.y; static; }
