@@ -1820,6 +1820,12 @@ static void apply_finds(Flat *F, Inst *root) {
     for (int j = 0; j < m->nfinds; j++)
       if (t.kind == T_VAR && var_rep(m, m->finds[j]) == var_rep(m, t.id)) k = j;
     if (k < 0) error_at(ref_pos(&task->plots[i]), "plot '%s': only variables in 'find' can be plotted", ref_name(F, &task->plots[i], root));
+    for (int j = 0; j < i; j++)
+      if (m->plots[j] == k) {   /* the same curve drawn twice */
+        Pos first = ref_pos(&task->plots[j]);
+        error_at(ref_pos(&task->plots[i]), "'%s' is plotted twice (first at line %d, col %d)",
+                 ref_name(F, &task->plots[i], root), first.line, first.col);
+      }
     m->plots[i] = k;
   }
 }
