@@ -43,6 +43,16 @@ static int eq_residual(void *ctx, const double *x, double *r) {
   return 0;
 }
 
+/* The differences' words for residual i, der(x), and unknown i, x. */
+static const char *eq_name(void *ctx, int unknown, int i, char *buf, size_t size) {
+  const Eq *q = ctx;
+  if (!q->m->state_names || i < 0 || i >= q->nfree) return NULL;
+  const char *s = q->m->state_names[q->free[i]];
+  if (unknown) return s;
+  snprintf(buf, size, "der(%s)", s);
+  return buf;
+}
+
 /* "x keeps its start value 0.1 (...)" for each state held, into note. */
 static void held_note(const Eq *q, int j, int rests, char *note, size_t size) {
   if (!note || !size) return;
@@ -68,7 +78,8 @@ static int choose_free(Eq *q, int n, char *note, size_t size, nrt_err *err) {
   for (int k = 0; k < n; k++) x[k] = q->y[q->free[k]];
   if (!st) st = eq_residual(q, x, r);
   long fevals = 0;
-  if (!st) st = nrt_fd_jacobian(eq_residual, q, n, x, r, 1e-12, J, typ, work, &fevals, NULL, err);
+  nrt_solver_opts names = {.name = eq_name, .name_ctx = q};
+  if (!st) st = nrt_fd_jacobian(eq_residual, q, n, x, r, 1e-12, J, typ, work, &fevals, &names, err);
   /* the differences left the last probed state moved: every state back */
   for (int k = 0; k < n; k++) q->y[q->free[k]] = x[k];
   if (!st) {
@@ -114,6 +125,12 @@ int nrt_equilibrium(const nrt_model *m, nrt_inst *in, double t, double *y, nrt_s
   in->solver.rtol = 1e-14;
   in->solver.atol = 1e-300;
   int st = choose_free(&q, n, note, note_size, err);
+  if (st && st != NRT_ENOMEM) {   /* the differences at the start values: in the task's words */
+    char why[sizeof err->msg];
+    snprintf(why, sizeof why, "%s", err->msg[0] ? err->msg : in->err.msg);
+    nrt_fail(err, st, t, "start = static: the derivatives' Jacobian at the start values failed: %.700s; give the states "
+             "start values inside the relations' domains, or start from the start values (--start values)", why);
+  }
   if (!st) {
     char (*fallback)[24] = NULL;
     if (!m->state_names) fallback = malloc(sizeof *fallback * (size_t)q.nfree);

@@ -123,6 +123,8 @@ expect_status rest.none.status 1 "$NUTC" run $D/rest.nut -t none
 expect_grep rest.none.words "none: error: start = static: no state where every derivative is zero was found: no solution found" $TEST_OUT/last.err
 expect_grep rest.none.relation "residual of der(x) is " $TEST_OUT/last.err
 expect_grep rest.none.advice "or start from the start values (--start values)" $TEST_OUT/last.err
+expect_status rest.edge.status 1 "$NUTC" run $D/rest.nut -t edge
+expect_grep rest.edge.named "edge: error: start = static: the derivatives' Jacobian at the start values failed: residual is NaN/Inf on both sides of x = 0; give the states start values" $TEST_OUT/last.err
 # a state that cannot come to rest keeps its start value, and a note says so
 run_task $D/rest.nut drift
 expect_near rest.drift.x0 "$(csv_get $TEST_OUT/drift.csv x 1)" 0.4 1e-12

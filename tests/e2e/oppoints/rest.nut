@@ -16,3 +16,8 @@ class Drift {
 }
 task none on NoRest { find x; transient(t1 = 1, dt = 0.1, start = static); }
 task drift on Drift { find x, v, s; transient(t1 = 1, dt = 0.5, start = static); }
+
+// the derivative defined at the start value only (sqrt(-x^2) at x = 0):
+// the differences fail on both sides, named by the state
+class Edge { var x = 0, u; rel der(x) = sqrt(-x*x) + u; }
+task edge on Edge { given u = 0; find x; transient(t1 = 1, start = static); }
