@@ -923,7 +923,9 @@ static void emit_loop(Emit *E, Buf *b, const char *indent, Step *s) {
   emit_stmts(E, b, ind2, st.data, st.len);
   st.len = 0;
   if (L->wtear) {
+    emit_loop_desc(E, L, k, "NRT_LOOP_NEWTON", false);   /* its names, for Wegstein's messages */
     buf_printf(b, "%s  nrt_solver_opts wo = in->solver;\n%s  wo.maxit = 200; wo.qmin = -5; wo.qmax = 0.9;\n", indent, indent);
+    buf_printf(b, "%s  wo.name = nrt_loop_name; wo.name_ctx = (void *)&loop%d_L;\n", indent, k);
     buf_printf(b, "%s  int s = nrt_wegstein(loop%d, in, %d, x, &wo, &in->newton, &in->err);\n", indent, k, n);
   } else {
     emit_loop_desc(E, L, k, sparse ? (kinsol ? "NRT_LOOP_KINSOL_KLU" : "NRT_LOOP_SPARSE") : kinsol ? "NRT_LOOP_KINSOL" : "NRT_LOOP_NEWTON", sparse);

@@ -266,7 +266,7 @@ static void put(char *buf, size_t size, size_t *len, const char *fmt, ...) {
 
 /* The solvers' words for residual i and unknown i (nrt_solver_opts.name):
  * the loop's relations by file:line and text, its tear variables. */
-static const char *loop_name(void *ctx, int unknown, int i, char *buf, size_t size) {
+const char *nrt_loop_name(void *ctx, int unknown, int i, char *buf, size_t size) {
   const nrt_loop *L = ctx;
   const char *const *names = unknown ? L->tear_names : L->resid_names;
   (void)buf, (void)size;
@@ -525,7 +525,7 @@ int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const 
   mine.t = NAN;
   /* the solvers name the loop's relations and tears themselves */
   nrt_solver_opts named = opts ? *opts : (nrt_solver_opts){0};
-  if (L->tear_names || L->resid_names) named.name = loop_name, named.name_ctx = (void *)L;
+  if (L->tear_names || L->resid_names) named.name = nrt_loop_name, named.name_ctx = (void *)L;
   Solve S = {.L = L, .f = f, .ctx = ctx, .relax = relax, .known = known, .n = n, .opts = &named, .err = &mine};
   double *x0 = malloc(sizeof *x0 * (size_t)(3 * n));
   if (!x0) return nrt_fail(err, NRT_ENOMEM, NAN, "out of memory for a loop of %d unknowns", n);

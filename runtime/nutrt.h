@@ -180,6 +180,9 @@ typedef struct nrt_loop {
  * relax may be NULL (nothing in the loop has a restricted domain). */
 int nrt_solve_loop(const nrt_loop *L, nrt_resfn f, void *ctx, int *relax, const double *known,
                    double *x, const nrt_solver_opts *opts, nrt_solver_stats *stats, nrt_err *err);
+/* nrt_solver_opts.name for a loop's names (name_ctx: its nrt_loop), as
+ * nrt_solve_loop gives its solvers; for a loop iterated by Wegstein. */
+const char *nrt_loop_name(void *loop, int unknown, int i, char *buf, size_t size);
 /* The domain-extended functions of generated loop residuals.  relax 0:
  * the functions themselves; 1: continued beyond their domain (odd
  * continuations of sqrt and x^a, asin/acos clamped), the same inside it;

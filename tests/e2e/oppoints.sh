@@ -156,6 +156,8 @@ expect_grep eqnames.sparse_named "sparse Newton did not converge .*largest in .*
 expect_true eqnames.sparse_no_slot_numbers "$(grep -c '#' $TEST_OUT/last.err) == 0"
 expect_status eqnames.dotted 1 "$NUTC" run $D/eqnames.nut -t dotted
 expect_grep eqnames.dotted_advice "try: give a start value near the answer: var y = \.\.\. in the class of b, or the task's modification b\.y = \.\.\." $TEST_OUT/last.err
+expect_status eqnames.wegstein 1 "$NUTC" run $D/eqnames.nut -t runaway
+expect_grep eqnames.wegstein_named "loop 1 over x (.*eqnames.nut:[0-9]*): Wegstein: the next iterate of x is NaN/Inf" $TEST_OUT/last.err
 # the operating point of a linear task: Newton names der(x), the state to start nearer
 expect_status eqnames.rise 1 "$NUTC" run $D/eqnames.nut -t rise
 expect_grep eqnames.rise_named "no operating point .*largest in der(x), where it is .*; give x a start value near the answer" $TEST_OUT/last.err

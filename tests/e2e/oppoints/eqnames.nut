@@ -32,3 +32,7 @@ task rise on Rise { given u = 0; find x; linear(at = static); }
 class Tangent { var y = 0.5, z, s; rel y + z = s; rel y*y + z*z = 0.3; }
 class Holder { var b: Tangent; rel b.s = 1; }
 task dotted on Holder { find b.y; static; }
+
+// x = exp(x + s) has no fixed point: Wegstein's failure names the tear
+class Runaway { var x = 1, y, s; rel x = exp(y); rel y = x + s; }
+task runaway on Runaway { given s = 0.3; find x, y; static(loops = wegstein); }
