@@ -321,7 +321,7 @@ static int fail_named(Solve *S, const double *x, const double *x0, const double 
   snprintf(value, sizeof value, hint && inside ? "%.6g" : "...", hint ? hint[0] : 0.0);
   put(msg, size, &len, hint && inside ? "; try: a start value near the answer, e.g. " : "; try: give a start value near the answer: ");
   start_advice(msg, size, &len, name0, value);
-  put(msg, size, &len, ", or set the parameter it starts from with -p");
+  put(msg, size, &len, " (a start value written as a parameter is set at run time with -p name=value)");
   free(r);
   return nrt_fail(S->err, S->err->status ? S->err->status : NRT_ENOCONV, NAN, "%s", msg);
 }
