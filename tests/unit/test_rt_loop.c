@@ -131,7 +131,9 @@ static void test_failure_words(void) {
   check_true("loop.fail.iterate", strstr(err.msg, "last iterate: a.p2 = ") != NULL, err.msg);
   check_true("loop.fail.start", strstr(err.msg, "(start 3)") != NULL, err.msg);
   check_true("loop.fail.relation", strstr(err.msg, "residual of net.nut:12: Q = K*sqrt(p1 - p2) is ") != NULL, err.msg);
-  check_true("loop.fail.advice", strstr(err.msg, "var a.p2 = ") != NULL, err.msg);
+  /* a component's variable: its class's declaration, or the task's modification ('var a.p2' is no syntax) */
+  check_true("loop.fail.advice", strstr(err.msg, "var p2 = ... in the class of a, or the task's modification a.p2 = ...") != NULL &&
+             !strstr(err.msg, "var a.p2"), err.msg);
   check_true("loop.fail.relax_off", m.relax == 0, "relax left on");
 }
 
