@@ -543,8 +543,8 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
  * where it gives no finite number (a C method, pre(), a signal whose arguments move) the unknown
  * is taken by a central difference along the direction instead. */
 
-/* What a value reference may be: 1 a known (a state, an input), 2 an unknown (also a derivative or
- * an output), 0 neither. */
+/* What a value reference may be, as bits: 1 a known (a state, an input), 2 an unknown (those,
+ * a derivative, an output); 0 neither (a parameter, a setting). */
 static int dd_role(int kind) {
   if (kind == NRT_FMU_STATE || kind == NRT_FMU_INPUT) return 3;
   if (kind == NRT_FMU_VAR || kind == NRT_FMU_DER) return 2;

@@ -260,6 +260,14 @@ uncovered=$(awk 'FILENAME ~ /unk$/ { u[FNR - 1] = $1; next } FILENAME ~ /kn$/ { 
   "$O/aileron.unk" "$O/aileron.kn" "$O/aileron.vrs" "$O/aileron.deps" "$O/aileron.jac")
 expect_true fmu.dd_aileron_structure_covers "$uncovered == 0"
 
+# the DC servo's digital PID (pre(), sample()): its memory's relations by the FMU's differences,
+# the rest exact; all against the host's differences (h = 1e-5 max(|x|, 1)) within 1e-6
+jac_lists "$S"
+"$J" "$S/binaries/linux64/Servo.so" "$(md "$S" 'string(/fmiModelDescription/@guid)')" $NX 0.0105 20 1e-5 "$UNK" "$KN" \
+  --rel 1e-5 --floor 1 >"$O/servo.jac" 2>"$O/servo_jac.err"
+expect_true fmu.dd_sampled_against_differences_1e-6 "$? == 0 && $(jac_worst "$O/servo.jac") <= 1e-6 && $(grep -ci nan "$O/servo.jac") == 0"
+expect_grep fmu.dd_sampled_fallback_said "unknowns by central differences (pid.yh not differentiable (.*control.nut:164)" "$O/servo_jac.err"
+
 # under valgrind: the loop's LU and the C method's differences
 case "${NUTC_SIM_CFLAGS:-}" in *sanitize*) VG= ;; *) VG=$(command -v valgrind) ;; esac
 if [ -n "$VG" ]; then
