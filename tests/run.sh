@@ -55,15 +55,17 @@ unit_test() {
   (cd "$dir" && "./$name")
 }
 
-# bad: the first line of stderr must be exactly the expected one
+# bad: the first line of stderr must be exactly the expected one (read by
+# the shell itself: no head, sed or basename started 145 times)
 bad_inputs() {
   for f in tests/bad/*.nut; do
     [ -f "$f" ] || continue
-    want=$(head -1 "$f" | sed -n 's|^// error: ||p')
+    IFS= read -r want <"$f"
+    case $want in "// error: "*) want=${want#"// error: "} ;; *) want= ;; esac
     "$NUTC" check "$f" >/dev/null 2>"$OUT/bad/err"; st=$?
-    got=$(head -1 "$OUT/bad/err")
-    if [ "$st" -eq 1 ] && [ "$got" = "$want" ]; then echo "PASS bad/$(basename "$f")"
-    else echo "FAIL bad/$(basename "$f"): status $st, got '$got', want '$want'"; fi
+    got=; IFS= read -r got <"$OUT/bad/err"
+    if [ "$st" -eq 1 ] && [ "$got" = "$want" ]; then echo "PASS bad/${f##*/}"
+    else echo "FAIL bad/${f##*/}: status $st, got '$got', want '$want'"; fi
   done
 }
 
