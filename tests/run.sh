@@ -18,6 +18,7 @@ BUILD=${1:-build}
 [ $# -gt 0 ] && shift
 ONLY=$*
 JOBS=${TEST_JOBS:-2}
+[ "$JOBS" -ge 1 ] 2>/dev/null || JOBS=1
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 cd "$ROOT" || exit 2
 # each run its own scratch directory, so that runs side by side (a sanitizer
