@@ -58,9 +58,9 @@ PC
   files >"$manifest.list"
   while read -r f dir mode; do
     make_dir "$root/$dir"
-    to=$root/$dir/$(basename "$f")
-    cp "$f" "$to.tmp" && chmod "$mode" "$to.tmp" && mv "$to.tmp" "$to"   # whole, never half-copied
-    echo "$prefix/$dir/$(basename "$f")" >>"$manifest.tmp"
+    to=$root/$dir/${f##*/}
+    install -m "$mode" "$f" "$to.tmp" && mv "$to.tmp" "$to"   # whole, never half-copied
+    echo "$prefix/$dir/${f##*/}" >>"$manifest.tmp"
   done <"$manifest.list"
   rm -f "$manifest.list"
   for d in $made_dirs; do echo "dir ${d#"$dest"}"; done >>"$manifest.tmp"
