@@ -212,7 +212,7 @@ static int solve_point(Eval *e, const nrt_model *m, nrt_err *err) {
     }
     free(x0);
   }
-  e->fevals += s.fevals;
+  /* s.fevals: op_residual counted each already (eval_model) */
   if (!st) st = op_residual(e, x, e->ydot);   /* v consistent with the point */
   free(x);
   free((void *)band.colptr); free((void *)band.rowind);

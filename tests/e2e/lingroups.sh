@@ -68,3 +68,10 @@ expect_error edge.no_derivative "$want, nor is the compiler's derivative; a squa
   "$NUTC" run $D/groups.nut -t edge
 expect_error edge.no_derivative_differences "$want; a square root or a power at the edge of its domain? move the operating point (the given or the start values)" \
   "$NUTC" run $D/groups.nut -t edge --differences
+# at = steady, a held state left out: the groups by the active states' numbers
+held='if (i <= 30 && j <= 30) { if (i == j) w = -1/(0.1*i); else if (i - j == 1) w = 1/(0.1*i) }
+  if (i <= 30 && j == 31) w = i == 1 ? 10 : 0; if (i == 31) w = j == 1; if (i == 32) w = j == 30'
+run_task $D/groups.nut held --differences --matrices "$TEST_OUT/held.mtx" --stats
+expect_grep held.grouped "A, B, C, D         by central differences, the 31 columns in [0-9]* groups" "$TEST_OUT/held.err"
+expect_grep held.states "^% states: x\[1\] x\[2\] " "$TEST_OUT/held.mtx"
+expect_true held.every_entry_1e-8 "$(mtx_bad "$TEST_OUT/held.mtx" "$held") == 0"

@@ -40,3 +40,17 @@ class Edge {
   rel y = sqrt(x);
 }
 task edge on Edge { given u = 0; find y; linear; }
+
+// at = steady with a held state (s moves at v = 2, left out): the active
+// states' structure is the band's, by their own numbers.  A[i][i] =
+// -1/(0.1 i), A[i][i-1] = 1/(0.1 i), B = 10 e_1; C(x[1]) = e_1, C(y) = e_30
+// (y = x[30] + s, s held).
+class Held {
+  param N = 30, v = 2;
+  var s = 0, x[N] = 0, u, y;
+  rel der(s) = v;
+  rel 0.1*der(x[1]) = u - x[1];
+  for i in 2 .. N { rel (0.1*i)*der(x[i]) = x[i-1] - x[i]; }
+  rel y = x[N] + s;
+}
+task held on Held { given u = 1; find x[1], y; linear(at = steady); }
