@@ -41,6 +41,7 @@ typedef struct Lin {
   Model *m;
   int nv;               /* variables: V[nv + v] is d v, V[2 nv + k] is input k's seed */
   int *input_of;        /* per parameter: the input it is, or -1 */
+  int nparams;          /* ... of so many (the sine's derivative parameters come after) */
   bool *in_block;       /* writing a loop's own Jacobian: the block's variables */
   bool own;             /* ... and what lies outside the block stands still */
   int skip;             /* a SOLVE1's unknown: d of it is left out (-1: none) */
@@ -69,7 +70,7 @@ static FExpr *dvar(void *ctx, int v, Pos pos) {
  * input: the differences would say the same, derive() keeps what -p set.) */
 static FExpr *dparam(void *ctx, int id, Pos pos) {
   Lin *L = ctx;
-  if (L->unit >= 0 || L->own) return fx_num(0, pos);
+  if (L->unit >= 0 || L->own || id >= L->nparams) return fx_num(0, pos);
   if (L->input_of[id] >= 0) return fx_var(2 * L->nv + L->input_of[id], pos);
   FParam *fp = &L->m->params.data[id];
   if (fp->is_num || !fp->value) return fx_num(0, pos);
@@ -280,7 +281,8 @@ static void step_tangent(Lin *L, Buf *b, Step *s) {
  * derivative of the given number: 0, a constant input.  In the frequency
  * domain the r-th derivative of an input u is (jw)^r u: each gets a seed
  * of its own, V[2 nv + r nu + k], so that the runtime forms B_r and D_r
- * and H = C (jwI - A)^-1 sum (jw)^r B_r + sum (jw)^r D_r. */
+ * and H = C (jwI - A)^-1 sum (jw)^r B_r + sum (jw)^r D_r.  (The sine
+ * method drives them in time instead: sine_derivatives below.) */
 static void input_orders(Lin *L) {
   Model *m = L->m;
   int nv = L->nv;
@@ -291,7 +293,7 @@ static void input_orders(Lin *L) {
     FExpr *g = var_rep(m, v) == v ? m->vars.data[v].given : NULL;
     if (g && g->kind == FX_PARAM && L->input_of[g->id] >= 0) { L->order[v] = 0; L->order_of[v] = L->input_of[g->id]; }
   }
-  for (int r = 1; r <= ORDER_MAX; r++) {
+  for (int r = 1; r <= ORDER_MAX + 1; r++) {   /* one beyond, to say so when the plan needs it */
     for (int v = 0; v < nv; v++) {
       if (L->order[v] != r - 1 || m->vars.data[v].der < 0) continue;
       int d = var_rep(m, m->vars.data[v].der);
@@ -308,10 +310,46 @@ static void input_orders(Lin *L) {
   for (int i = 0; i < L->p->steps.len; i++) {   /* the orders the plan computes */
     Step *s = L->p->steps.data[i];
     if (s->kind != ST_ASSIGN || s->rel >= 0 || L->order[s->var] < 1) continue;
+    if (L->order[s->var] > ORDER_MAX)
+      error_at(m->vars.data[s->var].pos, "%s is the time derivative of order %d of the input %s, and a linear or "
+               "frequency task follows an input's derivatives up to order %d", m->vars.data[s->var].name,
+               L->order[s->var], m->input_names[L->order_of[s->var]], ORDER_MAX);
     if (L->order[s->var] + 1 > L->nord) L->nord = L->order[s->var] + 1;
     buf_printf(&L->orders, "%s%s (d^%d %s/dt^%d)", L->orders.len ? ", " : "", m->vars.data[s->var].name,
                L->order[s->var], m->input_names[L->order_of[s->var]], L->order[s->var]);
   }
+}
+
+/* method = sine drives input k as u0 + a sin(wt): its r-th time derivative
+ * is a w^r sin^(r)(wt), not the 0 of a given number.  Each step that
+ * computes one reads a parameter of its own instead, named d^r(u)/dt^r
+ * (0, the operating point's value), which the runtime sets at every
+ * evaluation of the sine's right-hand side (runtime/freq.c, sine_rhs;
+ * nrt_linear.der_param).  Without method = sine the steps keep their 0. */
+static void sine_derivatives(Lin *L) {
+  Model *m = L->m;
+  int nu = m->ninputs, nd = (L->nord - 1) * nu;
+  int *param = xalloc(sizeof(int) * (size_t)(nd + 1));
+  for (int c = 0; c < nd; c++) param[c] = -1;
+  for (int i = 0; i < L->p->steps.len; i++) {
+    Step *s = L->p->steps.data[i];
+    if (s->kind != ST_ASSIGN || s->rel >= 0 || L->order[s->var] < 1) continue;
+    int r = L->order[s->var], k = L->order_of[s->var], c = (r - 1) * nu + k;
+    if (param[c] < 0) {
+      FParam fp = {0};
+      fp.name = xprintf("d^%d(%s)/dt^%d", r, m->input_names[k], r);
+      fp.pos = m->params.data[m->input_params[k]].pos;
+      fp.is_num = fp.given = true;
+      fp.value = fx_num(0, fp.pos);
+      vec_push(&m->params, fp);
+      param[c] = m->params.len - 1;
+    }
+    FExpr *e = fx_num(0, s->expr ? s->expr->pos : m->vars.data[s->var].pos);
+    e->kind = FX_PARAM;
+    e->id = param[c];
+    s->expr = e;
+  }
+  m->sine_der_params = param;
 }
 
 static void int_table(Buf *b, const char *name, const int *v, int n);
@@ -401,17 +439,14 @@ static void int_table(Buf *b, const char *name, const int *v, int n) {
 void lindiff_emit(Plan *p) {
   Model *m = p->m;
   if (!m->analysis && !m->fmu) return;   /* an FMU's transient too (fmu.c) */
-  Lin L = {.p = p, .m = m, .nv = m->vars.len, .skip = -1, .unit = -1};
+  Lin L = {.p = p, .m = m, .nv = m->vars.len, .nparams = m->params.len, .skip = -1, .unit = -1};
   L.input_of = xalloc(sizeof(int) * (size_t)(m->params.len + 1));
   for (int i = 0; i < m->params.len; i++) L.input_of[i] = -1;
   for (int k = 0; k < m->ninputs; k++) L.input_of[m->input_params[k]] = k;
   L.in_block = xalloc((size_t)L.nv + 1);
   L.nord = 1;
   input_orders(&L);
-  if (L.nord > 1 && m->sine)
-    error_at(m->task->kind_pos, "method = sine moves the inputs' values, but their time derivatives enter the model "
-             "(%s), which a given number holds at 0: use method = linear (it takes them as (jw)^r times the input)",
-             L.orders.data);
+  if (L.nord > 1 && m->sine) sine_derivatives(&L);
   int nseed = m->ninputs * L.nord;
   for (int v = L.nv; v < 2 * L.nv + nseed; v++) vec_push(&m->rep, v);   /* the derivatives' own */
   Buf body = {0}, b = {0};
@@ -464,6 +499,7 @@ void lindiff_emit(Plan *p) {
                  "  for (int i = 0; i < %d; i++) dout[i] = T_[%d + tan_out[i]] / tan_scale[i];\n"
                  "  w->ready = 1;\n  (void)s;\n  return 0;\n}\n#undef V\n#define V (in->v)\n\n",
              p->nstates, L.nv, m->nfinds, L.nv);
+  if (m->sine_der_params) int_table(&b, "tan_der_param", m->sine_der_params, (L.nord - 1) * m->ninputs);
   bool odeps = m->lin_odeps = output_deps(&L, &b);
   buf_printf(&b, "static const nrt_tangent tangent = {tangent_, %d, %d, %d, %d, ", 2 * L.nv + nseed, L.nlu, L.npiv, L.nord);
   if (L.orders.len) buf_c_string(&b, L.orders.data); else buf_puts(&b, "NULL");

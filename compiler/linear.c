@@ -35,8 +35,8 @@ void linear_emit(Plan *p, Buf *b) {
   name_table(b, "state_names", states, p->nstates);
   buf_printf(b, "static const nrt_linear linear = {\n  .kind = %s, .at = %s,\n"
                 "  .ninputs = %d, .input_param = input_param, .input_names = input_names,\n"
-                "  .state_names = state_names,\n  .f1 = %.17g, .f2 = %.17g, .n = %d, .method = %s, .amplitude = %.17g,\n%s};\n\n",
+                "  .state_names = state_names,\n  .f1 = %.17g, .f2 = %.17g, .n = %d, .method = %s, .amplitude = %.17g,\n%s%s};\n\n",
              freq ? "NRT_AN_FREQUENCY" : "NRT_AN_LINEAR", m->at_steady ? "NRT_STEADY" : "NRT_STATIC", m->ninputs,
              m->f1, m->f2, m->nfreq, m->sine ? "NRT_FR_SINE" : "NRT_FR_LINEAR", m->amplitude,
-             m->lin_c ? "  .tangent = &tangent,\n" : "");
+             m->lin_c ? "  .tangent = &tangent,\n" : "", m->sine_der_params ? "  .der_param = tan_der_param,\n" : "");
 }

@@ -138,7 +138,7 @@ static int cmd_check(Args *a) {
   for (int i = 0; i < prog->tasks.len; i++) {
     Model *m = flatten_task(prog, prog->tasks.data[i]);
     check_methods(m);
-    plan_task(m);
+    lindiff_emit(plan_task(m));   /* what a linear or frequency task refuses, as nutc run does */
     emit_check_params(m);
   }
   for (int i = 0; i < a->nfiles; i++) printf("%s%s", i ? ", " : "", a->files[i]);   /* every file checked */

@@ -178,6 +178,8 @@ typedef struct Model {
   bool fmu;                    /* nutc fmu: a transient whose exact derivatives lindiff.c forms too, over the
                                   FMU's inputs (input_params), for fmi2GetDirectionalDerivative (fmu.c) */
   bool lin_odeps;              /* linear/frequency: the outputs' states are known (lindiff.c; the differences' column groups) */
+  int *sine_der_params;        /* frequency, method = sine: per (r - 1) ninputs + k the parameter holding input k's
+                                  r-th time derivative (-1: none enters), or NULL (lindiff.c) */
   int *extra_goals; int nextra_goals;   /* computed though not found (the objective reads them) */
   IndexInfo *index;            /* NULL: the task was planned as written */
   /* sample(e, T) (flatten.c): each call a hidden variable h = e, read as pre(h), whose

@@ -6,7 +6,9 @@
  *   a frequency), of the band of a band model of more than NRT_LIN_DENSE
  *   states, whose A is kept by its band, or of A itself (zgesv).
  * sine: the nonlinear model itself, driven by u = u0 + a sin(wt) on one
- *   input at a time (the others at their values).  It starts where the
+ *   input at a time (the others at their values), and, when the input's
+ *   time derivatives enter (a given coordinate), by d^r u/dt^r = a w^r
+ *   sin(wt + r pi/2) through their parameters (nrt_linear.der_param).  It starts where the
  *   linear model's periodic solution starts, x0 + a Im((jwI - A)^-1 B), and
  *   runs period by period (CVODE) until the periodic steady state is
  *   reached: the first harmonic and the state at the period's end both
@@ -145,6 +147,22 @@ typedef struct Sine {
   double change;               /* the last period's relative change of the harmonic */
 } Sine;
 
+/* The driven input's time derivatives, where they enter the model (the
+ * plan reads them from parameters of their own, lindiff.c): d^r/dt^r of
+ * a sin(wt) is a w^r sin(wt + r pi/2); on = 0 puts them back to 0, the
+ * operating point's. */
+static void drive_derivatives(Sine *s, double sn, double cs, int on) {
+  const nrt_linear *lin = s->m->linear;
+  int nu = s->L->nu;
+  static const double fs[4] = {1, 0, -1, 0}, fc[4] = {0, 1, 0, -1};   /* sin^(r) = fs[r % 4] sin + fc[r % 4] cos */
+  double wr = 1;
+  for (int r = 1; r < s->L->nord; r++) {
+    int p = lin->der_param[(r - 1) * nu + s->input];
+    wr *= s->w;
+    if (p >= 0) s->in->p[p] = on ? s->a * wr * (fs[r % 4] * sn + fc[r % 4] * cs) : 0;
+  }
+}
+
 static int sine_rhs(void *ctx, double t, const double *z, double *zdot) {
   Sine *s = ctx;
   const nrt_lin *L = s->L;
@@ -153,6 +171,7 @@ static int sine_rhs(void *ctx, double t, const double *z, double *zdot) {
   for (int i = 0; i < n; i++) s->y[L->state[i]] = L->x0[L->state[i]] + s->sx[i] * z[i];
   double sn = sin(s->w * t), cs = cos(s->w * t);
   s->in->p[lin->input_param[s->input]] = L->u0[s->input] + s->a * sn;
+  if (L->nord > 1) drive_derivatives(s, sn, cs, 1);
   int st = s->m->derive ? s->m->derive(s->in) : 0;
   s->in->t = s->m->t0;
   s->rhs_evals++;
@@ -249,6 +268,7 @@ static int sine_response(const nrt_model *m, nrt_inst *in, const nrt_lin *L, int
   for (int i = 0; i < ny && !st; i++) { H[2 * (i * nu + input)] = s.H[2 * i]; H[2 * (i * nu + input) + 1] = s.H[2 * i + 1]; }
   /* the model back at its operating point */
   in->p[m->linear->input_param[input]] = L->u0[input];
+  if (L->nord > 1) drive_derivatives(&s, 0, 0, 0);
   int s2 = m->derive ? m->derive(in) : 0;
   if (!st) st = s2;
   *periods += s.periods;
@@ -316,10 +336,10 @@ int nrt_frequency_run(const nrt_model *m, nrt_inst *in, const nrt_lin *L, const 
   double a = args->amplitude > 0 ? args->amplitude : lin->amplitude;
   if (nf < 1) return nrt_fail(err, NRT_EARG, NAN, "the frequency task has %d frequencies", nf);
   if (method == NRT_FR_SINE && !(a > 0)) return nrt_fail(err, NRT_EARG, NAN, "the sine method needs an amplitude > 0");
-  if (method == NRT_FR_SINE && L->nord > 1)   /* the sine would move u, but its derivatives would stay 0 */
-    return nrt_fail(err, NRT_EARG, NAN, "the sine method moves an input's parameter, but the input's time derivatives "
-                    "enter the model (%.300s) and the plan holds a given number's derivatives at 0: use method = "
-                    "linear, or give the input as a sine signal in a transient", lin->tangent->orders);
+  if (method == NRT_FR_SINE && L->nord > 1 && !lin->der_param)   /* nutc writes der_param for method = sine */
+    return nrt_fail(err, NRT_EARG, NAN, "the sine method would move an input's parameter, but the input's time "
+                    "derivatives enter the model (%.300s) and this simulator holds them at 0 (it was not built "
+                    "for method = sine): use method = linear", lin->tangent->orders);
   size_t cells = (size_t)nf * npair;
   double *f = calloc((size_t)nf, sizeof *f), *mag = calloc(cells, sizeof *mag), *ph = calloc(cells, sizeof *ph);
   double *lmag = calloc(cells, sizeof *lmag), *lph = calloc(cells, sizeof *lph);

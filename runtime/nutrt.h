@@ -647,6 +647,9 @@ typedef struct nrt_linear {
   int method;                  /* NRT_FR_LINEAR | NRT_FR_SINE */
   double amplitude;            /* sine: the input's amplitude (model units) */
   const nrt_tangent *tangent;  /* NULL: A, B, C, D by differences only */
+  const int *der_param;        /* sine, when an input's time derivatives enter (tangent->nord > 1): per
+                                  (r - 1) ninputs + k the index into p of d^r u_k/dt^r, which the plan
+                                  reads instead of 0 (-1: not read); NULL otherwise */
 } nrt_linear;
 
 typedef struct nrt_linear_args {

@@ -50,3 +50,20 @@ task sine_torque on Ehpcs {
   find fi;
   frequency(f1 = 0.05, f2 = 10, n = 5, inputs = (T), method = sine, amplitude = 100);
 }
+
+/// The dynamic stiffness fi -> T by sine runs of the nonlinear model (fi
+/// = fi0 + a sin(wt) given, om and der(om) its derivatives), at 1e-6 rad:
+/// the spool stays inside its 3 um overlap, as in the linear model ...
+task stiffness_sine_small on Ehpcs {
+  given Uin = 0, fi = -0.00094440754843211914, pp = 21e6, pt = 0.3e6;
+  find T;
+  frequency(f1 = 1, f2 = 20, n = 4, inputs = (fi), method = sine, amplitude = 1e-6);
+}
+
+/// ... and at 0.1 rad, where the dragged piston opens the valve to the
+/// amplifier's 8 mA limit and the load pressure to the supply's.
+task stiffness_sine_large on Ehpcs {
+  given Uin = 0, fi = -0.00094440754843211914, pp = 21e6, pt = 0.3e6;
+  find T;
+  frequency(f1 = 1, f2 = 20, n = 4, inputs = (fi), method = sine, amplitude = 0.1);
+}

@@ -118,13 +118,9 @@ expect_near given.D2 "$(mtx_at $M 2 4)" 2 1e-15
 expect_grep given.names "^% inputs: x d^1(x)/dt^1 d^2(x)/dt^2$" "$M"
 "$NUTC" plan $D/given.nut -t stiff >"$TEST_OUT/given.plan" 2>&1
 expect_grep given.plan_says "the inputs' time derivatives enter .*der(v) (d^2 x/dt^2)" "$TEST_OUT/given.plan"
-# what cannot follow them says so: differences of the input, the sine method (at the task)
+# what cannot follow them says so: differences of the input (the sine method does: givensine.sh)
 run_task $D/given.nut stiff --differences
 expect_grep given.no_differences "error: the inputs' time derivatives enter the model .*run without --differences" "$TEST_OUT/stiff.err"
-sed 's/task stiff on Drive { given x = 0.01; find F; frequency(f1 = 0.1, f2 = 100, n = 13); }/task stiff on Drive { given x = 0.01; find F; frequency(f1 = 1, f2 = 10, n = 2, method = sine, amplitude = 1e-4); }/' \
-  $D/given.nut >"$TEST_OUT/gsine.nut"
-expect_error given.no_sine "$TEST_OUT/gsine.nut:15:47: error: method = sine moves the inputs' values, but their time derivatives enter the model (v (d^1 x/dt^1), der(x) (d^1 x/dt^1), der(v) (d^2 x/dt^2)), which a given number holds at 0: use method = linear (it takes them as (jw)^r times the input)" \
-  "$NUTC" run "$TEST_OUT/gsine.nut" -t stiff
 
 # the aileron's compliance T -> fi at 1e-5 Hz against the nonlinear model's own static
 # sensitivity (the operating point at T = -+0.01 N m, central difference): the frequency
