@@ -78,9 +78,23 @@ static bool report(Checker *C, Pos pos, const char *fmt, ...) {
 }
 
 /* "Pa (kg·m⁻¹·s⁻²)", "kg·m⁻¹·s⁻²" when no unit was declared for it. */
+/* The derived SI unit of dimension d, to show beside its base units
+ * ("kg·m·s⁻² (N)": a newcomer reads a force, not a product), or NULL. */
+static const char *si_name(Dim d) {
+  static const char *const units[][2] = {{"N", "N"}, {"Pa", "Pa"}, {"J", "J = N·m"}, {"W", "W"}, {"V", "V"},
+                                         {"ohm", "Ω"}, {"Pa*s", "Pa·s"}, {"N*s/m", "N·s/m"}};
+  for (size_t i = 0; i < sizeof units / sizeof *units; i++) {
+    const Unit *u = unit_parse(units[i][0], (Pos){0});
+    if (u && memcmp(&u->dim, &d, sizeof d) == 0) return units[i][1];
+  }
+  return NULL;
+}
+
 static const char *show(Q q) {
   const char *base = dim_is_none(q.dim) ? "1" : dim_text(q.dim);
   if (q.kind != Q_KNOWN) return "a number";
+  const char *si = !q.label && !dim_is_none(q.dim) ? si_name(q.dim) : NULL;
+  if (si) return xprintf("%s (%s)", base, si);
   if (!q.label || strcmp(q.label, base) == 0) return dim_is_none(q.dim) ? "dimensionless" : base;
   return xprintf("%s (%s)", q.label, dim_is_none(q.dim) ? "dimensionless" : base);
 }
