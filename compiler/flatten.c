@@ -1798,6 +1798,9 @@ static void apply_finds(Flat *F, Inst *root) {
   int *found_at = xalloc(sizeof *found_at * (size_t)(m->vars.len + 1));   /* per variable: 1 + its find's index */
   for (int i = 0; i < task->nfinds; i++) {
     Target t = resolve_ref(F, &task->finds[i], root, NULL);
+    if (t.kind == T_PARAM)
+      error_at(ref_pos(&task->finds[i]), "'%s' is a parameter, known before the run (the model's value, a given's or "
+               "-p's): find takes variables", ref_name(F, &task->finds[i], root));
     if (t.kind != T_VAR) error_at(ref_pos(&task->finds[i]), "'%s' is not a variable; find takes variables", ref_name(F, &task->finds[i], root));
     if (found_at[t.id]) {   /* its column written twice */
       Pos first = ref_pos(&task->finds[found_at[t.id] - 1]);
