@@ -292,6 +292,19 @@ static int port_number(const char *s) {
   return (int)n;
 }
 
+/* An option that takes a value, written last without one: say what it
+ * takes, not that the option is unknown (nutc plan f.nut --why). */
+static void missing_value(const char *s, bool run, bool view) {
+  static const char *const takes[][2] = {
+    {"-t", "a task's name: -t TASK"}, {"--why", "a variable's name: --why NAME"},
+    {"-o", "a file's name: -o FILE"}, {"--data", "a CSV file's name: --data FILE"},
+    {"--port", "a port number: --port N"}, {"-np", "a number of MPI ranks: -np N"},
+  };
+  for (size_t k = 0; k < sizeof takes / sizeof *takes; k++)
+    if (strcmp(s, takes[k][0]) == 0 && (k == 0 || (run ? k == 5 : k < 3 || (view && k < 5))))
+      error_plain("'%s' takes %s", s, takes[k][1]);
+}
+
 static Args parse_args(int argc, char **argv) {
   Args a = {0};
   a.cmd = argv[1];
@@ -319,6 +332,7 @@ static Args parse_args(int argc, char **argv) {
     if (view && strcmp(s, "--serve") == 0) { a.serve = true; continue; }
     if (view && strcmp(s, "--data") == 0 && has_next) { a.data = argv[++i]; continue; }
     if (view && strcmp(s, "--port") == 0 && has_next) { a.port = port_number(argv[++i]); continue; }
+    if (!has_next) missing_value(s, run, view);
     if (s[0] == '-' && !run) error_plain("unknown option '%s' for '%s' (see nutc --help)", s, a.cmd);
     if (s[0] != '-' && a.nfiles == 0) { a.files[a.nfiles++] = s; continue; }
     if (s[0] != '-' && !run) {
