@@ -38,6 +38,7 @@ typedef struct Eval {
   const int *state; int n;     /* the active states */
   long fevals;
   int named;                   /* the state the operating point's Newton named last, or -1 */
+  int drifts;                  /* Newton's Jacobian was singular, and no point of least squares either */
 } Eval;
 
 /* The inputs' values into p, then derive(): a parameter-only value the model
@@ -203,7 +204,7 @@ static int solve_point(Eval *e, const nrt_model *m, nrt_err *err) {
       nrt_err why = *err;
       *err = (nrt_err){.t = NAN};
       st = nearest_point(e, x, &rank, err);
-      if (st) *err = why;   /* Newton's word on it */
+      if (st) { *err = why; e->drifts = 1; }   /* Newton's word on it */
       else
         fprintf(stderr, "%s: note: the operating point is not unique (the Jacobian of the derivatives has rank %d of "
                 "%d): the one the model settles at from its start values is taken (what it conserves kept), and each free "
@@ -639,10 +640,15 @@ static int differences(nrt_lin *L, Eval *e, int exact, nrt_err *err) {
 }
 
 /* Newton names the state it failed at (op_name): the one to start nearer. */
-static void name_state(nrt_err *err, nrt_inst *in, const nrt_linear *lin, int named) {
+static void name_state(nrt_err *err, nrt_inst *in, const nrt_linear *lin, int named, int drifts) {
   char why[sizeof err->msg];
   snprintf(why, sizeof why, "%s", err->msg[0] ? err->msg : in->err.msg);
-  if (named >= 0 && lin->state_names)
+  if (named >= 0 && lin->state_names && drifts)   /* a start value cannot help: say what would */
+    snprintf(err->msg, sizeof err->msg, "no operating point (every derivative zero) from the start values: "
+             "%.500s; and least squares with %s free found no point either: %s moves at rest, nothing holds it "
+             "(as a cylinder whose closed valve leaks creeps); linearise where something holds it (a position "
+             "loop, an end stop)", why, lin->state_names[named], lin->state_names[named]);
+  else if (named >= 0 && lin->state_names)
     snprintf(err->msg, sizeof err->msg, "no operating point (every derivative zero) from the start values: "
              "%.600s; give %s a start value near the answer", why, lin->state_names[named]);
   else
@@ -691,7 +697,7 @@ int nrt_lin_form_by(const nrt_model *m, nrt_inst *in, nrt_lin *L, int exact, nrt
   e.n = L->n;
   if (!st) {
     st = solve_point(&e, m, err);
-    if (st) name_state(err, in, lin, e.named);
+    if (st) name_state(err, in, lin, e.named, e.drifts);
   }
   if (st && !err->msg[0]) snprintf(err->msg, sizeof err->msg, "%s", in->err.msg);
   if (!st) {

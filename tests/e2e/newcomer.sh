@@ -6,17 +6,11 @@
 D=tests/e2e/newcomer
 
 # an option that takes a value, given none: say what it takes
-expect_error() { # NAME WANT-FIRST-LINE ARGS...
-  n=$1; w=$2; shift 2
-  "$NUTC" "$@" >"$TEST_OUT/$n.out" 2>"$TEST_OUT/$n.err"; st=$?
-  got=$(head -n 1 "$TEST_OUT/$n.err")
-  if [ "$st" -ne 0 ] && [ "$got" = "$w" ]; then echo "PASS $n"; else echo "FAIL $n: status $st, '$got', want '$w'"; fi
-}
-expect_error newcomer.why "nutc: error: '--why' takes a variable's name: --why NAME" plan $D/lift.nut -t raise --why
-expect_error newcomer.t "nutc: error: '-t' takes a task's name: -t TASK" plan $D/lift.nut -t
-expect_error newcomer.run_t "nutc: error: '-t' takes a task's name: -t TASK" run $D/lift.nut -t
-expect_error newcomer.o "nutc: error: '-o' takes a file's name: -o FILE" view $D/lift.nut -o
-expect_error newcomer.port "nutc: error: unknown option '--port' for 'plan' (see nutc --help)" plan $D/lift.nut --port
+expect_error newcomer.why "nutc: error: '--why' takes a variable's name: --why NAME" "$NUTC" plan $D/lift.nut -t raise --why
+expect_error newcomer.t "nutc: error: '-t' takes a task's name: -t TASK" "$NUTC" plan $D/lift.nut -t
+expect_error newcomer.run_t "nutc: error: '-t' takes a task's name: -t TASK" "$NUTC" run $D/lift.nut -t
+expect_error newcomer.o "nutc: error: '-o' takes a file's name: -o FILE" "$NUTC" view $D/lift.nut -o
+expect_error newcomer.port "nutc: error: unknown option '--port' for 'plan' (see nutc --help)" "$NUTC" plan $D/lift.nut --port
 
 # lifting 2000 kg at full command: the pump's 10 cm3/rev at 157.08 rad/s
 # (2.5e-4 m3/s less its leakage Cl*p) fills chamber A (AA = pi*0.063^2/4)
@@ -29,3 +23,13 @@ expect_near newcomer.lift.flow "$v" "$(awk -v p="$p" -v OFMT=%.17g 'BEGIN { pi =
 expect_near newcomer.lift.force "$(awk -v a="$pA" -v b="$pB" -v OFMT=%.17g 'BEGIN { pi = 3.141592653589793; print pi*0.063^2/4*a - pi*(0.063^2 - 0.036^2)/4*b }')" \
   "$(awk -v v="$v" -v OFMT=%.17g 'BEGIN { print 2000*9.80665 + 1000*v }')" 2e-3
 expect_true newcomer.lift.relief_shut "$(csv_get "$C" relief.Q -1) < 1e-7 && $p < 16e6"
+
+# the valve closed in mid-stroke: the load creeps down through the edges'
+# leakage (v < 0 at 10 s), so linear finds no operating point and must not
+# advise a start value: it says the position moves and what holds it
+run_task $D/lift.nut creep
+expect_true newcomer.creep.down "$(csv_get "$TEST_OUT/creep.csv" cyl.v -1) < -1e-6"
+run_task $D/lift.nut poles
+expect_true newcomer.poles.fails "$? == 1"
+expect_grep newcomer.poles.drifts "cyl.x moves at rest, nothing holds it" "$TEST_OUT/poles.err"
+expect_true newcomer.poles.no_start_advice "$(grep -c 'start value near the answer' "$TEST_OUT/poles.err") == 0"

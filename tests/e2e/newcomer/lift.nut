@@ -39,3 +39,16 @@ task raise on Lift {
   find cyl.x, cyl.v, node.p, cyl.pA, cyl.pB, relief.Q;
   transient(t1 = 1.5, dt = 1e-3, method = cvode);
 }
+
+// the valve closed in mid-stroke: the leaking edges let the load creep down,
+// so there is no operating point to linearise at
+task creep on Lift(node.p0 = 16e6, cyl.pA0 = 6.3e6) {
+  given om = 157.08, u = 0;
+  find cyl.v, cyl.x;
+  transient(t1 = 10, dt = 5, method = cvode);
+}
+task poles on Lift {
+  given om = 157.08, u = 0;
+  find cyl.x;
+  linear(inputs = (u));
+}
