@@ -27,6 +27,12 @@ use "smooth.nut";
 /// kst*ex^2/(4*distance), 2.5e-4 N*m over the distance: 0.0025 N at 0.1 m).  Steady motion (v given, der(p) = 0): QA =
 /// AA*v + leakage; static (v = 0): F = AA*pA - AB*pB.  The hydraulic natural
 /// frequency with a load mass m: sqrt(E/m*(AA^2/VA + AB^2/VB)).
+/// At rest with its valve closed it has no rest position in mid-stroke: the
+/// closed edges' and the piston's leakage let a load creep (2000 kg on a
+/// 63/36 mm cylinder behind DirectionalValve43's default Aleak: ~20 um/s
+/// down), so a static or linear task finds no point there; on a stop it has
+/// one (both chambers near half the supply behind a closed centre's equal
+/// leaks; start pA0, pB0 and x0 near it: tests/e2e/newcomer.sh).
 /// Forms (tests/e2e/library.sh): YD/ in steady motion (pressures and
 /// velocity given: flows and force); in a circuit the chambers' pressures
 /// are states (out at both ports).

@@ -33,3 +33,14 @@ run_task $D/lift.nut poles
 expect_true newcomer.poles.fails "$? == 1"
 expect_grep newcomer.poles.drifts "cyl.x moves at rest, nothing holds it" "$TEST_OUT/poles.err"
 expect_true newcomer.poles.no_start_advice "$(grep -c 'start value near the answer' "$TEST_OUT/poles.err") == 0"
+
+# held on the stop: relief.Q = Vg*om/2pi - Cl*p (the rest leaks), pA = pB
+# (symmetric closed edges) near p/2, and the stop (1e9 N/m) carries
+# m*g - (AA - AB)*pA: x = -that/kst
+run_task $D/lift.nut hold
+H=$TEST_OUT/hold.csv
+p=$(csv_get "$H" node.p); pA=$(csv_get "$H" cyl.pA)
+expect_near newcomer.hold.relief "$(csv_get "$H" relief.Q)" "$(awk -v p="$p" -v OFMT=%.17g 'BEGIN { print 10e-6*157.08/(2*3.141592653589793) - 2e-12*p }')" 1e-4
+expect_near newcomer.hold.half "$pA" "$(awk -v p="$p" 'BEGIN { print p/2 }')" 5e-3
+expect_near newcomer.hold.equal "$(csv_get "$H" cyl.pB)" "$pA" 1e-9
+expect_near newcomer.hold.stop "$(csv_get "$H" cyl.x)" "$(awk -v a="$pA" -v OFMT=%.17g 'BEGIN { print -(2000*9.80665 - 3.141592653589793*0.036^2/4*a)/1e9 }')" 5e-3

@@ -52,3 +52,12 @@ task poles on Lift {
   find cyl.x;
   linear(inputs = (u));
 }
+
+// at rest on the retracted stop, the valve closed: the pump's flow all over
+// the relief valve, the closed edges' equal leaks hold both chambers at half
+// the supply, and the stop carries the rest of the weight
+task hold on Lift(cyl.x0 = -1.1e-5, node.p0 = 16e6, cyl.pA0 = 8e6, cyl.pB0 = 8e6) {
+  given om = 157.08, u = 0;
+  find node.p, cyl.pA, cyl.pB, cyl.x, relief.Q;
+  static;
+}
