@@ -44,3 +44,17 @@ expect_near newcomer.hold.relief "$(csv_get "$H" relief.Q)" "$(awk -v p="$p" -v 
 expect_near newcomer.hold.half "$pA" "$(awk -v p="$p" 'BEGIN { print p/2 }')" 5e-3
 expect_near newcomer.hold.equal "$(csv_get "$H" cyl.pB)" "$pA" 1e-9
 expect_near newcomer.hold.stop "$(csv_get "$H" cyl.x)" "$(awk -v a="$pA" -v OFMT=%.17g 'BEGIN { print -(2000*9.80665 - 3.141592653589793*0.036^2/4*a)/1e9 }')" 5e-3
+
+# a valve-controlled motor under a PI speed loop, at rest in speed: the
+# integral action holds 100 rad/s, the motor takes Q = Vg*om/2pi + Cl*dp and
+# its drop carries the load and Wilson's losses, Vg*dp/2pi*(1 - Cf) =
+# TL + Tc*tanh(om/om0) + Cv*om (Tth > 0 here, so |Tth| = Tth)
+run_task $D/motor.nut load_sweep
+M=$TEST_OUT/load_sweep.csv
+for r in 1 2 3; do
+  tl=$(csv_get "$M" TL $r); om=$(csv_get "$M" shaft.om $r)
+  dp=$(awk -v a="$(csv_get "$M" lineA.p $r)" -v b="$(csv_get "$M" lineB.p $r)" -v OFMT=%.17g 'BEGIN { print a - b }')
+  expect_near newcomer.motor.speed$r "$om" 100 1e-5
+  expect_near newcomer.motor.flow$r "$(csv_get "$M" motor.Q $r)" "$(awk -v om="$om" -v dp="$dp" -v OFMT=%.17g 'BEGIN { print 20e-6*om/(2*3.141592653589793) + 2e-12*dp }')" 1e-9
+  expect_near newcomer.motor.torque$r "$dp" "$(awk -v tl="$tl" -v om="$om" -v OFMT=%.17g 'BEGIN { e = exp(2*om); print 2*3.141592653589793*(tl + 0.5*(e - 1)/(e + 1) + 2e-3*om)/(20e-6*(1 - 0.04)) }')" 1e-4
+done
