@@ -49,6 +49,8 @@ run bode bode
 run stiffness stiffness
 run sine_small sine_small --stats
 run sine_large sine_large --stats
+run stiffness_sine_small stiffness_sine_small --stats
+run stiffness_sine_large stiffness_sine_large --stats
 MODEL=$LINM
 echo " identification and tuning (identify.nut, NLopt):"
 IDENT="$ROOT/examples/aileron/identify.nut"

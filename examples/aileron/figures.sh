@@ -29,5 +29,7 @@ TS=$("$NUTC" run "$C" -t static_point -o - | awk -F, 'NR == 2 { print $1 }')
 "$NUTC" run "$C" -t drive -o "$TMP/d.csv" --plot "$F/aileron_drive.svg"
 # linear analysis and frequency response (linear.nut)
 L=$ROOT/examples/aileron/linear.nut
-for t in bode sine_small sine_large; do "$NUTC" run "$L" -t $t -o "$TMP/$t.csv" --plot "$F/aileron_$t.svg"; done
+for t in bode sine_small sine_large stiffness stiffness_sine_small stiffness_sine_large; do
+  "$NUTC" run "$L" -t $t -o "$TMP/$t.csv" --plot "$F/aileron_$t.svg"
+done
 ls "$F"/aileron_*.svg

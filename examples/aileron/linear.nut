@@ -65,5 +65,5 @@ task stiffness_sine_small on Ehpcs {
 task stiffness_sine_large on Ehpcs {
   given Uin = 0, fi = -0.00094440754843211914, pp = 21e6, pt = 0.3e6;
   find T;
-  frequency(f1 = 1, f2 = 20, n = 4, inputs = (fi), method = sine, amplitude = 0.1);
+  frequency(f1 = 1, f2 = 20, n = 7, inputs = (fi), method = sine, amplitude = 0.1);
 }
