@@ -58,3 +58,12 @@ for r in 1 2 3; do
   expect_near newcomer.motor.flow$r "$(csv_get "$M" motor.Q $r)" "$(awk -v om="$om" -v dp="$dp" -v OFMT=%.17g 'BEGIN { print 20e-6*om/(2*3.141592653589793) + 2e-12*dp }')" 1e-9
   expect_near newcomer.motor.torque$r "$dp" "$(awk -v tl="$tl" -v om="$om" -v OFMT=%.17g 'BEGIN { e = exp(2*om); print 2*3.141592653589793*(tl + 0.5*(e - 1)/(e + 1) + 2e-3*om)/(20e-6*(1 - 0.04)) }')" 1e-4
 done
+
+# the linear task started near the static point: its operating point (Newton
+# on rhs = 0) is the static task's (its loops' solver) to 1e-9, every pole
+# in the left half-plane
+run_task $D/motor.nut poles --matrices "$TEST_OUT/poles.mtx"
+x0=$(grep '^% operating point x0:' "$TEST_OUT/poles.mtx")
+expect_near newcomer.motor.point_pA "$(echo "$x0" | awk '{ print $5 }')" "$(csv_get "$M" lineA.p 2)" 1e-9
+expect_near newcomer.motor.point_pB "$(echo "$x0" | awk '{ print $6 }')" "$(csv_get "$M" lineB.p 2)" 1e-9
+expect_true newcomer.motor.stable "$(grep -c UNSTABLE "$TEST_OUT/poles.err") == 0 && $(awk -F, 'NR > 1 && $1 >= 0' "$TEST_OUT/poles.csv" | wc -l) == 0 && $(wc -l <"$TEST_OUT/poles.csv") == 8"

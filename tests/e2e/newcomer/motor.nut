@@ -40,3 +40,11 @@ task load_sweep on SpeedDrive {
   find shaft.om, motor.Q, lineA.p, lineB.p;
   static;
 }
+
+// its poles at TL = 20: Newton from zero pressures stalls (docs/simulation.md),
+// so the start values are the static task's point, rounded as read
+task poles on SpeedDrive(lineA.p0 = 13.9e6, lineB.p0 = 7.1e6, shaft.om = 100, pi.xi = 0.54) {
+  given wref = 100, TL = 20;
+  find shaft.om;
+  linear(inputs = (wref, TL));
+}
