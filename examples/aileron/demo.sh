@@ -39,11 +39,10 @@ echo " linear analysis and frequency response at the static point (linear.nut):"
 LIN="$ROOT/examples/aileron/linear.nut"
 "$NUTC" run "$LIN" -t poles -o poles.csv --matrices poles.mtx 2>poles.log
 printf '  %-22s           %s (table with damping and participation: %s)\n' poles "$OUT/poles.csv" "$OUT/poles.log"
-for kf in 15 15.5; do   # the position loop gain at which a pole pair crosses
-  "$NUTC" run "$LIN" -t poles -p par.Kf=$kf -o poles_kf$kf.csv 2>poles_kf$kf.log
-  awk -F, -v kf=$kf 'NR > 1 && (m == "" || $1 > m) { m = $1; f = $3 } END {
-    printf "  Kf = %-5s A/m: rightmost pole re = %+.4g 1/s at %.4g Hz\n", kf, m, f }' poles_kf$kf.csv
-done
+# the position loop gain at which a pole pair crosses: the poles over Kf (locus.nut, a root-locus study)
+"$NUTC" run "$ROOT/examples/aileron/locus.nut" -t kf_locus -o kf_locus.csv 2>kf_locus.log
+printf '  %-22s           %s\n' kf_locus "$OUT/kf_locus.csv"
+sed -n 's/^kf_locus: note: the rightmost pole crosses into the right half-plane at \(par.Kf = [^ ]*\) .*, at \(.*\) Hz$/  the loop becomes unstable at \1 A\/m (a pair at \2 Hz)/p' kf_locus.log
 LINM=$MODEL; MODEL=$LIN
 run bode bode
 run stiffness stiffness
