@@ -64,9 +64,9 @@ int nrt_eigen(int n, const double *a, double *re, double *im, double *vl, double
 /* The same with each eigenvalue's error bound (LAPACK Users' Guide,
  * "Error bounds for the nonsymmetric eigenproblem"): the computed lambda_k
  * is within eps ||A'|| / s_k of the exact one, A' the balanced matrix and
- * s_k the reciprocal condition number |w_k^H v_k| of unit vectors (RCONDE).
- * A zero eigenvalue comes out as a tiny number of either sign; the bound
- * says whether a tiny real part can be told from zero. */
+ * s_k the reciprocal condition number |w_k^H v_k| of unit vectors (RCONDE),
+ * capped at sqrt(eps) ||A'||.  A zero eigenvalue comes out as a tiny
+ * number of either sign; the bound says whether it can be told from zero. */
 int nrt_eigen_bounds(int n, const double *a, double *re, double *im, double *vl, double *vr, double *bound,
                      nrt_err *err) {
   if (n <= 0) return NRT_OK;
@@ -90,8 +90,12 @@ int nrt_eigen_bounds(int n, const double *a, double *re, double *im, double *vl,
     else dgeevx_("B", "V", "V", "E", &n, at, &n, re, im, l, &n, r, &n, &ilo, &ihi, scale, &abnrm, rconde, rcondv,
                  work, &lwork, &iwork, &info);
   }
+  /* at most sqrt(eps) ||A'||: a far from normal A (a cascade of lags,
+   * triangular, its poles exact on the diagonal) has tiny s_k and bounds
+   * far above its poles, which are nevertheless no zeros; sqrt(eps) still
+   * covers a double zero, which rounding moves by that much */
   for (int k = 0; k < n && !st && info == 0; k++)
-    bound[k] = rconde[k] > 0 ? DBL_EPSILON * abnrm / rconde[k] : INFINITY;
+    bound[k] = fmin(rconde[k] > 0 ? DBL_EPSILON * abnrm / rconde[k] : INFINITY, sqrt(DBL_EPSILON) * abnrm);
   free(at); free(scale); free(rconde); free(rcondv); free(own_l); free(own_r); free(work);
   if (st) return nrt_fail(err, st, NAN, "out of memory (eigenvalues of %d states)", n);
   if (info < 0) return nrt_fail(err, NRT_EARG, NAN, "dgeevx: argument %d is wrong", -info);

@@ -63,7 +63,8 @@ void nrt_lu_solve(int n, const double *lu, const int *piv, double *b);
  * real part in column k and the imaginary part in column k+1). */
 int nrt_eigen(int n, const double *a, double *re, double *im, double *vl, double *vr, nrt_err *err);
 /* The same by dgeevx (balanced), with bound[k] the error bound of
- * eigenvalue k: eps ||A balanced|| / (its reciprocal condition number). */
+ * eigenvalue k: eps ||A balanced|| / (its reciprocal condition number),
+ * at most sqrt(eps) ||A balanced||. */
 int nrt_eigen_bounds(int n, const double *a, double *re, double *im, double *vl, double *vr, double *bound,
                      nrt_err *err);
 /* The least-squares solution of minimum norm of A x = b, A row-major m×n

@@ -27,3 +27,8 @@ run_task $D/origin.nut slow
 expect_grep origin.slow.unstable "UNSTABLE: 1 pole in the right half-plane" "$TEST_OUT/slow.err"
 expect_true origin.slow.nozero "$(grep -c 'at the origin' "$TEST_OUT/slow.err") == 0"
 expect_near origin.slow.pole "$(csv_get "$TEST_OUT/slow.csv" re 1)" 1e-6 1e-9
+
+# the cascade's poles are -10/i, i = 1 .. 30 (the diagonal of a triangular A): none at the origin
+run_task $D/origin.nut cascade
+expect_true origin.cascade.none_at_origin "$(grep -c 'at the origin' "$TEST_OUT/cascade.err") == 0"
+expect_true origin.cascade.poles "$(awk -F, 'NR > 1 { i = NR - 1; want = -10/(31 - i); d = $1 - want; if (d < 0) d = -d; if (d > 1e-9*10/(31 - i) || $2 != 0) bad++ } END { print bad + 0 }' "$TEST_OUT/cascade.csv") == 0"

@@ -47,3 +47,14 @@ class Slow {
   rel der(z) = -c*z + x;
 }
 task slow on Slow { given u = 0; find z; linear; }
+
+// A cascade of 30 lags, 0.1*i s each: A is triangular, its poles -10/i
+// exactly on the diagonal, and far from normal (tiny condition numbers
+// s_k, error bounds far above the poles): none of them is at the origin.
+class Cascade {
+  param N = 30;
+  var x[N] = 1, u;
+  rel 0.1*der(x[1]) = u - x[1];
+  for i in 2 .. N { rel 0.1*i*der(x[i]) = x[i-1] - x[i]; }
+}
+task cascade on Cascade { given u = 1; find x[N]; linear; }
