@@ -292,9 +292,10 @@ static int fail_named(Solve *S, const double *x, const double *x0, const double 
   double *r = malloc(sizeof *r * (size_t)(n ? n : 1));
   int have_r = r && eval(S, x, r) == 0;
   put(msg, size, &len, "no solution found (%s", S->first);
-  if (S->relax) put(msg, size, &len, "; with sqrt and powers continued beyond their domain, then a homotopy from the start values, neither");
-  else if (reached < 1) put(msg, size, &len, "; a homotopy from the start values reached only %.3g of the way", reached);
-  else put(msg, size, &len, "; a homotopy from the start values went all the way, but Newton did not settle where it ended");
+  const char *sep = S->first[0] ? "; " : "";   /* the first attempt may have left no words */
+  if (S->relax) put(msg, size, &len, "%swith sqrt and powers continued beyond their domain, then a homotopy from the start values, neither", sep);
+  else if (reached < 1) put(msg, size, &len, "%sa homotopy from the start values reached only %.3g of the way", sep, reached);
+  else put(msg, size, &len, "%sa homotopy from the start values went all the way, but Newton did not settle where it ended", sep);
   put(msg, size, &len, ")");
   int shown = n < 4 ? n : 4;
   put(msg, size, &len, "; last iterate:");

@@ -67,3 +67,8 @@ x0=$(grep '^% operating point x0:' "$TEST_OUT/poles.mtx")
 expect_near newcomer.motor.point_pA "$(echo "$x0" | awk '{ print $5 }')" "$(csv_get "$M" lineA.p 2)" 1e-9
 expect_near newcomer.motor.point_pB "$(echo "$x0" | awk '{ print $6 }')" "$(csv_get "$M" lineB.p 2)" 1e-9
 expect_true newcomer.motor.stable "$(grep -c UNSTABLE "$TEST_OUT/poles.err") == 0 && $(awk -F, 'NR > 1 && $1 >= 0' "$TEST_OUT/poles.csv" | wc -l) == 0 && $(wc -l <"$TEST_OUT/poles.csv") == 8"
+
+# the equilibrium solve's failure reads whole: "no solution found (a homotopy ...", never "(;"
+"$NUTC" run tests/e2e/newcomer/motor.nut -t settle -o /dev/null 2>"$TEST_OUT/settle.err"
+expect_grep newcomer.settle.words "no solution found (a homotopy from the start values reached only" "$TEST_OUT/settle.err"
+expect_true newcomer.settle.no_empty_part "$(grep -c 'found (;' "$TEST_OUT/settle.err") == 0"

@@ -48,3 +48,11 @@ task poles on SpeedDrive(lineA.p0 = 13.9e6, lineB.p0 = 7.1e6, shaft.om = 100, pi
   find shaft.om;
   linear(inputs = (wref, TL));
 }
+
+// start = static from zero pressures: the equilibrium solve stalls (docs/simulation.md);
+// its message must read whole even when the first solver left no words of its own
+task settle on SpeedDrive {
+  given wref = 100, TL = 20;
+  find shaft.om;
+  transient(t1 = 0.1, dt = 1e-4, start = static, method = cvode);
+}
