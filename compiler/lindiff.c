@@ -358,40 +358,7 @@ static void int_table(Buf *b, const char *name, const int *v, int n);
 enum { ODEP_MAX = 1000000, ODEP_OUTPUTS = 64 };
 typedef VEC(int) Ints;
 
-static void expr_vars(Model *m, const FExpr *e, Ints *out) {
-  if (!e) return;
-  if (e->kind == FX_VAR || e->kind == FX_PRE) vec_push(out, var_rep(m, e->id));
-  expr_vars(m, e->a, out);
-  expr_vars(m, e->b, out);
-  expr_vars(m, fx_cond(e), out);
-  if (e->kind == FX_CALL)
-    for (int i = 0; i < e->nargs; i++) expr_vars(m, e->args[i], out);
-}
 
-static void step_reads(Model *m, Step *s, Ints *out) {
-  switch (s->kind) {
-  case ST_ASSIGN: expr_vars(m, s->expr, out); return;
-  case ST_SOLVE1: expr_vars(m, m->rels.data[s->rel].lhs, out); expr_vars(m, m->rels.data[s->rel].rhs, out); return;
-  case ST_METHOD:
-    for (int i = 0; i < m->rels.data[s->rel].meth->nins; i++) expr_vars(m, m->rels.data[s->rel].meth->ins[i], out);
-    return;
-  case ST_LOOP:
-    for (int i = 0; i < s->loop->nresid; i++) {
-      FRel *r = &m->rels.data[s->loop->resid[i]];
-      if (r->kind == REL_METHOD) for (int k = 0; k < r->meth->nins; k++) expr_vars(m, r->meth->ins[k], out);
-      else { expr_vars(m, r->lhs, out); expr_vars(m, r->rhs, out); }
-    }
-    for (int i = 0; i < s->loop->ninner; i++) step_reads(m, s->loop->inner[i], out);
-    return;
-  }
-}
-
-static void step_writes(Model *m, Step *s, int k, int *writer) {
-  if (s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) writer[s->var] = k;
-  else if (s->kind == ST_METHOD)
-    for (int i = 0; i < m->rels.data[s->rel].meth->nouts; i++) writer[var_rep(m, m->rels.data[s->rel].meth->outs[i])] = k;
-  else for (int i = 0; i < s->loop->nvars; i++) writer[s->loop->vars[i]] = k;
-}
 
 /* Per output, the states (y indices) it reads through the plan, as
  * tan_odep_start / tan_odep; false when too many to pay. */
@@ -405,7 +372,8 @@ static bool output_deps(Lin *L, Buf *b) {
   for (int v = 0; v < nv; v++) writer[v] = ystate[v] = -1;
   for (int i = 0; i < p->nstates; i++) ystate[p->states[i]] = i;
   for (int k = 0; k < p->steps.len; k++) step_writes(m, p->steps.data[k], k, writer);
-  Ints dep = {0}, start = {0}, stack = {0}, reads = {0};
+  Ints dep = {0}, start = {0}, stack = {0};
+  IntVec reads = {0};
   bool ok = true;
   for (int o = 0; o < ny && ok; o++) {
     vec_push(&start, dep.len);
@@ -418,7 +386,7 @@ static bool output_deps(Lin *L, Buf *b) {
       if (ystate[v] >= 0) { vec_push(&dep, ystate[v]); ok = dep.len <= ODEP_MAX; continue; }
       if (writer[v] < 0) continue;
       reads.len = 0;
-      step_reads(m, p->steps.data[writer[v]], &reads);
+      step_reads(m, p->steps.data[writer[v]], false, &reads, NULL);
       for (int i = 0; i < reads.len; i++) if (seen[reads.data[i]] != o + 1) vec_push(&stack, reads.data[i]);
     }
   }

@@ -315,6 +315,11 @@ void consistent_emit(Model *m, FILE *out);
 /* what each computed variable's step read, for the message of a value that is not a number
  * (operands.c): nan_operands(), and with direct (states read from y) nan_states() */
 void emit_operands(Plan *p, FILE *out, bool direct);
+/* the variables a step reads (loops' inner steps included) and, with params, the parameters
+ * as -1 - id; hints NULL or the partial functions it applies; and writer[v] = k for what step k
+ * computes (operands.c, for lindiff.c too) */
+void step_reads(Model *m, const Step *s, bool params, IntVec *out, int *hints);
+void step_writes(Model *m, const Step *s, int k, int *writer);
 /* linear and frequency tasks: the runtime's nrt_linear table, named `linear` (linear.c) */
 void linear_emit(Plan *p, Buf *b);
 /* ... and their exact derivatives, into m->lin_c and m->lin_note, before emit_c (lindiff.c) */

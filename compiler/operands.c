@@ -18,16 +18,14 @@
 
 enum { OPERANDS_MAX = 1000, OPERANDS_SHOWN = 12 };
 
-typedef VEC(int) Ints;
-
-/* The variables (>= 0) and parameters (-1 - id) an expression reads, and
- * which partial functions it applies (bits of Hint). */
+/* The variables (>= 0) and, with params, the parameters (-1 - id) an
+ * expression reads, and which partial functions it applies (bits of H_*). */
 enum { H_SQRT = 1, H_LOG = 2, H_DIV = 4, H_POW = 8, H_ARC = 16 };
 
-static void expr_operands(Model *m, const FExpr *e, Ints *out, int *hints) {
+static void expr_reads(Model *m, const FExpr *e, bool params, IntVec *out, int *hints) {
   if (!e) return;
   if (e->kind == FX_VAR || e->kind == FX_PRE) vec_push(out, var_rep(m, e->id));
-  if (e->kind == FX_PARAM) vec_push(out, -1 - e->id);
+  if (e->kind == FX_PARAM && params) vec_push(out, -1 - e->id);
   if (e->kind == FX_BINARY && e->op == OP_DIV) *hints |= H_DIV;
   if (e->kind == FX_BINARY && e->op == OP_POW) *hints |= H_POW;
   if (e->kind == FX_CALL) {
@@ -36,44 +34,45 @@ static void expr_operands(Model *m, const FExpr *e, Ints *out, int *hints) {
     if (fn == FN_LOG || fn == FN_LOG10) *hints |= H_LOG;
     if (fn == FN_POW) *hints |= H_POW;
     if (fn == FN_ASIN || fn == FN_ACOS || fn == FN_ACOSH || fn == FN_ATANH) *hints |= H_ARC;
-    for (int i = 0; i < e->nargs; i++) expr_operands(m, e->args[i], out, hints);
+    for (int i = 0; i < e->nargs; i++) expr_reads(m, e->args[i], params, out, hints);
   }
-  expr_operands(m, e->a, out, hints);
-  expr_operands(m, e->b, out, hints);
-  expr_operands(m, fx_cond(e), out, hints);
+  expr_reads(m, e->a, params, out, hints);
+  expr_reads(m, e->b, params, out, hints);
+  expr_reads(m, fx_cond(e), params, out, hints);
 }
 
-static void step_operands(Model *m, const Step *s, Ints *out, int *hints) {
+static void reads_of(Model *m, const Step *s, bool params, IntVec *out, int *hints) {
   switch (s->kind) {
-  case ST_ASSIGN: expr_operands(m, s->expr, out, hints); return;
+  case ST_ASSIGN: expr_reads(m, s->expr, params, out, hints); return;
   case ST_SOLVE1:
-    expr_operands(m, m->rels.data[s->rel].lhs, out, hints);
-    expr_operands(m, m->rels.data[s->rel].rhs, out, hints);
+    expr_reads(m, m->rels.data[s->rel].lhs, params, out, hints);
+    expr_reads(m, m->rels.data[s->rel].rhs, params, out, hints);
     return;
   case ST_METHOD:
     for (int i = 0; i < m->rels.data[s->rel].meth->nins; i++)
-      expr_operands(m, m->rels.data[s->rel].meth->ins[i], out, hints);
+      expr_reads(m, m->rels.data[s->rel].meth->ins[i], params, out, hints);
     return;
   case ST_LOOP:
     for (int i = 0; i < s->loop->nresid; i++) {
       FRel *r = &m->rels.data[s->loop->resid[i]];
-      if (r->kind == REL_METHOD) for (int k = 0; k < r->meth->nins; k++) expr_operands(m, r->meth->ins[k], out, hints);
-      else { expr_operands(m, r->lhs, out, hints); expr_operands(m, r->rhs, out, hints); }
+      if (r->kind == REL_METHOD) for (int k = 0; k < r->meth->nins; k++) expr_reads(m, r->meth->ins[k], params, out, hints);
+      else { expr_reads(m, r->lhs, params, out, hints); expr_reads(m, r->rhs, params, out, hints); }
     }
+    for (int i = 0; i < s->loop->ninner; i++) reads_of(m, s->loop->inner[i], params, out, hints);
     return;
   }
 }
 
-/* The step of each computed variable (a loop's, for each of its vars). */
-static void mark_steps(Model *m, Step **steps, int n, const Step **step_of) {
-  for (int i = 0; i < n; i++) {
-    const Step *s = steps[i];
-    if ((s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) && s->var >= 0) step_of[var_rep(m, s->var)] = s;
-    if (s->kind == ST_LOOP) for (int k = 0; k < s->loop->nvars; k++) step_of[var_rep(m, s->loop->vars[k])] = s;
-    if (s->kind == ST_METHOD)
-      for (int k = 0; k < m->rels.data[s->rel].meth->nouts; k++)
-        step_of[var_rep(m, m->rels.data[s->rel].meth->outs[k])] = s;
-  }
+void step_reads(Model *m, const Step *s, bool params, IntVec *out, int *hints) {
+  int ignored = 0;
+  reads_of(m, s, params, out, hints ? hints : &ignored);
+}
+
+void step_writes(Model *m, const Step *s, int k, int *writer) {
+  if (s->kind == ST_ASSIGN || s->kind == ST_SOLVE1) writer[var_rep(m, s->var)] = k;
+  else if (s->kind == ST_METHOD)
+    for (int i = 0; i < m->rels.data[s->rel].meth->nouts; i++) writer[var_rep(m, m->rels.data[s->rel].meth->outs[i])] = k;
+  else for (int i = 0; i < s->loop->nvars; i++) writer[var_rep(m, s->loop->vars[i])] = k;
 }
 
 static const char *hint_text(int h) {
@@ -105,17 +104,18 @@ void emit_operands(Plan *p, FILE *out, bool direct) {
     return;
   }
   if (direct) emit_states(p, out);
-  const Step **step_of = calloc((size_t)nv + 1, sizeof *step_of);
-  if (!step_of) error_plain("out of memory");
-  mark_steps(m, p->steps.data, p->steps.len, step_of);
+  int *writer = malloc(sizeof *writer * ((size_t)nv + 1));
+  if (!writer) error_plain("out of memory");
+  for (int v = 0; v < nv; v++) writer[v] = -1;
+  for (int k = 0; k < p->steps.len; k++) step_writes(m, p->steps.data[k], k, writer);
   Buf at = {0}, op = {0}, hint = {0};
-  Ints reads = {0};
+  IntVec reads = {0};
   int nop = 0;
   for (int v = 0; v < nv; v++) {
     buf_printf(&at, "%s%d", v ? (v % 16 ? ", " : ",\n  ") : "", nop);
     int hints = 0;
     reads.len = 0;
-    if (step_of[v]) step_operands(m, step_of[v], &reads, &hints);
+    if (writer[v] >= 0) step_reads(m, p->steps.data[writer[v]], true, &reads, &hints);
     buf_printf(&hint, "%s%d", v ? (v % 32 ? "," : ",\n  ") : "", hints);
     for (int i = 0; i < reads.len; i++) {
       int k = reads.data[i], seen = 0;
@@ -149,5 +149,5 @@ void emit_operands(Plan *p, FILE *out, bool direct) {
                "    if (h & (1 << b)) { snprintf(buf + used, size - used, \"%%s\", hints[b]); break; }\n"
                "}\n\n",
           hint_text(H_SQRT), hint_text(H_LOG), hint_text(H_DIV), hint_text(H_POW), hint_text(H_ARC), OPERANDS_SHOWN);
-  free(at.data); free(op.data); free(hint.data); xfree(reads.data); free((void *)step_of);
+  free(at.data); free(op.data); free(hint.data); xfree(reads.data); free(writer);
 }
