@@ -134,7 +134,9 @@ static const nrt_sparsity *band_structure(const nrt_model *m, nrt_sparsity *S) {
  * conserves: each left null vector c of J (c^T J = 0, by LAPACK's SVD) is
  * an amount c^T x that no derivative changes, so the step keeps c^T dx = 0;
  * the rest by least squares of minimum norm (dgelsd).  The point counts
- * when every derivative is below 1e-9 of its row's scale. */
+ * when every derivative is below 1e-9 of its row's scale.  Central, not
+ * nrt_fd_jacobian's forward differences: the null space is told at 1e-9
+ * of the largest singular value, below forward differences' error (~1e-8). */
 static int nearest_point(Eval *e, double *x, int *rank, nrt_err *err) {
   int n = e->n, st = 0, k = 0;
   size_t nn = (size_t)n * (size_t)n;
